@@ -1,47 +1,37 @@
-"""Input validation shared by the library modules (private).
+"""Input validation at the public boundary (private).
 
-:func:`real_array` turns a parameter into a float array or raises
-:class:`~springgrasp.errors.InvalidParameterError` naming the parameter.
-The modules historically differed in what they accept; those differences
-are kept, selected by keywords:
+One rule for the whole library: a numeric parameter is a real number or an
+array of real numbers (Python ``int``/``float``, NumPy integer or floating
+scalars and arrays, or sequences of those).  Everything else -- strings,
+bytes, booleans, complex numbers, ``None`` -- is rejected, and so are NaN and
+infinities, always with the same :class:`~springgrasp.errors.InvalidParameterError`
+message naming the parameter.  Public functions call these once on entry and
+hand the normalised values to private kernels that trust them.
 
-* default: anything ``np.asarray(value, dtype=float)`` converts (numeric
-  strings and booleans included) -- statics, stiffness, kinematics;
-* ``strings=False``: additionally rejects a ``str``/``bytes`` value --
-  equilibrium, stability, design;
-* ``strict=True``: only integer/float arrays (or object arrays of numbers);
-  strings, booleans and complex values are rejected, and the sign messages
-  quote the first offending element -- grasptypes, rbounds.
+Messages (``<name>: <condition>``):
+
+* ``must be a real number or array of real numbers, got <repr>``
+* ``must be finite (got NaN or infinity)``
+* ``must be > 0, got <element>`` / ``must be >= 0, got <element>``
+* ``must be a scalar`` (:func:`real_scalar`)
+* ``must be an integer >= <lo>, got <repr>`` (:func:`int_arg`)
+* ``must be one of <a>, <b>, ..., got <repr>`` (:func:`choice_arg`)
+* ``must be two numbers LO HI`` / ``LO must not exceed HI, got ...`` (:func:`range_arg`)
 """
 from __future__ import annotations
 
-from typing import Any
+from typing import Any, Sequence
 
 import numpy as np
 from numpy.typing import NDArray
 
 from .errors import InvalidParameterError
 
-__all__ = ["real_array"]
+__all__ = ["real_array", "real_scalar", "int_arg", "choice_arg", "range_arg"]
 
 
 def _not_real(name: str, value: Any) -> InvalidParameterError:
     return InvalidParameterError(name, f"must be a real number or array of real numbers, got {value!r}")
-
-
-def _strict_float(name: str, value: Any) -> NDArray[np.float64]:
-    try:
-        raw = np.asarray(value)
-    except Exception:  # pragma: no cover - exotic array-likes
-        raise _not_real(name, value) from None
-    if raw.dtype.kind not in "iuf":
-        if raw.dtype.kind != "O":
-            raise _not_real(name, value)
-        try:
-            raw = raw.astype(float)
-        except (TypeError, ValueError):
-            raise _not_real(name, value) from None
-    return raw.astype(float)
 
 
 def real_array(
@@ -50,46 +40,141 @@ def real_array(
     *,
     positive: bool = False,
     nonnegative: bool = False,
-    strings: bool = True,
-    strict: bool = False,
+    **_ignored: Any,
 ) -> NDArray[np.float64]:
-    """``value`` as a finite float array.
+    """``value`` as a finite float array, or an error naming ``name``.
 
     Parameters
     ----------
     name : str
         Parameter name used in the error.
     value : array_like
-        The value to check.
+        Real number(s): int, float, NumPy integer/floating scalars or arrays,
+        or (nested) sequences of them.
     positive, nonnegative : bool
         Require every element ``> 0`` / ``>= 0``.
-    strings : bool
-        Whether a ``str``/``bytes`` value may be converted (ignored if ``strict``).
-    strict : bool
-        Accept only numeric dtypes and quote the offending element in sign errors.
+
+    Returns
+    -------
+    ndarray of float64
 
     Raises
     ------
     InvalidParameterError
-        ``"must be a real number or array of real numbers, got ..."``,
-        ``"must be finite (got NaN or infinity)"``, ``"must be > 0"`` or
-        ``"must be >= 0"`` (with ``", got <element>"`` if ``strict``).
+        See the module docstring for the messages.
     """
-    if strict:
-        arr = _strict_float(name, value)
-    else:
-        if not strings and isinstance(value, (str, bytes)):
+    if isinstance(value, (str, bytes, bool, np.bool_)) or value is None:
+        raise _not_real(name, value)
+    try:
+        raw = np.asarray(value)
+    except Exception:  # ragged sequences and exotic array-likes
+        raise _not_real(name, value) from None
+    kind = raw.dtype.kind
+    if kind == "O":
+        if not all(isinstance(v, (int, float, np.integer, np.floating)) and not isinstance(v, (bool, np.bool_))
+                   for v in raw.flat):
             raise _not_real(name, value)
-        try:
-            arr = np.asarray(value, dtype=float)
-        except (TypeError, ValueError):
-            raise _not_real(name, value) from None
+        raw = raw.astype(float)
+    elif kind not in "iuf":
+        raise _not_real(name, value)
+    arr = raw.astype(np.float64, copy=False)
     if not np.all(np.isfinite(arr)):
         raise InvalidParameterError(name, "must be finite (got NaN or infinity)")
     if positive and not np.all(arr > 0):
-        got = f", got {arr[arr <= 0].flat[0]!r}" if strict else ""
-        raise InvalidParameterError(name, "must be > 0" + got)
+        raise InvalidParameterError(name, f"must be > 0, got {arr[arr <= 0].flat[0]!r}")
     if nonnegative and not np.all(arr >= 0):
-        got = f", got {arr[arr < 0].flat[0]!r}" if strict else ""
-        raise InvalidParameterError(name, "must be >= 0" + got)
+        raise InvalidParameterError(name, f"must be >= 0, got {arr[arr < 0].flat[0]!r}")
     return arr
+
+
+def real_scalar(name: str, value: Any, *, positive: bool = False, nonnegative: bool = False) -> float:
+    """``value`` as a finite Python float (a 0-d input), or an error naming ``name``.
+
+    Parameters
+    ----------
+    name : str
+        Parameter name used in the error.
+    value : float
+        A real number (see :func:`real_array`).
+    positive, nonnegative : bool
+        Require ``> 0`` / ``>= 0``.
+
+    Returns
+    -------
+    float
+    """
+    arr = real_array(name, value, positive=positive, nonnegative=nonnegative)
+    if arr.ndim != 0:
+        raise InvalidParameterError(name, "must be a scalar")
+    return float(arr)
+
+
+def int_arg(name: str, value: Any, lo: int) -> int:
+    """``value`` as an ``int >= lo`` (booleans and floats rejected).
+
+    Parameters
+    ----------
+    name : str
+        Parameter name used in the error.
+    value : int
+        The value to check.
+    lo : int
+        Smallest admissible value.
+
+    Returns
+    -------
+    int
+    """
+    if isinstance(value, (bool, np.bool_)) or not isinstance(value, (int, np.integer)) or value < lo:
+        raise InvalidParameterError(name, f"must be an integer >= {lo}, got {value!r}")
+    return int(value)
+
+
+def choice_arg(name: str, value: Any, choices: Sequence[str]) -> str:
+    """``value`` if it is one of ``choices``.
+
+    Parameters
+    ----------
+    name : str
+        Parameter name used in the error.
+    value : str
+        The value to check.
+    choices : sequence of str
+        The admissible values.
+
+    Returns
+    -------
+    str
+    """
+    if not isinstance(value, str) or value not in choices:
+        raise InvalidParameterError(name, f"must be one of {', '.join(choices)}, got {value!r}")
+    return value
+
+
+def range_arg(name: str, value: Any, *, positive: bool = False, nonnegative: bool = False) -> tuple[float, float]:
+    """``value`` as a pair ``(lo, hi)`` with ``lo <= hi``.
+
+    Parameters
+    ----------
+    name : str
+        Parameter name used in the error.
+    value : sequence of two floats
+        The range.
+    positive, nonnegative : bool
+        Require ``lo > 0`` / ``lo >= 0``.
+
+    Returns
+    -------
+    (float, float)
+    """
+    arr = real_array(name, value)
+    if arr.shape != (2,):
+        raise InvalidParameterError(name, "must be two numbers LO HI")
+    lo, hi = float(arr[0]), float(arr[1])
+    if lo > hi:
+        raise InvalidParameterError(name, f"LO must not exceed HI, got {lo:g} > {hi:g}")
+    if positive and not lo > 0:
+        raise InvalidParameterError(name, f"must be > 0, got {lo:g}")
+    if nonnegative and not lo >= 0:
+        raise InvalidParameterError(name, f"must be >= 0, got {lo:g}")
+    return lo, hi
