@@ -109,6 +109,14 @@ class SimParams:
     settle_window : float
         See ``settle_speed`` (units of ``tau``).  Default 0.5: a frictional
         contact can stick for a moment before it slips again.
+    decide : float
+        If > 0, the run also ends after the ramp once the outcome has been
+        decided: the set of contacts carrying force and whether the distal
+        joint rests on a stop have not changed for ``decide tau``, and every
+        joint speed is below ``10 settle_speed / tau``.  Default 0 (off: run
+        until settled, ``hold`` or ``lost``).  The end state is then a few
+        settle speeds from rest; :mod:`springgrasp.sim.study` checks on a
+        sample that the outcomes do not change.
     thickness : float
         Thickness of the phalanx and palm boxes [length].  Default 0.08.
     density : float
@@ -144,6 +152,7 @@ class SimParams:
     lost: float = 3.0
     settle_speed: float = 1e-3
     settle_window: float = 0.5
+    decide: float = 0.0
     thickness: float = 0.08
     density: float = 1.0
     object_mass: float = 0.1
@@ -158,6 +167,7 @@ class SimParams:
                      "contact_timeconst", "impratio"):
             object.__setattr__(self, name, _pos(name, getattr(self, name)))
         object.__setattr__(self, "hold", _pos("hold", self.hold, allow_zero=True))
+        object.__setattr__(self, "decide", _pos("decide", self.decide, allow_zero=True))
         if isinstance(self.substeps, bool) or not isinstance(self.substeps, int) or self.substeps < 1:
             raise InvalidParameterError("substeps", f"must be an integer >= 1, got {self.substeps!r}")
         if self.object_shape not in ("cylinder", "sphere"):

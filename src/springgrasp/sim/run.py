@@ -35,6 +35,8 @@ __all__ = ["InitialState", "SimResult", "initial_state", "simulate", "GRASP_TYPE
 GRASP_TYPES = ("5-point", "4-point", "3-point", "2-point", "proximal-only", "ejection", "infeasible")
 
 _FORCE_TOL = 1e-4
+_STOP_TOL = math.radians(1.0)  # within this of a joint limit counts as on the stop (as in the campaign)
+_DECIDE_SPEED = 10.0  # speed bound of a decided outcome, in units of settle_speed / tau
 
 
 @dataclass(frozen=True)
@@ -190,6 +192,9 @@ class SimResult:
         Final height of the object centre [length].
     settled : bool
         Whether all speeds fell below ``settle_speed`` before the end.
+    decided : bool
+        Whether the run ended early because the outcome was decided
+        (:attr:`SimParams.decide <springgrasp.sim.model.SimParams>`).
     sim_time, wall_time : float
         Simulated time [s] and wall-clock time of the run [s].
     history : dict of ndarray
@@ -209,13 +214,14 @@ class SimResult:
     wall_time: float
     history: dict[str, np.ndarray] = field(repr=False)
     initial: InitialState | None = None
+    decided: bool = False
 
     def summary(self) -> dict[str, Any]:
         """JSON-serialisable summary without the history."""
         return {
             "outcome": self.outcome, "contacts": dict(self.contacts), "p1": self.p1, "p2": self.p2,
             "theta1": self.theta1, "theta2": self.theta2, "y_obj": self.y_obj, "settled": self.settled,
-            "sim_time": self.sim_time, "wall_time": self.wall_time,
+            "decided": self.decided, "sim_time": self.sim_time, "wall_time": self.wall_time,
         }
 
 
@@ -396,6 +402,8 @@ def simulate(
     ia1, ia2 = grip.qadr["R_theta1"], grip.qadr["R_theta2"]
     step = 0
     lost = 0
+    lim2 = grip.theta2_range
+    last_cls, since, decided = None, 0, False
     acc = np.zeros(5)  # F_palm, F_prox, F_dist, sum(F_dist * p2), sum(F_prox * p1) over the record window
     nacc = 0
     win: list[np.ndarray] = []  # per-window averages, the last ones give the final state
@@ -431,6 +439,15 @@ def simulate(
             lost = lost + record_every * sub if (step >= n_ramp and avg[:3].sum() <= tol) else 0
             if lost * dt > p.lost * tau:
                 break
+            if p.decide > 0 and step >= n_ramp:
+                th2 = float(d.qpos[ia2])
+                cls = (_classify({"palm": avg[0], "proximal": avg[1], "distal": avg[2]}, tol),
+                       th2 - lim2[0] < _STOP_TOL or lim2[1] - th2 < _STOP_TOL)
+                if cls != last_cls:
+                    last_cls, since = cls, step
+                elif (step - since) * dt >= p.decide * tau and np.max(np.abs(d.qvel)) < _DECIDE_SPEED * v_settle:
+                    decided = True
+                    break
         if step > n_ramp:
             if np.max(np.abs(d.qvel)) < v_settle:
                 quiet += sub
@@ -450,5 +467,5 @@ def simulate(
         outcome=outcome, contacts=forces, p1=p1_, p2=p2_, theta1=float(d.qpos[ia1]), theta2=float(d.qpos[ia2]),
         y_obj=float(d.qpos[grip.obj_y]) if grip.obj_y is not None else obj_pos[1], settled=settled,
         sim_time=float(d.time), wall_time=time.perf_counter() - wall0,
-        history={k: np.asarray(v, dtype=float) for k, v in hist.items()}, initial=init,
+        history={k: np.asarray(v, dtype=float) for k, v in hist.items()}, initial=init, decided=decided,
     )

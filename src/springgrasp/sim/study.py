@@ -1,0 +1,790 @@
+"""The simulated stability area ``S_sim(K)`` against the analytic ``S(K)`` of Eq. (63).
+
+The paper chooses the spring that maximises the area ``S(K)`` of the
+stability region in the grasp-state plane ``(theta2 [rad], p2 / L2)``
+(Eq. 63, :func:`springgrasp.stability.stability_area`).  This module measures
+the same area on the simulated gripper: the area of the plane from which the
+closing of :func:`springgrasp.sim.run.simulate` ends in a stable grasp of the
+given type, and runs the campaign that sweeps ``K``.
+
+The plane and its cells
+-----------------------
+:class:`PlaneGrid`: the rectangle ``[theta_lo, theta_top] x [0, L2]`` of
+:class:`springgrasp.stability.GraspPlane` (``theta_top = arccos(-L2 / (2
+L1))``, the largest ``theta2`` of the paper's domain), cut into ``n_theta x
+n_p`` cells at level 0 and into ``2^l n_theta x 2^l n_p`` cells at level
+``l``.  A cell stands for its centre.  As in the library's grid method, a
+centre with ``C = p2^2 + 2 L1 p2 cos theta2 < 0`` lies outside the paper's
+domain (below the last integral of Eq. 63) and counts for nothing.
+
+Labels
+------
+The label of a state is a bit mask: bit 0 (:data:`BIT`\\ ``["3-point"]``) if
+it ends in a stable 3-point grasp, bit 1 if in a stable 4-point grasp.  For a
+simulation (:func:`sim_label`): the final contact set is that grasp type and
+the distal joint is off its stop (a finger resting on its stop is the
+``limit`` category of :mod:`springgrasp.sim.campaign`, not the equilibrium of
+Eqs. 16-17).  A state that cannot be set up with the object free on the
+symmetry line (:func:`springgrasp.sim.run.initial_state`: the cylinder would
+overlap the proximal phalanx or the palm) is labelled 0 and not simulated:
+that contact state does not exist for this object.
+
+Adaptive area
+-------------
+:func:`adaptive_area` labels all level-0 cells, then refines 2 x 2 every
+cell of the finest level whose label differs from one of its four
+neighbours (the cells straddling a boundary of the region), ``levels``
+times.  The area of a region is the sum of the cells of its leaves, and the
+sampling error is bounded by half the area of the finest leaves on its
+boundary (:class:`AreaResult`).  The same code labels analytic outcomes
+(:func:`coulomb_labeler`), which checks the error estimates against a fine
+uniform grid (tested).
+
+The campaign
+------------
+:func:`run_area_campaign` simulates a list of cases ``(mu, Ta, K, variant)``
+level by level with a process pool.  Every finished simulation is appended
+to a JSON-lines file as one record keyed by case and cell, so an interrupted
+campaign keeps its finished cases and continues where it stopped, and the
+records do not depend on the number of workers (each simulation is
+deterministic; tested).  ``variant`` names a change of
+:class:`springgrasp.sim.model.SimParams` (:data:`VARIANTS`) for the halving
+checks.
+"""
+from __future__ import annotations
+
+import json
+import math
+import os
+import time
+from dataclasses import dataclass, field
+from os import PathLike
+from pathlib import Path
+from typing import Any, Callable, Iterable, Sequence
+
+import numpy as np
+
+from .._validation import choice_arg, int_arg, real_scalar
+from ..errors import InvalidParameterError
+from ..geometry import FingerGeometry, load_geometry
+from .model import SimParams, theta2_limits
+from .run import initial_state, simulate
+
+__all__ = [
+    "BIT", "VARIANTS", "STUDY_PARAMS", "PlaneGrid", "AreaResult", "Case", "plane_grid", "sim_label", "adaptive_area",
+    "coulomb_outcomes", "coulomb_labeler", "WALK_OUTCOMES", "record_key", "run_area_campaign", "read_records", "campaign_areas",
+    "default_records_path", "resimulate",
+]
+
+#: Label bit of each grasp type of the stability planes.
+BIT = {"3-point": 1, "4-point": 2}
+
+#: Changes of the numerical settings for the halving checks (one at a time).
+VARIANTS = {
+    "base": {},
+    "timestep/2": {"timestep": 1e-3},
+    "damping/2": {"damping": 0.5},
+    "closing_rate/2": {"ramp": 4.0},
+}
+
+_LIMIT_TOL = math.radians(1.0)
+
+#: Settings of the campaign: the defaults, and the run ends once the outcome is
+#: decided (2 tau unchanged, speeds below 10 settle speeds; see SimParams.decide).
+#: On 240 closings (60 states x K = 1, 4, 6, 10) this changed no outcome and no label.
+STUDY_PARAMS = SimParams(decide=2.0)
+
+
+def default_records_path() -> Path:
+    """``springgrasp/data/sim_area_records.jsonl`` inside the package."""
+    return Path(__file__).resolve().parent.parent / "data" / "sim_area_records.jsonl"
+
+
+@dataclass(frozen=True)
+class PlaneGrid:
+    """The grasp-state plane as a hierarchy of cells (module docstring).
+
+    Attributes
+    ----------
+    theta_lo, theta_top : float
+        ``theta2`` range [rad].
+    L1, L2 : float
+        Phalanx lengths [L].
+    n_theta, n_p : int
+        Cells of level 0 along ``theta2`` and ``p2``.
+    """
+
+    theta_lo: float
+    theta_top: float
+    L1: float
+    L2: float
+    n_theta: int
+    n_p: int
+
+    def shape(self, level: int) -> tuple[int, int]:
+        """Cells ``(n_theta, n_p)`` at ``level``."""
+        return self.n_theta << level, self.n_p << level
+
+    def cell_area(self, level: int) -> float:
+        """Area of one cell at ``level`` in the plane ``(theta2, p2 / L2)`` [rad]."""
+        nt, npp = self.shape(level)
+        return (self.theta_top - self.theta_lo) / nt / npp
+
+    def centre(self, level: int, i: int, j: int) -> tuple[float, float]:
+        """``(theta2 [rad], p2 [L])`` of the centre of cell ``(i, j)`` at ``level``."""
+        nt, npp = self.shape(level)
+        return (self.theta_lo + (i + 0.5) * (self.theta_top - self.theta_lo) / nt, (j + 0.5) * self.L2 / npp)
+
+    def in_domain(self, theta2: float, p2: float) -> bool:
+        """Whether the state lies in the paper's domain (``C >= 0``)."""
+        return p2 * p2 + 2.0 * self.L1 * p2 * math.cos(theta2) >= 0.0
+
+    def to_dict(self) -> dict[str, Any]:
+        """The fields as a JSON-serialisable dict."""
+        return {"theta_lo": self.theta_lo, "theta_top": self.theta_top, "L1": self.L1, "L2": self.L2,
+                "n_theta": self.n_theta, "n_p": self.n_p}
+
+
+def plane_grid(geometry: FingerGeometry | None = None, mu: float = 0.5, r_obj: float = 1.5, *,
+               n_theta: int = 24, n_p: int = 24) -> PlaneGrid:
+    """The plane of :class:`springgrasp.stability.GraspPlane` (3-point grasp) cut into cells.
+
+    Parameters
+    ----------
+    geometry : FingerGeometry, optional
+        Default :data:`springgrasp.TABLE1`.
+    mu : float
+        Friction coefficient (only narrows ``theta2`` where the linkage cannot close).
+    r_obj : float
+        Object radius [L], > 0.
+    n_theta, n_p : int
+        Cells of level 0 (>= 2 each).
+
+    Returns
+    -------
+    PlaneGrid
+    """
+    from ..stability import GraspPlane
+
+    g = load_geometry(geometry)
+    n_theta = int_arg("n_theta", n_theta, 2)
+    n_p = int_arg("n_p", n_p, 2)
+    pl = GraspPlane("3-point", g, mu, r_obj)
+    return PlaneGrid(float(pl.theta_lo), float(pl.theta_top), g.L1, g.L2, n_theta, n_p)
+
+
+def sim_label(outcome: str, theta2: float, theta2_range: tuple[float, float]) -> int:
+    """Label bits of a simulated end state (module docstring).
+
+    Parameters
+    ----------
+    outcome : str
+        :attr:`SimResult.outcome <springgrasp.sim.run.SimResult.outcome>`.
+    theta2 : float
+        Final distal joint angle [rad].
+    theta2_range : (float, float)
+        Joint limits [rad]; within 1 deg of one counts as on the stop.
+
+    Returns
+    -------
+    int
+        ``BIT[outcome]`` if the outcome is a 3- or 4-point grasp off the stop, else 0.
+    """
+    if outcome not in BIT or not math.isfinite(theta2):
+        return 0
+    if theta2 - theta2_range[0] < _LIMIT_TOL or theta2_range[1] - theta2 < _LIMIT_TOL:
+        return 0
+    return BIT[outcome]
+
+
+@dataclass
+class AreaResult:
+    """Result of :func:`adaptive_area`.
+
+    Attributes
+    ----------
+    area : dict
+        Grasp type -> area of the region [rad].
+    error : dict
+        Grasp type -> bound of the sampling error [rad]: half the area of the
+        finest-level leaves with a neighbour of the other label (every one of
+        them misjudged by half its area at worst).
+    std_error : dict
+        Grasp type -> standard error [rad]: ``a sqrt(n / 12)`` for ``n``
+        boundary leaves of area ``a`` (a boundary leaf's centre label misjudges
+        its covered fraction by an error uniform in ``[-a/2, a/2]``,
+        independently from leaf to leaf).
+    labels : dict
+        ``(level, i, j)`` -> label of every evaluated cell.
+    leaves : list
+        ``(level, i, j)`` of the cells not refined.
+    n_evaluated : int
+        Cells labelled inside the domain.
+    """
+
+    area: dict[str, float]
+    error: dict[str, float]
+    std_error: dict[str, float]
+    labels: dict[tuple[int, int, int], int] = field(repr=False)
+    leaves: list[tuple[int, int, int]] = field(repr=False)
+    n_evaluated: int = 0
+
+
+def _lookup(labels, l, i, j):
+    while l >= 0:
+        v = labels.get((l, i, j))
+        if v is not None:
+            return v
+        l, i, j = l - 1, i >> 1, j >> 1
+    return None
+
+
+def _differs(labels, plane, l, i, j, mask=None):
+    nt, npp = plane.shape(l)
+    me = labels[(l, i, j)]
+    for a, b in ((i - 1, j), (i + 1, j), (i, j - 1), (i, j + 1)):
+        if 0 <= a < nt and 0 <= b < npp:
+            v = _lookup(labels, l, a, b)
+            if v is not None and ((v ^ me) & (mask if mask is not None else ~0)):
+                return True
+    return False
+
+
+def _adaptive(plane: PlaneGrid, specs: dict[str, tuple[int, bool]], label_fn) -> dict[str, AreaResult] | None:
+    """Level-by-level refinement of several label maps at once.
+
+    ``specs``: id -> (levels, checker); ``label_fn(batch)`` labels a list of
+    ``(id, (level, i, j), theta2, p2)`` (all ids of one level together) and
+    returns a list of ints, or None to stop (then None is returned).
+    """
+    nt, npp = plane.shape(0)
+    st = {}
+    for sid, (lev, checker) in specs.items():
+        todo = [(0, i, j) for i in range(nt) for j in range(npp) if not checker or (i + j) % 2 == 0]
+        st[sid] = {"labels": {}, "refined": set(), "todo": todo, "n": 0, "levels": 0 if checker else lev}
+    for l in range(max((s["levels"] for s in st.values()), default=0) + 1):
+        batch = []
+        for sid, s in st.items():
+            for key in s["todo"]:
+                t, p = plane.centre(*key)
+                if plane.in_domain(t, p):
+                    batch.append((sid, key, t, p))
+                else:
+                    s["labels"][key] = 0
+        labs = label_fn(batch) if batch else []
+        if labs is None:
+            return None
+        for (sid, key, _t, _p), lab in zip(batch, labs):
+            st[sid]["labels"][key] = int(lab)
+            st[sid]["n"] += 1
+        for s in st.values():
+            nxt = []
+            if l < s["levels"]:
+                for key in s["todo"]:
+                    if _differs(s["labels"], plane, *key):
+                        s["refined"].add(key)
+                        _, i, j = key
+                        nxt += [(l + 1, 2 * i + a, 2 * j + b) for a in (0, 1) for b in (0, 1)]
+            s["todo"] = nxt
+    return {sid: _areas_from(plane, s["labels"], s["refined"], s["levels"], s["n"], checker=specs[sid][1])
+            for sid, s in st.items()}
+
+
+def _areas_from(plane, labels, refined, levels, n_eval, checker=False):
+    leaves = [k for k in labels if k not in refined]
+    w = 2.0 if checker else 1.0  # a checkerboard sample stands for twice its cells
+    area, error, se = {}, {}, {}
+    a = w * plane.cell_area(levels)
+    for gt, bit in BIT.items():
+        area[gt] = w * sum(plane.cell_area(k[0]) for k in leaves if labels[k] & bit)
+        n_b = sum(1 for k in leaves if k[0] == levels and _differs(labels, plane, *k, mask=bit))
+        error[gt] = 0.5 * n_b * a
+        se[gt] = a * math.sqrt(n_b / 12.0)
+    return AreaResult(area, error, se, labels, leaves, n_eval)
+
+
+def adaptive_area(plane: PlaneGrid, label_fn: Callable[[list[tuple[int, int, int, float, float]]], list[int]],
+                  levels: int = 2) -> AreaResult:
+    """Areas of the labelled regions by adaptive refinement (module docstring).
+
+    Parameters
+    ----------
+    plane : PlaneGrid
+        The cells.
+    label_fn : callable
+        ``label_fn(cells) -> labels``: ``cells`` is a list of
+        ``(level, i, j, theta2, p2)`` inside the domain, the result one int
+        label per cell.  Called once per level.
+    levels : int
+        Refinements (>= 0).
+
+    Returns
+    -------
+    AreaResult
+    """
+    levels = int_arg("levels", levels, 0)
+    out = _adaptive(plane, {"": (levels, False)}, lambda batch: label_fn([(*k, t, p) for _s, k, t, p in batch]))
+    return out[""]
+
+
+#: Outcomes of :func:`coulomb_outcomes`.
+WALK_OUTCOMES = ("stable", "stuck", "joint", "tip", "limit", "release", "singular")
+
+
+def coulomb_outcomes(grasp_type: str, theta2: Any, p2: Any, K: float, Ta: float = 1.0, mu: float = 0.5,
+                     r_obj: float = 1.5, geometry: FingerGeometry | None = None, *, r_contact: float | None = None,
+                     friction: str = "coulomb", n_steps: int = 2000) -> np.ndarray:
+    """End of the self-adaptive motion with Coulomb friction, for the 3- or
+    4-point plane (vectorised over the states).
+
+    The residual ``Q = A p2 - B`` of :func:`springgrasp.equilibrium.residual_coefficients`
+    (``Q3 = p1 p2 F1``, Eq. 17; ``Q4`` of Eq. 16 with ``theta1`` from the
+    plane's rule, :func:`springgrasp.equilibrium.grasp_theta1`) gives the
+    direction: with ``friction="coulomb"`` the state closes (``theta2``
+    decreases) if ``Q(+mu) > 0``, opens if ``Q(-mu) < 0``, and otherwise static
+    friction holds it (``"stuck"``); with ``"paper"`` the sign of ``Q(+mu)``
+    alone decides, as in Eq. (2).  It then moves along the contact
+    trajectory ``p2^2 + 2 L1 p2 cos theta2 - 2 L1 r sin theta2 = const``
+    (``r = r_contact``: 0 for Eq. 18, ``r_obj`` for the cylinder) on a lattice
+    of ``n_steps`` steps of ``theta2`` until ``Q`` changes sign (``"stable"``),
+    the contact reaches the joint (``"joint"``, ``p2 <= 0``) or the tip
+    (``"tip"``), ``theta2`` leaves the joint limits of the simulated finger
+    (``"limit"``), or the distal contact force ``F2 = T2 / p2`` is not positive
+    (``"release"``: the spring opens the distal phalanx; Eq. 10).  The same
+    rules as :func:`springgrasp.sim.analytic.follow`, which walks the 3-point
+    plane only (their outcomes agree on the 3-point plane; tested).
+
+    Parameters
+    ----------
+    grasp_type : {"3-point", "4-point"}
+        Plane.
+    theta2, p2 : array_like
+        Initial states [rad], [L].
+    K : float
+        Spring stiffness [N m/rad].
+    Ta : float
+        Motor torque [N m].
+    mu : float
+        Friction coefficient (>= 0).
+    r_obj : float
+        Object radius [L].
+    geometry : FingerGeometry, optional
+        Default Table 1.
+    r_contact : float, optional
+        Radius of the contact trajectory [L]; default ``r_obj``.
+    friction : {"coulomb", "paper"}
+        Friction rule.
+    n_steps : int
+        Lattice steps over the joint range.
+
+    Returns
+    -------
+    ndarray of str
+        One of :data:`WALK_OUTCOMES` per state.
+    """
+    from ..equilibrium import residual_coefficients, transmission_torques
+
+    grasp_type = choice_arg("grasp_type", grasp_type, tuple(BIT))
+    friction = choice_arg("friction", friction, ("coulomb", "paper"))
+    g = load_geometry(geometry)
+    K = real_scalar("K", K, nonnegative=True)
+    Ta = real_scalar("Ta", Ta, positive=True)
+    mu = real_scalar("mu", mu, nonnegative=True)
+    r_obj = real_scalar("r_obj", r_obj, positive=True)
+    r = r_obj if r_contact is None else real_scalar("r_contact", r_contact, nonnegative=True)
+    n_steps = int_arg("n_steps", n_steps, 4)
+    t0, q0 = np.broadcast_arrays(np.asarray(theta2, dtype=float), np.asarray(p2, dtype=float))
+    shape = t0.shape
+    t0, q0 = t0.ravel(), q0.ravel()
+    k = K / Ta
+    lo, hi = theta2_limits(g)
+    lat = np.linspace(lo, hi, n_steps + 1)
+    h = (hi - lo) / n_steps
+    L1, L2 = g.L1, g.L2
+
+    def Q(th, pp, m):
+        co = residual_coefficients(th, grasp_type, g, m, r_obj)
+        return (co.A0 + co.A1 * k) * pp - (co.B0 + co.B1 * k)
+
+    def T2(th):
+        co = residual_coefficients(th, grasp_type, g, mu, r_obj)
+        _, _, m21, m22, dg, _ = transmission_torques(co.theta1, th, g)
+        return m21 + m22 * dg * k  # Eq. 10 per unit Ta
+
+    lat_Qp, lat_Qm, lat_T2 = Q(lat, 0.0, mu), None, T2(lat)
+    co_p = residual_coefficients(lat, grasp_type, g, mu, r_obj)
+    co_m = residual_coefficients(lat, grasp_type, g, -mu, r_obj)
+    Ap, Bp = co_p.A0 + co_p.A1 * k, co_p.B0 + co_p.B1 * k
+    Am, Bm = co_m.A0 + co_m.A1 * k, co_m.B0 + co_m.B1 * k
+    del lat_Qp, lat_Qm
+    out = np.full(t0.size, "", dtype=object)
+    qp, qm = Q(t0, q0, mu), Q(t0, q0, -mu)
+    if friction == "paper":
+        d = np.sign(qp)
+        use_plus = np.ones(t0.size, bool)
+    else:
+        d = np.where(qp > 0, 1.0, np.where(qm < 0, -1.0, 0.0))
+        use_plus = d >= 0
+        out[(d == 0) & np.isfinite(qp) & np.isfinite(qm)] = "stuck"
+    out[~np.isfinite(qp) | ~np.isfinite(qm)] = "singular"
+    out[(out == "") & ~(T2(t0) > 0)] = "release"
+    out[(out == "") & (d == 0)] = "stable"
+    Cc = q0 * q0 + 2 * L1 * q0 * np.cos(t0) - 2 * L1 * r * np.sin(t0)
+    act = np.flatnonzero(out == "")
+    pos = (t0[act] - lo) / h
+    step = np.where(d[act] > 0, -1, 1)  # closing: theta2 decreases
+    j = np.where(step > 0, np.floor(pos).astype(int) + 1, np.ceil(pos).astype(int) - 1)
+    sg = d[act]
+    while act.size:
+        res = np.full(act.size, "", dtype=object)
+        res[(j < 0) | (j > n_steps)] = "limit"
+        jj = np.clip(j, 0, n_steps)
+        tj = lat[jj]
+        disc = (L1 * np.cos(tj)) ** 2 + Cc[act] + 2 * L1 * r * np.sin(tj)
+        pj = -L1 * np.cos(tj) + np.sqrt(np.maximum(disc, 0.0))
+        res[(res == "") & ((disc < 0) | (pj <= 0))] = "joint"
+        res[(res == "") & (pj >= L2)] = "tip"
+        res[(res == "") & ~(lat_T2[jj] > 0)] = "release"
+        up = use_plus[act]
+        Qj = np.where(up, Ap[jj] * pj - Bp[jj], Am[jj] * pj - Bm[jj])
+        res[(res == "") & ~np.isfinite(Qj)] = "singular"
+        res[(res == "") & (Qj * sg <= 0)] = "stable"
+        fin = res != ""
+        out[act[fin]] = res[fin]
+        keep = ~fin
+        act, j, step, sg = act[keep], j[keep] + step[keep], step[keep], sg[keep]
+    return out.reshape(shape).astype(str)
+
+
+def coulomb_labeler(grasp_type: str, K: float, Ta: float = 1.0, mu: float = 0.5, r_obj: float = 1.5,
+                    geometry: FingerGeometry | None = None, *, friction: str = "coulomb",
+                    r_contact: float | None = None, feasible_only: bool = False) -> Callable:
+    """A ``label_fn`` for :func:`adaptive_area` from :func:`coulomb_outcomes`:
+    the grasp type's bit where the motion ends ``stable`` or ``stuck``.
+
+    Parameters
+    ----------
+    grasp_type : {"3-point", "4-point"}
+        Plane.
+    K : float
+        Spring stiffness [N m/rad].
+    Ta : float
+        Motor torque [N m].
+    mu : float
+        Friction coefficient.
+    r_obj : float
+        Object radius [L].
+    geometry : FingerGeometry, optional
+        Default Table 1.
+    friction : {"coulomb", "paper"}
+        Friction rule.
+    r_contact : float, optional
+        Radius of the contact trajectory [L]; default ``r_obj``.
+    feasible_only : bool
+        Label 0 the states that cannot be set up with the object free on the
+        symmetry line (:func:`springgrasp.sim.run.initial_state`).
+
+    Returns
+    -------
+    callable
+    """
+    g = load_geometry(geometry)
+    bit = BIT[choice_arg("grasp_type", grasp_type, tuple(BIT))]
+
+    def fn(cells):
+        t = np.array([c[3] for c in cells])
+        p = np.array([c[4] for c in cells])
+        o = coulomb_outcomes(grasp_type, t, p, K, Ta, mu, r_obj, g, r_contact=r_contact, friction=friction)
+        lab = np.isin(o, ["stable", "stuck"]).astype(int) * bit
+        if feasible_only:
+            lab = lab * np.array([initial_state(a_, b_, r_obj, g).feasible for a_, b_ in zip(t, p)])
+        return lab.tolist()
+
+    return fn
+
+
+# ----------------------------------------------------------------------------- the campaign
+@dataclass(frozen=True)
+class Case:
+    """One sweep point of the campaign.
+
+    Attributes
+    ----------
+    mu : float
+        Friction coefficient.
+    Ta : float
+        Motor torque [N m].
+    K : float
+        Spring stiffness [N m/rad].
+    variant : str
+        Key of :data:`VARIANTS` (``"base"``: the default settings).
+    levels : int
+        Refinements of the adaptive area.
+    subset : str
+        ``"all"`` or ``"checker"`` (level-0 cells with ``i + j`` even only,
+        no refinement: the halving checks).
+    """
+
+    mu: float
+    Ta: float
+    K: float
+    variant: str = "base"
+    levels: int = 2
+    subset: str = "all"
+
+    def tag(self) -> str:
+        """Case part of the record keys."""
+        return f"mu={self.mu!r}|Ta={self.Ta!r}|K={self.K!r}|{self.variant}"
+
+
+def record_key(case: Case, level: int, i: int, j: int) -> str:
+    """Key of one simulation in the records file.
+
+    Parameters
+    ----------
+    case : Case
+        The case.
+    level, i, j : int
+        The cell.
+
+    Returns
+    -------
+    str
+    """
+    return f"{case.tag()}|{level}|{i}|{j}"
+
+
+def _sim_task(args):
+    key, t, p, K, Ta, mu, r_obj, gdict, pdict = args
+    r = simulate(t, p, K=K, Ta=Ta, mu=mu, r_obj=r_obj, geometry=FingerGeometry.from_dict(gdict),
+                 params=SimParams(**pdict), record_every=10)
+    f = lambda x: None if not math.isfinite(x) else float(f"{x:.9g}")  # noqa: E731
+    return {"key": key, "o": r.outcome, "t1": f(r.theta1), "t2": f(r.theta2), "p2": f(r.p2), "y": f(r.y_obj),
+            "s": bool(r.settled), "w": round(r.wall_time, 4)}
+
+
+def read_records(path: str | PathLike[str]) -> tuple[dict[str, Any] | None, dict[str, dict[str, Any]]]:
+    """Header and records of a records file (a truncated last line is ignored).
+
+    Parameters
+    ----------
+    path : path-like
+        JSON-lines file written by :func:`run_area_campaign`.
+
+    Returns
+    -------
+    (dict or None, dict)
+        The header line and the records by key (empty if the file does not exist).
+    """
+    path = Path(path)
+    header, recs = None, {}
+    if not path.exists():
+        return header, recs
+    with open(path, encoding="utf-8") as fh:
+        for line in fh:
+            try:
+                r = json.loads(line)
+            except json.JSONDecodeError:
+                continue
+            if r.get("type") == "header":
+                header = r
+            elif "key" in r:
+                recs[r["key"]] = r
+    return header, recs
+
+
+def _header(plane: PlaneGrid, g: FingerGeometry, r_obj: float, params: SimParams) -> dict[str, Any]:
+    return {"type": "header", "plane": plane.to_dict(), "geometry": g.to_dict(), "r_obj": r_obj,
+            "params": params.to_dict(), "variants": VARIANTS}
+
+
+def _pool_map(tasks, workers, on_result):
+    if workers <= 1 or len(tasks) < 2:
+        for tk in tasks:
+            on_result(_sim_task(tk))
+        return
+    from concurrent.futures import ProcessPoolExecutor
+
+    with ProcessPoolExecutor(max_workers=workers) as ex:
+        for res in ex.map(_sim_task, tasks, chunksize=2):
+            on_result(res)
+
+
+def run_area_campaign(
+    cases: Iterable[Case],
+    path: str | PathLike[str],
+    *,
+    geometry: FingerGeometry | None = None,
+    r_obj: float = 1.5,
+    n_theta: int = 24,
+    n_p: int = 24,
+    params: SimParams | None = None,
+    workers: int = 1,
+    progress: Callable[[int, int, str], None] | None = None,
+    max_new: int | None = None,
+) -> dict[str, Any]:
+    """Simulate the cases level by level, appending every simulation to ``path``.
+
+    Parameters
+    ----------
+    cases : iterable of Case
+        Sweep points.
+    path : path-like
+        Records file (JSON lines; created, or continued if it exists with the
+        same header).
+    geometry : FingerGeometry, optional
+        Default Table 1.
+    r_obj : float
+        Object radius [L].
+    n_theta, n_p : int
+        Cells of level 0.
+    params : SimParams, optional
+        Baseline settings (default :data:`STUDY_PARAMS`); the variants change them.
+    workers : int
+        Worker processes (1: in this process).
+    progress : callable, optional
+        ``progress(done, total, label)`` after each simulation of a level.
+    max_new : int, optional
+        Stop after this many new simulations (to test resuming).
+
+    Returns
+    -------
+    dict
+        ``{"areas": {case tag: AreaResult}, "n_new": int, "n_reused": int,
+        "wall_time_s": float, "sim_cpu_s": float}``.
+
+    Raises
+    ------
+    InvalidParameterError
+        If the file's header belongs to other settings, or on bad input.
+    """
+    g = load_geometry(geometry)
+    r_obj = real_scalar("r_obj", r_obj, positive=True)
+    workers = int_arg("workers", workers, 1)
+    p0 = STUDY_PARAMS if params is None else params
+    cases = list(cases)
+    for c in cases:
+        choice_arg("variant", c.variant, tuple(VARIANTS))
+        choice_arg("subset", c.subset, ("all", "checker"))
+    mu0 = cases[0].mu if cases else 0.5
+    plane = plane_grid(g, mu0, r_obj, n_theta=n_theta, n_p=n_p)
+    path = Path(path)
+    head = _header(plane, g, r_obj, p0)
+    old_head, done = read_records(path)
+    if old_head is not None and {k: v for k, v in old_head.items()} != json.loads(json.dumps(head)):
+        raise InvalidParameterError("path", f"{str(path)!r} holds records of other settings (header differs)")
+    path.parent.mkdir(parents=True, exist_ok=True)
+    fh = open(path, "a", encoding="utf-8")
+    if old_head is None:
+        fh.write(json.dumps(head, separators=(",", ":")) + "\n")
+        fh.flush()
+    lim = theta2_limits(g)
+    gd = g.to_dict()
+    t0 = time.perf_counter()
+    stats = {"new": 0, "reused": 0, "cpu": 0.0, "level": 0}
+    by_tag = {c.tag(): c for c in cases}
+    pdicts = {c.tag(): p0.replace(**VARIANTS[c.variant]).to_dict() for c in cases}
+    feas_cache: dict[tuple[int, int, int], bool] = {}
+
+    def label_fn(batch):
+        tasks, keys = [], []
+        for tag, key, t, pp in batch:
+            if key not in feas_cache:
+                feas_cache[key] = initial_state(t, pp, r_obj, g).feasible
+            if not feas_cache[key]:
+                keys.append(None)
+                continue
+            c = by_tag[tag]
+            rk = record_key(c, *key)
+            keys.append(rk)
+            if rk in done:
+                stats["reused"] += 1
+            else:
+                tasks.append((rk, t, pp, c.K, c.Ta, c.mu, r_obj, gd, pdicts[tag]))
+        stop = False
+        if max_new is not None and len(tasks) > max_new - stats["new"]:
+            tasks, stop = tasks[:max(0, max_new - stats["new"])], True
+        n_tasks, cnt = len(tasks), [0]
+        label = f"level {stats['level']}"
+
+        def on_result(res):
+            fh.write(json.dumps(res, separators=(",", ":")) + "\n")
+            fh.flush()
+            done[res["key"]] = res
+            stats["new"] += 1
+            stats["cpu"] += res["w"]
+            cnt[0] += 1
+            if progress is not None:
+                progress(cnt[0], n_tasks, label)
+
+        _pool_map(tasks, workers, on_result)
+        stats["level"] += 1
+        if stop:
+            return None
+        return [0 if rk is None else sim_label(done[rk]["o"], math.nan if done[rk]["t2"] is None else done[rk]["t2"], lim)
+                for rk in keys]
+
+    try:
+        areas = _adaptive(plane, {c.tag(): (c.levels, c.subset == "checker") for c in cases}, label_fn)
+    finally:
+        fh.close()
+    return {"areas": areas or {}, "n_new": stats["new"], "n_reused": stats["reused"],
+            "wall_time_s": time.perf_counter() - t0, "sim_cpu_s": stats["cpu"], "complete": areas is not None}
+
+
+def campaign_areas(path: str | PathLike[str], cases: Iterable[Case], **kw: Any) -> dict[str, AreaResult]:
+    """Areas of ``cases`` from a finished records file, without simulating.
+
+    Parameters
+    ----------
+    path : path-like
+        Records file.
+    cases : iterable of Case
+        The cases (all their simulations must be in the file).
+    **kw :
+        ``geometry``, ``r_obj``, ``n_theta``, ``n_p``, ``params`` as given to
+        :func:`run_area_campaign`.
+
+    Returns
+    -------
+    dict
+        Case tag -> :class:`AreaResult`.
+
+    Raises
+    ------
+    InvalidParameterError
+        If a simulation is missing from the file.
+    """
+    header, recs = read_records(path)
+    if header is None:
+        raise InvalidParameterError("path", f"{str(path)!r} is not a records file")
+    out = run_area_campaign(cases, path, workers=1, max_new=0, **kw)
+    if not out["complete"]:
+        raise InvalidParameterError("path", f"{str(path)!r} lacks simulations of these cases")
+    return out["areas"]
+
+
+def resimulate(record: dict[str, Any], header: dict[str, Any]) -> dict[str, Any]:
+    """Run the simulation of one stored record again (same settings) and
+    return a record of the same form.
+
+    Parameters
+    ----------
+    record : dict
+        A record of :func:`read_records`.
+    header : dict
+        The header of its file.
+
+    Returns
+    -------
+    dict
+    """
+    parts = record["key"].split("|")
+    mu, Ta, K = (float(s.split("=")[1]) for s in parts[:3])
+    variant = parts[3]
+    l, i, j = (int(s) for s in parts[4:7])
+    pl = header["plane"]
+    plane = PlaneGrid(pl["theta_lo"], pl["theta_top"], pl["L1"], pl["L2"], pl["n_theta"], pl["n_p"])
+    t, p = plane.centre(l, i, j)
+    pdict = SimParams(**header["params"]).replace(**VARIANTS[variant]).to_dict()
+    return _sim_task((record["key"], t, p, K, Ta, mu, header["r_obj"], header["geometry"], pdict))

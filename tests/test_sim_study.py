@@ -1,0 +1,165 @@
+"""Tests of springgrasp.sim.study: the adaptive area, the Coulomb walker, the
+campaign's determinism and resuming, and the stored records (re-simulated)."""
+from __future__ import annotations
+
+import json
+import math
+
+import numpy as np
+import pytest
+
+mujoco = pytest.importorskip("mujoco")
+
+from springgrasp import InvalidParameterError  # noqa: E402
+from springgrasp.sim import SimParams, simulate, theta2_limits  # noqa: E402
+from springgrasp.sim.analytic import follow  # noqa: E402
+from springgrasp.sim.study import (  # noqa: E402
+    BIT, STUDY_PARAMS, Case, adaptive_area, coulomb_labeler, coulomb_outcomes, default_records_path, plane_grid,
+    read_records, record_key, resimulate, run_area_campaign, sim_label,
+)
+
+
+@pytest.mark.parametrize("K, feasible_only", [(3.0, False), (6.0, True)])
+def test_adaptive_area_against_a_fine_uniform_grid(K, feasible_only):
+    """Two refinements of a 24 x 24 grid give the area of a 384 x 384 grid
+    within three standard errors, and within the bound."""
+    lab = coulomb_labeler("3-point", K, feasible_only=feasible_only)
+    ref = adaptive_area(plane_grid(n_theta=384, n_p=384), lab, levels=0).area["3-point"]
+    coarse = adaptive_area(plane_grid(), lab, levels=0)
+    fine = adaptive_area(plane_grid(), lab, levels=2)
+    err = abs(fine.area["3-point"] - ref)
+    assert err <= 3 * fine.std_error["3-point"] + 1e-12
+    assert err <= fine.error["3-point"]
+    assert fine.std_error["3-point"] < coarse.std_error["3-point"] / 3
+    assert fine.area["4-point"] == 0.0
+
+
+def test_adaptive_area_of_a_known_rectangle():
+    """A region whose boundary lies on cell edges is measured exactly."""
+    plane = plane_grid(n_theta=8, n_p=8)
+    t_mid = plane.centre(0, 4, 0)[0] - 0.5 * (plane.theta_top - plane.theta_lo) / 8
+    res = adaptive_area(plane, lambda cells: [int(c[3] >= t_mid and c[4] >= 1.0) for c in cells], levels=1)
+    inside = [(i, j) for i in range(4, 8) for j in range(4, 8) if plane.in_domain(*plane.centre(0, i, j))]
+    assert res.area["3-point"] == pytest.approx(len(inside) * plane.cell_area(0))
+
+
+def test_coulomb_walker_agrees_with_follow_on_the_3point_plane():
+    plane = plane_grid(n_theta=40, n_p=40)
+    T = np.array([[plane.centre(0, i, j)[0] for j in range(40)] for i in range(40)])
+    P = np.array([[plane.centre(0, i, j)[1] for j in range(40)] for i in range(40)])
+    inD = P**2 + 2 * 1.5 * P * np.cos(T) >= 0
+    for K in (2.0, 6.0):
+        for friction, rc in (("coulomb", 1.5), ("paper", 0.0)):
+            a = coulomb_outcomes("3-point", T, P, K, r_contact=rc, friction=friction)
+            b = follow(T, P, K=K, r_contact=rc, friction=friction, theta2_range=theta2_limits())["outcome"]
+            assert np.mean((a == b)[inD]) > 0.995, (K, friction)
+
+
+def test_coulomb_walker_stuck_band():
+    """A state between e(-mu) and e(+mu) is held by static friction; with mu = 0 nothing sticks."""
+    from springgrasp.sim.analytic import equilibrium_3pt
+
+    th, K = math.radians(85.0), 6.0
+    ep, em = float(equilibrium_3pt(th, K, 1.0, 0.5)), float(equilibrium_3pt(th, K, 1.0, -0.5))
+    p = 0.5 * (ep + em)
+    assert str(coulomb_outcomes("3-point", th, p, K)) == "stuck"
+    assert str(coulomb_outcomes("3-point", th, p, K, mu=0.0)) != "stuck"
+
+
+@pytest.mark.parametrize("call, name", [
+    (lambda: coulomb_outcomes("5-point", 1.0, 1.0, 2.0), "grasp_type"),
+    (lambda: coulomb_outcomes("3-point", 1.0, 1.0, -2.0), "K"),
+    (lambda: coulomb_outcomes("3-point", 1.0, 1.0, 2.0, friction="viscous"), "friction"),
+    (lambda: plane_grid(n_theta=1), "n_theta"),
+    (lambda: SimParams(decide=-1.0), "decide"),
+])
+def test_invalid_input_names_the_parameter(call, name):
+    with pytest.raises(InvalidParameterError) as exc:
+        call()
+    assert exc.value.parameter == name
+
+
+def test_sim_label():
+    lim = theta2_limits()
+    assert sim_label("3-point", 1.2, lim) == BIT["3-point"]
+    assert sim_label("4-point", 1.2, lim) == BIT["4-point"]
+    assert sim_label("3-point", lim[0] + 1e-3, lim) == 0  # on the stop
+    assert sim_label("2-point", 1.2, lim) == 0
+    assert sim_label("ejection", math.nan, lim) == 0
+
+
+def test_decided_run_keeps_the_outcome():
+    """Ending once the outcome is decided changes neither outcome nor label (two states)."""
+    lim = theta2_limits()
+    for t, p, K in ((math.radians(79.29), 1.375, 4.5), (math.radians(40.7), 1.6, 1.0)):
+        full = simulate(t, p, K=K)
+        short = simulate(t, p, K=K, params=STUDY_PARAMS)
+        assert short.outcome == full.outcome
+        assert sim_label(short.outcome, short.theta2, lim) == sim_label(full.outcome, full.theta2, lim)
+        assert short.sim_time <= full.sim_time
+
+
+def test_campaign_is_independent_of_workers_and_resumes(tmp_path):
+    cases = [Case(0.5, 1.0, 6.0, "base", 1)]
+    kw = {"n_theta": 4, "n_p": 4}
+    one = run_area_campaign(cases, tmp_path / "a.jsonl", workers=1, **kw)
+    part = run_area_campaign(cases, tmp_path / "b.jsonl", workers=2, max_new=3, **kw)
+    assert not part["complete"] and part["n_new"] == 3
+    rest = run_area_campaign(cases, tmp_path / "b.jsonl", workers=2, **kw)
+    assert rest["complete"] and rest["n_reused"] == 3 and rest["n_new"] == one["n_new"] - 3
+    _, ra = read_records(tmp_path / "a.jsonl")
+    _, rb = read_records(tmp_path / "b.jsonl")
+    strip = lambda recs: {k: {f: v for f, v in r.items() if f != "w"} for k, r in recs.items()}  # noqa: E731
+    assert strip(ra) == strip(rb)
+    tag = cases[0].tag()
+    assert one["areas"][tag].area == rest["areas"][tag].area
+    # a truncated last line (an interrupted write) is ignored
+    with open(tmp_path / "b.jsonl", "a", encoding="utf-8") as fh:
+        fh.write('{"key": "x", "o": "3-po')
+    assert read_records(tmp_path / "b.jsonl")[1].keys() == rb.keys()
+    # other settings are refused
+    with pytest.raises(InvalidParameterError):
+        run_area_campaign(cases, tmp_path / "a.jsonl", n_theta=5, n_p=4)
+
+
+def _stored_sample():
+    path = default_records_path()
+    if not path.exists():
+        return None, []
+    header, recs = read_records(path)
+    # the first stored record of every (outcome, label) pair of the base settings, at most six
+    lim = theta2_limits()
+    seen, pick = set(), []
+    for key in sorted(recs):
+        r = recs[key]
+        if "|base|" not in key:
+            continue
+        kind = (r["o"], sim_label(r["o"], math.nan if r["t2"] is None else r["t2"], lim))
+        if kind not in seen:
+            seen.add(kind)
+            pick.append(r)
+    return header, pick[:6]
+
+
+def test_stored_records_are_regenerated_by_the_code():
+    """CI subset: a few stored simulations run again give the stored outcome and end state."""
+    header, sample = _stored_sample()
+    if not sample:
+        pytest.skip("no stored area campaign (scripts/sim_area_campaign.py)")
+    assert len(sample) >= 2
+    for rec in sample:
+        new = resimulate(rec, header)
+        assert new["o"] == rec["o"], rec["key"]
+        assert new["s"] == rec["s"], rec["key"]
+        for f in ("t1", "t2", "p2", "y"):
+            if rec[f] is None:
+                assert new[f] is None
+            else:
+                assert new[f] == pytest.approx(rec[f], abs=1e-6), (rec["key"], f)
+
+
+def test_record_key_roundtrip():
+    c = Case(0.5, 1.5, 4.5, "damping/2", 0, "checker")
+    key = record_key(c, 1, 3, 7)
+    assert key.startswith(c.tag()) and key.endswith("|1|3|7")
+    json.dumps(key)
