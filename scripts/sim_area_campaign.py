@@ -22,7 +22,7 @@ import sys
 import time
 
 #: The sweeps of the stored campaign: (mu, Ta, K values, refinement levels).
-K_MAIN = (0.25, 0.5, 0.75, 1.0, 1.5, 2.0, 2.5, 3.0, 3.5, 4.0, 4.5, 5.0, 6.0, 7.0, 8.0, 9.0, 10.0)
+K_MAIN = (0.25, 0.5, 0.75, 1.0, 1.5, 2.0, 2.5, 3.0, 3.5, 4.0, 4.5, 5.0, 6.0, 7.0, 8.0, 9.0, 10.0, 12.0, 15.0, 20.0)
 SWEEPS = {
     "main": (0.5, 1.0, K_MAIN, 2),
     "mu": (0.2, 1.0, (0.5, 1.0, 2.0, 3.0, 4.0, 5.0, 6.0, 7.0, 8.0, 10.0), 1),
@@ -45,6 +45,110 @@ def cases_for(names):
         mu, Ta, Ks, lev = SWEEPS[name]
         out += [Case(mu, Ta, float(K), "base", lev) for K in Ks]
     return out
+
+
+def analyse(records, runs, out_path):
+    """Areas, analytic curves, comparison, K/Ta test and halving checks -> one JSON document."""
+    import math
+
+    import numpy as np
+
+    from springgrasp.sim.model import theta2_limits
+    from springgrasp.sim.study import (METRICS, VARIANTS, Case, analytic_curves, campaign_areas, compare_curves,
+                                       read_records, sim_label)
+
+    header, recs = read_records(records)
+    lim = theta2_limits()
+    doc = {"config": {"plane": header["plane"], "params": header["params"], "r_obj": header["r_obj"],
+                      "sweeps": {k: {"mu": v[0], "Ta": v[1], "K": list(v[2]), "levels": v[3]} for k, v in SWEEPS.items()},
+                      "halving_K": list(HALVING_K), "variants": {k: v for k, v in VARIANTS.items() if k != "base"},
+                      "metrics": list(METRICS)},
+           "sweeps": {}, "runs": runs}
+    tot = {"n_records": len(recs), "sim_cpu_s": float(sum(r["w"] for r in recs.values()))}
+    doc["records"] = tot
+    for name, (mu, Ta, Ks, lev) in SWEEPS.items():
+        cases = [Case(mu, Ta, float(K), "base", lev) for K in Ks]
+        try:
+            areas = campaign_areas(records, cases)
+        except Exception as exc:  # noqa: BLE001 - a sweep not simulated yet
+            print(f"sweep {name}: {exc}", file=sys.stderr)
+            continue
+        sw = {"mu": mu, "Ta": Ta, "K": [float(k) for k in Ks], "K_over_Ta": [float(k) / Ta for k in Ks], "sim": {},
+              "n_sims": [], "outcomes": []}
+        for c in cases:
+            rs = [r for k, r in recs.items() if k.startswith(c.tag() + "|")]
+            sw["n_sims"].append(len(rs))
+            cnt = {}
+            for r in rs:
+                t2 = math.nan if r["t2"] is None else r["t2"]
+                on_stop = math.isfinite(t2) and (t2 - lim[0] < math.radians(1) or lim[1] - t2 < math.radians(1))
+                kind = r["o"] + (" (on stop)" if on_stop else "")
+                cnt[kind] = cnt.get(kind, 0) + 1
+            sw["outcomes"].append(cnt)
+        for gt in ("3-point", "4-point"):
+            sw["sim"][gt] = [areas[c.tag()].area[gt] for c in cases]
+            sw["sim"][gt + "_se"] = [areas[c.tag()].std_error[gt] for c in cases]
+            sw["sim"][gt + "_bound"] = [areas[c.tag()].error[gt] for c in cases]
+        sw["analytic"] = analytic_curves(Ks, Ta, mu)
+        sw["compare"] = {gt: compare_curves(Ks, sw["sim"][gt], {m: sw["analytic"][gt][m] for m in METRICS})
+                         for gt in ("3-point", "4-point")}
+        doc["sweeps"][name] = sw
+        print(f"sweep {name}: done", file=sys.stderr)
+    # K / Ta only?  the Ta sweep against the main sweep at equal K / Ta
+    if "main" in doc["sweeps"] and "ta" in doc["sweeps"]:
+        m, t = doc["sweeps"]["main"], doc["sweeps"]["ta"]
+        rows = []
+        for i, k in enumerate(t["K_over_Ta"]):
+            j = int(np.argmin(np.abs(np.asarray(m["K_over_Ta"]) - k)))
+            if abs(m["K_over_Ta"][j] - k) > 1e-9:
+                continue
+            row = {"K_over_Ta": k}
+            for gt in ("3-point", "4-point"):
+                a, b = m["sim"][gt][j], t["sim"][gt][i]
+                se = math.hypot(m["sim"][gt + "_se"][j], t["sim"][gt + "_se"][i])
+                row[gt] = {"S_main": a, "S_ta": b, "diff": b - a, "se": se}
+            rows.append(row)
+        doc["k_over_ta"] = rows
+    # halving: variant labels on the checkerboard against the base labels of the same cells
+    hv = {}
+    for v in VARIANTS:
+        if v == "base":
+            continue
+        hv[v] = {}
+        for K in HALVING_K:
+            base_tag = Case(0.5, 1.0, float(K), "base").tag()
+            var_tag = Case(0.5, 1.0, float(K), v, 0, "checker").tag()
+            n = same_o = same_l = 0
+            changed = []
+            area = {"base": {"3-point": 0.0, "4-point": 0.0}, "variant": {"3-point": 0.0, "4-point": 0.0}}
+            for key, r in recs.items():
+                if not key.startswith(var_tag + "|"):
+                    continue
+                cell = key[len(var_tag) + 1:]
+                rb = recs.get(base_tag + "|" + cell)
+                if rb is None:
+                    continue
+                lb = sim_label(rb["o"], math.nan if rb["t2"] is None else rb["t2"], lim)
+                lv = sim_label(r["o"], math.nan if r["t2"] is None else r["t2"], lim)
+                n += 1
+                same_o += rb["o"] == r["o"]
+                same_l += lb == lv
+                for gt, bit in (("3-point", 1), ("4-point", 2)):
+                    area["base"][gt] += bool(lb & bit)
+                    area["variant"][gt] += bool(lv & bit)
+                if lb != lv:
+                    changed.append({"cell": cell, "base": rb["o"], "variant": r["o"]})
+            cell_a = (header["plane"]["theta_top"] - header["plane"]["theta_lo"]) / header["plane"]["n_theta"] / header["plane"]["n_p"]
+            for side in area.values():
+                for gt in side:
+                    side[gt] *= 2 * cell_a  # a checkerboard cell stands for two
+            hv[v][f"{K:g}"] = {"n": n, "same_outcome": same_o, "same_label": same_l, "changed_labels": changed,
+                               "area_checker": area}
+    doc["halving"] = hv
+    with open(out_path, "w", encoding="utf-8") as fh:
+        json.dump(doc, fh, indent=None, separators=(",", ":"))
+    print(f"wrote {out_path}", file=sys.stderr)
+    return doc
 
 
 def _bar():
@@ -73,7 +177,21 @@ def main(argv=None) -> int:
     ap.add_argument("--records", default=None, help="records file (default: the package data file)")
     ap.add_argument("--summary", default=None, help="also write the run's figures to this JSON file")
     ap.add_argument("--quick", action="store_true", help="a 6 x 6 grid, two K, no refinement (smoke test)")
+    ap.add_argument("--analyse", metavar="OUT", default=None,
+                    help="do not simulate: write the areas, analytic curves and comparison of the records to OUT")
+    ap.add_argument("--runs", nargs="*", default=[], help="with --analyse: run summaries (--summary files) to store")
     a = ap.parse_args(argv)
+    if a.analyse:
+        from springgrasp.sim.study import default_records_path as _drp
+
+        runs = {}
+        for f in a.runs:
+            with open(f, encoding="utf-8") as fh:
+                r = json.load(fh)
+            r.pop("areas", None)
+            runs[os.path.basename(f)] = r
+        analyse(a.records or _drp(), runs, a.analyse)
+        return 0
     try:
         from springgrasp.errors import InvalidParameterError
         from springgrasp.sim.study import Case, default_records_path, run_area_campaign

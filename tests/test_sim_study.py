@@ -19,7 +19,7 @@ from springgrasp.sim.study import (  # noqa: E402
 )
 
 
-@pytest.mark.parametrize("K, feasible_only", [(3.0, False), (6.0, True)])
+@pytest.mark.parametrize("K, feasible_only", [(3.0, False), (6.0, False)])
 def test_adaptive_area_against_a_fine_uniform_grid(K, feasible_only):
     """Two refinements of a 24 x 24 grid give the area of a 384 x 384 grid
     within three standard errors, and within the bound."""

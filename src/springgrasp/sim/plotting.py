@@ -10,7 +10,7 @@ import numpy as np
 from ..errors import InvalidParameterError
 from .campaign import CATEGORIES, analytic_category, sim_category
 
-__all__ = ["plot_outcome_maps", "plot_agreement", "plot_history", "CATEGORY_COLORS"]
+__all__ = ["plot_outcome_maps", "plot_agreement", "plot_history", "plot_area_curves", "draw_gripper", "animate_closing", "CATEGORY_COLORS"]
 
 CATEGORY_COLORS = {"distal": "#2ca02c", "enveloping": "#1f77b4", "ejection": "#d62728", "limit": "#7f7f7f"}
 _FILL = {"distal": "#d9f2d9", "enveloping": "#d6e6f5", "ejection": "#f7d4d4", "limit": "#ececec"}
@@ -217,3 +217,195 @@ def plot_history(example: dict[str, Any], *, axes=None):
     fig.suptitle(example.get("title", ""), fontsize=9)
     fig.tight_layout()
     return fig
+
+
+_METRIC_STYLE = {
+    "paper": ("Eq. 63, paper's rule (springgrasp.stability)", "#1f77b4", "-"),
+    "coulomb": ("Coulomb-aware rule, whole plane", "#ff7f0e", "-"),
+    "coulomb_feasible": ("Coulomb-aware rule, states that can be set up", "#ff7f0e", "--"),
+    "paper_feasible": ("paper's rule, states that can be set up", "#1f77b4", "--"),
+}
+
+
+def plot_area_curves(study: dict[str, Any], grasp_type: str = "3-point", sweep: str = "main", *, ax=None):
+    """``S(K)`` of the analytic metrics and the simulated ``S_sim(K)`` (with
+    two standard errors) for one plane, from the stored study
+    (``springgrasp/data/sim_area.json``); a marker at each ``K_opt``.
+
+    Parameters
+    ----------
+    study : dict
+        The study document written by ``scripts/sim_area_campaign.py --analyse``.
+    grasp_type : {"3-point", "4-point"}
+        Plane.
+    sweep : str
+        Sweep of the study (``"main"``, ``"mu"``, ``"ta"``).
+    ax : matplotlib Axes, optional
+        Default a new figure.
+
+    Returns
+    -------
+    matplotlib.figure.Figure
+    """
+    import matplotlib.pyplot as plt
+
+    if not isinstance(study, dict) or "sweeps" not in study:
+        raise InvalidParameterError("study", "must be the study document (sim_area.json)")
+    if sweep not in study["sweeps"]:
+        raise InvalidParameterError("sweep", f"must be one of {sorted(study['sweeps'])}, got {sweep!r}")
+    sw = study["sweeps"][sweep]
+    if grasp_type not in sw["sim"]:
+        raise InvalidParameterError("grasp_type", f"must be '3-point' or '4-point', got {grasp_type!r}")
+    if ax is None:
+        fig, ax = plt.subplots(figsize=(7.5, 4.2))
+    else:
+        fig = ax.figure
+    K = np.asarray(sw["K"])
+    an = sw["analytic"][grasp_type]
+    comp = sw["compare"][grasp_type]
+    for m, (lab, col, ls) in _METRIC_STYLE.items():
+        if m not in an:
+            continue
+        y = np.asarray(an[m])
+        ax.plot(K, y, ls, color=col, lw=1.6, label=lab)
+        ko = comp["metrics"][m]["K_opt"]
+        if ko is not None:
+            ax.plot([ko], [y.max()], "v", color=col, ms=8, mec="k", mew=0.6)
+    s = np.asarray(sw["sim"][grasp_type])
+    se = np.asarray(sw["sim"][grasp_type + "_se"])
+    ax.errorbar(K, s, yerr=2 * se, fmt="o-", color="#2ca02c", lw=1.8, ms=5, capsize=2,
+                label="simulation, $S_{sim}$ ($\\pm 2$ s.e.)")
+    if comp["K_opt_sim"] is not None:
+        ax.plot([comp["K_opt_sim"]], [s.max()], "*", color="#2ca02c", ms=15, mec="k", mew=0.6)
+    ax.set_xlabel("K [N m/rad]")
+    ax.set_ylabel("area of the stability region [rad]")
+    ax.set_title(f"{grasp_type} plane, mu = {sw['mu']:g}, Ta = {sw['Ta']:g} N m, r_obj = {study['config']['r_obj']:g}"
+                 " (markers: K_opt)", fontsize=9)
+    ax.set_xlim(0, K.max() * 1.02)
+    ax.set_ylim(bottom=0)
+    ax.legend(fontsize=7.5, loc="best")
+    fig.tight_layout()
+    return fig
+
+
+def _finger_points(theta1: float, theta2: float, g) -> dict[str, np.ndarray]:
+    from ..kinematics import solve_linkage
+
+    O1 = np.array([g.L0, 0.0])
+    e = lambda a: np.array([math.cos(a), math.sin(a)])  # noqa: E731
+    O2 = O1 + g.L1 * e(theta1)
+    tip = O2 + g.L2 * e(theta1 + theta2)
+    pose = solve_linkage(theta1, theta2, g, strict=False)
+    pts = {"O1": O1, "O2": O2, "tip": tip}
+    if bool(pose.closes):
+        M = O1 + g.d * e(g.alpha)
+        A = M + g.a * e(float(pose.phi1))
+        pts.update(M=M, A=A, B=A + g.b * e(float(pose.phi2)))
+    return pts
+
+
+def draw_gripper(ax, theta1: float, theta2: float, y_obj: float, *, geometry=None, r_obj: float = 1.5):
+    """Draw the symmetric gripper and the object at one state (palm frame).
+
+    Parameters
+    ----------
+    ax : matplotlib Axes
+        Where to draw.
+    theta1, theta2 : float
+        Finger pose [rad] (both fingers, mirrored about the symmetry line).
+    y_obj : float
+        Height of the object's centre above the palm [L].
+    geometry : FingerGeometry, optional
+        Default Table 1.
+    r_obj : float
+        Object radius [L].
+
+    Returns
+    -------
+    list
+        The artists drawn.
+    """
+    from matplotlib.patches import Circle
+
+    from ..geometry import load_geometry
+
+    g = load_geometry(geometry)
+    art = [ax.add_patch(Circle((0.0, y_obj), r_obj, fc="#f4c7c3", ec="#d62728", lw=1.5))]
+    art += ax.plot([-g.L0, g.L0], [0, 0], color="0.2", lw=5, solid_capstyle="butt")
+    p = _finger_points(theta1, theta2, g)
+    for sx in (1.0, -1.0):
+        f = lambda k: p[k] * np.array([sx, 1.0])  # noqa: E731
+        art += ax.plot(*np.array([f("O1"), f("O2")]).T, color="#1f77b4", lw=4, solid_capstyle="round")
+        art += ax.plot(*np.array([f("O2"), f("tip")]).T, color="#1f77b4", lw=4, solid_capstyle="round")
+        if "A" in p:
+            art += ax.plot(*np.array([f("M"), f("A"), f("B"), f("O2")]).T, color="#ff7f0e", lw=1.5)
+        art += ax.plot(*np.array([f("O1"), f("O2")]).T, "o", color="k", ms=3)
+    return art
+
+
+def animate_closing(example: dict[str, Any], *, geometry=None, r_obj: float = 1.5, frames: int = 36,
+                    figsize: tuple[float, float] = (4.6, 4.2), dpi: int = 72) -> str:
+    """A self-contained HTML player (no kernel, no network) of one recorded closing.
+
+    Drawn by :func:`draw_gripper` from the recorded ``theta1``, ``theta2`` and
+    ``y_obj`` of ``example["history"]`` (a stored simulation), with the time,
+    the contacts carrying force and the grasp-state ``(theta2, p2 / L2)`` in the
+    title; converted with :func:`springgrasp.widgets.offline_jshtml`.
+
+    Parameters
+    ----------
+    example : dict
+        ``{"history": {"t", "theta1", "theta2", "y_obj", "p2", "F_palm", "F_prox", "F_dist"}, "title": str}``.
+    geometry : FingerGeometry, optional
+        Default Table 1.
+    r_obj : float
+        Object radius [L].
+    frames : int
+        Frames of the player (evenly spaced over the recorded samples).
+    figsize : (float, float)
+        Figure size [in].
+    dpi : int
+        Resolution of the frames.
+
+    Returns
+    -------
+    str
+        HTML.
+    """
+    import matplotlib.pyplot as plt
+    from matplotlib.animation import FuncAnimation
+
+    from ..geometry import load_geometry
+    from ..widgets import offline_jshtml
+
+    if not isinstance(example, dict) or "history" not in example:
+        raise InvalidParameterError("example", "must hold a recorded 'history'")
+    g = load_geometry(geometry)
+    h = {k: np.asarray([np.nan if v is None else v for v in vals], dtype=float) for k, vals in example["history"].items()}
+    n = len(h["t"])
+    idx = np.unique(np.linspace(0, n - 1, max(2, min(frames, n))).round().astype(int))
+    fig, ax = plt.subplots(figsize=figsize, dpi=dpi)
+    reach = g.L0 + g.L1 + g.L2
+
+    def frame(k):
+        ax.clear()
+        i = idx[k]
+        draw_gripper(ax, h["theta1"][i], h["theta2"][i], h["y_obj"][i], geometry=g, r_obj=r_obj)
+        on = [name for name, key in (("palm", "F_palm"), ("proximal", "F_prox"), ("distal", "F_dist"))
+              if h[key][i] > 1e-4]
+        q = h["p2"][i] / g.L2
+        ax.set_title(f"t = {h['t'][i]:5.2f} s, theta2 = {math.degrees(h['theta2'][i]):5.1f} deg, "
+                     f"p2/L2 = {'  -  ' if not np.isfinite(q) else f'{q:.2f}'}\ncontacts: {', '.join(on) or 'none'}",
+                     fontsize=7)
+        ax.set_xlim(-reach, reach)
+        ax.set_ylim(-1.6, reach + 0.3)
+        ax.set_aspect("equal")
+        ax.set_xticks([])
+        ax.set_yticks([])
+        return []
+
+    anim = FuncAnimation(fig, frame, frames=len(idx), interval=120, blit=False)
+    html = anim.to_jshtml(default_mode="once")
+    plt.close(fig)
+    title = example.get("title", "")
+    return offline_jshtml(f"<p style='font-size:90%'>{title}</p>" + html if title else html)

@@ -53,6 +53,7 @@ checks.
 """
 from __future__ import annotations
 
+import functools
 import json
 import math
 import os
@@ -456,6 +457,11 @@ def coulomb_outcomes(grasp_type: str, theta2: Any, p2: Any, K: float, Ta: float 
     return out.reshape(shape).astype(str)
 
 
+@functools.lru_cache(maxsize=200_000)
+def _feasible(theta2: float, p2: float, r_obj: float, gkey: tuple) -> bool:
+    return initial_state(theta2, p2, r_obj, FingerGeometry.from_dict(dict(gkey))).feasible
+
+
 def coulomb_labeler(grasp_type: str, K: float, Ta: float = 1.0, mu: float = 0.5, r_obj: float = 1.5,
                     geometry: FingerGeometry | None = None, *, friction: str = "coulomb",
                     r_contact: float | None = None, feasible_only: bool = False) -> Callable:
@@ -497,7 +503,8 @@ def coulomb_labeler(grasp_type: str, K: float, Ta: float = 1.0, mu: float = 0.5,
         o = coulomb_outcomes(grasp_type, t, p, K, Ta, mu, r_obj, g, r_contact=r_contact, friction=friction)
         lab = np.isin(o, ["stable", "stuck"]).astype(int) * bit
         if feasible_only:
-            lab = lab * np.array([initial_state(a_, b_, r_obj, g).feasible for a_, b_ in zip(t, p)])
+            gkey = tuple(sorted(g.to_dict().items()))
+            lab = lab * np.array([_feasible(float(a_), float(b_), float(r_obj), gkey) for a_, b_ in zip(t, p)])
         return lab.tolist()
 
     return fn
@@ -788,3 +795,98 @@ def resimulate(record: dict[str, Any], header: dict[str, Any]) -> dict[str, Any]
     t, p = plane.centre(l, i, j)
     pdict = SimParams(**header["params"]).replace(**VARIANTS[variant]).to_dict()
     return _sim_task((record["key"], t, p, K, Ta, mu, header["r_obj"], header["geometry"], pdict))
+
+
+# ----------------------------------------------------------------------------- the comparison
+#: Analytic area curves compared with the simulation (see :func:`analytic_curves`).
+METRICS = ("paper", "coulomb", "coulomb_feasible", "paper_feasible")
+
+
+def analytic_curves(K_values: Sequence[float], Ta: float = 1.0, mu: float = 0.5, r_obj: float = 1.5,
+                    geometry: FingerGeometry | None = None, *, levels: int = 3) -> dict[str, dict[str, list[float]]]:
+    """The analytic areas ``S(K)`` of the 3- and 4-point planes [rad].
+
+    * ``paper`` -- Eq. (63), :func:`springgrasp.stability.stability_area`
+      (the book's metric: contact point fixed in space, friction of a closing
+      motion);
+    * ``coulomb`` -- :func:`coulomb_outcomes` on the cylinder trajectory with
+      Coulomb friction and the release test: states that end ``stable`` or
+      ``stuck``, by :func:`adaptive_area` (24 x 24 cells, ``levels``
+      refinements);
+    * ``coulomb_feasible`` -- the same, counting only the states that can be
+      set up with the object free on the symmetry line (as the simulation does);
+    * ``paper_feasible`` -- the paper's motion rule (Eq. 18, ``friction="paper"``)
+      counting only those states.
+
+    Parameters
+    ----------
+    K_values : sequence of float
+        Stiffnesses [N m/rad].
+    Ta : float
+        Motor torque [N m].
+    mu : float
+        Friction coefficient.
+    r_obj : float
+        Object radius [L].
+    geometry : FingerGeometry, optional
+        Default Table 1.
+    levels : int
+        Refinements of the adaptive areas.
+
+    Returns
+    -------
+    dict
+        ``{grasp_type: {metric: [S per K], metric + "_se": [standard error per K]}}``.
+    """
+    from ..stability import stability_area
+
+    g = load_geometry(geometry)
+    Ks = [float(k) for k in K_values]
+    plane = plane_grid(g, mu, r_obj)
+    out: dict[str, dict[str, list[float]]] = {}
+    for gt in BIT:
+        cur: dict[str, list[float]] = {"paper": [float(v) for v in stability_area(np.asarray(Ks), Ta, mu, gt, g, r_obj)]}
+        for name, kw in (("coulomb", {}), ("coulomb_feasible", {"feasible_only": True}),
+                         ("paper_feasible", {"feasible_only": True, "friction": "paper", "r_contact": 0.0})):
+            res = [adaptive_area(plane, coulomb_labeler(gt, K, Ta, mu, r_obj, g, **kw), levels) for K in Ks]
+            cur[name] = [r.area[gt] for r in res]
+            cur[name + "_se"] = [r.std_error[gt] for r in res]
+        out[gt] = cur
+    return out
+
+
+def compare_curves(K_values: Sequence[float], S_sim: Sequence[float], curves: dict[str, Sequence[float]]) -> dict[str, Any]:
+    """``K_opt`` of each curve, the regret of choosing it and its rank correlation with ``S_sim``.
+
+    Parameters
+    ----------
+    K_values : sequence of float
+        Stiffnesses [N m/rad] of the sweep.
+    S_sim : sequence of float
+        Simulated areas [rad].
+    curves : dict
+        Metric name -> analytic areas [rad] on the same ``K_values``.
+
+    Returns
+    -------
+    dict
+        ``K_opt_sim``, ``S_sim_max`` and per metric ``K_opt``, ``S_sim_at_K_opt``,
+        ``regret`` (``S_sim(K_opt) / max S_sim``; None if ``S_sim`` is 0
+        everywhere) and ``spearman`` (None if a curve is constant).
+    """
+    from scipy.stats import spearmanr
+
+    Ks = np.asarray(K_values, dtype=float)
+    ss = np.asarray(S_sim, dtype=float)
+    smax = float(ss.max())
+    out: dict[str, Any] = {"K_opt_sim": float(Ks[int(np.argmax(ss))]) if smax > 0 else None, "S_sim_max": smax,
+                           "metrics": {}}
+    for name, cur in curves.items():
+        c = np.asarray(cur, dtype=float)
+        i = int(np.argmax(c))
+        rho = None
+        if np.ptp(c) > 0 and np.ptp(ss) > 0:
+            rho = float(spearmanr(c, ss).statistic)
+        out["metrics"][name] = {"K_opt": float(Ks[i]) if c.max() > 0 else None, "S_sim_at_K_opt": float(ss[i]),
+                                "regret": float(ss[i] / smax) if smax > 0 else None, "spearman": rho}
+    return out
