@@ -30,6 +30,12 @@ SWEEPS = {
 }
 #: Halving checks: K values (mu 0.5, Ta 1) and the level-0 checkerboard.
 HALVING_K = (2.5, 6.0, 10.0)
+#: Recorded closings for the animations: (category, K, theta2 [deg], p2/L2, variant).
+#: No state of the plane ejects with the baseline settings; the ejection is a run
+#: of the halving check (damping halved) from the old 8 x 8 campaign.
+EXAMPLES = (("stable 3-point grasp", 6.0, 85.0, 0.85, "base"),
+            ("release: the spring opens the distal phalanx onto its stop", 1.0, 60.0, 0.85, "base"),
+            ("ejection (damping halved)", 2.5, 100.0, 0.955463181538193, "damping/2"))
 
 
 def cases_for(names):
@@ -145,6 +151,21 @@ def analyse(records, runs, out_path):
             hv[v][f"{K:g}"] = {"n": n, "same_outcome": same_o, "same_label": same_l, "changed_labels": changed,
                                "area_checker": area}
     doc["halving"] = hv
+    # recorded closings for the animations
+    from springgrasp.sim.run import simulate
+    from springgrasp.sim.model import SimParams
+
+    doc["examples"] = []
+    base_p = SimParams(**header["params"])
+    L2 = header["plane"]["L2"]
+    for cat, K, th, q, v in EXAMPLES:
+        r = simulate(math.radians(th), q * L2, K=K, Ta=1.0, mu=0.5, r_obj=header["r_obj"],
+                     params=base_p.replace(**VARIANTS[v]), record_every=5)
+        hist = {k: [None if not math.isfinite(x) else float(f"{x:.5g}") for x in vals] for k, vals in r.history.items()}
+        doc["examples"].append({"category": cat, "K": K, "theta2_deg": th, "p2_frac": q, "variant": v,
+                                "outcome": r.outcome, "L2": L2, "history": hist,
+                                "title": (f"{cat}: K = {K:g} N m/rad, start theta2 = {th:.1f} deg, p2/L2 = {q:.3f}, "
+                                          f"ends {r.outcome}, theta2 = {math.degrees(r.theta2):.1f} deg")})
     with open(out_path, "w", encoding="utf-8") as fh:
         json.dump(doc, fh, indent=None, separators=(",", ":"))
     print(f"wrote {out_path}", file=sys.stderr)

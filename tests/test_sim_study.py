@@ -163,3 +163,49 @@ def test_record_key_roundtrip():
     key = record_key(c, 1, 3, 7)
     assert key.startswith(c.tag()) and key.endswith("|1|3|7")
     json.dumps(key)
+
+
+def _tiny_study():
+    from springgrasp.sim.study import compare_curves
+
+    K = [1.0, 2.0, 3.0]
+    sim = {"3-point": [0.0, 0.1, 0.2], "3-point_se": [0.0, 0.01, 0.01], "3-point_bound": [0.0, 0.02, 0.02],
+           "4-point": [0.0, 0.0, 0.0], "4-point_se": [0.0] * 3, "4-point_bound": [0.0] * 3}
+    an = {gt: {"paper": [0.3, 0.2, 0.1], "coulomb": [0.1, 0.2, 0.3]} for gt in ("3-point", "4-point")}
+    cmp_ = {gt: compare_curves(K, sim[gt], an[gt]) for gt in an}
+    return {"config": {"r_obj": 1.5}, "sweeps": {"main": {"mu": 0.5, "Ta": 1.0, "K": K, "sim": sim, "analytic": an,
+                                                           "compare": cmp_}}}
+
+
+def test_compare_curves_and_verdict():
+    from springgrasp.sim.study import verdict
+
+    st = _tiny_study()
+    c = st["sweeps"]["main"]["compare"]["3-point"]
+    assert c["K_opt_sim"] == 3.0
+    assert c["metrics"]["paper"]["K_opt"] == 1.0 and c["metrics"]["paper"]["regret"] == 0.0
+    assert c["metrics"]["paper"]["spearman"] == pytest.approx(-1.0)
+    assert c["metrics"]["coulomb"]["regret"] == 1.0 and c["metrics"]["coulomb"]["spearman"] == pytest.approx(1.0)
+    se = st["sweeps"]["main"]["sim"]["3-point_se"]
+    assert verdict(c, se, [1.0, 2.0, 3.0], "coulomb") == "yes"
+    assert verdict(c, se, [1.0, 2.0, 3.0], "paper") == "no"
+    c4 = st["sweeps"]["main"]["compare"]["4-point"]
+    assert c4["metrics"]["paper"]["regret"] is None and c4["metrics"]["paper"]["spearman"] is None
+    assert verdict(c4, [0.0] * 3, [1.0, 2.0, 3.0], "paper") == "untestable"
+
+
+def test_area_figure_and_offline_animation():
+    import matplotlib
+
+    matplotlib.use("Agg")
+    from springgrasp.sim.plotting import animate_closing, plot_area_curves
+
+    fig = plot_area_curves(_tiny_study(), "3-point")
+    assert len(fig.axes) == 1
+    with pytest.raises(InvalidParameterError):
+        plot_area_curves(_tiny_study(), "3-point", "nope")
+    r = simulate(math.radians(85.0), 1.7, K=6.0, params=STUDY_PARAMS, record_every=25)
+    html = animate_closing({"history": {k: v.tolist() for k, v in r.history.items()}, "title": "t"}, frames=4)
+    assert "<img" in html and "http" not in html.replace("http://www.w3.org", "")
+    with pytest.raises(InvalidParameterError):
+        animate_closing({"title": "no history"})

@@ -74,7 +74,8 @@ from .run import initial_state, simulate
 __all__ = [
     "BIT", "VARIANTS", "STUDY_PARAMS", "PlaneGrid", "AreaResult", "Case", "plane_grid", "sim_label", "adaptive_area",
     "coulomb_outcomes", "coulomb_labeler", "WALK_OUTCOMES", "record_key", "run_area_campaign", "read_records", "campaign_areas",
-    "default_records_path", "resimulate",
+    "default_records_path", "resimulate", "default_study_path", "load_study", "verdict",
+    "analytic_curves", "compare_curves", "METRICS",
 ]
 
 #: Label bit of each grasp type of the stability planes.
@@ -99,6 +100,73 @@ STUDY_PARAMS = SimParams(decide=2.0)
 def default_records_path() -> Path:
     """``springgrasp/data/sim_area_records.jsonl`` inside the package."""
     return Path(__file__).resolve().parent.parent / "data" / "sim_area_records.jsonl"
+
+
+def default_study_path() -> Path:
+    """``springgrasp/data/sim_area.json`` inside the package (the analysed campaign)."""
+    return Path(__file__).resolve().parent.parent / "data" / "sim_area.json"
+
+
+def load_study(path: str | PathLike[str] | None = None) -> dict[str, Any]:
+    """Read the analysed campaign (``scripts/sim_area_campaign.py --analyse``).
+
+    Parameters
+    ----------
+    path : path-like, optional
+        Default :func:`default_study_path`.
+
+    Returns
+    -------
+    dict
+
+    Raises
+    ------
+    InvalidParameterError
+        If the file cannot be read or is not a study document.
+    """
+    path = default_study_path() if path is None else Path(path)
+    try:
+        with open(path, encoding="utf-8") as fh:
+            doc = json.load(fh)
+    except OSError as exc:
+        raise InvalidParameterError("path", f"cannot read {str(path)!r}: {exc.strerror}") from None
+    except json.JSONDecodeError as exc:
+        raise InvalidParameterError("path", f"{str(path)!r} is not valid JSON: {exc.msg}") from None
+    if not isinstance(doc, dict) or "sweeps" not in doc:
+        raise InvalidParameterError("path", f"{str(path)!r} is not a study document")
+    return doc
+
+
+def verdict(compare: dict[str, Any], S_sim_se: Sequence[float], K_values: Sequence[float], metric: str) -> str:
+    """Does ``metric`` pick the right spring?  ``"yes"`` if the simulated area
+    at its ``K_opt`` is within two standard errors of the largest simulated
+    area, ``"no"`` otherwise, ``"untestable"`` if no K gives a simulated
+    stable grasp of the type.
+
+    Parameters
+    ----------
+    compare : dict
+        Output of :func:`compare_curves`.
+    S_sim_se : sequence of float
+        Standard errors of ``S_sim`` on ``K_values`` [rad].
+    K_values : sequence of float
+        The sweep [N m/rad].
+    metric : str
+        Key of ``compare["metrics"]``.
+
+    Returns
+    -------
+    str
+    """
+    m = compare["metrics"][metric]
+    if not compare["S_sim_max"] > 0:
+        return "untestable"
+    if m["K_opt"] is None:
+        return "no"
+    Ks = list(K_values)
+    i_opt, i_max = Ks.index(m["K_opt"]), Ks.index(compare["K_opt_sim"])
+    tol = 2.0 * math.hypot(S_sim_se[i_opt], S_sim_se[i_max])
+    return "yes" if compare["S_sim_max"] - m["S_sim_at_K_opt"] <= tol else "no"
 
 
 @dataclass(frozen=True)
