@@ -24,9 +24,10 @@ import time
 #: The sweeps of the stored campaign: (mu, Ta, K values, refinement levels).
 K_MAIN = (0.25, 0.5, 0.75, 1.0, 1.5, 2.0, 2.5, 3.0, 3.5, 4.0, 4.5, 5.0, 6.0, 7.0, 8.0, 9.0, 10.0, 12.0, 15.0, 20.0)
 SWEEPS = {
-    "main": (0.5, 1.0, K_MAIN, 2),
-    "mu": (0.2, 1.0, (0.5, 1.0, 2.0, 3.0, 4.0, 5.0, 6.0, 7.0, 8.0, 10.0), 1),
-    "ta": (0.5, 1.5, tuple(1.5 * k for k in (1.0, 2.0, 3.0, 4.0, 6.0, 8.0, 10.0)), 1),
+    "main": (0.5, 1.0, K_MAIN, 2, "base"),
+    "mu": (0.2, 1.0, (0.5, 1.0, 2.0, 3.0, 4.0, 5.0, 6.0, 7.0, 8.0, 10.0), 1, "base"),
+    "ta": (0.5, 1.5, tuple(1.5 * k for k in (1.0, 2.0, 3.0, 4.0, 6.0, 8.0, 10.0)), 1, "base"),
+    "fixed": (0.5, 1.0, (1.0, 2.0, 2.5, 3.0, 4.0, 5.0, 6.0, 7.0, 8.0, 10.0, 12.0, 15.0), 1, "fixed_object"),
 }
 #: Halving checks: K values (mu 0.5, Ta 1) and the level-0 checkerboard.
 HALVING_K = (2.5, 6.0, 10.0)
@@ -45,11 +46,11 @@ def cases_for(names):
     for name in names:
         if name == "halving":
             for v in VARIANTS:
-                if v != "base":
+                if v not in ("base", "fixed_object"):
                     out += [Case(0.5, 1.0, K, v, 0, "checker") for K in HALVING_K]
             continue
-        mu, Ta, Ks, lev = SWEEPS[name]
-        out += [Case(mu, Ta, float(K), "base", lev) for K in Ks]
+        mu, Ta, Ks, lev, var = SWEEPS[name]
+        out += [Case(mu, Ta, float(K), var, lev) for K in Ks]
     return out
 
 
@@ -66,20 +67,22 @@ def analyse(records, runs, out_path):
     header, recs = read_records(records)
     lim = theta2_limits()
     doc = {"config": {"plane": header["plane"], "params": header["params"], "r_obj": header["r_obj"],
-                      "sweeps": {k: {"mu": v[0], "Ta": v[1], "K": list(v[2]), "levels": v[3]} for k, v in SWEEPS.items()},
-                      "halving_K": list(HALVING_K), "variants": {k: v for k, v in VARIANTS.items() if k != "base"},
+                      "sweeps": {k: {"mu": v[0], "Ta": v[1], "K": list(v[2]), "levels": v[3], "variant": v[4]}
+                                 for k, v in SWEEPS.items()},
+                      "halving_K": list(HALVING_K), "variants": {k: v for k, v in VARIANTS.items() if k not in ("base", "fixed_object")},
                       "metrics": list(METRICS)},
            "sweeps": {}, "runs": runs}
     tot = {"n_records": len(recs), "sim_cpu_s": float(sum(r["w"] for r in recs.values()))}
     doc["records"] = tot
-    for name, (mu, Ta, Ks, lev) in SWEEPS.items():
-        cases = [Case(mu, Ta, float(K), "base", lev) for K in Ks]
+    for name, (mu, Ta, Ks, lev, var) in SWEEPS.items():
+        cases = [Case(mu, Ta, float(K), var, lev) for K in Ks]
+        omode = "fixed" if VARIANTS[var].get("fixed_object") else "free"
         try:
             areas = campaign_areas(records, cases)
         except Exception as exc:  # noqa: BLE001 - a sweep not simulated yet
             print(f"sweep {name}: {exc}", file=sys.stderr)
             continue
-        sw = {"mu": mu, "Ta": Ta, "K": [float(k) for k in Ks], "K_over_Ta": [float(k) / Ta for k in Ks], "sim": {},
+        sw = {"mu": mu, "Ta": Ta, "object_mode": omode, "K": [float(k) for k in Ks], "K_over_Ta": [float(k) / Ta for k in Ks], "sim": {},
               "n_sims": [], "outcomes": []}
         for c in cases:
             rs = [r for k, r in recs.items() if k.startswith(c.tag() + "|")]
@@ -95,7 +98,7 @@ def analyse(records, runs, out_path):
             sw["sim"][gt] = [areas[c.tag()].area[gt] for c in cases]
             sw["sim"][gt + "_se"] = [areas[c.tag()].std_error[gt] for c in cases]
             sw["sim"][gt + "_bound"] = [areas[c.tag()].error[gt] for c in cases]
-        sw["analytic"] = analytic_curves(Ks, Ta, mu)
+        sw["analytic"] = analytic_curves(Ks, Ta, mu, object_mode=omode)
         sw["compare"] = {gt: compare_curves(Ks, sw["sim"][gt], {m: sw["analytic"][gt][m] for m in METRICS})
                          for gt in ("3-point", "4-point")}
         doc["sweeps"][name] = sw
@@ -118,7 +121,7 @@ def analyse(records, runs, out_path):
     # halving: variant labels on the checkerboard against the base labels of the same cells
     hv = {}
     for v in VARIANTS:
-        if v == "base":
+        if v in ("base", "fixed_object"):
             continue
         hv[v] = {}
         for K in HALVING_K:
@@ -194,7 +197,7 @@ def main(argv=None) -> int:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--workers", type=int, default=2)
     ap.add_argument("--sweeps", nargs="+", default=["main", "mu", "ta", "halving"],
-                    choices=["main", "mu", "ta", "halving"])
+                    choices=["main", "mu", "ta", "halving", "fixed"])
     ap.add_argument("--records", default=None, help="records file (default: the package data file)")
     ap.add_argument("--summary", default=None, help="also write the run's figures to this JSON file")
     ap.add_argument("--quick", action="store_true", help="a 6 x 6 grid, two K, no refinement (smoke test)")

@@ -86,6 +86,9 @@ def test_sim_label():
     assert sim_label("3-point", lim[0] + 1e-3, lim) == 0  # on the stop
     assert sim_label("2-point", 1.2, lim) == 0
     assert sim_label("ejection", math.nan, lim) == 0
+    # object held fixed: no palm, the distal phalanx alone is the 3-point plane's equilibrium
+    assert sim_label("2-point", 1.2, lim, "fixed") == BIT["3-point"]
+    assert sim_label("4-point", 1.2, lim, "fixed") == BIT["4-point"]
 
 
 def test_decided_run_keeps_the_outcome():

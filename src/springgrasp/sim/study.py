@@ -81,12 +81,14 @@ __all__ = [
 #: Label bit of each grasp type of the stability planes.
 BIT = {"3-point": 1, "4-point": 2}
 
-#: Changes of the numerical settings for the halving checks (one at a time).
+#: Changes of the settings: the halving checks (one at a time) and the object
+#: held fixed in space (one finger, no palm: the assumption of Eq. 18).
 VARIANTS = {
     "base": {},
     "timestep/2": {"timestep": 1e-3},
     "damping/2": {"damping": 0.5},
     "closing_rate/2": {"ramp": 4.0},
+    "fixed_object": {"fixed_object": True},
 }
 
 _LIMIT_TOL = math.radians(1.0)
@@ -242,7 +244,7 @@ def plane_grid(geometry: FingerGeometry | None = None, mu: float = 0.5, r_obj: f
     return PlaneGrid(float(pl.theta_lo), float(pl.theta_top), g.L1, g.L2, n_theta, n_p)
 
 
-def sim_label(outcome: str, theta2: float, theta2_range: tuple[float, float]) -> int:
+def sim_label(outcome: str, theta2: float, theta2_range: tuple[float, float], object_mode: str = "free") -> int:
     """Label bits of a simulated end state (module docstring).
 
     Parameters
@@ -253,17 +255,23 @@ def sim_label(outcome: str, theta2: float, theta2_range: tuple[float, float]) ->
         Final distal joint angle [rad].
     theta2_range : (float, float)
         Joint limits [rad]; within 1 deg of one counts as on the stop.
+    object_mode : {"free", "fixed"}
+        With the object fixed in space there is no palm: the distal phalanx
+        alone in contact (outcome ``"2-point"``) is the equilibrium of the
+        3-point plane (Eq. 17, ``F1 = 0``), both phalanges (``"4-point"``) that
+        of the 4-point plane.
 
     Returns
     -------
     int
-        ``BIT[outcome]`` if the outcome is a 3- or 4-point grasp off the stop, else 0.
+        ``BIT[grasp type]`` if the outcome is a grasp of that plane off the stop, else 0.
     """
-    if outcome not in BIT or not math.isfinite(theta2):
+    gt = {"2-point": "3-point"}.get(outcome, outcome) if object_mode == "fixed" else outcome
+    if gt not in BIT or not math.isfinite(theta2):
         return 0
     if theta2 - theta2_range[0] < _LIMIT_TOL or theta2_range[1] - theta2 < _LIMIT_TOL:
         return 0
-    return BIT[outcome]
+    return BIT[gt]
 
 
 @dataclass
@@ -526,13 +534,13 @@ def coulomb_outcomes(grasp_type: str, theta2: Any, p2: Any, K: float, Ta: float 
 
 
 @functools.lru_cache(maxsize=200_000)
-def _feasible(theta2: float, p2: float, r_obj: float, gkey: tuple) -> bool:
-    return initial_state(theta2, p2, r_obj, FingerGeometry.from_dict(dict(gkey))).feasible
+def _feasible(theta2: float, p2: float, r_obj: float, gkey: tuple, fixed: bool = False) -> bool:
+    return initial_state(theta2, p2, r_obj, FingerGeometry.from_dict(dict(gkey)), fixed_object=fixed).feasible
 
 
 def coulomb_labeler(grasp_type: str, K: float, Ta: float = 1.0, mu: float = 0.5, r_obj: float = 1.5,
                     geometry: FingerGeometry | None = None, *, friction: str = "coulomb",
-                    r_contact: float | None = None, feasible_only: bool = False) -> Callable:
+                    r_contact: float | None = None, feasible_only: bool = False, object_mode: str = "free") -> Callable:
     """A ``label_fn`` for :func:`adaptive_area` from :func:`coulomb_outcomes`:
     the grasp type's bit where the motion ends ``stable`` or ``stuck``.
 
@@ -555,14 +563,17 @@ def coulomb_labeler(grasp_type: str, K: float, Ta: float = 1.0, mu: float = 0.5,
     r_contact : float, optional
         Radius of the contact trajectory [L]; default ``r_obj``.
     feasible_only : bool
-        Label 0 the states that cannot be set up with the object free on the
-        symmetry line (:func:`springgrasp.sim.run.initial_state`).
+        Label 0 the states that cannot be set up (:func:`springgrasp.sim.run.initial_state`).
+    object_mode : {"free", "fixed"}
+        Set-up rule with ``feasible_only``: the object free on the symmetry
+        line, or held in space (then only the proximal phalanx limits it).
 
     Returns
     -------
     callable
     """
     g = load_geometry(geometry)
+    fixed = choice_arg("object_mode", object_mode, ("free", "fixed")) == "fixed"
     bit = BIT[choice_arg("grasp_type", grasp_type, tuple(BIT))]
 
     def fn(cells):
@@ -572,7 +583,7 @@ def coulomb_labeler(grasp_type: str, K: float, Ta: float = 1.0, mu: float = 0.5,
         lab = np.isin(o, ["stable", "stuck"]).astype(int) * bit
         if feasible_only:
             gkey = tuple(sorted(g.to_dict().items()))
-            lab = lab * np.array([_feasible(float(a_), float(b_), float(r_obj), gkey) for a_, b_ in zip(t, p)])
+            lab = lab * np.array([_feasible(float(a_), float(b_), float(r_obj), gkey, fixed) for a_, b_ in zip(t, p)])
         return lab.tolist()
 
     return fn
@@ -746,11 +757,15 @@ def run_area_campaign(
     path = Path(path)
     head = _header(plane, g, r_obj, p0)
     old_head, done = read_records(path)
-    if old_head is not None and {k: v for k, v in old_head.items()} != json.loads(json.dumps(head)):
-        raise InvalidParameterError("path", f"{str(path)!r} holds records of other settings (header differs)")
+    head = json.loads(json.dumps(head))
+    if old_head is not None:
+        same = all(old_head.get(k) == head[k] for k in head if k != "variants")
+        ov = old_head.get("variants", {})
+        if not same or any(head["variants"].get(k) != v for k, v in ov.items()):
+            raise InvalidParameterError("path", f"{str(path)!r} holds records of other settings (header differs)")
     path.parent.mkdir(parents=True, exist_ok=True)
     fh = open(path, "a", encoding="utf-8")
-    if old_head is None:
+    if old_head is None or old_head.get("variants") != head["variants"]:  # new file, or variants added
         fh.write(json.dumps(head, separators=(",", ":")) + "\n")
         fh.flush()
     lim = theta2_limits(g)
@@ -759,14 +774,16 @@ def run_area_campaign(
     stats = {"new": 0, "reused": 0, "cpu": 0.0, "level": 0}
     by_tag = {c.tag(): c for c in cases}
     pdicts = {c.tag(): p0.replace(**VARIANTS[c.variant]).to_dict() for c in cases}
-    feas_cache: dict[tuple[int, int, int], bool] = {}
+    feas_cache: dict[tuple, bool] = {}
+    fixed = {c.tag(): bool(pdicts[c.tag()]["fixed_object"]) for c in cases}
 
     def label_fn(batch):
         tasks, keys = [], []
         for tag, key, t, pp in batch:
-            if key not in feas_cache:
-                feas_cache[key] = initial_state(t, pp, r_obj, g).feasible
-            if not feas_cache[key]:
+            fk = (key, fixed[tag])
+            if fk not in feas_cache:
+                feas_cache[fk] = initial_state(t, pp, r_obj, g, fixed_object=fixed[tag]).feasible
+            if not feas_cache[fk]:
                 keys.append(None)
                 continue
             c = by_tag[tag]
@@ -796,8 +813,9 @@ def run_area_campaign(
         stats["level"] += 1
         if stop:
             return None
-        return [0 if rk is None else sim_label(done[rk]["o"], math.nan if done[rk]["t2"] is None else done[rk]["t2"], lim)
-                for rk in keys]
+        return [0 if rk is None else sim_label(done[rk]["o"], math.nan if done[rk]["t2"] is None else done[rk]["t2"], lim,
+                                               "fixed" if fixed[tag] else "free")
+                for rk, (tag, *_rest) in zip(keys, batch)]
 
     try:
         areas = _adaptive(plane, {c.tag(): (c.levels, c.subset == "checker") for c in cases}, label_fn)
@@ -871,7 +889,8 @@ METRICS = ("paper", "coulomb", "coulomb_feasible", "paper_feasible")
 
 
 def analytic_curves(K_values: Sequence[float], Ta: float = 1.0, mu: float = 0.5, r_obj: float = 1.5,
-                    geometry: FingerGeometry | None = None, *, levels: int = 3) -> dict[str, dict[str, list[float]]]:
+                    geometry: FingerGeometry | None = None, *, levels: int = 3,
+                    object_mode: str = "free") -> dict[str, dict[str, list[float]]]:
     """The analytic areas ``S(K)`` of the 3- and 4-point planes [rad].
 
     * ``paper`` -- Eq. (63), :func:`springgrasp.stability.stability_area`
@@ -882,7 +901,8 @@ def analytic_curves(K_values: Sequence[float], Ta: float = 1.0, mu: float = 0.5,
       ``stuck``, by :func:`adaptive_area` (24 x 24 cells, ``levels``
       refinements);
     * ``coulomb_feasible`` -- the same, counting only the states that can be
-      set up with the object free on the symmetry line (as the simulation does);
+      set up in the simulation (``object_mode``: the object free on the
+      symmetry line, or held fixed in space);
     * ``paper_feasible`` -- the paper's motion rule (Eq. 18, ``friction="paper"``)
       counting only those states.
 
@@ -900,6 +920,8 @@ def analytic_curves(K_values: Sequence[float], Ta: float = 1.0, mu: float = 0.5,
         Default Table 1.
     levels : int
         Refinements of the adaptive areas.
+    object_mode : {"free", "fixed"}
+        Set-up rule of the ``*_feasible`` curves.
 
     Returns
     -------
@@ -914,8 +936,9 @@ def analytic_curves(K_values: Sequence[float], Ta: float = 1.0, mu: float = 0.5,
     out: dict[str, dict[str, list[float]]] = {}
     for gt in BIT:
         cur: dict[str, list[float]] = {"paper": [float(v) for v in stability_area(np.asarray(Ks), Ta, mu, gt, g, r_obj)]}
-        for name, kw in (("coulomb", {}), ("coulomb_feasible", {"feasible_only": True}),
-                         ("paper_feasible", {"feasible_only": True, "friction": "paper", "r_contact": 0.0})):
+        for name, kw in (("coulomb", {}), ("coulomb_feasible", {"feasible_only": True, "object_mode": object_mode}),
+                         ("paper_feasible", {"feasible_only": True, "friction": "paper", "r_contact": 0.0,
+                                             "object_mode": object_mode})):
             res = [adaptive_area(plane, coulomb_labeler(gt, K, Ta, mu, r_obj, g, **kw), levels) for K in Ks]
             cur[name] = [r.area[gt] for r in res]
             cur[name + "_se"] = [r.std_error[gt] for r in res]
