@@ -62,7 +62,7 @@ def analyse(records, runs, out_path):
 
     from springgrasp.sim.model import theta2_limits
     from springgrasp.sim.study import (METRICS, VARIANTS, Case, analytic_curves, campaign_areas, compare_curves,
-                                       read_records, sim_label)
+                                       read_records, record_label)
 
     header, recs = read_records(records)
     lim = theta2_limits()
@@ -91,16 +91,17 @@ def analyse(records, runs, out_path):
             for r in rs:
                 t2 = math.nan if r["t2"] is None else r["t2"]
                 on_stop = math.isfinite(t2) and (t2 - lim[0] < math.radians(1) or lim[1] - t2 < math.radians(1))
-                kind = r["o"] + (" (on stop)" if on_stop else "")
+                at_tip = r["p2"] is not None and r["p2"] >= 0.99 * header["plane"]["L2"]
+                kind = r["o"] + (" (on stop)" if on_stop else " (fingertip)" if at_tip else "")
                 cnt[kind] = cnt.get(kind, 0) + 1
             sw["outcomes"].append(cnt)
-        for gt in ("3-point", "4-point"):
+        for gt in ("3-point", "4-point", "3-point+tip", "4-point+tip"):
             sw["sim"][gt] = [areas[c.tag()].area[gt] for c in cases]
             sw["sim"][gt + "_se"] = [areas[c.tag()].std_error[gt] for c in cases]
             sw["sim"][gt + "_bound"] = [areas[c.tag()].error[gt] for c in cases]
         sw["analytic"] = analytic_curves(Ks, Ta, mu, object_mode=omode)
-        sw["compare"] = {gt: compare_curves(Ks, sw["sim"][gt], {m: sw["analytic"][gt][m] for m in METRICS})
-                         for gt in ("3-point", "4-point")}
+        sw["compare"] = {gt: compare_curves(Ks, sw["sim"][gt], {m: sw["analytic"][gt.split("+")[0]][m] for m in METRICS})
+                         for gt in ("3-point", "4-point", "3-point+tip", "4-point+tip")}
         doc["sweeps"][name] = sw
         print(f"sweep {name}: done", file=sys.stderr)
     # K / Ta only?  the Ta sweep against the main sweep at equal K / Ta
@@ -129,7 +130,8 @@ def analyse(records, runs, out_path):
             var_tag = Case(0.5, 1.0, float(K), v, 0, "checker").tag()
             n = same_o = same_l = 0
             changed = []
-            area = {"base": {"3-point": 0.0, "4-point": 0.0}, "variant": {"3-point": 0.0, "4-point": 0.0}}
+            area = {side: {"3-point": 0.0, "4-point": 0.0, "3-point+tip": 0.0, "4-point+tip": 0.0}
+                    for side in ("base", "variant")}
             for key, r in recs.items():
                 if not key.startswith(var_tag + "|"):
                     continue
@@ -137,12 +139,12 @@ def analyse(records, runs, out_path):
                 rb = recs.get(base_tag + "|" + cell)
                 if rb is None:
                     continue
-                lb = sim_label(rb["o"], math.nan if rb["t2"] is None else rb["t2"], lim)
-                lv = sim_label(r["o"], math.nan if r["t2"] is None else r["t2"], lim)
+                lb = record_label(rb, lim, header["plane"]["L2"])
+                lv = record_label(r, lim, header["plane"]["L2"])
                 n += 1
                 same_o += rb["o"] == r["o"]
                 same_l += lb == lv
-                for gt, bit in (("3-point", 1), ("4-point", 2)):
+                for gt, bit in (("3-point", 1), ("4-point", 2), ("3-point+tip", 5), ("4-point+tip", 10)):
                     area["base"][gt] += bool(lb & bit)
                     area["variant"][gt] += bool(lv & bit)
                 if lb != lv:

@@ -229,7 +229,8 @@ _METRIC_STYLE = {
 
 def plot_area_curves(study: dict[str, Any], grasp_type: str = "3-point", sweep: str = "main", *, ax=None):
     """``S(K)`` of the analytic metrics and the simulated ``S_sim(K)`` (with
-    two standard errors) for one plane, from the stored study
+    two standard errors; dotted: counting the closings that end held by the
+    fingertip) for one plane, from the stored study
     (``springgrasp/data/sim_area.json``); a marker at each ``K_opt``.
 
     Parameters
@@ -277,6 +278,9 @@ def plot_area_curves(study: dict[str, Any], grasp_type: str = "3-point", sweep: 
                 label="simulation, $S_{sim}$ ($\\pm 2$ s.e.)")
     if comp["K_opt_sim"] is not None:
         ax.plot([comp["K_opt_sim"]], [s.max()], "*", color="#2ca02c", ms=15, mec="k", mew=0.6)
+    tip = sw["sim"].get(grasp_type + "+tip")
+    if tip is not None and np.any(np.asarray(tip) != s):
+        ax.plot(K, tip, "o:", color="#2ca02c", ms=3, lw=1.2, label="simulation, with fingertip holds ($p_2 \\geq 0.99 L_2$)")
     ax.set_xlabel("K [N m/rad]")
     ax.set_ylabel("area of the stability region [rad]")
     ax.set_title(f"{grasp_type} plane, mu = {sw['mu']:g}, Ta = {sw['Ta']:g} N m, r_obj = {study['config']['r_obj']:g}"

@@ -24,7 +24,12 @@ it ends in a stable 3-point grasp, bit 1 if in a stable 4-point grasp.  For a
 simulation (:func:`sim_label`): the final contact set is that grasp type and
 the distal joint is off its stop (a finger resting on its stop is the
 ``limit`` category of :mod:`springgrasp.sim.campaign`, not the equilibrium of
-Eqs. 16-17).  A state that cannot be set up with the object free on the
+Eqs. 16-17), and the distal contact lies on the phalanx, ``p2 < 0.99 L2``.
+A closing that ends with the object held by the *fingertip* (the end of the
+distal phalanx, ``p2 >= 0.99 L2``: the contact has left the phalanx, which
+the paper calls an ejection) sets bit 2 (3-point) or bit 3 (4-point) instead
+(:data:`TIP_BIT`); the areas are reported both without these tip holds (the
+grasps of the paper's plane) and with them (``"3-point+tip"``).  A state that cannot be set up with the object free on the
 symmetry line (:func:`springgrasp.sim.run.initial_state`: the cylinder would
 overlap the proximal phalanx or the palm) is labelled 0 and not simulated:
 that contact state does not exist for this object.
@@ -72,14 +77,20 @@ from .model import SimParams, theta2_limits
 from .run import initial_state, simulate
 
 __all__ = [
-    "BIT", "VARIANTS", "STUDY_PARAMS", "PlaneGrid", "AreaResult", "Case", "plane_grid", "sim_label", "adaptive_area",
+    "BIT", "TIP_BIT", "AREA_MASKS", "TIP_FRACTION", "record_label", "VARIANTS", "STUDY_PARAMS", "PlaneGrid", "AreaResult", "Case", "plane_grid", "sim_label", "adaptive_area",
     "coulomb_outcomes", "coulomb_labeler", "WALK_OUTCOMES", "record_key", "run_area_campaign", "read_records", "campaign_areas",
     "default_records_path", "resimulate", "default_study_path", "load_study", "verdict",
-    "analytic_curves", "compare_curves", "METRICS",
+    "analytic_curves", "compare_curves", "METRICS", "coulomb_area",
 ]
 
 #: Label bit of each grasp type of the stability planes.
 BIT = {"3-point": 1, "4-point": 2}
+#: Label bit of a closing that ends held by the fingertip (``p2 >= TIP_FRACTION L2``).
+TIP_BIT = {"3-point": 4, "4-point": 8}
+#: Areas reported: label masks.
+AREA_MASKS = {"3-point": 1, "4-point": 2, "3-point+tip": 1 | 4, "4-point+tip": 2 | 8}
+#: Contacts beyond this fraction of L2 are at the fingertip.
+TIP_FRACTION = 0.99
 
 #: Changes of the settings: the halving checks (one at a time) and the object
 #: held fixed in space (one finger, no palm: the assumption of Eq. 18).
@@ -161,11 +172,11 @@ def verdict(compare: dict[str, Any], S_sim_se: Sequence[float], K_values: Sequen
     str
     """
     m = compare["metrics"][metric]
-    if not compare["S_sim_max"] > 0:
+    Ks = list(K_values)
+    if not compare["S_sim_max"] > 0 or compare["S_sim_max"] <= 2.0 * S_sim_se[Ks.index(compare["K_opt_sim"])]:
         return "untestable"
     if m["K_opt"] is None:
         return "no"
-    Ks = list(K_values)
     i_opt, i_max = Ks.index(m["K_opt"]), Ks.index(compare["K_opt_sim"])
     tol = 2.0 * math.hypot(S_sim_se[i_opt], S_sim_se[i_max])
     return "yes" if compare["S_sim_max"] - m["S_sim_at_K_opt"] <= tol else "no"
@@ -244,7 +255,8 @@ def plane_grid(geometry: FingerGeometry | None = None, mu: float = 0.5, r_obj: f
     return PlaneGrid(float(pl.theta_lo), float(pl.theta_top), g.L1, g.L2, n_theta, n_p)
 
 
-def sim_label(outcome: str, theta2: float, theta2_range: tuple[float, float], object_mode: str = "free") -> int:
+def sim_label(outcome: str, theta2: float, theta2_range: tuple[float, float], object_mode: str = "free",
+              p2_over_L2: float = 0.5) -> int:
     """Label bits of a simulated end state (module docstring).
 
     Parameters
@@ -260,18 +272,48 @@ def sim_label(outcome: str, theta2: float, theta2_range: tuple[float, float], ob
         alone in contact (outcome ``"2-point"``) is the equilibrium of the
         3-point plane (Eq. 17, ``F1 = 0``), both phalanges (``"4-point"``) that
         of the 4-point plane.
+    p2_over_L2 : float
+        Final distal contact ``p2 / L2``; from :data:`TIP_FRACTION` on the
+        object is held by the fingertip (:data:`TIP_BIT`).
 
     Returns
     -------
     int
-        ``BIT[grasp type]`` if the outcome is a grasp of that plane off the stop, else 0.
+        ``BIT[grasp type]`` (or ``TIP_BIT[grasp type]`` for a fingertip hold)
+        if the outcome is a grasp of that plane off the stop, else 0.
     """
     gt = {"2-point": "3-point"}.get(outcome, outcome) if object_mode == "fixed" else outcome
     if gt not in BIT or not math.isfinite(theta2):
         return 0
     if theta2 - theta2_range[0] < _LIMIT_TOL or theta2_range[1] - theta2 < _LIMIT_TOL:
         return 0
+    if math.isfinite(p2_over_L2) and p2_over_L2 >= TIP_FRACTION:
+        return TIP_BIT[gt]
     return BIT[gt]
+
+
+def record_label(record: dict[str, Any], theta2_range: tuple[float, float], L2: float, object_mode: str = "free") -> int:
+    """:func:`sim_label` of a stored record.
+
+    Parameters
+    ----------
+    record : dict
+        A record of :func:`read_records`.
+    theta2_range : (float, float)
+        Joint limits [rad].
+    L2 : float
+        Distal phalanx length [L].
+    object_mode : {"free", "fixed"}
+        See :func:`sim_label`.
+
+    Returns
+    -------
+    int
+    """
+    nan = math.nan
+    t2 = nan if record["t2"] is None else record["t2"]
+    q = nan if record["p2"] is None else record["p2"] / L2
+    return sim_label(record["o"], t2, theta2_range, object_mode, q)
 
 
 @dataclass
@@ -281,7 +323,8 @@ class AreaResult:
     Attributes
     ----------
     area : dict
-        Grasp type -> area of the region [rad].
+        Key of :data:`AREA_MASKS` (grasp type, or grasp type + ``"+tip"``
+        with the fingertip holds) -> area of the region [rad].
     error : dict
         Grasp type -> bound of the sampling error [rad]: half the area of the
         finest-level leaves with a neighbour of the other label (every one of
@@ -372,9 +415,9 @@ def _areas_from(plane, labels, refined, levels, n_eval, checker=False):
     w = 2.0 if checker else 1.0  # a checkerboard sample stands for twice its cells
     area, error, se = {}, {}, {}
     a = w * plane.cell_area(levels)
-    for gt, bit in BIT.items():
-        area[gt] = w * sum(plane.cell_area(k[0]) for k in leaves if labels[k] & bit)
-        n_b = sum(1 for k in leaves if k[0] == levels and _differs(labels, plane, *k, mask=bit))
+    for gt, mask in AREA_MASKS.items():
+        area[gt] = w * sum(plane.cell_area(k[0]) for k in leaves if labels[k] & mask)
+        n_b = sum(1 for k in leaves if k[0] == levels and _differs(labels, plane, *k, mask=mask))
         error[gt] = 0.5 * n_b * a
         se[gt] = a * math.sqrt(n_b / 12.0)
     return AreaResult(area, error, se, labels, leaves, n_eval)
@@ -813,8 +856,7 @@ def run_area_campaign(
         stats["level"] += 1
         if stop:
             return None
-        return [0 if rk is None else sim_label(done[rk]["o"], math.nan if done[rk]["t2"] is None else done[rk]["t2"], lim,
-                                               "fixed" if fixed[tag] else "free")
+        return [0 if rk is None else record_label(done[rk], lim, g.L2, "fixed" if fixed[tag] else "free")
                 for rk, (tag, *_rest) in zip(keys, batch)]
 
     try:
@@ -980,4 +1022,55 @@ def compare_curves(K_values: Sequence[float], S_sim: Sequence[float], curves: di
             rho = float(spearmanr(c, ss).statistic)
         out["metrics"][name] = {"K_opt": float(Ks[i]) if c.max() > 0 else None, "S_sim_at_K_opt": float(ss[i]),
                                 "regret": float(ss[i] / smax) if smax > 0 else None, "spearman": rho}
+    return out
+
+
+def coulomb_area(geometry: FingerGeometry | None, grasp_type: str, K: Any, Ta: float = 1.0, mu: float = 0.5,
+                 r_obj: float = 1.5, *, levels: int = 2, n_theta: int = 24, feasible_only: bool = False) -> np.ndarray:
+    """Area ``S(K)`` of the stability region by the Coulomb-aware rule [rad], vectorised over ``K``.
+
+    The states of the paper's plane (:class:`PlaneGrid`) from which
+    :func:`coulomb_outcomes` (cylinder trajectory, Coulomb friction, release
+    where ``F2 <= 0``) ends ``stable`` or ``stuck``, measured by
+    :func:`adaptive_area` (``n_theta x n_theta`` cells, ``levels`` refinements).
+
+    Parameters
+    ----------
+    geometry : FingerGeometry or None
+        Default Table 1.
+    grasp_type : {"3-point", "4-point"}
+        Plane.
+    K : array_like
+        Spring stiffness [N m/rad], >= 0.
+    Ta : float
+        Motor torque [N m], > 0.
+    mu : float
+        Friction coefficient, >= 0.
+    r_obj : float
+        Object radius [L], > 0.
+    levels : int
+        Refinements of the adaptive area.
+    n_theta : int
+        Cells of level 0 along each axis.
+    feasible_only : bool
+        Count only the states that can be set up with the object free on the symmetry line.
+
+    Returns
+    -------
+    ndarray
+        ``S`` [rad], the shape of ``K``.
+    """
+    from .._validation import real_array
+
+    g = load_geometry(geometry)
+    grasp_type = choice_arg("grasp_type", grasp_type, tuple(BIT))
+    Ks = real_array("K", K, nonnegative=True)
+    Ta = real_scalar("Ta", Ta, positive=True)
+    mu = real_scalar("mu", mu, nonnegative=True)
+    r_obj = real_scalar("r_obj", r_obj, positive=True)
+    plane = plane_grid(g, mu, r_obj, n_theta=n_theta, n_p=n_theta)
+    out = np.empty(Ks.shape)
+    for idx, k in np.ndenumerate(Ks):
+        lab = coulomb_labeler(grasp_type, float(k), Ta, mu, r_obj, g, feasible_only=feasible_only)
+        out[idx] = adaptive_area(plane, lab, levels).area[grasp_type]
     return out
