@@ -3,8 +3,10 @@
 
 Usage::
 
-    python scripts/sim_area_campaign.py [--workers 2] [--sweeps main mu ta halving]
-                                        [--records PATH] [--quick]
+    python scripts/sim_area_campaign.py [--workers 2] [--sweeps main mu ta fixed halving]
+                                        [--records PATH] [--quick] [--summary PATH]
+    python scripts/sim_area_campaign.py --analyse src/springgrasp/data/sim_area.json --runs SUMMARIES
+    python scripts/sim_area_campaign.py --throughput OUT [--workers N]
 
 Every simulation is appended to the records file (JSON lines, default the
 package's ``data/sim_area_records.jsonl``) as soon as it finishes; running
@@ -22,15 +24,15 @@ import sys
 import time
 
 #: The sweeps of the stored campaign: (mu, Ta, K values, refinement levels).
-K_MAIN = (0.25, 0.5, 0.75, 1.0, 1.5, 2.0, 2.5, 3.0, 3.5, 4.0, 4.5, 5.0, 6.0, 7.0, 8.0, 9.0, 10.0, 12.0, 15.0, 20.0)
+K_MAIN = (0.25, 0.5, 0.75, 1.0, 1.5, 2.0, 2.5, 3.0, 3.5, 4.0, 4.5, 5.0, 6.0, 6.5, 7.0, 7.5, 8.0, 8.5, 9.0, 10.0, 12.0, 15.0, 20.0)
 SWEEPS = {
     "main": (0.5, 1.0, K_MAIN, 2, "base"),
-    "mu": (0.2, 1.0, (0.5, 1.0, 2.0, 3.0, 4.0, 5.0, 6.0, 7.0, 8.0, 10.0), 1, "base"),
+    "mu": (0.2, 1.0, (0.5, 1.0, 2.0, 3.0, 4.0, 4.5, 5.0, 5.5, 6.0, 7.0, 8.0, 10.0), 1, "base"),
     "ta": (0.5, 1.5, tuple(1.5 * k for k in (1.0, 2.0, 3.0, 4.0, 6.0, 8.0, 10.0)), 1, "base"),
     "fixed": (0.5, 1.0, (1.0, 2.0, 2.5, 3.0, 4.0, 5.0, 6.0, 7.0, 8.0, 10.0, 12.0, 15.0), 1, "fixed_object"),
 }
 #: Halving checks: K values (mu 0.5, Ta 1) and the level-0 checkerboard.
-HALVING_K = (2.5, 6.0, 10.0)
+HALVING_K = (2.5, 6.0, 8.0, 10.0)
 #: Recorded closings for the animations: (category, K, theta2 [deg], p2/L2, variant).
 #: No state of the plane ejects with the baseline settings; the ejection is a run
 #: of the halving check (damping halved) from the old 8 x 8 campaign.
@@ -54,7 +56,7 @@ def cases_for(names):
     return out
 
 
-def analyse(records, runs, out_path):
+def analyse(records, runs, out_path, bench=()):
     """Areas, analytic curves, comparison, K/Ta test and halving checks -> one JSON document."""
     import math
 
@@ -71,7 +73,7 @@ def analyse(records, runs, out_path):
                                  for k, v in SWEEPS.items()},
                       "halving_K": list(HALVING_K), "variants": {k: v for k, v in VARIANTS.items() if k not in ("base", "fixed_object")},
                       "metrics": list(METRICS)},
-           "sweeps": {}, "runs": runs}
+           "sweeps": {}, "runs": runs, "throughput": list(bench)}
     tot = {"n_records": len(recs), "sim_cpu_s": float(sum(r["w"] for r in recs.values()))}
     doc["records"] = tot
     for name, (mu, Ta, Ks, lev, var) in SWEEPS.items():
@@ -113,7 +115,7 @@ def analyse(records, runs, out_path):
             if abs(m["K_over_Ta"][j] - k) > 1e-9:
                 continue
             row = {"K_over_Ta": k}
-            for gt in ("3-point", "4-point"):
+            for gt in ("3-point", "4-point", "3-point+tip"):
                 a, b = m["sim"][gt][j], t["sim"][gt][i]
                 se = math.hypot(m["sim"][gt + "_se"][j], t["sim"][gt + "_se"][i])
                 row[gt] = {"S_main": a, "S_ta": b, "diff": b - a, "se": se}
@@ -198,7 +200,7 @@ def _bar():
 def main(argv=None) -> int:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--workers", type=int, default=2)
-    ap.add_argument("--sweeps", nargs="+", default=["main", "mu", "ta", "halving"],
+    ap.add_argument("--sweeps", nargs="+", default=["main", "mu", "ta", "fixed", "halving"],
                     choices=["main", "mu", "ta", "halving", "fixed"])
     ap.add_argument("--records", default=None, help="records file (default: the package data file)")
     ap.add_argument("--summary", default=None, help="also write the run's figures to this JSON file")
@@ -206,7 +208,27 @@ def main(argv=None) -> int:
     ap.add_argument("--analyse", metavar="OUT", default=None,
                     help="do not simulate: write the areas, analytic curves and comparison of the records to OUT")
     ap.add_argument("--runs", nargs="*", default=[], help="with --analyse: run summaries (--summary files) to store")
+    ap.add_argument("--bench", nargs="*", default=[], help="with --analyse: throughput measurements (JSON) to store")
+    ap.add_argument("--throughput", metavar="OUT", default=None,
+                    help="measure simulations per second: the level-0 cells at K = 3 and 6 (mu 0.5, Ta 1) "
+                         "with --workers workers into a scratch records file; write the result to OUT")
     a = ap.parse_args(argv)
+    if a.throughput:
+        import tempfile
+
+        from springgrasp.sim.study import Case, run_area_campaign
+
+        with tempfile.TemporaryDirectory() as tmp:
+            l0 = os.getloadavg()
+            out = run_area_campaign([Case(0.5, 1.0, 6.0, "base", 0), Case(0.5, 1.0, 3.0, "base", 0)],
+                                    os.path.join(tmp, "r.jsonl"), workers=a.workers)
+        res = {"workers": a.workers, "n": out["n_new"], "wall_s": out["wall_time_s"],
+               "sims_per_s_per_core": out["n_new"] / out["wall_time_s"] / a.workers,
+               "loadavg_start": l0, "loadavg_end": os.getloadavg()}
+        print(json.dumps(res))
+        with open(a.throughput, "w", encoding="utf-8") as fh:
+            json.dump(res, fh)
+        return 0
     if a.analyse:
         from springgrasp.sim.study import default_records_path as _drp
 
@@ -216,7 +238,11 @@ def main(argv=None) -> int:
                 r = json.load(fh)
             r.pop("areas", None)
             runs[os.path.basename(f)] = r
-        analyse(a.records or _drp(), runs, a.analyse)
+        bench = []
+        for f in a.bench:
+            with open(f, encoding="utf-8") as fh:
+                bench.append(json.load(fh))
+        analyse(a.records or _drp(), runs, a.analyse, bench)
         return 0
     try:
         from springgrasp.errors import InvalidParameterError
