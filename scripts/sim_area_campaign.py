@@ -33,12 +33,12 @@ SWEEPS = {
 }
 #: Halving checks: K values (mu 0.5, Ta 1) and the level-0 checkerboard.
 HALVING_K = (2.5, 6.0, 8.0, 10.0)
-#: Recorded closings for the animations: (category, K, theta2 [deg], p2/L2, variant).
-#: No state of the plane ejects with the baseline settings; the ejection is a run
-#: of the halving check (damping halved) from the old 8 x 8 campaign.
-EXAMPLES = (("stable 3-point grasp", 6.0, 85.0, 0.85, "base"),
-            ("release: the spring opens the distal phalanx onto its stop", 1.0, 60.0, 0.85, "base"),
-            ("ejection (damping halved)", 2.5, 100.0, 0.955463181538193, "damping/2"))
+#: Recorded closings for the animations: (category, mu, K, variant, level-0 cell i, j) of the campaign.
+#: With mu = 0.5 no state of the plane ejects; at mu = 0.2 the straight finger squeezes the object out.
+EXAMPLES = (("stable 3-point grasp", 0.5, 6.0, "base", 15, 20),
+            ("held by the fingertip (p2 = L2)", 0.5, 10.0, "base", 15, 20),
+            ("release: the spring opens the distal phalanx onto its stop", 0.5, 1.0, "base", 10, 20),
+            ("ejection", 0.2, 3.0, "base", 1, 14))
 
 
 def cases_for(names):
@@ -165,14 +165,21 @@ def analyse(records, runs, out_path, bench=()):
     doc["examples"] = []
     base_p = SimParams(**header["params"])
     L2 = header["plane"]["L2"]
-    for cat, K, th, q, v in EXAMPLES:
-        r = simulate(math.radians(th), q * L2, K=K, Ta=1.0, mu=0.5, r_obj=header["r_obj"],
-                     params=base_p.replace(**VARIANTS[v]), record_every=5)
+    from springgrasp.sim.study import PlaneGrid
+
+    plane = PlaneGrid(**header["plane"])
+    for cat, mu_e, K, v, i, j in EXAMPLES:
+        th, p2 = plane.centre(0, i, j)
+        r = simulate(th, p2, K=K, Ta=1.0, mu=mu_e, r_obj=header["r_obj"],
+                     params=base_p.replace(**VARIANTS[v]), record_every=10)  # as the campaign: the same run
+        stored = recs.get(Case(mu_e, 1.0, K, v).tag() + f"|0|{i}|{j}")
         hist = {k: [None if not math.isfinite(x) else float(f"{x:.5g}") for x in vals] for k, vals in r.history.items()}
-        doc["examples"].append({"category": cat, "K": K, "theta2_deg": th, "p2_frac": q, "variant": v,
-                                "outcome": r.outcome, "L2": L2, "history": hist,
-                                "title": (f"{cat}: K = {K:g} N m/rad, start theta2 = {th:.1f} deg, p2/L2 = {q:.3f}, "
-                                          f"ends {r.outcome}, theta2 = {math.degrees(r.theta2):.1f} deg")})
+        doc["examples"].append({"category": cat, "mu": mu_e, "K": K, "theta2_deg": math.degrees(th), "p2_frac": p2 / L2,
+                                "variant": v, "outcome": r.outcome, "stored_outcome": None if stored is None else stored["o"],
+                                "L2": L2, "history": hist,
+                                "title": (f"{cat}: mu = {mu_e:g}, K = {K:g} N m/rad, start theta2 = {math.degrees(th):.1f} deg, "
+                                          f"p2/L2 = {p2 / L2:.3f}; ends {r.outcome}, theta2 = {math.degrees(r.theta2):.1f} deg"
+                                          + ("" if not math.isfinite(r.p2) else f", p2/L2 = {r.p2 / L2:.2f}"))})
     with open(out_path, "w", encoding="utf-8") as fh:
         json.dump(doc, fh, indent=None, separators=(",", ":"))
     print(f"wrote {out_path}", file=sys.stderr)

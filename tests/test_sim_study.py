@@ -15,7 +15,7 @@ from springgrasp.sim import SimParams, simulate, theta2_limits  # noqa: E402
 from springgrasp.sim.analytic import follow  # noqa: E402
 from springgrasp.sim.study import (  # noqa: E402
     BIT, STUDY_PARAMS, Case, adaptive_area, coulomb_labeler, coulomb_outcomes, default_records_path, plane_grid,
-    read_records, record_key, resimulate, run_area_campaign, sim_label,
+    read_records, record_key, record_label, resimulate, run_area_campaign, sim_label,
 )
 
 
@@ -130,18 +130,18 @@ def _stored_sample():
     if not path.exists():
         return None, []
     header, recs = read_records(path)
-    # the first stored record of every (outcome, label) pair of the base settings, at most six
+    # the first stored record (in key order) of every (settings variant, outcome, label, level) found, at most twelve
     lim = theta2_limits()
     seen, pick = set(), []
     for key in sorted(recs):
         r = recs[key]
-        if "|base|" not in key:
-            continue
-        kind = (r["o"], sim_label(r["o"], math.nan if r["t2"] is None else r["t2"], lim))
+        variant, level = key.split("|")[3], key.split("|")[4]
+        mode = "fixed" if variant == "fixed_object" else "free"
+        kind = (variant, r["o"], record_label(r, lim, header["plane"]["L2"], mode), level)
         if kind not in seen:
             seen.add(kind)
             pick.append(r)
-    return header, pick[:6]
+    return header, pick[:12]
 
 
 def test_stored_records_are_regenerated_by_the_code():
@@ -149,7 +149,8 @@ def test_stored_records_are_regenerated_by_the_code():
     header, sample = _stored_sample()
     if not sample:
         pytest.skip("no stored area campaign (scripts/sim_area_campaign.py)")
-    assert len(sample) >= 2
+    assert len(sample) >= 8
+    assert {"3-point", "2-point"} <= {r["o"] for r in sample}
     for rec in sample:
         new = resimulate(rec, header)
         assert new["o"] == rec["o"], rec["key"]
