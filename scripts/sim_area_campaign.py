@@ -21,7 +21,6 @@ import argparse
 import json
 import os
 import sys
-import time
 
 #: The sweeps of the stored campaign: (mu, Ta, K values, refinement levels).
 K_MAIN = (0.25, 0.5, 0.75, 1.0, 1.5, 2.0, 2.5, 3.0, 3.5, 4.0, 4.5, 5.0, 6.0, 6.5, 7.0, 7.5, 8.0, 8.5, 9.0, 10.0, 12.0, 15.0, 20.0)
@@ -187,21 +186,9 @@ def analyse(records, runs, out_path, bench=()):
 
 
 def _bar():
-    tty = sys.stderr.isatty()
-    t0 = time.perf_counter()
+    from springgrasp.sim.campaign import terminal_progress
 
-    def progress(done: int, total: int, label: str) -> None:
-        if not tty:
-            return
-        frac = done / total if total else 1.0
-        n = int(30 * frac)
-        el = time.perf_counter() - t0
-        sys.stderr.write(f"\r[{'#' * n}{'.' * (30 - n)}] {done}/{total} {label:<10s} {el:6.0f} s")
-        sys.stderr.flush()
-        if done >= total:
-            sys.stderr.write("\n")
-
-    return progress
+    return terminal_progress()
 
 
 def main(argv=None) -> int:

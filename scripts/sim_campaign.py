@@ -16,28 +16,14 @@ from __future__ import annotations
 import argparse
 import json
 import sys
-import time
 
 import numpy as np
 
 
 def _bar():
-    tty = sys.stderr.isatty()
-    t0 = time.perf_counter()
+    from springgrasp.sim.campaign import terminal_progress
 
-    def progress(done: int, total: int, label: str) -> None:
-        if not tty:
-            return
-        frac = done / total if total else 1.0
-        n = int(30 * frac)
-        el = time.perf_counter() - t0
-        eta = el / frac - el if frac > 0 else 0.0
-        sys.stderr.write(f"\r[{'#' * n}{'.' * (30 - n)}] {done}/{total} {label:<28s} {el:6.0f} s, ETA {eta:5.0f} s")
-        sys.stderr.flush()
-        if done >= total:
-            sys.stderr.write("\n")
-
-    return progress
+    return terminal_progress()
 
 
 def main(argv: list[str] | None = None) -> int:

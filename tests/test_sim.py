@@ -211,7 +211,7 @@ def test_public_functions_document_every_parameter():
         return names
 
     missing = []
-    for modname in ("model", "run", "analytic", "campaign", "plotting"):
+    for modname in ("model", "run", "analytic", "campaign", "plotting", "study"):
         mod = importlib.import_module(f"springgrasp.sim.{modname}")
         for name in mod.__all__:
             obj = getattr(mod, name)

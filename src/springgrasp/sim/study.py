@@ -61,7 +61,6 @@ from __future__ import annotations
 import functools
 import json
 import math
-import os
 import time
 from dataclasses import dataclass, field
 from os import PathLike
@@ -137,17 +136,9 @@ def load_study(path: str | PathLike[str] | None = None) -> dict[str, Any]:
     InvalidParameterError
         If the file cannot be read or is not a study document.
     """
-    path = default_study_path() if path is None else Path(path)
-    try:
-        with open(path, encoding="utf-8") as fh:
-            doc = json.load(fh)
-    except OSError as exc:
-        raise InvalidParameterError("path", f"cannot read {str(path)!r}: {exc.strerror}") from None
-    except json.JSONDecodeError as exc:
-        raise InvalidParameterError("path", f"{str(path)!r} is not valid JSON: {exc.msg}") from None
-    if not isinstance(doc, dict) or "sweeps" not in doc:
-        raise InvalidParameterError("path", f"{str(path)!r} is not a study document")
-    return doc
+    from .campaign import read_document
+
+    return read_document(default_study_path() if path is None else path, ("sweeps", "config"), "a study document")
 
 
 def verdict(compare: dict[str, Any], S_sim_se: Sequence[float], K_values: Sequence[float], metric: str) -> str:
