@@ -21,16 +21,16 @@ def _nan(x):
     return np.array([[np.nan if v is None else v for v in row] for row in x], dtype=float)
 
 
-def _check(doc: dict[str, Any], mode: str, variant: str) -> None:
+def _check(doc: dict[str, Any], object_mode: str, variant: str) -> None:
     if not isinstance(doc, dict) or "sim" not in doc:
         raise InvalidParameterError("doc", "must be a campaign document (load_campaign)")
-    if mode not in doc["sim"]:
-        raise InvalidParameterError("mode", f"must be one of {sorted(doc['sim'])}, got {mode!r}")
+    if object_mode not in doc["sim"]:
+        raise InvalidParameterError("object_mode", f"must be one of {sorted(doc['sim'])}, got {object_mode!r}")
     if variant not in doc["analytic"]:
         raise InvalidParameterError("variant", f"must be one of {sorted(doc['analytic'])}, got {variant!r}")
 
 
-def plot_outcome_maps(doc: dict[str, Any], mode: str = "free", variant: str = "paper", *, axes=None):
+def plot_outcome_maps(doc: dict[str, Any], object_mode: str = "free", variant: str = "paper", *, axes=None):
     """Outcome maps of the grasp-state plane, one panel per K.
 
     Background: the analytic category of every state of a fine grid
@@ -47,7 +47,7 @@ def plot_outcome_maps(doc: dict[str, Any], mode: str = "free", variant: str = "p
     ----------
     doc : dict
         Campaign document (:func:`springgrasp.sim.campaign.load_campaign`).
-    mode : {"free", "fixed"}
+    object_mode : {"free", "fixed"}
         Which simulations to draw.
     variant : str
         Analytic variant for the background.
@@ -62,9 +62,9 @@ def plot_outcome_maps(doc: dict[str, Any], mode: str = "free", variant: str = "p
     from matplotlib.colors import ListedColormap
     from matplotlib.lines import Line2D
 
-    _check(doc, mode, variant)
+    _check(doc, object_mode, variant)
     cfg = doc["config"]
-    Ks = list(doc["sim"][mode])
+    Ks = list(doc["sim"][object_mode])
     if axes is None:
         fig, axes = plt.subplots(1, len(Ks), figsize=(4.2 * len(Ks), 3.9), sharey=True, squeeze=False)
         axes = axes[0]
@@ -95,7 +95,7 @@ def plot_outcome_maps(doc: dict[str, Any], mode: str = "free", variant: str = "p
             e = np.asarray([np.nan if v is None else v for v in cv[Kk][key]]) / L2
             e[(e < 0) | (e > 1)] = np.nan
             ax.plot(ct, e, "k", ls=ls, lw=1.2)
-        s = doc["sim"][mode][Kk]
+        s = doc["sim"][object_mode][Kk]
         a = doc["analytic"][variant][Kk]["outcome"]
         th_fin = _nan(s["theta2"])
         for i, t in enumerate(th_grid):
@@ -108,7 +108,7 @@ def plot_outcome_maps(doc: dict[str, Any], mode: str = "free", variant: str = "p
                 ca = analytic_category(a[i][j])
                 ax.plot(t, qq, _MARK.get(o, "o"), color=CATEGORY_COLORS[cs], ms=7,
                         mec="k" if cs != ca else CATEGORY_COLORS[cs], mew=1.3 if cs != ca else 0.5)
-        ax.set_title(f"K = {Kk} N m/rad ({mode} object)")
+        ax.set_title(f"K = {Kk} N m/rad ({object_mode} object)")
         ax.set_xlabel(r"$\theta_2$ [deg]")
         ax.set_xlim(ft[0], ft[-1])
         ax.set_ylim(0, 1)
@@ -124,7 +124,7 @@ def plot_outcome_maps(doc: dict[str, Any], mode: str = "free", variant: str = "p
 
 
 def plot_agreement(doc: dict[str, Any], *, axes=None):
-    """Agreement per object mode (one panel each) and K: bars = category
+    """Agreement per object mode (free or fixed; one panel each) and K: bars = category
     agreement of each analytic variant, black dots = stability agreement
     (distal equilibrium or not), magenta diamonds = stability agreement with
     the region of :mod:`springgrasp.stability` (when recorded).
@@ -145,30 +145,30 @@ def plot_agreement(doc: dict[str, Any], *, axes=None):
     if not isinstance(doc, dict) or "summary" not in doc:
         raise InvalidParameterError("doc", "must be a campaign document (load_campaign)")
     ag = doc["summary"]["agreement"]
-    modes = list(ag)
+    object_modes = list(ag)
     if axes is None:
-        fig, axes = plt.subplots(1, len(modes), figsize=(5.2 * len(modes), 3.4), sharey=True, squeeze=False)
+        fig, axes = plt.subplots(1, len(object_modes), figsize=(5.2 * len(object_modes), 3.4), sharey=True, squeeze=False)
         axes = axes[0]
     else:
         fig = axes[0].figure
     variants = [v for v in doc["analytic"]]
     colors = ["#4c72b0", "#55a868", "#dd8452", "#8172b2"]
     w = 0.8 / len(variants)
-    for ax, mode in zip(axes, modes):
-        Ks = list(ag[mode])
+    for ax, object_mode in zip(axes, object_modes):
+        Ks = list(ag[object_mode])
         xs = np.arange(len(Ks))
         for k, v in enumerate(variants):
-            cat = [ag[mode][K][v]["category_agreement"] or 0.0 for K in Ks]
-            stab = [ag[mode][K][v]["stability_agreement"] or 0.0 for K in Ks]
+            cat = [ag[object_mode][K][v]["category_agreement"] or 0.0 for K in Ks]
+            stab = [ag[object_mode][K][v]["stability_agreement"] or 0.0 for K in Ks]
             x = xs - 0.4 + w * (k + 0.5)
             ax.bar(x, cat, w, color=colors[k % len(colors)], label=v)
             ax.plot(x, stab, "k.", ms=8, label="stability agreement" if k == 0 else None)
-        lib = [ag[mode][K].get("library_3point_region", {}).get("stability_agreement") for K in Ks]
+        lib = [ag[object_mode][K].get("library_3point_region", {}).get("stability_agreement") for K in Ks]
         if any(v is not None for v in lib):
             ax.plot(xs, [np.nan if v is None else v for v in lib], "mD", ms=6, label="vs springgrasp.stability")
         ax.set_xticks(xs)
         ax.set_xticklabels([f"K = {K}" for K in Ks])
-        ax.set_title(f"{mode} object")
+        ax.set_title(f"{object_mode} object")
         ax.set_ylim(0, 1.05)
     axes[0].set_ylabel("fraction of grid states")
     axes[-1].legend(fontsize=7, loc="lower left")
