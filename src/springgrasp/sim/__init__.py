@@ -10,7 +10,7 @@ Importing this package does not import :mod:`mujoco`; building or running a
 model does (and raises :class:`ImportError` with a hint if it is missing).
 """
 from .model import SimParams, build_mjcf, spring_reference, theta2_limits
-from .run import GRASP_TYPES, InitialState, SimResult, initial_state, simulate
+from .run import OUTCOMES, InitialState, SimResult, initial_state, simulate
 
-__all__ = ["SimParams", "build_mjcf", "spring_reference", "theta2_limits", "GRASP_TYPES", "InitialState", "SimResult",
+__all__ = ["SimParams", "build_mjcf", "spring_reference", "theta2_limits", "OUTCOMES", "InitialState", "SimResult",
            "initial_state", "simulate"]

@@ -28,11 +28,11 @@ from ..geometry import FingerGeometry, load_geometry
 from ..kinematics import solve_linkage
 from .model import SimParams, build_mjcf, spring_reference, theta2_limits
 
-__all__ = ["InitialState", "SimResult", "initial_state", "simulate", "GRASP_TYPES"]
+__all__ = ["InitialState", "SimResult", "initial_state", "simulate", "OUTCOMES"]
 
 #: Outcome labels.  Free object: which contacts of a finger (and the palm)
 #: carry force at the end.  Fixed object: only the finger's contacts count.
-GRASP_TYPES = ("5-point", "4-point", "3-point", "2-point", "proximal-only", "ejection", "infeasible")
+OUTCOMES = ("5-point", "4-point", "3-point", "2-point", "proximal-only", "ejection", "infeasible")
 
 _FORCE_TOL = 1e-4
 _STOP_TOL = math.radians(1.0)  # within this of a joint limit counts as on the stop (as in the campaign)
@@ -179,7 +179,7 @@ class SimResult:
     Attributes
     ----------
     outcome : str
-        One of :data:`GRASP_TYPES`.
+        One of :data:`OUTCOMES`.
     contacts : dict
         Normal force [N] carried at the end by ``palm``, ``proximal`` and
         ``distal`` (right finger).
