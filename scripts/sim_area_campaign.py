@@ -100,7 +100,7 @@ def analyse(records, runs, out_path, bench=()):
             sw["sim"][gt] = [areas[c.tag()].area[gt] for c in cases]
             sw["sim"][gt + "_se"] = [areas[c.tag()].std_error[gt] for c in cases]
             sw["sim"][gt + "_bound"] = [areas[c.tag()].error[gt] for c in cases]
-        sw["analytic"] = analytic_curves(Ks, Ta, mu, object_mode=omode)
+        sw["analytic"] = analytic_curves(None, Ks, Ta, mu, object_mode=omode)
         sw["compare"] = {gt: compare_curves(Ks, sw["sim"][gt], {m: sw["analytic"][gt.split("+")[0]][m] for m in METRICS})
                          for gt in ("3-point", "4-point", "3-point+tip", "4-point+tip")}
         doc["sweeps"][name] = sw

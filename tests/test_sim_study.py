@@ -23,7 +23,7 @@ from springgrasp.sim.study import (  # noqa: E402
 def test_adaptive_area_against_a_fine_uniform_grid(K, feasible_only):
     """Two refinements of a 24 x 24 grid give the area of a 384 x 384 grid
     within three standard errors, and within the bound."""
-    lab = coulomb_labeler("3-point", K, feasible_only=feasible_only)
+    lab = coulomb_labeler(None, "3-point", K, feasible_only=feasible_only)
     ref = adaptive_area(plane_grid(n_theta=384, n_p=384), lab, levels=0).area["3-point"]
     coarse = adaptive_area(plane_grid(), lab, levels=0)
     fine = adaptive_area(plane_grid(), lab, levels=2)
@@ -50,7 +50,7 @@ def test_coulomb_walker_agrees_with_follow_on_the_3point_plane():
     inD = P**2 + 2 * 1.5 * P * np.cos(T) >= 0
     for K in (2.0, 6.0):
         for friction, rc in (("coulomb", 1.5), ("paper", 0.0)):
-            a = coulomb_outcomes("3-point", T, P, K, r_contact=rc, friction=friction)
+            a = coulomb_outcomes(None, "3-point", T, P, K, r_contact=rc, friction=friction)
             b = follow(T, P, K=K, r_contact=rc, friction=friction, theta2_range=theta2_limits())["outcome"]
             assert np.mean((a == b)[inD]) > 0.995, (K, friction)
 
@@ -62,14 +62,14 @@ def test_coulomb_walker_stuck_band():
     th, K = math.radians(85.0), 6.0
     ep, em = float(equilibrium_3pt(th, K, 1.0, 0.5)), float(equilibrium_3pt(th, K, 1.0, -0.5))
     p = 0.5 * (ep + em)
-    assert str(coulomb_outcomes("3-point", th, p, K)) == "stuck"
-    assert str(coulomb_outcomes("3-point", th, p, K, mu=0.0)) != "stuck"
+    assert str(coulomb_outcomes(None, "3-point", th, p, K)) == "stuck"
+    assert str(coulomb_outcomes(None, "3-point", th, p, K, mu=0.0)) != "stuck"
 
 
 @pytest.mark.parametrize("call, name", [
-    (lambda: coulomb_outcomes("5-point", 1.0, 1.0, 2.0), "grasp_type"),
-    (lambda: coulomb_outcomes("3-point", 1.0, 1.0, -2.0), "K"),
-    (lambda: coulomb_outcomes("3-point", 1.0, 1.0, 2.0, friction="viscous"), "friction"),
+    (lambda: coulomb_outcomes(None, "5-point", 1.0, 1.0, 2.0), "grasp_type"),
+    (lambda: coulomb_outcomes(None, "3-point", 1.0, 1.0, -2.0), "K"),
+    (lambda: coulomb_outcomes(None, "3-point", 1.0, 1.0, 2.0, friction="viscous"), "friction"),
     (lambda: plane_grid(n_theta=1), "n_theta"),
     (lambda: SimParams(decide=-1.0), "decide"),
 ])

@@ -442,8 +442,8 @@ def adaptive_area(plane: PlaneGrid, label_fn: Callable[[list[tuple[int, int, int
 WALK_OUTCOMES = ("stable", "stuck", "joint", "tip", "limit", "release", "singular")
 
 
-def coulomb_outcomes(grasp_type: str, theta2: Any, p2: Any, K: float, Ta: float = 1.0, mu: float = 0.5,
-                     r_obj: float = 1.5, geometry: FingerGeometry | None = None, *, r_contact: float | None = None,
+def coulomb_outcomes(geometry: FingerGeometry | None, grasp_type: str, theta2: Any, p2: Any, K: float, Ta: float = 1.0,
+                     mu: float = 0.5, r_obj: float = 1.5, *, r_contact: float | None = None,
                      friction: str = "coulomb", n_steps: int = 2000) -> np.ndarray:
     """End of the self-adaptive motion with Coulomb friction, for the 3- or
     4-point plane (vectorised over the states).
@@ -467,6 +467,8 @@ def coulomb_outcomes(grasp_type: str, theta2: Any, p2: Any, K: float, Ta: float 
 
     Parameters
     ----------
+    geometry : FingerGeometry or None
+        ``None`` takes Table 1.
     grasp_type : {"3-point", "4-point"}
         Plane.
     theta2, p2 : array_like
@@ -479,8 +481,6 @@ def coulomb_outcomes(grasp_type: str, theta2: Any, p2: Any, K: float, Ta: float 
         Friction coefficient (>= 0).
     r_obj : float
         Object radius [L].
-    geometry : FingerGeometry, optional
-        Default Table 1.
     r_contact : float, optional
         Radius of the contact trajectory [L]; default ``r_obj``.
     friction : {"coulomb", "paper"}
@@ -572,14 +572,16 @@ def _feasible(theta2: float, p2: float, r_obj: float, gkey: tuple, fixed: bool =
     return initial_state(theta2, p2, r_obj, FingerGeometry.from_dict(dict(gkey)), fixed_object=fixed).feasible
 
 
-def coulomb_labeler(grasp_type: str, K: float, Ta: float = 1.0, mu: float = 0.5, r_obj: float = 1.5,
-                    geometry: FingerGeometry | None = None, *, friction: str = "coulomb",
+def coulomb_labeler(geometry: FingerGeometry | None, grasp_type: str, K: float, Ta: float = 1.0, mu: float = 0.5,
+                    r_obj: float = 1.5, *, friction: str = "coulomb",
                     r_contact: float | None = None, feasible_only: bool = False, object_mode: str = "free") -> Callable:
     """A ``label_fn`` for :func:`adaptive_area` from :func:`coulomb_outcomes`:
     the grasp type's bit where the motion ends ``stable`` or ``stuck``.
 
     Parameters
     ----------
+    geometry : FingerGeometry or None
+        ``None`` takes Table 1.
     grasp_type : {"3-point", "4-point"}
         Plane.
     K : float
@@ -590,8 +592,6 @@ def coulomb_labeler(grasp_type: str, K: float, Ta: float = 1.0, mu: float = 0.5,
         Friction coefficient.
     r_obj : float
         Object radius [L].
-    geometry : FingerGeometry, optional
-        Default Table 1.
     friction : {"coulomb", "paper"}
         Friction rule.
     r_contact : float, optional
@@ -613,7 +613,7 @@ def coulomb_labeler(grasp_type: str, K: float, Ta: float = 1.0, mu: float = 0.5,
     def fn(cells):
         t = np.array([c[3] for c in cells])
         p = np.array([c[4] for c in cells])
-        o = coulomb_outcomes(grasp_type, t, p, K, Ta, mu, r_obj, g, r_contact=r_contact, friction=friction)
+        o = coulomb_outcomes(g, grasp_type, t, p, K, Ta, mu, r_obj, r_contact=r_contact, friction=friction)
         lab = np.isin(o, ["stable", "stuck"]).astype(int) * bit
         if feasible_only:
             gkey = tuple(sorted(g.to_dict().items()))
@@ -921,8 +921,8 @@ def resimulate(record: dict[str, Any], header: dict[str, Any]) -> dict[str, Any]
 METRICS = ("paper", "coulomb", "coulomb_feasible", "paper_feasible")
 
 
-def analytic_curves(K_values: Sequence[float], Ta: float = 1.0, mu: float = 0.5, r_obj: float = 1.5,
-                    geometry: FingerGeometry | None = None, *, levels: int = 3,
+def analytic_curves(geometry: FingerGeometry | None, K_values: Sequence[float], Ta: float = 1.0, mu: float = 0.5,
+                    r_obj: float = 1.5, *, levels: int = 3,
                     object_mode: str = "free") -> dict[str, dict[str, list[float]]]:
     """The analytic areas ``S(K)`` of the 3- and 4-point planes [rad].
 
@@ -941,6 +941,8 @@ def analytic_curves(K_values: Sequence[float], Ta: float = 1.0, mu: float = 0.5,
 
     Parameters
     ----------
+    geometry : FingerGeometry or None
+        ``None`` takes Table 1.
     K_values : sequence of float
         Stiffnesses [N m/rad].
     Ta : float
@@ -949,8 +951,6 @@ def analytic_curves(K_values: Sequence[float], Ta: float = 1.0, mu: float = 0.5,
         Friction coefficient.
     r_obj : float
         Object radius [L].
-    geometry : FingerGeometry, optional
-        Default Table 1.
     levels : int
         Refinements of the adaptive areas.
     object_mode : {"free", "fixed"}
@@ -972,7 +972,7 @@ def analytic_curves(K_values: Sequence[float], Ta: float = 1.0, mu: float = 0.5,
         for name, kw in (("coulomb", {}), ("coulomb_feasible", {"feasible_only": True, "object_mode": object_mode}),
                          ("paper_feasible", {"feasible_only": True, "friction": "paper", "r_contact": 0.0,
                                              "object_mode": object_mode})):
-            res = [adaptive_area(plane, coulomb_labeler(gt, K, Ta, mu, r_obj, g, **kw), levels) for K in Ks]
+            res = [adaptive_area(plane, coulomb_labeler(g, gt, K, Ta, mu, r_obj, **kw), levels) for K in Ks]
             cur[name] = [r.area[gt] for r in res]
             cur[name + "_se"] = [r.std_error[gt] for r in res]
         out[gt] = cur
@@ -1062,6 +1062,6 @@ def coulomb_area(geometry: FingerGeometry | None, grasp_type: str, K: Any, Ta: f
     plane = plane_grid(g, mu, r_obj, n_theta=n_theta, n_p=n_theta)
     out = np.empty(Ks.shape)
     for idx, k in np.ndenumerate(Ks):
-        lab = coulomb_labeler(grasp_type, float(k), Ta, mu, r_obj, g, feasible_only=feasible_only)
+        lab = coulomb_labeler(g, grasp_type, float(k), Ta, mu, r_obj, feasible_only=feasible_only)
         out[idx] = adaptive_area(plane, lab, levels).area[grasp_type]
     return out
