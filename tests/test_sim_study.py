@@ -95,8 +95,8 @@ def test_decided_run_keeps_the_outcome():
     """Ending once the outcome is decided changes neither outcome nor label (two states)."""
     lim = theta2_limits()
     for t, p, K in ((math.radians(79.29), 1.375, 4.5), (math.radians(40.7), 1.6, 1.0)):
-        full = simulate(t, p, K=K)
-        short = simulate(t, p, K=K, params=STUDY_PARAMS)
+        full = simulate(None, t, p, K=K)
+        short = simulate(None, t, p, K=K, params=STUDY_PARAMS)
         assert short.outcome == full.outcome
         assert sim_label(short.outcome, short.theta2, lim) == sim_label(full.outcome, full.theta2, lim)
         assert short.sim_time <= full.sim_time
@@ -208,7 +208,7 @@ def test_area_figure_and_offline_animation():
     assert len(fig.axes) == 1
     with pytest.raises(InvalidParameterError):
         plot_area_curves(_tiny_study(), "3-point", "nope")
-    r = simulate(math.radians(85.0), 1.7, K=6.0, params=STUDY_PARAMS, record_every=25)
+    r = simulate(None, math.radians(85.0), 1.7, K=6.0, params=STUDY_PARAMS, record_every=25)
     html = animate_closing({"history": {k: v.tolist() for k, v in r.history.items()}, "title": "t"}, frames=4)
     assert "<img" in html and "http" not in html.replace("http://www.w3.org", "")
     with pytest.raises(InvalidParameterError):

@@ -169,14 +169,14 @@ def setup_bound(theta2: float, r_obj: float, geometry: FingerGeometry | None = N
     float
     """
     g = load_geometry(geometry)
-    if not initial_state(theta2, g.L2 * (1 - tol), r_obj, g).feasible:
+    if not initial_state(g, theta2, g.L2 * (1 - tol), r_obj).feasible:
         return 1.0
     lo, hi = tol, 1 - tol
-    if initial_state(theta2, g.L2 * lo, r_obj, g).feasible:
+    if initial_state(g, theta2, g.L2 * lo, r_obj).feasible:
         return lo
     for _ in range(30):
         mid = 0.5 * (lo + hi)
-        if initial_state(theta2, g.L2 * mid, r_obj, g).feasible:
+        if initial_state(g, theta2, g.L2 * mid, r_obj).feasible:
             hi = mid
         else:
             lo = mid
@@ -186,7 +186,7 @@ def setup_bound(theta2: float, r_obj: float, geometry: FingerGeometry | None = N
 def _one(args):
     """Worker: one simulation -> the numbers the campaign keeps."""
     t, q, K, Ta, mu, r_obj, gdict, pdict = args
-    r = simulate(t, q, K=K, Ta=Ta, mu=mu, r_obj=r_obj, geometry=FingerGeometry.from_dict(gdict),
+    r = simulate(FingerGeometry.from_dict(gdict), t, q, K=K, Ta=Ta, mu=mu, r_obj=r_obj,
                  params=SimParams(**pdict), record_every=10)
     return {"outcome": r.outcome, "settled": bool(r.settled), "theta1": r.theta1, "theta2": r.theta2, "p1": r.p1,
             "p2": r.p2, "y_obj": r.y_obj, "F_palm": r.contacts["palm"], "F_prox": r.contacts["proximal"],
@@ -343,7 +343,7 @@ def run_campaign(
     if robustness:  # model checks, not halvings: the object's primitive and the enforced symmetry
         variants["sphere_object"] = {"object_shape": "sphere"}
         variants["object_free_x"] = {"object_free_x": True}
-    n_feas_half = sum(initial_state(th2[i], P2[i, j], r_obj, g).feasible for i, j in halving_pts)
+    n_feas_half = sum(initial_state(g, th2[i], P2[i, j], r_obj).feasible for i, j in halving_pts)
     if isinstance(workers, bool) or not isinstance(workers, int) or workers < 1:
         raise InvalidParameterError("workers", f"must be an integer >= 1, got {workers!r}")
     counter = [0, len(modes) * len(Ks) * th2.size * q.size + (len(variants) * len(Ks) * n_feas_half if halving else 0)]
@@ -375,7 +375,7 @@ def run_campaign(
     fq = np.linspace(0.5 / fine_shape[1], 1 - 0.5 / fine_shape[1], fine_shape[1])
     FT, FP = np.meshgrid(ft, fq * g.L2, indexing="ij")
     codes = {"stable": 0, "stuck": 1, "joint": 2, "tip": 3, "limit": 4, "release": 5, "singular": 6, "stall": 7}
-    feas_fine = np.array([[initial_state(a, b, r_obj, g).feasible for b in fq * g.L2] for a in ft])
+    feas_fine = np.array([[initial_state(g, a, b, r_obj).feasible for b in fq * g.L2] for a in ft])
     doc["fine"] = {"theta2_deg": np.degrees(ft), "p2_frac": fq, "codes": codes, "feasible_free": feas_fine}
     for name, (rm, fr) in ANALYTIC_VARIANTS.items():
         doc["analytic"][name] = {}
@@ -402,7 +402,7 @@ def run_campaign(
         doc["curves"][f"{K:g}"] = {"e_plus": equilibrium_3pt(ct, K, Ta, mu, g), "e_minus": equilibrium_3pt(ct, K, Ta, -mu, g)}
     if halving:
         base = doc["sim"].get("free")
-        feas_pts = [(i, j) for i, j in halving_pts if initial_state(th2[i], P2[i, j], r_obj, g).feasible]
+        feas_pts = [(i, j) for i, j in halving_pts if initial_state(g, th2[i], P2[i, j], r_obj).feasible]
         half: dict[str, Any] = {"points": [[float(np.degrees(th2[i])), float(Q[i, j])] for i, j in feas_pts],
                                 "variants": {k: v for k, v in variants.items()}, "runs": {}}
         pfree = p.replace(fixed_object=False)
@@ -437,7 +437,7 @@ def run_campaign(
                     if c is None or c in seen:
                         continue
                     seen.add(c)
-                    r = simulate(th2[i], P2[i, j], K=K, Ta=Ta, mu=mu, r_obj=r_obj, geometry=g, params=pfree, record_every=10)
+                    r = simulate(g, th2[i], P2[i, j], K=K, Ta=Ta, mu=mu, r_obj=r_obj, params=pfree, record_every=10)
                     doc["examples"].append({
                         "K": K, "theta2_deg": float(np.degrees(th2[i])), "p2_frac": float(Q[i, j]), "category": c,
                         "outcome": r.outcome, "L2": g.L2, "history": {k: v for k, v in r.history.items()},

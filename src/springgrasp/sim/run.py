@@ -84,20 +84,20 @@ def _num(name: str, value: Any) -> float:
 
 
 def initial_state(
-    theta2: float, p2: float, r_obj: float, geometry: FingerGeometry | None = None, *, fixed_object: bool = False
+    geometry: FingerGeometry | None, theta2: float, p2: float, r_obj: float = 1.5, *, fixed_object: bool = False
 ) -> InitialState:
     """Finger pose and object height for the contact state ``(theta2, p2)``.
 
     Parameters
     ----------
+    geometry : FingerGeometry or None
+        ``None`` takes :data:`springgrasp.TABLE1`.
     theta2 : float
         Distal joint angle [rad].
     p2 : float
-        Contact location on the distal phalanx, ``0 < p2 < L2`` [length].
+        Contact location on the distal phalanx, ``0 < p2 < L2`` [L].
     r_obj : float
-        Object radius [length], > 0.
-    geometry : FingerGeometry, optional
-        Default :data:`springgrasp.TABLE1`.
+        Object radius [L], > 0.  Default 1.5.
     fixed_object : bool
         If True the object need not lie above the palm (it is held in space,
         the palm is not modelled).
@@ -301,14 +301,14 @@ def _classify(forces: dict[str, float], tol: float) -> str:
 
 
 def simulate(
+    geometry: FingerGeometry | None,
     theta2: float,
     p2: float,
-    *,
     K: float,
     Ta: float = 1.0,
     mu: float = 0.5,
     r_obj: float = 1.5,
-    geometry: FingerGeometry | None = None,
+    *,
     params: SimParams | None = None,
     record_every: int = 10,
 ) -> SimResult:
@@ -316,6 +316,8 @@ def simulate(
 
     Parameters
     ----------
+    geometry : FingerGeometry or None
+        ``None`` takes :data:`springgrasp.TABLE1`.
     theta2 : float
         Initial distal joint angle [rad].
     p2 : float
@@ -327,9 +329,7 @@ def simulate(
     mu : float
         Friction coefficient, >= 0.  Default 0.5.
     r_obj : float
-        Object radius [length], > 0.  Default 1.5.
-    geometry : FingerGeometry, optional
-        Default :data:`springgrasp.TABLE1`.
+        Object radius [L], > 0.  Default 1.5.
     params : SimParams, optional
         Numerical settings; default ``SimParams()``.
     record_every : int
@@ -362,7 +362,7 @@ def simulate(
         raise InvalidParameterError("mu", f"must be >= 0, got {mu!r}")
     if isinstance(record_every, bool) or not isinstance(record_every, (int, np.integer)) or record_every < 1:
         raise InvalidParameterError("record_every", f"must be an integer >= 1, got {record_every!r}")
-    init = initial_state(theta2, p2, r_obj, g, fixed_object=p.fixed_object)
+    init = initial_state(g, theta2, p2, r_obj, fixed_object=p.fixed_object)
     nan = math.nan
     if not init.feasible:
         return SimResult("infeasible", {"palm": 0.0, "proximal": 0.0, "distal": 0.0}, nan, nan, nan, nan, nan,

@@ -569,7 +569,7 @@ def coulomb_outcomes(geometry: FingerGeometry | None, grasp_type: str, theta2: A
 
 @functools.lru_cache(maxsize=200_000)
 def _feasible(theta2: float, p2: float, r_obj: float, gkey: tuple, fixed: bool = False) -> bool:
-    return initial_state(theta2, p2, r_obj, FingerGeometry.from_dict(dict(gkey)), fixed_object=fixed).feasible
+    return initial_state(FingerGeometry.from_dict(dict(gkey)), theta2, p2, r_obj, fixed_object=fixed).feasible
 
 
 def coulomb_labeler(geometry: FingerGeometry | None, grasp_type: str, K: float, Ta: float = 1.0, mu: float = 0.5,
@@ -676,7 +676,7 @@ def record_key(case: Case, level: int, i: int, j: int) -> str:
 
 def _sim_task(args):
     key, t, p, K, Ta, mu, r_obj, gdict, pdict = args
-    r = simulate(t, p, K=K, Ta=Ta, mu=mu, r_obj=r_obj, geometry=FingerGeometry.from_dict(gdict),
+    r = simulate(FingerGeometry.from_dict(gdict), t, p, K=K, Ta=Ta, mu=mu, r_obj=r_obj,
                  params=SimParams(**pdict), record_every=10)
     f = lambda x: None if not math.isfinite(x) else float(f"{x:.9g}")  # noqa: E731
     return {"key": key, "o": r.outcome, "t1": f(r.theta1), "t2": f(r.theta2), "p2": f(r.p2), "y": f(r.y_obj),
@@ -816,7 +816,7 @@ def run_area_campaign(
         for tag, key, t, pp in batch:
             fk = (key, fixed[tag])
             if fk not in feas_cache:
-                feas_cache[fk] = initial_state(t, pp, r_obj, g, fixed_object=fixed[tag]).feasible
+                feas_cache[fk] = initial_state(g, t, pp, r_obj, fixed_object=fixed[tag]).feasible
             if not feas_cache[fk]:
                 keys.append(None)
                 continue
