@@ -13,7 +13,7 @@ from hypothesis import strategies as st
 from springgrasp import TABLE1, InvalidParameterError
 from springgrasp.kinematics import j2_entries, j2_matrix, solve_linkage
 from springgrasp.statics import (
-    contact_forces, contact_forces_chain, distal_lever, finger_statics, j0_matrix,
+    contact_forces, contact_forces_chain, friction_lever, finger_statics, j0_matrix,
     joint_torques, spring_torque, stiffness_for_ratio, torque_ratio,
 )
 from independent import forward_phi34
@@ -146,7 +146,7 @@ def test_eq8_form_of_the_forces():
     """Eq. 8: F1 = T1/p1 (1 - R (p2 + L1 G)/p2), F2 = T1 R / p2."""
     th1, th2, p1, p2, mu = 0.7, 0.9, 0.6, 1.1, 0.3
     s = finger_statics(th1, th2, 1.0, 0.8, p1, p2, mu, TABLE1)
-    G = distal_lever(th2, mu)
+    G = friction_lever(th2, mu)
     assert math.isclose(s["F1"], s["T1"] / p1 * (1 - s["R"] * (p2 + TABLE1.L1 * G) / p2), rel_tol=1e-12)
     assert math.isclose(s["F2"], s["T1"] * s["R"] / p2, rel_tol=1e-12)
 

@@ -40,6 +40,7 @@ def real_array(
     *,
     positive: bool = False,
     nonnegative: bool = False,
+    finite: bool = True,
     **_ignored: Any,
 ) -> NDArray[np.float64]:
     """``value`` as a finite float array, or an error naming ``name``.
@@ -53,6 +54,11 @@ def real_array(
         or (nested) sequences of them.
     positive, nonnegative : bool
         Require every element ``> 0`` / ``>= 0``.
+    finite : bool, default True
+        Reject NaN and infinities.  Only quantities computed by the library
+        that are NaN or infinite by definition at some poses (the spring angle
+        where the linkage does not close, the entries of J2 at its pole, the
+        joint torques there) pass ``finite=False``; the type rule is the same.
 
     Returns
     -------
@@ -78,7 +84,7 @@ def real_array(
     elif kind not in "iuf":
         raise _not_real(name, value)
     arr = raw.astype(np.float64, copy=False)
-    if not np.all(np.isfinite(arr)):
+    if finite and not np.all(np.isfinite(arr)):
         raise InvalidParameterError(name, "must be finite (got NaN or infinity)")
     if positive and not np.all(arr > 0):
         raise InvalidParameterError(name, f"must be > 0, got {arr[arr <= 0].flat[0]!r}")

@@ -111,7 +111,7 @@ def _memoized(key: Any, compute):
 
 
 def _r_array(r_obj: ArrayLike) -> NDArray[np.float64]:
-    return real_array("r_obj", r_obj, positive=True, strict=True)
+    return real_array("r_obj", r_obj, positive=True)
 
 
 class _Checks:

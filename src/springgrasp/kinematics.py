@@ -131,8 +131,11 @@ def solve_linkage(
     a-b dyad.  ``gamma = gamma_sign (phi2 - phi1) + gamma_offset`` (Eq. 6).
     """
     g = load_geometry(geometry)
-    t1 = real_array("theta1", theta1)
-    t2 = real_array("theta2", theta2)
+    return _solve_linkage(real_array("theta1", theta1), real_array("theta2", theta2), g, strict=bool(strict))
+
+
+def _solve_linkage(t1: NDArray[np.float64], t2: NDArray[np.float64], g: FingerGeometry, *, strict: bool = True) -> LinkagePose:
+    """Kernel of :func:`solve_linkage`: trusts its input."""
     t1, t2 = np.broadcast_arrays(t1, t2)
     phi4 = t1.astype(float, copy=True)
     phi3 = t1 + t2 + g.phi3_offset
@@ -172,7 +175,7 @@ def solve_linkage(
 
 def loop_closure_residual(pose: LinkagePose, geometry: FingerGeometry | None = None) -> NDArray[np.complex128]:
     """Residual of the loop closure ``d e^{i alpha} + a e^{i phi1} + b e^{i phi2}
-    + c e^{i phi3} - L1 e^{i phi4}`` (Eq. 4 before squaring) [length unit].
+    + c e^{i phi3} - L1 e^{i phi4}`` (Eq. 4 before squaring) [L].
 
     Parameters
     ----------
@@ -184,7 +187,7 @@ def loop_closure_residual(pose: LinkagePose, geometry: FingerGeometry | None = N
     Returns
     -------
     ndarray of complex
-        Residual [length unit]; zero (to rounding) where the loop closes.
+        Residual [L]; zero (to rounding) where the loop closes.
     """
     g = load_geometry(geometry)
     return (
@@ -197,7 +200,7 @@ def loop_closure_residual(pose: LinkagePose, geometry: FingerGeometry | None = N
 
 
 def f3(phi1: ArrayLike, phi2: ArrayLike, phi3: ArrayLike, geometry: FingerGeometry | None = None) -> NDArray[np.float64]:
-    """Constraint ``f3`` of Eq. (4a) (``phi4`` eliminated) [length^2]; zero on the closed loop.
+    """Constraint ``f3`` of Eq. (4a) (``phi4`` eliminated) [L^2]; zero on the closed loop.
 
     Parameters
     ----------
@@ -209,10 +212,10 @@ def f3(phi1: ArrayLike, phi2: ArrayLike, phi3: ArrayLike, geometry: FingerGeomet
     Returns
     -------
     ndarray
-        ``f3`` (Eq. 4a) [length unit^2].
+        ``f3`` (Eq. 4a) [L^2].
     """
     g = load_geometry(geometry)
-    p1, p2, p3 = (np.asarray(v, dtype=float) for v in (phi1, phi2, phi3))
+    p1, p2, p3 = (real_array(n, v) for n, v in (("phi1", phi1), ("phi2", phi2), ("phi3", phi3)))
     d, a, b, c, L1, al = g.d, g.a, g.b, g.c, g.L1, g.alpha
     return (
         d**2 + a**2 + b**2 + c**2 - L1**2
@@ -222,7 +225,7 @@ def f3(phi1: ArrayLike, phi2: ArrayLike, phi3: ArrayLike, geometry: FingerGeomet
 
 
 def f4(phi1: ArrayLike, phi2: ArrayLike, phi4: ArrayLike, geometry: FingerGeometry | None = None) -> NDArray[np.float64]:
-    """Constraint ``f4`` of Eq. (4b) (``phi3`` eliminated) [length^2]; zero on the closed loop.
+    """Constraint ``f4`` of Eq. (4b) (``phi3`` eliminated) [L^2]; zero on the closed loop.
 
     Parameters
     ----------
@@ -236,10 +239,10 @@ def f4(phi1: ArrayLike, phi2: ArrayLike, phi4: ArrayLike, geometry: FingerGeomet
     Returns
     -------
     ndarray
-        ``f4`` (Eq. 4b) [length unit^2].
+        ``f4`` (Eq. 4b) [L^2].
     """
     g = load_geometry(geometry)
-    p1, p2, p4 = (np.asarray(v, dtype=float) for v in (phi1, phi2, phi4))
+    p1, p2, p4 = (real_array(n, v) for n, v in (("phi1", phi1), ("phi2", phi2), ("phi4", phi4)))
     d, a, b, c, L1, al = g.d, g.a, g.b, g.c, g.L1, g.alpha
     return (
         d**2 + a**2 + b**2 + L1**2 - c**2
@@ -276,7 +279,13 @@ def j2_entries(
     X1, Y1, X2, Y2 : ndarray
         Entries of J2 (Eq. 3b) [dimensionless], shape of the pose.
     """
-    g = load_geometry(geometry)
+    return _j2_entries(pose, load_geometry(geometry))
+
+
+def _j2_entries(
+    pose: LinkagePose, g: FingerGeometry
+) -> tuple[NDArray[np.float64], NDArray[np.float64], NDArray[np.float64], NDArray[np.float64]]:
+    """Kernel of :func:`j2_entries`: trusts its input."""
     d, a, b, c, L1, al = g.d, g.a, g.b, g.c, g.L1, g.alpha
     p1, p2, p3, p4 = pose.phi1, pose.phi2, pose.phi3, pose.phi4
     # the nine distinct sines of the partial derivatives (each used twice)

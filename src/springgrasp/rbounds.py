@@ -64,6 +64,7 @@ from numpy.typing import ArrayLike, NDArray
 from ._validation import real_array
 from .errors import InvalidParameterError
 from .geometry import FingerGeometry
+from .statics import _c_f1, _c_f2, _friction_lever
 from .grasptypes import (
     GRASP_TYPES,
     TOL,
@@ -73,11 +74,12 @@ from .grasptypes import (
     _enveloping,
     _five_point,
     _geometry,
+    _grasp_feasibility,
+    _memoized,
     _three_point_max,
     _variant,
     _with_checks,
     _ew,
-    grasp_feasibility,
     r_obj5_max,
 )
 
@@ -109,14 +111,14 @@ class BoundPose:
     theta1, theta2 : ndarray
         Joint angles of the pose [rad].
     p1 : ndarray
-        Proximal contact distance [length unit]; NaN where the pose has no
+        Proximal contact distance [L]; NaN where the pose has no
         proximal contact (``R3max``, ``R2max``, ``R3min`` for ``r_obj >
         r_obj,5``; ``R3min`` for ``r_obj <= r_obj,5`` is the 5-point pose,
         where the proximal contact carries ``F1 = 0``).
     p2 : ndarray
-        Distal contact distance [length unit].
+        Distal contact distance [L].
     y_obj : ndarray
-        Height of the object's centre above the palm [length unit].
+        Height of the object's centre above the palm [L].
     feasible : ndarray of bool
         The grasp type can hold this object and the bound's pose exists, is
         admissible (joint ranges, contacts on the phalanges, no overlap of the
@@ -183,13 +185,17 @@ def _shared(fn):
 def _inputs(geometry: Any, mu: ArrayLike, r_obj: ArrayLike, variant: Any):
     g = _geometry(geometry)
     variant = _variant(variant)
-    mu_a = real_array("mu", mu, nonnegative=True, strict=True)
-    r_a = real_array("r_obj", r_obj, positive=True, strict=True)
+    mu_a = real_array("mu", mu, nonnegative=True)
+    r_a = real_array("r_obj", r_obj, positive=True)
+    return (g, variant, *_broadcast(mu_a, r_a))
+
+
+def _broadcast(mu_a: NDArray, r_a: NDArray) -> tuple[NDArray, NDArray]:
     try:
         shape = np.broadcast_shapes(mu_a.shape, r_a.shape)
     except ValueError:
         raise InvalidParameterError("r_obj", f"shape {r_a.shape} does not broadcast with the shape {mu_a.shape} of mu") from None
-    return g, variant, np.array(np.broadcast_to(mu_a, shape)), np.array(np.broadcast_to(r_a, shape))
+    return np.array(np.broadcast_to(mu_a, shape)), np.array(np.broadcast_to(r_a, shape))
 
 
 def _force_terms(g: FingerGeometry, mu, th1, th2, p1, p2, R):
@@ -198,10 +204,9 @@ def _force_terms(g: FingerGeometry, mu, th1, th2, p1, p2, R):
     Returns ``(p1 p2 F1, p2 F2, p1 p2 F_palm) / T1`` from Eqs. (8), (12)-(14);
     with ``p1 = 1`` where there is no proximal contact.
     """
-    G = _ew(np.cos, th2) + mu * _ew(np.sin, th2)
-    cf1 = _ew(np.cos, th1) + mu * _ew(np.sin, th1)  # Eq. 13
-    th12 = th1 + th2
-    cf2 = _ew(np.cos, th12) - mu * _ew(np.sin, th12)  # Eq. 14
+    G = _ew(_friction_lever, th2, mu)
+    cf1 = _ew(_c_f1, th1, mu)  # Eq. 13
+    cf2 = _ew(_c_f2, th1, th2, mu)  # Eq. 14
     f1 = p2 - R * (p2 + g.L1 * G)  # Eq. 8, first row times p1 p2 / T1
     f2 = R  # Eq. 8, second row times p2 / T1
     fpalm = -2.0 * (f1 * cf1 + p1 * f2 * cf2)  # Eq. 12 with F_obj,y = 0, times p1 p2 / T1
@@ -241,7 +246,7 @@ def _bound(pose, R, checks: _Checks, gt: str, which: str, variant: str, eqs: str
 
 
 def _type_checks(g: FingerGeometry, r, gt: str, variant: str) -> _Checks:
-    gf = grasp_feasibility(g, r, variant)[gt]
+    gf = _memoized(("grasp_feasibility", variant), lambda: _grasp_feasibility(g, r, variant))[gt]
     ch = _Checks.of(gf)
     ch.code[ch.feasible] = 0  # failures only, no notes
     return ch
@@ -270,8 +275,6 @@ def _r_split(g: FingerGeometry) -> float:
 
 
 # --------------------------------------------------------------------------- 5-point
-@_shared
-@_quiet
 def r5_max(geometry: FingerGeometry, mu: ArrayLike, r_obj: ArrayLike, variant: str = "derived") -> BoundPose:
     """Upper bound of R in the 5-point grasp, Eqs. (35)-(36).
 
@@ -287,11 +290,11 @@ def r5_max(geometry: FingerGeometry, mu: ArrayLike, r_obj: ArrayLike, variant: s
     Parameters
     ----------
     geometry : FingerGeometry
-        ``L0``, ``L1``, ``L2`` [length unit].
+        ``L0``, ``L1``, ``L2`` [L].
     mu : array_like
         Static friction coefficient [dimensionless], ``>= 0``.
     r_obj : array_like
-        Object radius [length unit], ``> 0``; broadcasts with ``mu``.
+        Object radius [L], ``> 0``; broadcasts with ``mu``.
     variant : {"derived", "printed"}, default "derived"
         R bounds re-derived (default) or as printed in the paper.
 
@@ -299,12 +302,18 @@ def r5_max(geometry: FingerGeometry, mu: ArrayLike, r_obj: ArrayLike, variant: s
     -------
     BoundPose
         The bound ``R`` [dimensionless] with its pose (angles [rad], contact
-        locations [length unit]), ``feasible`` and ``reason``.
+        locations [L]), ``feasible`` and ``reason``.
     """
-    g, variant, mu, r = _inputs(geometry, mu, r_obj, variant)
+    return _r5_max(*_inputs(geometry, mu, r_obj, variant))
+
+
+@_shared
+@_quiet
+def _r5_max(g: FingerGeometry, variant: str, mu, r) -> BoundPose:
+    """Kernel of :func:`r5_max`: trusts its input."""
     pose, checks = _five_point(g, r)
     with np.errstate(invalid="ignore", divide="ignore"):
-        G = _ew(np.cos, pose["theta2"]) + mu * _ew(np.sin, pose["theta2"])
+        G = _ew(_friction_lever, pose["theta2"], mu)
         den = pose["p2"] + g.L1 * G  # Eq. 35: F1 = 0  <=>  R (p2 + L1 G) = p2
         R = np.where(den > 0, pose["p2"] / np.where(den > 0, den, 1.0), np.inf)  # Eq. 36
     checks.note(den <= 0, "p2 + L1 G <= 0: F1 > 0 for every R, no upper limit (R5max = inf)")
@@ -312,8 +321,6 @@ def r5_max(geometry: FingerGeometry, mu: ArrayLike, r_obj: ArrayLike, variant: s
     return _bound(pose, R, checks, "5-point", "max", variant, "Eqs. 15, 22-23, 33-36")
 
 
-@_shared
-@_quiet
 def r5_min(geometry: FingerGeometry, mu: ArrayLike, r_obj: ArrayLike, variant: str = "derived") -> BoundPose:
     """Lower bound of R in the 5-point grasp, Eq. (37).
 
@@ -333,11 +340,11 @@ def r5_min(geometry: FingerGeometry, mu: ArrayLike, r_obj: ArrayLike, variant: s
     Parameters
     ----------
     geometry : FingerGeometry
-        Finger geometry; only ``L0``, ``L1``, ``L2`` [length unit] are used.
+        Finger geometry; only ``L0``, ``L1``, ``L2`` [L] are used.
     mu : array_like
         Static friction coefficient [dimensionless], >= 0.
     r_obj : array_like
-        Object radius [length unit], > 0; broadcasts against mu.
+        Object radius [L], > 0; broadcasts against mu.
     variant : {"derived", "printed"}, default "derived"
         R bounds re-derived (default) or as printed in the paper.
 
@@ -347,13 +354,19 @@ def r5_min(geometry: FingerGeometry, mu: ArrayLike, r_obj: ArrayLike, variant: s
         As :func:`r5_max`: the bound ``R`` [dimensionless] with its pose,
         ``feasible`` and ``reason``.
     """
-    g, variant, mu, r = _inputs(geometry, mu, r_obj, variant)
+    return _r5_min(*_inputs(geometry, mu, r_obj, variant))
+
+
+@_shared
+@_quiet
+def _r5_min(g: FingerGeometry, variant: str, mu, r) -> BoundPose:
+    """Kernel of :func:`r5_min`: trusts its input."""
     pose, checks = _five_point(g, r)
     th1, th2, p1, p2 = pose["theta1"], pose["theta2"], pose["p1"], pose["p2"]
     with np.errstate(invalid="ignore", divide="ignore"):
-        G = _ew(np.cos, th2) + mu * _ew(np.sin, th2)
-        cf1 = _ew(np.cos, th1) + mu * _ew(np.sin, th1)  # Eq. 13
-        cf2 = _ew(np.cos, th1 + th2) - mu * _ew(np.sin, th1 + th2)  # Eq. 14
+        G = _ew(_friction_lever, th2, mu)
+        cf1 = _ew(_c_f1, th1, mu)  # Eq. 13
+        cf2 = _ew(_c_f2, th1, th2, mu)  # Eq. 14
         den = (p2 + g.L1 * G) * cf1 - p1 * cf2
         formula = p2 * cf1 / den  # Eq. 37, second case
         if variant == "derived":
@@ -369,8 +382,6 @@ def r5_min(geometry: FingerGeometry, mu: ArrayLike, r_obj: ArrayLike, variant: s
 
 
 # --------------------------------------------------------------------------- 4-point
-@_shared
-@_quiet
 def r4_max(geometry: FingerGeometry, mu: ArrayLike, r_obj: ArrayLike, variant: str = "derived") -> BoundPose:
     """Upper bound of R in the 4-point grasp, Eq. (38): ``R4max = R5min`` if ``L1 <= L0 + L2``.
 
@@ -382,11 +393,11 @@ def r4_max(geometry: FingerGeometry, mu: ArrayLike, r_obj: ArrayLike, variant: s
     Parameters
     ----------
     geometry : FingerGeometry
-        Finger geometry; only ``L0``, ``L1``, ``L2`` [length unit] are used.
+        Finger geometry; only ``L0``, ``L1``, ``L2`` [L] are used.
     mu : array_like
         Static friction coefficient [dimensionless], >= 0.
     r_obj : array_like
-        Object radius [length unit], > 0; broadcasts against mu.
+        Object radius [L], > 0; broadcasts against mu.
     variant : {"derived", "printed"}, default "derived"
         R bounds re-derived (default) or as printed in the paper.
 
@@ -396,8 +407,14 @@ def r4_max(geometry: FingerGeometry, mu: ArrayLike, r_obj: ArrayLike, variant: s
         As :func:`r5_max`: the bound ``R`` [dimensionless] with its pose,
         ``feasible`` and ``reason``.
     """
-    g, variant, mu, r = _inputs(geometry, mu, r_obj, variant)
-    b = r5_min(g, mu, r, variant)
+    return _r4_max(*_inputs(geometry, mu, r_obj, variant))
+
+
+@_shared
+@_quiet
+def _r4_max(g: FingerGeometry, variant: str, mu, r) -> BoundPose:
+    """Kernel of :func:`r4_max`: trusts its input."""
+    b = _r5_min(g, variant, mu, r)
     checks = _type_checks(g, r, "4-point", variant)
     checks.fail(np.full(r.shape, g.L1 > g.L0 + g.L2),
                 "Eq. 38 gives R4max only for L1 <= L0 + L2 (otherwise closing ejection, no formula in the paper)")
@@ -407,8 +424,6 @@ def r4_max(geometry: FingerGeometry, mu: ArrayLike, r_obj: ArrayLike, variant: s
     return _bound(pose, b.R, checks, "4-point", "max", variant, "Eq. 38 (= Eq. 37)")
 
 
-@_shared
-@_quiet
 def r4_min(geometry: FingerGeometry, mu: ArrayLike, r_obj: ArrayLike, variant: str = "derived") -> BoundPose:
     """Lower bound of R in the 4-point grasp, Eqs. (39)-(42).
 
@@ -426,11 +441,11 @@ def r4_min(geometry: FingerGeometry, mu: ArrayLike, r_obj: ArrayLike, variant: s
     Parameters
     ----------
     geometry : FingerGeometry
-        Finger geometry; only ``L0``, ``L1``, ``L2`` [length unit] are used.
+        Finger geometry; only ``L0``, ``L1``, ``L2`` [L] are used.
     mu : array_like
         Static friction coefficient [dimensionless], >= 0.
     r_obj : array_like
-        Object radius [length unit], > 0; broadcasts against mu.
+        Object radius [L], > 0; broadcasts against mu.
     variant : {"derived", "printed"}, default "derived"
         R bounds re-derived (default) or as printed in the paper.
 
@@ -440,12 +455,18 @@ def r4_min(geometry: FingerGeometry, mu: ArrayLike, r_obj: ArrayLike, variant: s
         As :func:`r5_max`: the bound ``R`` [dimensionless] with its pose,
         ``feasible`` and ``reason``.
     """
-    g, variant, mu, r = _inputs(geometry, mu, r_obj, variant)
+    return _r4_min(*_inputs(geometry, mu, r_obj, variant))
+
+
+@_shared
+@_quiet
+def _r4_min(g: FingerGeometry, variant: str, mu, r) -> BoundPose:
+    """Kernel of :func:`r4_min`: trusts its input."""
     pose, checks = _enveloping(g, r)
     th1, th2, p2 = pose["theta1"], pose["theta2"], pose["p2"]
     with np.errstate(invalid="ignore", divide="ignore"):
-        cf1 = _ew(np.cos, th1) + mu * _ew(np.sin, th1)  # Eq. 13
-        G = _ew(np.cos, th2) + mu * _ew(np.sin, th2)  # lever of F2 about O1 (Eq. 2)
+        cf1 = _ew(_c_f1, th1, mu)  # Eq. 13
+        G = _ew(_friction_lever, th2, mu)  # lever of F2 about O1 (Eq. 2)
         lever = G if variant == "derived" else cf1  # Eq. 42 printed: L1 (c1 + mu s1)
         den = (p2 + g.L1 * lever) * cf1 + mu * (g.L1 - p2)
         R = p2 * cf1 / den  # Eq. 42
@@ -456,8 +477,6 @@ def r4_min(geometry: FingerGeometry, mu: ArrayLike, r_obj: ArrayLike, variant: s
 
 
 # --------------------------------------------------------------------------- 3-point
-@_shared
-@_quiet
 def r3_max(geometry: FingerGeometry, mu: ArrayLike, r_obj: ArrayLike, variant: str = "derived") -> BoundPose:
     """Upper bound of R in the 3-point grasp, Eq. (43): ``R3max = p2 / (p2 + L1 G)``.
 
@@ -472,11 +491,11 @@ def r3_max(geometry: FingerGeometry, mu: ArrayLike, r_obj: ArrayLike, variant: s
     Parameters
     ----------
     geometry : FingerGeometry
-        Finger geometry; only ``L0``, ``L1``, ``L2`` [length unit] are used.
+        Finger geometry; only ``L0``, ``L1``, ``L2`` [L] are used.
     mu : array_like
         Static friction coefficient [dimensionless], >= 0.
     r_obj : array_like
-        Object radius [length unit], > 0; broadcasts against mu.
+        Object radius [L], > 0; broadcasts against mu.
     variant : {"derived", "printed"}, default "derived"
         R bounds re-derived (default) or as printed in the paper.
 
@@ -486,7 +505,13 @@ def r3_max(geometry: FingerGeometry, mu: ArrayLike, r_obj: ArrayLike, variant: s
         As :func:`r5_max`: the bound ``R`` [dimensionless] with its pose,
         ``feasible`` and ``reason``.
     """
-    g, variant, mu, r = _inputs(geometry, mu, r_obj, variant)
+    return _r3_max(*_inputs(geometry, mu, r_obj, variant))
+
+
+@_shared
+@_quiet
+def _r3_max(g: FingerGeometry, variant: str, mu, r) -> BoundPose:
+    """Kernel of :func:`r3_max`: trusts its input."""
     pose, c2, s2, checks = _three_point_max(g, r, variant)
     with np.errstate(invalid="ignore", divide="ignore"):
         G = c2 + mu * s2
@@ -528,8 +553,6 @@ def _palm_loss_three_point(g: FingerGeometry, mu, r, variant: str):
     return pose, c2, s2
 
 
-@_shared
-@_quiet
 def r3_min(geometry: FingerGeometry, mu: ArrayLike, r_obj: ArrayLike, variant: str = "derived") -> BoundPose:
     """Lower bound of R in the 3-point grasp, Eq. (55).
 
@@ -558,11 +581,11 @@ def r3_min(geometry: FingerGeometry, mu: ArrayLike, r_obj: ArrayLike, variant: s
     Parameters
     ----------
     geometry : FingerGeometry
-        Finger geometry; only ``L0``, ``L1``, ``L2`` [length unit] are used.
+        Finger geometry; only ``L0``, ``L1``, ``L2`` [L] are used.
     mu : array_like
         Static friction coefficient [dimensionless], >= 0.
     r_obj : array_like
-        Object radius [length unit], > 0; broadcasts against mu.
+        Object radius [L], > 0; broadcasts against mu.
     variant : {"derived", "printed"}, default "derived"
         R bounds re-derived (default) or as printed in the paper.
 
@@ -572,11 +595,17 @@ def r3_min(geometry: FingerGeometry, mu: ArrayLike, r_obj: ArrayLike, variant: s
         As :func:`r5_max`: the bound ``R`` [dimensionless] with its pose,
         ``feasible`` and ``reason``.
     """
-    g, variant, mu, r = _inputs(geometry, mu, r_obj, variant)
+    return _r3_min(*_inputs(geometry, mu, r_obj, variant))
+
+
+@_shared
+@_quiet
+def _r3_min(g: FingerGeometry, variant: str, mu, r) -> BoundPose:
+    """Kernel of :func:`r3_min`: trusts its input."""
     checks = _type_checks(g, r, "3-point", variant)
     small = r <= _r_split(g) * (1 + TOL)
 
-    a = r5_max(g, mu, r, variant)
+    a = _r5_max(g, variant, mu, r)
     ca = _Checks.of(a)
     ca.fail(~np.isfinite(a.R), "R5max is infinite here: no 3- to 5-point transition")
     a = _with_checks(BoundPose(a.R, a.theta1, a.theta2, a.p1, a.p2, a.y_obj, ca.feasible, ca.reason), ca)
@@ -601,8 +630,6 @@ def r3_min(geometry: FingerGeometry, mu: ArrayLike, r_obj: ArrayLike, variant: s
 
 
 # --------------------------------------------------------------------------- 2-point
-@_shared
-@_quiet
 def r2_max(geometry: FingerGeometry, mu: ArrayLike, r_obj: ArrayLike, variant: str = "derived") -> BoundPose:
     """Upper bound of R in the 2-point grasp, Eqs. (56)-(61).
 
@@ -626,11 +653,11 @@ def r2_max(geometry: FingerGeometry, mu: ArrayLike, r_obj: ArrayLike, variant: s
     Parameters
     ----------
     geometry : FingerGeometry
-        Finger geometry; only ``L0``, ``L1``, ``L2`` [length unit] are used.
+        Finger geometry; only ``L0``, ``L1``, ``L2`` [L] are used.
     mu : array_like
         Static friction coefficient [dimensionless], >= 0.
     r_obj : array_like
-        Object radius [length unit], > 0; broadcasts against mu.
+        Object radius [L], > 0; broadcasts against mu.
     variant : {"derived", "printed"}, default "derived"
         R bounds re-derived (default) or as printed in the paper.
 
@@ -640,7 +667,13 @@ def r2_max(geometry: FingerGeometry, mu: ArrayLike, r_obj: ArrayLike, variant: s
         As :func:`r5_max`: the bound ``R`` [dimensionless] with its pose,
         ``feasible`` and ``reason``.
     """
-    g, variant, mu, r = _inputs(geometry, mu, r_obj, variant)
+    return _r2_max(*_inputs(geometry, mu, r_obj, variant))
+
+
+@_shared
+@_quiet
+def _r2_max(g: FingerGeometry, variant: str, mu, r) -> BoundPose:
+    """Kernel of :func:`r2_max`: trusts its input."""
     L0, L1, L2 = g.L0, g.L1, g.L2
     checks = _type_checks(g, r, "2-point", variant)
     th12 = _ew(np.arctan2, 1.0, mu)
@@ -678,8 +711,6 @@ def r2_max(geometry: FingerGeometry, mu: ArrayLike, r_obj: ArrayLike, variant: s
     return _bound(pose, R, checks, "2-point", "max", variant, eq)
 
 
-@_shared
-@_quiet
 def r2_min(geometry: FingerGeometry, mu: ArrayLike, r_obj: ArrayLike, variant: str = "derived") -> BoundPose:
     """Lower bound of R in the 2-point grasp, Eq. (62).
 
@@ -701,11 +732,11 @@ def r2_min(geometry: FingerGeometry, mu: ArrayLike, r_obj: ArrayLike, variant: s
     Parameters
     ----------
     geometry : FingerGeometry
-        Finger geometry; only ``L0``, ``L1``, ``L2`` [length unit] are used.
+        Finger geometry; only ``L0``, ``L1``, ``L2`` [L] are used.
     mu : array_like
         Static friction coefficient [dimensionless], >= 0.
     r_obj : array_like
-        Object radius [length unit], > 0; broadcasts against mu.
+        Object radius [L], > 0; broadcasts against mu.
     variant : {"derived", "printed"}, default "derived"
         R bounds re-derived (default) or as printed in the paper.
 
@@ -715,7 +746,13 @@ def r2_min(geometry: FingerGeometry, mu: ArrayLike, r_obj: ArrayLike, variant: s
         As :func:`r5_max`: the bound ``R`` [dimensionless] with its pose,
         ``feasible`` and ``reason``.
     """
-    g, variant, mu, r = _inputs(geometry, mu, r_obj, variant)
+    return _r2_min(*_inputs(geometry, mu, r_obj, variant))
+
+
+@_shared
+@_quiet
+def _r2_min(g: FingerGeometry, variant: str, mu, r) -> BoundPose:
+    """Kernel of :func:`r2_min`: trusts its input."""
     L0, L1 = g.L0, g.L1
     checks = _type_checks(g, r, "2-point", variant)
     split = _r_split(g)
@@ -737,8 +774,8 @@ def r2_min(geometry: FingerGeometry, mu: ArrayLike, r_obj: ArrayLike, variant: s
     c0.note(np.ones(r.shape, dtype=bool), "Eq. 62: R2min > 0 for r_obj <= L0 (taken as 0)")
     b0 = _bound(p0, np.zeros(r.shape), c0, "2-point", "min", variant, "")
 
-    b4 = r4_min(g, mu, r, variant)
-    b3 = r3_min(g, mu, r, variant)
+    b4 = _r4_min(g, variant, mu, r)
+    b3 = _r3_min(g, variant, mu, r)
     inner = _Checks(r.shape)
     b43 = _select(mid, b4, b3, "2-point", "min", variant, "", inner)
     out = _select(tiny, b0, b43, "2-point", "min", variant, "Eq. 62 (with Eqs. 42, 55)", checks)
@@ -753,11 +790,11 @@ def r_bounds(geometry: FingerGeometry, mu: ArrayLike, r_obj: ArrayLike, variant:
     Parameters
     ----------
     geometry : FingerGeometry
-        ``L0``, ``L1``, ``L2`` [length unit] (the linkage is not used).
+        ``L0``, ``L1``, ``L2`` [L] (the linkage is not used).
     mu : array_like
         Static friction coefficient [dimensionless], ``>= 0``.
     r_obj : array_like
-        Object radius [length unit], ``> 0``; broadcasts with ``mu``.
+        Object radius [L], ``> 0``; broadcasts with ``mu``.
     variant : {"derived", "printed"}, default "derived"
         R bounds re-derived (default) or as printed in the paper.
 
@@ -774,6 +811,13 @@ def r_bounds(geometry: FingerGeometry, mu: ArrayLike, r_obj: ArrayLike, variant:
         that do not broadcast, unknown ``variant``, invalid geometry.
     """
     g, variant, mu_a, r_a = _inputs(geometry, mu, r_obj, variant)
+    return _r_bounds(g, mu_a, r_a, variant)
+
+
+@_quiet
+def _r_bounds(g: FingerGeometry, mu_a, r_a, variant: str) -> dict[str, dict[str, BoundPose]]:
+    """Kernel of :func:`r_bounds`: trusts its input (``mu_a``, ``r_a`` finite arrays)."""
+    mu_a, r_a = _broadcast(mu_a, r_a)
     token = _MEMO.set({})
     try:
         return _all_bounds(g, mu_a, r_a, variant)
@@ -783,9 +827,9 @@ def r_bounds(geometry: FingerGeometry, mu: ArrayLike, r_obj: ArrayLike, variant:
 
 def _all_bounds(g: FingerGeometry, mu_a, r_a, variant: str) -> dict[str, dict[str, BoundPose]]:
     fns = {
-        "5-point": (r5_min, r5_max),
-        "4-point": (r4_min, r4_max),
-        "3-point": (r3_min, r3_max),
-        "2-point": (r2_min, r2_max),
+        "5-point": (_r5_min, _r5_max),
+        "4-point": (_r4_min, _r4_max),
+        "3-point": (_r3_min, _r3_max),
+        "2-point": (_r2_min, _r2_max),
     }
-    return {gt: {"min": fns[gt][0](g, mu_a, r_a, variant), "max": fns[gt][1](g, mu_a, r_a, variant)} for gt in GRASP_TYPES}
+    return {gt: {"min": fns[gt][0](g, variant, mu_a, r_a), "max": fns[gt][1](g, variant, mu_a, r_a)} for gt in GRASP_TYPES}

@@ -15,7 +15,7 @@ from __future__ import annotations
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
-from ._validation import real_array as _arr
+from ._validation import real_array
 from .geometry import FingerGeometry, load_geometry
 from .kinematics import LinkagePose, j2_entries, j2_matrix, solve_linkage, wrap_angle
 
@@ -23,7 +23,9 @@ __all__ = [
     "J1",
     "J3",
     "j0_matrix",
-    "distal_lever",
+    "friction_lever",
+    "c_f1",
+    "c_f2",
     "spring_torque",
     "joint_torques",
     "torque_ratio",
@@ -39,8 +41,24 @@ J1 = np.array([[1.0, 0.0], [-1.0, 1.0]])
 J3 = np.array([[1.0, 0.0], [1.0, -1.0]])
 
 
-def distal_lever(theta2: ArrayLike, mu: ArrayLike) -> NDArray[np.float64]:
-    """``G = cos theta2 + mu sin theta2`` (below Eq. 5) [dimensionless].
+def _friction_lever(theta2: NDArray[np.float64], mu: NDArray[np.float64] | float) -> NDArray[np.float64]:
+    """Kernel of :func:`friction_lever`: trusts its input (any sign of ``mu``)."""
+    return np.cos(theta2) + mu * np.sin(theta2)  # G, below Eq. 5
+
+
+def _c_f1(theta1: NDArray[np.float64], mu: NDArray[np.float64] | float) -> NDArray[np.float64]:
+    """Kernel of :func:`c_f1`: trusts its input."""
+    return np.cos(theta1) + mu * np.sin(theta1)  # Eq. 13
+
+
+def _c_f2(theta1: NDArray[np.float64], theta2: NDArray[np.float64], mu: NDArray[np.float64] | float) -> NDArray[np.float64]:
+    """Kernel of :func:`c_f2`: trusts its input."""
+    th12 = theta1 + theta2
+    return np.cos(th12) - mu * np.sin(th12)  # Eq. 14
+
+
+def friction_lever(theta2: ArrayLike, mu: ArrayLike) -> NDArray[np.float64]:
+    """Friction lever ``G = cos theta2 + mu sin theta2`` (below Eq. 5) [dimensionless].
 
     Parameters
     ----------
@@ -54,13 +72,47 @@ def distal_lever(theta2: ArrayLike, mu: ArrayLike) -> NDArray[np.float64]:
     ndarray
         Lever ``G`` of the distal force about O1 per unit ``L1`` [dimensionless].
     """
-    theta2 = _arr("theta2", theta2)
-    mu = _arr("mu", mu, nonnegative=True)
-    return np.cos(theta2) + mu * np.sin(theta2)
+    return _friction_lever(real_array("theta2", theta2), real_array("mu", mu, nonnegative=True))
+
+
+def c_f1(theta1: ArrayLike, mu: ArrayLike) -> NDArray[np.float64]:
+    """``C_F1 = cos theta1 + mu sin theta1`` (Eq. 13) [dimensionless].
+
+    Parameters
+    ----------
+    theta1 : array_like
+        Proximal phalanx angle from the palm [rad].
+    mu : array_like
+        Static friction coefficient [dimensionless], >= 0.
+
+    Returns
+    -------
+    ndarray
+        Projection factor of ``F1`` on the symmetry axis (Eq. 12) [dimensionless].
+    """
+    return _c_f1(real_array("theta1", theta1), real_array("mu", mu, nonnegative=True))
+
+
+def c_f2(theta1: ArrayLike, theta2: ArrayLike, mu: ArrayLike) -> NDArray[np.float64]:
+    """``C_F2 = cos(theta1 + theta2) - mu sin(theta1 + theta2)`` (Eq. 14) [dimensionless].
+
+    Parameters
+    ----------
+    theta1, theta2 : array_like
+        Proximal phalanx angle from the palm and distal joint angle [rad].
+    mu : array_like
+        Static friction coefficient [dimensionless], >= 0.
+
+    Returns
+    -------
+    ndarray
+        Projection factor of ``F2`` on the symmetry axis (Eq. 12) [dimensionless].
+    """
+    return _c_f2(real_array("theta1", theta1), real_array("theta2", theta2), real_array("mu", mu, nonnegative=True))
 
 
 def j0_matrix(p1: ArrayLike, p2: ArrayLike, theta2: ArrayLike, mu: ArrayLike, geometry: FingerGeometry | None = None) -> NDArray[np.float64]:
-    """Grasp Jacobian J0 of Eq. (2), shape ``broadcast + (2, 2)`` [length unit].
+    """Grasp Jacobian J0 of Eq. (2), shape ``broadcast + (2, 2)`` [L].
 
     ``J0 = [[p1, 0], [p2 + L1 G, p2]]`` so that the joint torques are
     ``[T1, T2] = J0^T f``.
@@ -68,7 +120,7 @@ def j0_matrix(p1: ArrayLike, p2: ArrayLike, theta2: ArrayLike, mu: ArrayLike, ge
     Parameters
     ----------
     p1, p2 : array_like
-        Contact locations on the proximal and distal phalanx [length unit].
+        Contact locations on the proximal and distal phalanx [L].
     theta2 : array_like
         Distal joint angle [rad].
     mu : array_like
@@ -79,13 +131,16 @@ def j0_matrix(p1: ArrayLike, p2: ArrayLike, theta2: ArrayLike, mu: ArrayLike, ge
     Returns
     -------
     ndarray
-        J0 (Eq. 2) [length unit], shape ``broadcast + (2, 2)``.
+        J0 (Eq. 2) [L], shape ``broadcast + (2, 2)``.
     """
     g = load_geometry(geometry)
-    p1 = _arr("p1", p1)
-    p2 = _arr("p2", p2)
-    G = distal_lever(theta2, mu)
-    p1, p2, G = np.broadcast_arrays(p1, p2, G)
+    return _j0_matrix(real_array("p1", p1), real_array("p2", p2), real_array("theta2", theta2),
+                      real_array("mu", mu, nonnegative=True), g)
+
+
+def _j0_matrix(p1, p2, theta2, mu, g: FingerGeometry) -> NDArray[np.float64]:
+    """Kernel of :func:`j0_matrix`: trusts its input."""
+    p1, p2, G = np.broadcast_arrays(p1, p2, _friction_lever(theta2, mu))
     zero = np.zeros_like(p1)
     return np.stack([np.stack([p1, zero], -1), np.stack([p2 + g.L1 * G, p2], -1)], -2)  # Eq. 2
 
@@ -108,8 +163,11 @@ def spring_torque(K: ArrayLike, gamma: ArrayLike, geometry: FingerGeometry | Non
         Spring torque ``T_k`` (Eq. 6) [N m].
     """
     g = load_geometry(geometry)
-    K = _arr("K", K)
-    gamma = np.asarray(gamma, dtype=float)
+    return _spring_torque(*_reals(K=K, gamma=gamma), g)
+
+
+def _spring_torque(K, gamma, g: FingerGeometry) -> NDArray[np.float64]:
+    """Kernel of :func:`spring_torque`: trusts its input."""
     return K * wrap_angle(gamma - g.gamma0)  # Eq. 6
 
 
@@ -135,7 +193,22 @@ def joint_torques(
     T1, T2 : ndarray
         Proximal and distal joint torques (Eqs. 9-10) [N m]; infinite or NaN where J2 is singular.
     """
-    Ta, Tk, X1, Y1, X2, Y2 = (np.asarray(v, dtype=float) for v in (Ta, Tk, X1, Y1, X2, Y2))
+    return _joint_torques(*_reals(Ta=Ta, Tk=Tk, X1=X1, Y1=Y1, X2=X2, Y2=Y2))
+
+
+#: Quantities the library computes that are NaN or infinite by definition at some poses
+#: (linkage not closing, pole of J2): the type rule applies, NaN and infinities pass.
+POSE_QUANTITIES = frozenset({"gamma", "X1", "Y1", "X2", "Y2", "J2", "T1", "T2"})
+
+
+def _reals(**values: ArrayLike) -> list[NDArray[np.float64]]:
+    """Each keyword's value through :func:`~springgrasp._validation.real_array`, in order
+    (NaN and infinities allowed for :data:`POSE_QUANTITIES` only)."""
+    return [real_array(name, v, finite=name not in POSE_QUANTITIES) for name, v in values.items()]
+
+
+def _joint_torques(Ta, Tk, X1, Y1, X2, Y2) -> tuple[NDArray[np.float64], NDArray[np.float64]]:
+    """Kernel of :func:`joint_torques`: trusts its input."""
     det = X1 * Y2 - X2 * Y1
     with np.errstate(divide="ignore", invalid="ignore"):
         T1 = ((Y2 - Y1) * Ta + (X2 + Y2 - X1 - Y1) * Tk) / det  # Eq. 9
@@ -156,9 +229,13 @@ def torque_ratio(T1: ArrayLike, T2: ArrayLike) -> NDArray[np.float64]:
     ndarray
         Torque ratio ``R`` (Eq. 7) [dimensionless]; infinite or NaN where ``T1 = 0``.
     """
-    T1 = np.asarray(T1, dtype=float)
+    return _torque_ratio(*_reals(T1=T1, T2=T2))
+
+
+def _torque_ratio(T1, T2) -> NDArray[np.float64]:
+    """Kernel of :func:`torque_ratio`: trusts its input."""
     with np.errstate(divide="ignore", invalid="ignore"):
-        return np.asarray(T2, dtype=float) / T1  # Eq. 7
+        return T2 / T1  # Eq. 7
 
 
 def contact_forces(
@@ -174,14 +251,14 @@ def contact_forces(
     Y2: ArrayLike,
     geometry: FingerGeometry | None = None,
 ) -> tuple[NDArray[np.float64], NDArray[np.float64]]:
-    """Contact forces ``F1`` (proximal) and ``F2`` (distal) in closed form, Eq. (5) [N].
+    """Contact forces ``F1`` (proximal) and ``F2`` (distal) in closed form, Eq. (5) [N m / L].
 
     Parameters
     ----------
     Ta, Tk : array_like
         Motor torque and spring torque [N m].
     p1, p2 : array_like
-        Contact locations on the proximal and distal phalanx [length unit].
+        Contact locations on the proximal and distal phalanx [L].
     theta2 : array_like
         Distal joint angle [rad].
     mu : array_like
@@ -194,11 +271,17 @@ def contact_forces(
     Returns
     -------
     F1, F2 : ndarray
-        Normal contact forces on the proximal and distal phalanx (Eq. 5) [N].
+        Normal contact forces on the proximal and distal phalanx (Eq. 5) [N m / L].
     """
     g = load_geometry(geometry)
-    G = distal_lever(theta2, mu)
-    Ta, Tk, p1, p2, X1, Y1, X2, Y2 = (np.asarray(v, dtype=float) for v in (Ta, Tk, p1, p2, X1, Y1, X2, Y2))
+    Ta, Tk, p1, p2, theta2 = _reals(Ta=Ta, Tk=Tk, p1=p1, p2=p2, theta2=theta2)
+    return _contact_forces(Ta, Tk, p1, p2, theta2, real_array("mu", mu, nonnegative=True),
+                           *_reals(X1=X1, Y1=Y1, X2=X2, Y2=Y2), g)
+
+
+def _contact_forces(Ta, Tk, p1, p2, theta2, mu, X1, Y1, X2, Y2, g: FingerGeometry):
+    """Kernel of :func:`contact_forces`: trusts its input."""
+    G = _friction_lever(theta2, mu)
     det = X1 * Y2 - X2 * Y1
     with np.errstate(divide="ignore", invalid="ignore"):
         F1 = ((p2 * Y2 + g.L1 * Y1 * G) * Ta + (p2 * (X2 + Y2) + g.L1 * (X1 + Y1) * G) * Tk) / (p1 * p2 * det)  # Eq. 5
@@ -217,7 +300,7 @@ def contact_forces_chain(
     geometry: FingerGeometry | None = None,
 ) -> NDArray[np.float64]:
     """Contact forces by the matrix chain of Eq. (1):
-    ``f = J0^{-T} J1^{-T} J2^{-T} J3^{-T} t`` [N], shape ``broadcast + (2,)``.
+    ``f = J0^{-T} J1^{-T} J2^{-T} J3^{-T} t`` [N m / L], shape ``broadcast + (2,)``.
 
     ``J2`` is an array of shape ``(..., 2, 2)`` (see
     :func:`springgrasp.kinematics.j2_matrix`).
@@ -227,7 +310,7 @@ def contact_forces_chain(
     Ta, Tk : array_like
         Motor torque and spring torque (Eq. 6) [N m].
     p1, p2 : array_like
-        Contact locations on the proximal and distal phalanx [length unit].
+        Contact locations on the proximal and distal phalanx [L].
     theta2 : array_like
         Distal joint angle [rad].
     mu : array_like
@@ -240,11 +323,11 @@ def contact_forces_chain(
     Returns
     -------
     ndarray
-        ``[F1, F2]`` (Eq. 1) [N], shape ``broadcast + (2,)``.
+        ``[F1, F2]`` (Eq. 1) [N m / L], shape ``broadcast + (2,)``.
     """
     J0 = j0_matrix(p1, p2, theta2, mu, geometry)
-    J2 = np.asarray(J2, dtype=float)
-    t = np.stack(np.broadcast_arrays(np.asarray(Ta, dtype=float), np.asarray(Tk, dtype=float)), -1)
+    Ta, Tk, J2 = _reals(Ta=Ta, Tk=Tk, J2=J2)
+    t = np.stack(np.broadcast_arrays(Ta, Tk), -1)
     shape = np.broadcast_shapes(J0.shape[:-2], J2.shape[:-2], t.shape[:-1])
     J0 = np.broadcast_to(J0, shape + (2, 2))
     J2 = np.broadcast_to(J2, shape + (2, 2))
@@ -289,8 +372,12 @@ def stiffness_for_ratio(
         Spring stiffness ``K`` (Eq. 11) [N m / rad].
     """
     g = load_geometry(geometry)
-    R, Ta, gamma, X1, Y1, X2, Y2 = (np.asarray(v, dtype=float) for v in (R, Ta, gamma, X1, Y1, X2, Y2))
-    dgamma = wrap_angle(gamma - g.gamma0)
+    R, Ta, gamma, X1, Y1, X2, Y2 = _reals(R=R, Ta=Ta, gamma=gamma, X1=X1, Y1=Y1, X2=X2, Y2=Y2)
+    return _stiffness_for_ratio(R, Ta, wrap_angle(gamma - g.gamma0), X1, Y1, X2, Y2)
+
+
+def _stiffness_for_ratio(R, Ta, dgamma, X1, Y1, X2, Y2) -> NDArray[np.float64]:
+    """Kernel of :func:`stiffness_for_ratio` with ``dgamma = gamma - gamma0`` (wrapped): trusts its input."""
     with np.errstate(divide="ignore", invalid="ignore"):
         return -(R * (Y2 - Y1) + Y1) * Ta / ((R * (X2 + Y2 - X1 - Y1) + X1 + Y1) * dgamma)  # Eq. 11
 
@@ -308,7 +395,7 @@ def finger_statics(
     """Everything the statics give at a pose: a convenience wrapper.
 
     Returns a dict with ``gamma, X1, Y1, X2, Y2, Tk, T1, T2, R, F1, F2``
-    (angles [rad], torques [N m], forces [N]).
+    (angles [rad], torques [N m], forces [N m / L]).
 
     Parameters
     ----------
@@ -319,7 +406,7 @@ def finger_statics(
     K : array_like
         Spring stiffness (Eq. 6) [N m / rad].
     p1, p2 : array_like
-        Contact locations on the proximal and distal phalanx [length unit].
+        Contact locations on the proximal and distal phalanx [L].
     mu : array_like
         Static friction coefficient [dimensionless], >= 0.
     geometry : FingerGeometry, optional
@@ -337,12 +424,14 @@ def finger_statics(
         If the linkage cannot close at the pose.
     """
     g = load_geometry(geometry)
+    Ta, K, p1, p2 = _reals(Ta=Ta, K=K, p1=p1, p2=p2)
+    mu = real_array("mu", mu, nonnegative=True)
     pose = solve_linkage(theta1, theta2, g)
     X1, Y1, X2, Y2 = j2_entries(pose, g)
-    Tk = spring_torque(K, pose.gamma, g)
-    T1, T2 = joint_torques(Ta, Tk, X1, Y1, X2, Y2)
-    F1, F2 = contact_forces(Ta, Tk, p1, p2, theta2, mu, X1, Y1, X2, Y2, g)
+    Tk = _spring_torque(K, pose.gamma, g)
+    T1, T2 = _joint_torques(Ta, Tk, X1, Y1, X2, Y2)
+    F1, F2 = _contact_forces(Ta, Tk, p1, p2, pose.theta2, mu, X1, Y1, X2, Y2, g)
     return {
         "gamma": pose.gamma, "X1": X1, "Y1": Y1, "X2": X2, "Y2": Y2,
-        "Tk": Tk, "T1": T1, "T2": T2, "R": torque_ratio(T1, T2), "F1": F1, "F2": F2,
+        "Tk": Tk, "T1": T1, "T2": T2, "R": _torque_ratio(T1, T2), "F1": F1, "F2": F2,
     }

@@ -20,9 +20,9 @@ from numpy.typing import ArrayLike, NDArray
 
 from ._validation import real_array
 from .geometry import FingerGeometry, load_geometry
-from .kinematics import j2_entries, solve_linkage
-from .rbounds import r_bounds
-from .statics import stiffness_for_ratio
+from .kinematics import _j2_entries, _solve_linkage, wrap_angle
+from .rbounds import _r_bounds, _variant
+from .statics import _stiffness_for_ratio
 
 __all__ = ["GRASP_TYPES", "KRange", "k_ranges", "k_at_bound"]
 
@@ -58,7 +58,7 @@ class KRange:
         negative stiffness, which no spring provides.
     poses : dict
         ``{"R_min": {...}, "R_max": {...}}`` with ``theta1``, ``theta2`` [rad],
-        ``p1``, ``p2`` [length unit] and ``gamma`` [rad] at each bound.
+        ``p1``, ``p2`` [L] and ``gamma`` [rad] at each bound.
     reason : ndarray of str
         Empty where feasible; otherwise why not (built on first access).
     """
@@ -90,11 +90,6 @@ class KRange:
         return out.astype(str)
 
 
-def _check_inputs(mu: ArrayLike, r_obj: ArrayLike, Ta: ArrayLike) -> tuple[NDArray, NDArray, NDArray]:
-    return (real_array("mu", mu, nonnegative=True), real_array("r_obj", r_obj, positive=True),
-            real_array("Ta", Ta, positive=True))
-
-
 class _LinkageCache:
     """Linkage angles and J2 per distinct pose: several R bounds share a pose
     (Eqs. 38, 55), so each pose is solved once; a pose that takes some elements
@@ -108,9 +103,9 @@ class _LinkageCache:
 
     def _solve(self, t1: NDArray, t2: NDArray):
         finite = np.isfinite(t1) & np.isfinite(t2)
-        pose = solve_linkage(np.where(finite, t1, 0.0), np.where(finite, t2, 0.0), self.g, strict=False)
+        pose = _solve_linkage(np.where(finite, t1, 0.0), np.where(finite, t2, 0.0), self.g, strict=False)
         closes = np.asarray(pose.closes) & finite
-        return (pose.gamma, closes, *j2_entries(pose, self.g))
+        return (pose.gamma, closes, *_j2_entries(pose, self.g))
 
     def __call__(self, th1: NDArray, th2: NDArray):
         key = (th1.shape, hash(th1.tobytes()), hash(th2.tobytes()))
@@ -156,7 +151,7 @@ def _reduce_constant_axes(th1: NDArray, th2: NDArray) -> tuple[NDArray, NDArray]
     return np.array(th1, dtype=float, order="C"), np.array(th2, dtype=float, order="C")
 
 
-def k_at_bound(bound, Ta: ArrayLike, geometry: FingerGeometry | None = None, *, _cache: _LinkageCache | None = None):
+def k_at_bound(bound, Ta: ArrayLike, geometry: FingerGeometry | None = None):
     """Eq. (11) evaluated at the pose of one R bound.
 
     Parameters
@@ -181,14 +176,18 @@ def k_at_bound(bound, Ta: ArrayLike, geometry: FingerGeometry | None = None, *, 
         2 the linkage cannot close, 3 Eq. (11) is singular.
     """
     g = load_geometry(geometry)
-    cache = _cache if _cache is not None else _LinkageCache(g)
+    return _k_at_bound(bound, real_array("Ta", Ta, positive=True), g, _LinkageCache(g))
+
+
+def _k_at_bound(bound, Ta: NDArray, g: FingerGeometry, cache: _LinkageCache):
+    """Kernel of :func:`k_at_bound`: trusts its input."""
     R = np.asarray(bound.R, dtype=float)
     ok_b = np.asarray(bound.feasible, dtype=bool)
     th1 = np.asarray(bound.theta1, dtype=float)
     th2 = np.asarray(bound.theta2, dtype=float)
     gamma, closes, (X1, Y1, X2, Y2) = cache(th1, th2)
     with np.errstate(invalid="ignore", divide="ignore", over="ignore"):
-        K = stiffness_for_ratio(np.where(ok_b, R, 0.0), Ta, gamma, X1, Y1, X2, Y2, g)
+        K = _stiffness_for_ratio(np.where(ok_b, R, 0.0), Ta, wrap_angle(gamma - g.gamma0), X1, Y1, X2, Y2)
     finite = np.isfinite(K)
     ok = ok_b & closes & finite
     code = np.where(ok_b, np.where(closes, np.where(finite, 0, 3), 2), 1).astype(np.int8)
@@ -197,9 +196,9 @@ def k_at_bound(bound, Ta: ArrayLike, geometry: FingerGeometry | None = None, *, 
 
 def k_ranges(
     geometry: FingerGeometry | None = None,
+    Ta: ArrayLike = 1.0,
     mu: ArrayLike = 0.5,
     r_obj: ArrayLike = 1.5,
-    Ta: ArrayLike = 1.0,
     *,
     variant: str = "derived",
 ) -> dict[str, KRange]:
@@ -209,12 +208,12 @@ def k_ranges(
     ----------
     geometry : FingerGeometry, optional
         Finger geometry; default :data:`springgrasp.TABLE1`.
+    Ta : array_like
+        Motor torque [N m], ``> 0``.  K is exactly proportional to it.
     mu : array_like
         Static friction coefficient [dimensionless], ``>= 0``.
     r_obj : array_like
-        Object radius [length unit], ``> 0``.  Broadcasts against ``mu``.
-    Ta : array_like
-        Motor torque [N m], ``> 0``.  K is exactly proportional to it.
+        Object radius [L], ``> 0``.  Broadcasts against ``mu``.
     variant : {"derived", "printed"}
         R bounds re-derived from the contact constraints (default) or as
         printed in the paper (see :mod:`springgrasp.rbounds`).
@@ -232,14 +231,16 @@ def k_ranges(
         On non-finite input, ``mu < 0``, ``r_obj <= 0`` or ``Ta <= 0``.
     """
     g = load_geometry(geometry)
-    mu_a, r_a, Ta_a = _check_inputs(mu, r_obj, Ta)
-    bounds = r_bounds(g, mu_a, r_a, variant=variant)
+    Ta_a = real_array("Ta", Ta, positive=True)
+    mu_a = real_array("mu", mu, nonnegative=True)
+    r_a = real_array("r_obj", r_obj, positive=True)
+    bounds = _r_bounds(g, mu_a, r_a, _variant(variant))
     cache = _LinkageCache(g)
     out: dict[str, KRange] = {}
     for gt in GRASP_TYPES:
         lo, hi = bounds[gt]["min"], bounds[gt]["max"]
-        K_lo, gam_lo, ok_lo, code_lo = k_at_bound(lo, Ta_a, g, _cache=cache)
-        K_hi, gam_hi, ok_hi, code_hi = k_at_bound(hi, Ta_a, g, _cache=cache)
+        K_lo, gam_lo, ok_lo, code_lo = _k_at_bound(lo, Ta_a, g, cache)
+        K_hi, gam_hi, ok_hi, code_hi = _k_at_bound(hi, Ta_a, g, cache)
         shape = np.broadcast_shapes(K_lo.shape, K_hi.shape)
         ok = np.broadcast_to(ok_lo & ok_hi, shape)
         K_lo_b, K_hi_b = np.broadcast_to(K_lo, shape), np.broadcast_to(K_hi, shape)
