@@ -7,7 +7,7 @@ Writes
   evaluated (columnar), the ratio test, the phi3 offsets that would give the
   paper's ratio, and every least-squares fit of d, alpha and the phi3 offset;
 * ``src/springgrasp/data/reproduction.json``: the comparison table
-  (:func:`springgrasp.reproduction.build_table`).
+  (:func:`springgrasp.replication.build_table`).
 
 Usage::
 
@@ -25,7 +25,7 @@ import time
 from pathlib import Path
 
 
-from springgrasp import reproduction as rp
+from springgrasp import replication as rp
 
 DATA = Path(__file__).resolve().parents[1] / "src" / "springgrasp" / "data"
 
@@ -87,7 +87,7 @@ def main(argv=None) -> int:
         return cells + [float(f"{x:.{digits}g}") if digits and math.isfinite(x) else x for x in v]
 
     search_out = {
-        "_about": "Full results of scripts/search_conventions.py (springgrasp.reproduction). Paper values are in "
+        "_about": "Full results of scripts/search_conventions.py (springgrasp.replication). Paper values are in "
                   "paper_values.json; every number here is computed. K in N m / rad (or N m / deg for "
                   "dgamma_unit = deg) at Ta = 1, mu = 0.5 (times mu_sign), r_obj = 1.5, Table 1 lengths.",
         "quantities": list(rp.QUANTITIES),

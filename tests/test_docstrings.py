@@ -12,7 +12,7 @@ MODULES = [
     "springgrasp.geometry", "springgrasp.kinematics", "springgrasp.statics", "springgrasp.grasptypes",
     "springgrasp.rbounds", "springgrasp.stiffness", "springgrasp.plotting", "springgrasp.widgets",
 ]
-for optional in ("springgrasp.equilibrium", "springgrasp.stability", "springgrasp.design", "springgrasp.reproduction"):
+for optional in ("springgrasp.equilibrium", "springgrasp.stability", "springgrasp.design", "springgrasp.replication"):
     if importlib.util.find_spec(optional) is not None:
         MODULES.append(optional)
 

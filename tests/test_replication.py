@@ -1,4 +1,4 @@
-"""Reproduction of Section 5 (springgrasp.reproduction, data/reproduction.json,
+"""Replication of Section 5 (springgrasp.replication, data/reproduction.json,
 data/convention_search.json).  Fast: the full discrete search takes < 1 s; no fit
 with many starts is run here."""
 from __future__ import annotations
@@ -13,7 +13,7 @@ import numpy as np
 import pytest
 
 from springgrasp import TABLE1
-from springgrasp import reproduction as rp
+from springgrasp import replication as rp
 from springgrasp.kinematics import j2_entries, solve_linkage
 from springgrasp.rbounds import r_bounds
 from springgrasp.stiffness import k_ranges
@@ -128,7 +128,7 @@ def test_no_paper_number_appears_as_a_model_value():
 
 
 def test_no_paper_number_in_library_source():
-    src = Path(rp.__file__).parent
+    src = Path(rp.__file__).parent.parent
     pattern = re.compile(r"0\.8097|3\.099|5\.355|0\.4068")
     for py in src.rglob("*.py"):
         assert not pattern.search(py.read_text(encoding="utf-8")), py
@@ -227,7 +227,7 @@ def test_solved_offsets_give_the_paper_ratio():
     assert roots
     target = rp.paper_ratio()["value"]
     for r in roots:
-        val = rp._five_point_ratio([r["phi3_offset_deg"]], r["branch"], r["j2_order"], r["mu_sign"])[0]
+        val = rp.conventions._five_point_ratio([r["phi3_offset_deg"]], r["branch"], r["j2_order"], r["mu_sign"])[0]
         assert val == pytest.approx(target, rel=1e-7)
     # the offsets psi = 120 deg suggests are not among them
     assert all(min(abs(r["phi3_offset_deg"] - o) for o in (-60, 60, -120, 120)) > 5 for r in roots)
@@ -272,7 +272,7 @@ def test_lean_fit_path_matches_evaluate_readings(x):
     poses = (np.concatenate([th1, th1]), np.concatenate([th2, np.zeros(4)]),
              np.array([ref[q]["R"] for q in rp.QUANTITIES]), TABLE1)
     for spec in rp.fit_specs():
-        K, closes = rp._fit_values(np.array(x), spec, poses)
+        K, closes = rp.fits._fit_values(np.array(x), spec, poses)
         K2 = rp.evaluate_readings([spec.reading(*x)])[0]
         if closes:
             np.testing.assert_allclose(K, K2, rtol=1e-10)
