@@ -258,7 +258,7 @@ def test_cli_design_bad_input(argv, flag, capsys):
 
 
 def test_run_directly_returns_2_on_bad_input(capsys):
-    from springgrasp.cli_design import run
+    from springgrasp.cli.design import run
 
     ns = SimpleNamespace(ta=1.0, mu=0.5, r_obj=1.5, geometry=None, json=True, mu_range=[0.9, 0.1], r_obj_range=None,
                          n_k=None, samples=5)

@@ -5,13 +5,16 @@ Usage::
     springgrasp design --ta TA --mu MU --r-obj R [--geometry FILE.json] [--json]
                        [--mu-range LO HI] [--r-obj-range LO HI] [--n-k N]
 
-With ``--json`` the output is one JSON object whose ``"modes"`` maps
+With ``--json`` the output is one JSON object whose ``"grasp_types"`` maps
 ``"3-point"``, ``"4-point"``, ``"5-point"`` to ``"K_min"``, ``"K_max"`` (the K
-range, Section 4.1), ``"K_opt"`` (the K in the range that maximises the area
+range, Section 4.1) [N m/rad], ``"K_opt"`` (the K in the range that maximises the area
 ``S`` of the stability region; for the 5-point grasp, whose ``S`` does not
 depend on K, the midpoint of the range), ``"S_max"`` [rad] and the sampled
 curve ``"S_of_K"`` (lists ``"K"`` and ``"S"``).  ``--mu-range`` and/or
-``--r-obj-range`` add the robust design (``"robust"``).  Bad input exits
+``--r-obj-range`` add the robust design (``"robust"``).  ``"best_grasp_type"``
+names the grasp type with the largest area.  The keys ``"modes"`` and
+``"best_mode"`` are copies of ``"grasp_types"`` and ``"best_grasp_type"``
+kept for one release.  Bad input exits
 with status 2 and one line on stderr naming the parameter.  A progress bar
 is drawn on stderr only when it is a terminal, never with ``--json``, and
 only once the computation has run for about two seconds.
@@ -25,22 +28,11 @@ import sys
 import time
 from typing import Any
 
-from .cli import _check_common, _error, _fmt, _number, add_common_arguments
-from .errors import InvalidParameterError
+from ..errors import InvalidParameterError
+from ..geometry import load_geometry
+from ._common import add_common_arguments, check_common, count, error, finite_or_none as _f, flag_of, fmt as _fmt, number
 
 __all__ = ["add_parser", "run", "design_result"]
-
-
-def _count(name: str):
-    def parse(text: str) -> int:
-        try:
-            value = int(text)
-        except ValueError:
-            raise argparse.ArgumentTypeError(f"{name} must be an integer, got {text!r}") from None
-        return value
-
-    parse.__name__ = name
-    return parse
 
 
 def add_parser(subparsers: Any) -> argparse.ArgumentParser:
@@ -62,13 +54,13 @@ def add_parser(subparsers: Any) -> argparse.ArgumentParser:
                     "stability region (Eq. 63, boundary integral).  --mu-range / --r-obj-range: robust design.",
     )
     add_common_arguments(p)
-    p.add_argument("--mu-range", nargs=2, metavar=("LO", "HI"), type=_number("--mu-range"), default=None,
+    p.add_argument("--mu-range", nargs=2, metavar=("LO", "HI"), type=number("--mu-range"), default=None,
                    help="robust design over mu in [LO, HI]")
-    p.add_argument("--r-obj-range", nargs=2, metavar=("LO", "HI"), type=_number("--r-obj-range"), default=None,
+    p.add_argument("--r-obj-range", nargs=2, metavar=("LO", "HI"), type=number("--r-obj-range"), default=None,
                    help="robust design over r_obj in [LO, HI]")
-    p.add_argument("--n-k", dest="n_k", type=_count("--n-k"), default=None,
+    p.add_argument("--n-k", dest="n_k", type=count("--n-k"), default=None,
                    help="points of the K sweep (default 401; 201 in the robust design)")
-    p.add_argument("--samples", type=_count("--samples"), default=5,
+    p.add_argument("--samples", type=count("--samples"), default=5,
                    help="samples per range in the robust design (default 5)")
     p.set_defaults(func=run)
     return p
@@ -112,15 +104,7 @@ def _progress_for(args: argparse.Namespace):
 
 
 # --------------------------------------------------------------------------- result
-def _f(x: Any) -> float | None:
-    try:
-        x = float(x)
-    except (TypeError, ValueError):
-        return None
-    return x if math.isfinite(x) else None
-
-
-def _mode_entry(md) -> dict[str, Any]:
+def _grasp_type_entry(md) -> dict[str, Any]:
     e: dict[str, Any] = {
         "feasible": bool(md.feasible),
         "K_min": _f(md.K_min) if md.feasible else None,
@@ -137,7 +121,7 @@ def _mode_entry(md) -> dict[str, Any]:
         e["reason"] = md.reason or "this grasp type cannot occur for this object"
     if md.note:
         e["note"] = md.note
-    if md.mode == "5-point":
+    if getattr(md, "grasp_type", getattr(md, "mode", None)) == "5-point":
         e["K_opt_rule"] = "midpoint of the K range: the 5-point equilibrium (Eq. 15) and hence S do not depend on K"
     return e
 
@@ -150,7 +134,7 @@ def design_result(geometry, Ta: float, mu: float, r_obj: float, mu_range=None, r
     ----------
     geometry : FingerGeometry
     Ta, mu, r_obj : float
-        Motor torque [N m], friction coefficient, object radius [length unit].
+        Motor torque [N m], friction coefficient, object radius [L].
     mu_range, r_obj_range : (float, float), optional
         Ranges of the robust design.
     n_k : int, optional
@@ -160,7 +144,7 @@ def design_result(geometry, Ta: float, mu: float, r_obj: float, mu_range=None, r
     progress : callable, optional
         ``progress(done, total)``.
     """
-    from .design import DESIGN_MODES, design, robust_design
+    from ..design import DESIGN_MODES, design, robust_design
 
     if n_k is not None and n_k < 2:
         raise InvalidParameterError("--n-k", f"must be an integer >= 2, got {n_k}")
@@ -191,14 +175,16 @@ def design_result(geometry, Ta: float, mu: float, r_obj: float, mu_range=None, r
         rd = robust_design(Ta=Ta, mu=mu, r_obj=r_obj, mu_range=mu_range, r_obj_range=r_obj_range, geometry=geometry,
                            n_mu=samples, n_r=samples, n_k=201 if n_k is None else n_k, progress=progress)
         d = rd.nominal
-    out["modes"] = {m: _mode_entry(d.modes[m]) for m in DESIGN_MODES}
-    out["best_mode"] = d.best_mode
+    out["grasp_types"] = {gt: _grasp_type_entry(d.modes[gt]) for gt in DESIGN_MODES}
+    out["modes"] = out["grasp_types"]  # copy kept for one release
+    out["best_grasp_type"] = d.best_mode
+    out["best_mode"] = out["best_grasp_type"]  # copy kept for one release
     if robust:
         rob: dict[str, Any] = {}
-        for m in DESIGN_MODES:
-            r = rd.modes[m]
+        for gt in DESIGN_MODES:
+            r = rd.modes[gt]
             lo, hi = r.robust_interval
-            rob[m] = {
+            rob[gt] = {
                 "K_worst": _f(r.K_worst), "S_worst": _f(r.worst),
                 "K_mean": _f(r.K_mean), "S_mean": _f(r.mean),
                 "robust_interval": [_f(lo), _f(hi)] if _f(lo) is not None else None,
@@ -214,6 +200,7 @@ def design_result(geometry, Ta: float, mu: float, r_obj: float, mu_range=None, r
             "r_obj_samples": [float(v) for v in rd.r_obj_samples],
             "definition": "S_ij(K) = S(K; mu_i, r_j) if K is in that sample's range of the grasp type, else 0; "
                           "K_worst maximises min_ij S_ij, K_mean the mean; area_loss = S_nominal(K_nominal) - S_nominal(K_worst)",
+            "grasp_types": rob,
             "modes": rob,
             "grasp_type": rd.grasp_type,
             "grasp_type_mean": rd.grasp_type_mean,
@@ -236,34 +223,29 @@ def run(args: argparse.Namespace) -> int:
         Exit status: 0, or 2 on bad input (one line on stderr naming the parameter).
     """
     try:
-        from .geometry import load_geometry
-
         Ta, mu, r_obj = float(args.ta), float(args.mu), float(args.r_obj)
-        _check_common(Ta, mu, r_obj)
+        check_common(Ta, mu, r_obj)
         geometry = load_geometry(args.geometry)
         res = design_result(geometry, Ta, mu, r_obj, getattr(args, "mu_range", None), getattr(args, "r_obj_range", None),
                             getattr(args, "n_k", None), getattr(args, "samples", 5), progress=_progress_for(args))
     except InvalidParameterError as exc:
-        name = exc.parameter
-        flag = {"Ta": "--ta", "mu": "--mu", "r_obj": "--r-obj", "n_k": "--n-k", "mu_range": "--mu-range",
-                "r_obj_range": "--r-obj-range"}.get(name)
-        return _error(f"{flag}: {exc.condition}" if flag else str(exc))
+        return error(flag_of(exc))
     if args.json:
         print(json.dumps(res, indent=2, allow_nan=False))
         return 0
     print(f"Stiffness design (Section 5) for Ta = {Ta:g} N m, mu = {mu:g}, r_obj = {r_obj:g}")
     print(f"{'grasp':8s} {'K_min':>9s} {'K_max':>9s} {'K_opt':>9s} {'S_max':>8s}  note")
-    for m, e in res["modes"].items():
+    for gt, e in res["grasp_types"].items():
         note = e.get("reason", e.get("note", ""))
-        print(f"{m:8s} {_fmt(e['K_min']):>9s} {_fmt(e['K_max']):>9s} {_fmt(e['K_opt']):>9s} {_fmt(e['S_max']):>8s}  {note}")
+        print(f"{gt:8s} {_fmt(e['K_min']):>9s} {_fmt(e['K_max']):>9s} {_fmt(e['K_opt']):>9s} {_fmt(e['S_max']):>8s}  {note}")
     print("K in N m / rad; S in rad (area in the plane theta2 x p2/L2, boundary integral)")
     if "robust" in res:
         rb = res["robust"]
         print(f"\nRobust design over mu in {res['inputs']['mu_range'] or [mu]} and r_obj in {res['inputs']['r_obj_range'] or [r_obj]}"
               f" ({len(rb['mu_samples'])} x {len(rb['r_obj_samples'])} samples)")
         print(f"{'grasp':8s} {'K_worst':>9s} {'S_worst':>8s} {'K_mean':>9s} {'S_mean':>8s} {'K_nom':>9s} {'loss':>8s}")
-        for m, e in rb["modes"].items():
-            print(f"{m:8s} {_fmt(e['K_worst']):>9s} {_fmt(e['S_worst']):>8s} {_fmt(e['K_mean']):>9s} {_fmt(e['S_mean']):>8s}"
+        for gt, e in rb["grasp_types"].items():
+            print(f"{gt:8s} {_fmt(e['K_worst']):>9s} {_fmt(e['S_worst']):>8s} {_fmt(e['K_mean']):>9s} {_fmt(e['S_mean']):>8s}"
                   f" {_fmt(e['K_nominal']):>9s} {_fmt(e['area_loss']):>8s}")
         print(f"grasp type with the largest worst-case area: {rb['grasp_type'] or 'none (no K keeps any grasp type for every sample)'}")
     return 0

@@ -1,0 +1,4 @@
+"""``python -m springgrasp.cli``."""
+from . import main
+
+raise SystemExit(main())

@@ -1,0 +1,84 @@
+"""Layout: every module of the package imports on its own in a fresh interpreter,
+and the modules form no import cycle."""
+from __future__ import annotations
+
+import ast
+import pkgutil
+import subprocess
+import sys
+from pathlib import Path
+
+import pytest
+
+import springgrasp
+
+SRC = Path(springgrasp.__file__).parent
+
+
+def _modules() -> list[str]:
+    return sorted(m.name for m in pkgutil.walk_packages(springgrasp.__path__, "springgrasp.")
+                  if not m.name.endswith("__main__"))
+
+
+def _module_path(name: str) -> Path:
+    rel = Path(*name.split(".")[1:])
+    pkg = SRC / rel / "__init__.py"
+    return pkg if pkg.exists() else (SRC / rel).with_suffix(".py")
+
+
+def _imports(name: str) -> set[str]:
+    """Modules of the package that ``name`` imports (at module level or inside a function)."""
+    path = _module_path(name)
+    package = name if path.name == "__init__.py" else name.rsplit(".", 1)[0]
+    found: set[str] = set()
+    for node in ast.walk(ast.parse(path.read_text(encoding="utf-8"))):
+        if isinstance(node, ast.ImportFrom):
+            if node.level:
+                base = package.split(".")
+                base = base[: len(base) - node.level + 1]
+                mod = ".".join(base + ([node.module] if node.module else []))
+            else:
+                mod = node.module or ""
+            if mod.startswith("springgrasp"):
+                found.add(mod)
+                for alias in node.names:  # "from . import x" imports the submodule x
+                    if f"{mod}.{alias.name}" in ALL:
+                        found.add(f"{mod}.{alias.name}")
+        elif isinstance(node, ast.Import):
+            found.update(a.name for a in node.names if a.name.startswith("springgrasp"))
+    return {m for m in found if m in ALL and m != name}
+
+
+ALL = set(_modules())
+
+
+def test_no_import_cycle():
+    graph = {m: _imports(m) for m in ALL}
+    # a package's __init__ may import its own submodules; a submodule importing its
+    # package's __init__ would close a cycle and is caught below
+    state: dict[str, int] = {}
+    stack: list[str] = []
+
+    def visit(m: str) -> None:
+        state[m] = 1
+        stack.append(m)
+        for n in sorted(graph[m]):
+            if state.get(n) == 1:
+                pytest.fail("import cycle: " + " -> ".join(stack[stack.index(n):] + [n]))
+            if n not in state:
+                visit(n)
+        stack.pop()
+        state[m] = 2
+
+    for m in sorted(graph):
+        if m not in state:
+            visit(m)
+
+
+@pytest.mark.parametrize("name", ["springgrasp.cli", "springgrasp.cli._common", "springgrasp.cli.ranges",
+                                  "springgrasp.cli.design", "springgrasp.replication.paper",
+                                  "springgrasp.replication.conventions", "springgrasp.replication.fits",
+                                  "springgrasp.replication.report"])
+def test_imports_in_fresh_interpreter(name):
+    proc = subprocess.run([sys.executable, "-c", f"import {name}"], capture_output=True, text=True)
+    assert proc.returncode == 0, proc.stderr
