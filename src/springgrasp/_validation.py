@@ -76,6 +76,9 @@ def real_array(
     except Exception:  # ragged sequences and exotic array-likes
         raise _not_real(name, value) from None
     kind = raw.dtype.kind
+    if isinstance(value, (list, tuple)) and kind in "iuf" and any(
+            isinstance(v, (bool, np.bool_)) for v in np.asarray(value, dtype=object).flat):
+        raise _not_real(name, value)  # NumPy would read True as 1.0
     if kind == "O":
         if not all(isinstance(v, (int, float, np.integer, np.floating)) and not isinstance(v, (bool, np.bool_))
                    for v in raw.flat):

@@ -37,6 +37,7 @@ from dataclasses import dataclass, field
 from os import PathLike
 from typing import Any, Mapping
 
+from ._validation import real_scalar
 from .errors import InvalidParameterError
 
 __all__ = ["FingerGeometry", "TABLE1", "load_geometry"]
@@ -44,23 +45,6 @@ __all__ = ["FingerGeometry", "TABLE1", "load_geometry"]
 _LENGTHS = ("L0", "L1", "L2", "a", "b", "c")
 _ANGLES = ("psi_deg", "alpha_deg", "gamma0_deg", "gamma_offset_deg")
 _SIGNS = ("branch", "psi_sign", "gamma_sign")
-
-
-def _check_finite(name: str, value: Any) -> float:
-    if isinstance(value, bool) or not isinstance(value, (int, float)):
-        try:
-            import numpy as np
-
-            if isinstance(value, np.generic) and np.isreal(value):
-                value = float(value)
-            else:
-                raise TypeError
-        except TypeError:
-            raise InvalidParameterError(name, f"must be a real number, got {value!r}") from None
-    value = float(value)
-    if not math.isfinite(value):
-        raise InvalidParameterError(name, f"must be finite, got {value!r}")
-    return value
 
 
 @dataclass(frozen=True)
@@ -71,16 +55,16 @@ class FingerGeometry:
     ----------
     L0 : float
         Palm half-width: distance from the symmetry line to the proximal joint
-        O1 [length unit].  Table 1: 0.5.
+        O1 [L].  Table 1: 0.5.
     L1 : float
-        Proximal phalanx length O1-O2 [length unit].  Table 1: 1.5.
+        Proximal phalanx length O1-O2 [L].  Table 1: 1.5.
     L2 : float
-        Distal phalanx length [length unit].  Table 1: 2.
+        Distal phalanx length [L].  Table 1: 2.
     a, b, c : float
-        Link lengths of the actuation mechanism (Fig. 1) [length unit].
+        Link lengths of the actuation mechanism (Fig. 1) [L].
         Table 1: 0.8, 1.1, 0.6.
     d : float
-        Fixed link from O1 to the pivot of link ``a`` [length unit].  Not in
+        Fixed link from O1 to the pivot of link ``a`` [L].  Not in
         the paper.  Default 0 (link ``a`` coaxial with the proximal joint): the
         paper's statement that ``gamma`` is a function of ``theta2`` alone
         (end of Section 3) holds only then, and then ``X1 + Y1 = X2 + Y2 = 1``
@@ -134,16 +118,10 @@ class FingerGeometry:
 
     def __post_init__(self) -> None:
         for name in _LENGTHS:
-            v = _check_finite(name, getattr(self, name))
-            if not v > 0:
-                raise InvalidParameterError(name, f"must be > 0, got {v!r}")
-            object.__setattr__(self, name, v)
-        v = _check_finite("d", self.d)
-        if v < 0:
-            raise InvalidParameterError("d", f"must be >= 0, got {v!r}")
-        object.__setattr__(self, "d", v)
+            object.__setattr__(self, name, real_scalar(name, getattr(self, name), positive=True))
+        object.__setattr__(self, "d", real_scalar("d", self.d, nonnegative=True))
         for name in _ANGLES:
-            object.__setattr__(self, name, _check_finite(name, getattr(self, name)))
+            object.__setattr__(self, name, real_scalar(name, getattr(self, name)))
         for name in _SIGNS:
             v = getattr(self, name)
             if isinstance(v, bool) or v not in (1, -1):
@@ -241,7 +219,7 @@ def load_geometry(source: "FingerGeometry | Mapping[str, Any] | str | PathLike[s
     Parameters
     ----------
     source : FingerGeometry, mapping, str, path-like or None, optional
-        Geometry itself, a mapping of its fields (lengths [length unit], angles
+        Geometry itself, a mapping of its fields (lengths [L], angles
         [deg]), or the path of a JSON file with those keys; None gives :data:`TABLE1`.
 
     Returns

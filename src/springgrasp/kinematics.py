@@ -46,14 +46,14 @@ def wrap_angle(x: ArrayLike) -> NDArray[np.float64]:
     Parameters
     ----------
     x : array_like
-        Angles [rad], any shape.
+        Angles [rad], any shape; NaN (e.g. where a linkage does not close) stays NaN.
 
     Returns
     -------
     ndarray
         ``x`` wrapped to ``(-pi, pi]`` [rad], same shape.
     """
-    x = np.asarray(x, dtype=float)
+    x = real_array("x", x, finite=False)
     y = np.pi - x
     # np.mod(y, 2 pi) is y itself for 0 <= y < 2 pi: reduce only the others
     outside = ~((y >= 0.0) & (y < 2.0 * np.pi))

@@ -12,7 +12,9 @@ from typing import Any, Sequence
 import numpy as np
 from numpy.typing import ArrayLike
 
+from ._validation import choice_arg, real_array, real_scalar
 from .geometry import FingerGeometry, load_geometry
+from .grasptypes import GRASP_TYPES
 from .kinematics import solve_linkage
 from .statics import finger_statics
 
@@ -69,6 +71,8 @@ def draw_finger(
     matplotlib.axes.Axes
     """
     g = load_geometry(geometry)
+    theta1 = real_scalar("theta1", theta1)
+    theta2 = real_scalar("theta2", theta2)
     ax = _axes(ax, figsize=(5, 5))
     o1 = np.array([g.L0, 0.0])
     o2 = o1 + g.L1 * np.array([np.cos(theta1), np.sin(theta1)])
@@ -90,8 +94,8 @@ def draw_finger(
             ax.plot(*np.array([P["O1"], P["M"], P["A"], P["B"], P["O2"]]).T, color="tab:gray", lw=1.5)
             ax.plot(*np.array([P["A"], P["B"]]).T, "o", color="tab:gray", ms=4)
     ax.set_aspect("equal")
-    ax.set_xlabel("x [length unit]")
-    ax.set_ylabel("y [length unit]")
+    ax.set_xlabel("x [L]")
+    ax.set_ylabel("y [L]")
     return ax
 
 
@@ -117,7 +121,7 @@ def draw_grasp(
     geometry : FingerGeometry, optional
         Finger geometry; default :data:`springgrasp.TABLE1`.
     mu, r_obj, Ta : float
-        Friction coefficient [dimensionless], object radius [length unit], motor torque [N m].
+        Friction coefficient [dimensionless], object radius [L], motor torque [N m].
     K : float, optional
         Spring stiffness [N m / rad]; default: the K of Eq. (11) at that bound.
     bound : {"max", "min"}
@@ -125,7 +129,7 @@ def draw_grasp(
     ax : matplotlib.axes.Axes, optional
         Axes to draw on; a new figure if None.
     force_scale : float
-        Arrow length per newton [length unit / N].
+        Arrow length per unit contact force [L / (N m / L)].
 
     Returns
     -------
@@ -137,6 +141,13 @@ def draw_grasp(
     from .stiffness import k_ranges
 
     g = load_geometry(geometry)
+    grasp_type = choice_arg("grasp_type", grasp_type, GRASP_TYPES)
+    mu = real_scalar("mu", mu, nonnegative=True)
+    r_obj = real_scalar("r_obj", r_obj, positive=True)
+    Ta = real_scalar("Ta", Ta, positive=True)
+    K = None if K is None else real_scalar("K", K)
+    force_scale = real_scalar("force_scale", force_scale, positive=True)
+    bound = choice_arg("bound", bound, ("max", "min"))
     ax = _axes(ax, figsize=(5, 5))
     b = r_bounds(g, mu, r_obj)[grasp_type][bound]
     if not bool(b.feasible):
@@ -145,7 +156,7 @@ def draw_grasp(
         return ax
     th1, th2 = float(b.theta1), float(b.theta2)
     if K is None:
-        kr = k_ranges(g, mu=mu, r_obj=r_obj, Ta=Ta)[grasp_type]
+        kr = k_ranges(g, Ta=Ta, mu=mu, r_obj=r_obj)[grasp_type]
         K = float(kr.K_at_R_max if bound == "max" else kr.K_at_R_min)
     draw_finger(th1, th2, g, ax=ax)
     y = float(b.y_obj)
@@ -191,7 +202,7 @@ def plot_r_bounds(
     mu : float, default 0.5
         Static friction coefficient [dimensionless], >= 0.
     r_obj : array_like, optional
-        Object radii [length unit], > 0; default 400 points in [0.05, 3.5].
+        Object radii [L], > 0; default 400 points in [0.05, 3.5].
     ax : matplotlib.axes.Axes, optional
         Axes to draw on; a new figure if None.
     variant : {"derived", "printed"}, default "derived"
@@ -204,7 +215,8 @@ def plot_r_bounds(
     from .rbounds import r_bounds
 
     g = load_geometry(geometry)
-    r = np.linspace(0.05, 3.5, 400) if r_obj is None else np.asarray(r_obj, dtype=float)
+    mu = real_scalar("mu", mu, nonnegative=True)
+    r = np.linspace(0.05, 3.5, 400) if r_obj is None else real_array("r_obj", r_obj, positive=True)
     ax = _axes(ax, figsize=(6, 4))
     bounds = r_bounds(g, mu, r, variant=variant)
     for gt, pair in bounds.items():
@@ -217,7 +229,7 @@ def plot_r_bounds(
         ax.plot(r, lo, color=_COLORS[gt], lw=1)
         ax.plot(r, hi, color=_COLORS[gt], lw=1, ls="--")
     ax.set_ylim(bottom=0.0)
-    ax.set_xlabel("object radius r_obj [length unit]")
+    ax.set_xlabel("object radius r_obj [L]")
     ax.set_ylabel("torque ratio R = T2/T1")
     ax.set_title(f"R bounds per grasp type (mu = {mu:g}); solid: R_min, dashed: R_max", fontsize=9)
     ax.legend(fontsize=8)
@@ -243,7 +255,7 @@ def plot_k_vs_r_obj(
     mu_values : sequence of float, default (0.2, 0.5, 0.8)
         Static friction coefficients [dimensionless], >= 0; one curve each.
     r_obj : array_like, optional
-        Object radii [length unit], > 0; default 300 points in [0.3, 3].
+        Object radii [L], > 0; default 300 points in [0.3, 3].
     Ta : float, default 1.0
         Motor torque [N m], > 0; K (Eq. 11) is proportional to it.
     grasp_types : sequence of str, default ("5-point", "4-point", "3-point")
@@ -260,12 +272,14 @@ def plot_k_vs_r_obj(
     from .stiffness import k_ranges
 
     g = load_geometry(geometry)
-    r = np.linspace(0.3, 3.0, 300) if r_obj is None else np.asarray(r_obj, dtype=float)
+    mu_values = real_array("mu_values", mu_values, nonnegative=True)
+    r = np.linspace(0.3, 3.0, 300) if r_obj is None else real_array("r_obj", r_obj, positive=True)
+    Ta = real_scalar("Ta", Ta, positive=True)
     if fig is None:
         fig = plt.figure(figsize=(9, 2.6 * len(grasp_types)))
     axes = fig.subplots(len(grasp_types), 2, squeeze=False, sharex=True)
     for mu in mu_values:
-        res = k_ranges(g, mu=mu, r_obj=r, Ta=Ta)
+        res = k_ranges(g, Ta=Ta, mu=float(mu), r_obj=r)
         for i, gt in enumerate(grasp_types):
             kr = res[gt]
             axes[i, 0].plot(r, np.where(kr.feasible, kr.K_at_R_max, np.nan), label=f"mu = {mu:g}")
@@ -277,8 +291,8 @@ def plot_k_vs_r_obj(
             _clip_poles(axes[i, j])
     axes[0, 0].set_title("K at R_max", fontsize=9)
     axes[0, 1].set_title("K at R_min", fontsize=9)
-    axes[-1, 0].set_xlabel("r_obj [length unit]")
-    axes[-1, 1].set_xlabel("r_obj [length unit]")
+    axes[-1, 0].set_xlabel("r_obj [L]")
+    axes[-1, 1].set_xlabel("r_obj [L]")
     axes[0, 1].legend(fontsize=8)
     fig.tight_layout()
     return fig
@@ -316,7 +330,7 @@ def plot_k_ranges(
     mu : float, default 0.5
         Static friction coefficient [dimensionless], >= 0.
     r_obj : float, default 1.5
-        Object radius [length unit], > 0.
+        Object radius [L], > 0.
     Ta : float, default 1.0
         Motor torque [N m], > 0.
     ax : matplotlib.axes.Axes, optional
@@ -331,8 +345,11 @@ def plot_k_ranges(
     from .stiffness import k_ranges
 
     g = load_geometry(geometry)
+    mu = real_scalar("mu", mu, nonnegative=True)
+    r_obj = real_scalar("r_obj", r_obj, positive=True)
+    Ta = real_scalar("Ta", Ta, positive=True)
     ax = _axes(ax, figsize=(6, 3))
-    res = k_ranges(g, mu=mu, r_obj=r_obj, Ta=Ta)
+    res = k_ranges(g, Ta=Ta, mu=mu, r_obj=r_obj)
     labels = []
     for i, gt in enumerate(("5-point", "4-point", "3-point")):
         kr = res[gt]

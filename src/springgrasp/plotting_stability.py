@@ -15,6 +15,7 @@ import numpy as np
 from numpy.typing import ArrayLike
 
 from .equilibrium import Theta1Rule, c_zero_trajectory, residual_coefficients, trajectory
+from ._validation import real_array, real_scalar
 from .errors import InvalidParameterError
 from .geometry import FingerGeometry, load_geometry
 from .stability import STABLE, GraspPlane
@@ -35,6 +36,11 @@ __all__ = [
 _COLORS = {"5-point": "tab:blue", "4-point": "tab:orange", "3-point": "tab:green"}
 
 
+def _conditions(Ta: Any, mu: Any, r_obj: Any) -> tuple[float, float, float]:
+    """``Ta`` [N m] > 0, ``mu`` [1] of either sign (Section 4.2), ``r_obj`` [L] > 0, validated."""
+    return real_scalar("Ta", Ta, positive=True), real_scalar("mu", mu), real_scalar("r_obj", r_obj, positive=True)
+
+
 def _axes(ax=None, **kw):
     import matplotlib.pyplot as plt
 
@@ -44,7 +50,7 @@ def _axes(ax=None, **kw):
 
 
 def plot_equilibrium_curves(
-    mode: str = "3-point",
+    grasp_type: str = "3-point",
     K: Sequence[float] = (0.5, 1.0, 1.5, 2.0, 2.5, 3.0),
     Ta: float = 1.0,
     mu: float = 0.5,
@@ -61,7 +67,7 @@ def plot_equilibrium_curves(
 
     Parameters
     ----------
-    mode : {"3-point", "4-point", "5-point"}
+    grasp_type : {"3-point", "4-point", "5-point"}
     K : sequence of float
         Stiffnesses [N m / rad].
     Ta : float
@@ -69,7 +75,7 @@ def plot_equilibrium_curves(
     mu : float
         Friction coefficient (any sign).
     r_obj : float
-        Object radius [length unit].
+        Object radius [L].
     geometry : FingerGeometry, optional
     theta1_rule : see :func:`springgrasp.equilibrium.grasp_theta1`
     ax : matplotlib.axes.Axes, optional
@@ -82,10 +88,12 @@ def plot_equilibrium_curves(
     -------
     matplotlib.axes.Axes
     """
+    K = np.atleast_1d(real_array("K", K, positive=True))
+    Ta, mu, r_obj = _conditions(Ta, mu, r_obj)
     g = load_geometry(geometry)
     ax = _axes(ax, figsize=(6, 4))
     th = np.linspace(0.0, np.pi, n)
-    co = residual_coefficients(th, mode, g, mu, r_obj, theta1_rule)
+    co = residual_coefficients(th, grasp_type, g, mu, r_obj, theta1_rule)
     cmap = __import__("matplotlib").colormaps["viridis"]
     Ks = list(K)
     for i, k in enumerate(Ks):
@@ -102,7 +110,7 @@ def plot_equilibrium_curves(
     ax.set_ylim(*ylim)
     ax.set_xlabel(r"$\theta_2$ [deg]")
     ax.set_ylabel(r"$e / L_2$")
-    ax.set_title(f"Equilibrium curves, {mode} grasp (Ta = {Ta:g} N m, mu = {mu:g})")
+    ax.set_title(f"Equilibrium curves, {grasp_type} grasp (Ta = {Ta:g} N m, mu = {mu:g})")
     ax.legend(fontsize="small", ncol=2)
     return ax
 
@@ -111,7 +119,7 @@ def plot_stability_region(
     K: float,
     Ta: float = 1.0,
     mu: float = 0.5,
-    mode: str = "3-point",
+    grasp_type: str = "3-point",
     geometry: FingerGeometry | None = None,
     r_obj: float = 1.5,
     theta1_rule: Theta1Rule = None,
@@ -130,7 +138,7 @@ def plot_stability_region(
     ----------
     K : float
         Stiffness [N m / rad].
-    Ta, mu, mode, geometry, r_obj, theta1_rule :
+    Ta, mu, grasp_type, geometry, r_obj, theta1_rule :
         See :class:`springgrasp.stability.GraspPlane`.
     ax : matplotlib.axes.Axes, optional
     n_grid : int
@@ -138,16 +146,18 @@ def plot_stability_region(
     trajectories : int
         Number of thin contact trajectories drawn.
     plane : GraspPlane, optional
-        Reuse a prepared plane (then ``mu, mode, geometry, r_obj, theta1_rule``
+        Reuse a prepared plane (then ``mu, grasp_type, geometry, r_obj, theta1_rule``
         are ignored).
 
     Returns
     -------
     matplotlib.axes.Axes
     """
+    K = real_scalar("K", K, positive=True)
+    Ta, mu, r_obj = _conditions(Ta, mu, r_obj)
     ax = _axes(ax, figsize=(6, 4))
     if plane is None:
-        plane = GraspPlane(mode, geometry, mu, r_obj, theta1_rule)
+        plane = GraspPlane(grasp_type, geometry, mu, r_obj, theta1_rule)
     g = plane.geometry
     k = float(K) / float(Ta)
     T, P, _ = plane.grid(n_grid)
@@ -181,7 +191,7 @@ def plot_stability_region(
 
 
 def plot_stability_regions(
-    mode: str = "3-point",
+    grasp_type: str = "3-point",
     panels: Sequence[tuple[float, float]] = ((1.5, 0.2), (2.5, 0.2), (1.5, 0.5), (2.5, 0.5)),
     Ta: float = 1.0,
     r_obj: float = 1.5,
@@ -195,7 +205,7 @@ def plot_stability_regions(
 
     Parameters
     ----------
-    mode : str
+    grasp_type : str
     panels : sequence of (float, float)
         ``(K [N m / rad], mu)`` per panel.
     Ta, r_obj, geometry, theta1_rule :
@@ -218,7 +228,7 @@ def plot_stability_regions(
     planes: dict[float, GraspPlane] = {}
     for ax, (K, mu) in zip(axes, panels):
         if mu not in planes:
-            planes[mu] = GraspPlane(mode, geometry, mu, r_obj, theta1_rule)
+            planes[mu] = GraspPlane(grasp_type, geometry, mu, r_obj, theta1_rule)
         plot_stability_region(K, Ta, ax=ax, n_grid=n_grid, plane=planes[mu])
     for ax in axes[n:]:
         ax.set_visible(False)
@@ -227,7 +237,7 @@ def plot_stability_regions(
 
 
 def plot_area_vs_k(
-    mode: str = "3-point",
+    grasp_type: str = "3-point",
     mus: Sequence[float] = (0.2, 0.5, -0.2, -0.5),
     K: ArrayLike | None = None,
     Ta: float = 1.0,
@@ -242,7 +252,7 @@ def plot_area_vs_k(
 
     Parameters
     ----------
-    mode : str
+    grasp_type : str
     mus : sequence of float
         Friction coefficients (any sign, as in the paper's +-0.2, +-0.5).
     K : array_like, optional
@@ -255,17 +265,20 @@ def plot_area_vs_k(
     -------
     matplotlib.axes.Axes
     """
+    mus = np.atleast_1d(real_array("mus", mus))
+    K = None if K is None else real_array("K", K, positive=True)
+    Ta, _, r_obj = _conditions(Ta, 0.0, r_obj)
     ax = _axes(ax, figsize=(6, 4))
-    Ks = np.linspace(0.02, 8.0, 400) * Ta if K is None else np.asarray(K, dtype=float)
+    Ks = np.linspace(0.02, 8.0, 400) * Ta if K is None else K
     for mu in mus:
-        plane = GraspPlane(mode, geometry, mu, r_obj, theta1_rule)
+        plane = GraspPlane(grasp_type, geometry, mu, r_obj, theta1_rule)
         S = plane.area_boundary(Ks / Ta)
         (line,) = ax.plot(Ks, S, label=f"mu = {mu:g}")
         i = int(np.argmax(S))
         ax.plot([Ks[i]], [S[i]], "o", color=line.get_color(), ms=4)
     ax.set_xlabel("K [N m / rad]")
     ax.set_ylabel("S [rad]")
-    ax.set_title(f"Area of the stability region, {mode} grasp (Ta = {Ta:g} N m)")
+    ax.set_title(f"Area of the stability region, {grasp_type} grasp (Ta = {Ta:g} N m)")
     ax.legend(fontsize="small")
     return ax
 
@@ -277,7 +290,7 @@ def plot_area_curves(
     geometry: FingerGeometry | None = None,
     K: ArrayLike | None = None,
     *,
-    modes: Sequence[str] = ("3-point", "4-point", "5-point"),
+    grasp_types: Sequence[str] = ("3-point", "4-point", "5-point"),
     ax=None,
 ):
     """``S(K)`` of the 3-, 4- and 5-point grasps for one set of conditions
@@ -291,16 +304,18 @@ def plot_area_curves(
     geometry : FingerGeometry, optional
     K : array_like, optional
         Default ``linspace(0.02, 10, 400) * Ta`` [N m / rad].
-    modes : sequence of str
+    grasp_types : sequence of str
     ax : matplotlib.axes.Axes, optional
 
     Returns
     -------
     matplotlib.axes.Axes
     """
+    K = None if K is None else real_array("K", K, positive=True)
+    Ta, mu, r_obj = _conditions(Ta, mu, r_obj)
     ax = _axes(ax, figsize=(6, 4))
-    Ks = np.linspace(0.02, 10.0, 400) * Ta if K is None else np.asarray(K, dtype=float)
-    for m in modes:
+    Ks = np.linspace(0.02, 10.0, 400) * Ta if K is None else K
+    for m in grasp_types:
         S = GraspPlane(m, geometry, mu, r_obj).area_boundary(Ks / Ta)
         ax.plot(Ks, S, color=_COLORS.get(m), label=m)
     ax.set_xlabel("K [N m / rad]")
@@ -315,7 +330,7 @@ def plot_design(
     *,
     ax=None,
     paper: dict[str, tuple[float, float]] | None = None,
-    modes: Sequence[str] = ("3-point", "4-point", "5-point"),
+    grasp_types: Sequence[str] = ("3-point", "4-point", "5-point"),
 ):
     """Result of the design procedure (Figs. 18, 21, 23): ``S(K)`` of each grasp
     type inside its K range, the optimum marked; optionally the paper's optimal
@@ -327,14 +342,14 @@ def plot_design(
     ax : matplotlib.axes.Axes, optional
     paper : dict of str to (float, float), optional
         The paper's optimal K ranges [N m / rad] by grasp type (expected values).
-    modes : sequence of str
+    grasp_types : sequence of str
 
     Returns
     -------
     matplotlib.axes.Axes
     """
     ax = _axes(ax, figsize=(7, 4))
-    for m in modes:
+    for m in grasp_types:
         md = design_result.modes.get(m)
         if md is None or not md.feasible:
             continue
@@ -352,7 +367,7 @@ def plot_design(
     return ax
 
 
-def plot_design_ranges(design_result: Any, *, ax=None, modes: Sequence[str] = ("5-point", "4-point", "3-point")):
+def plot_design_ranges(design_result: Any, *, ax=None, grasp_types: Sequence[str] = ("5-point", "4-point", "3-point")):
     """K range of each grasp type with the design optimum marked (Figs. 20, 22
     with the design overlaid; the bare ranges are
     :func:`springgrasp.plotting.plot_k_ranges`).
@@ -361,7 +376,7 @@ def plot_design_ranges(design_result: Any, *, ax=None, modes: Sequence[str] = ("
     ----------
     design_result : springgrasp.design.Design
     ax : matplotlib.axes.Axes, optional
-    modes : sequence of str
+    grasp_types : sequence of str
 
     Returns
     -------
@@ -369,7 +384,7 @@ def plot_design_ranges(design_result: Any, *, ax=None, modes: Sequence[str] = ("
     """
     ax = _axes(ax, figsize=(6, 3))
     labels = []
-    for i, m in enumerate(modes):
+    for i, m in enumerate(grasp_types):
         md = design_result.modes.get(m)
         labels.append(m)
         if md is None or not md.feasible:
@@ -387,7 +402,7 @@ def plot_design_ranges(design_result: Any, *, ax=None, modes: Sequence[str] = ("
 
 def plot_methods_agreement(
     K: float,
-    mode: str = "3-point",
+    grasp_type: str = "3-point",
     Ta: float = 1.0,
     mu: float = 0.5,
     r_obj: float = 1.5,
@@ -402,7 +417,7 @@ def plot_methods_agreement(
     Parameters
     ----------
     K : float
-    mode, Ta, mu, r_obj, geometry :
+    grasp_type, Ta, mu, r_obj, geometry :
         See :class:`springgrasp.stability.GraspPlane`.
     n_grid : int
     ax : matplotlib.axes.Axes, optional
@@ -411,8 +426,10 @@ def plot_methods_agreement(
     -------
     matplotlib.axes.Axes
     """
+    K = real_scalar("K", K, positive=True)
+    Ta, mu, r_obj = _conditions(Ta, mu, r_obj)
     ax = _axes(ax, figsize=(6, 4))
-    plane = GraspPlane(mode, geometry, mu, r_obj)
+    plane = GraspPlane(grasp_type, geometry, mu, r_obj)
     k = K / Ta
     T, P, cell = plane.grid(n_grid)
     a = plane.in_region(T, P, k)
@@ -424,7 +441,7 @@ def plot_methods_agreement(
     ax.plot(np.degrees(T[dis]), P[dis] / g.L2, "r.", ms=2, label=f"cells that disagree: {int(dis.sum())}")
     Sa = float(plane.area_boundary(k))
     Sb = float(np.count_nonzero(b) * cell)
-    ax.set_title(f"{mode}, K = {K:g}: S_a = {Sa:.4f}, S_b = {Sb:.4f} rad ({n_grid}^2 grid)", fontsize="medium")
+    ax.set_title(f"{grasp_type}, K = {K:g}: S_a = {Sa:.4f}, S_b = {Sb:.4f} rad ({n_grid}^2 grid)", fontsize="medium")
     ax.set_xlabel(r"$\theta_2$ [deg]")
     ax.set_ylabel(r"$p_2 / L_2$")
     ax.legend(fontsize="small")
@@ -440,11 +457,9 @@ def _fig_design(Ta: float, **kw):
 
 
 def _paper_opt(Ta: float) -> dict[str, tuple[float, float]]:
-    import json
-    from importlib import resources
+    from .replication.paper import paper_optimum_ranges
 
-    pv = json.loads((resources.files("springgrasp") / "data" / "paper_values.json").read_text())
-    return {r["grasp_type"]: (r["low"], r["high"]) for r in pv["k_optimum"] if r["Ta"] == Ta}
+    return paper_optimum_ranges(Ta)
 
 
 FIGURES: dict[int, str] = {
@@ -484,8 +499,8 @@ def paper_figure(number: int, *, ax=None, paper: bool = True, **kw: Any):
     matplotlib.axes.Axes or matplotlib.figure.Figure
     """
     if number in (9, 12, 15):
-        mode = {9: "3-point", 12: "4-point", 15: "5-point"}[number]
-        return plot_equilibrium_curves(mode, ax=ax, **kw)
+        grasp_type = {9: "3-point", 12: "4-point", 15: "5-point"}[number]
+        return plot_equilibrium_curves(grasp_type, ax=ax, **kw)
     if number in (10, 13):
         return plot_stability_regions({10: "3-point", 13: "4-point"}[number], **kw)
     if number in (11, 14):

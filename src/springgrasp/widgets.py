@@ -11,6 +11,7 @@ from typing import Any, Callable
 
 import numpy as np
 
+from ._validation import real_array, real_scalar
 from .errors import InvalidParameterError
 from .geometry import TABLE1, FingerGeometry
 
@@ -132,24 +133,24 @@ def stability_explorer(geometry: FingerGeometry | None = None):
         mu=w.FloatSlider(value=0.5, min=0.0, max=1.0, step=0.05, description="mu"),
         r_obj=w.FloatSlider(value=1.5, min=0.8, max=2.0, step=0.05, description="r_obj"),
     )
-    mode = w.ToggleButtons(options=["3-point", "4-point", "5-point"], value="3-point", description="grasp",
+    grasp_type = w.ToggleButtons(options=["3-point", "4-point", "5-point"], value="3-point", description="grasp",
                            style={"button_width": "80px"}, layout=w.Layout(margin="0 0 0 40px"))
     out = w.Output()
     msg = w.HTML()
 
-    def render(K, Ta, mu, r_obj, mode):
+    def render(K, Ta, mu, r_obj, grasp_type):
         fig, axes = plt.subplots(1, 2, figsize=(11, 4.2))
         try:
-            ps.plot_stability_region(K, Ta=Ta, mu=mu, mode=mode, geometry=base, r_obj=r_obj, ax=axes[0], n_grid=150)
-            ps.plot_area_vs_k(mode, mus=(mu,), K=np.linspace(0.05, 8.0, 60), Ta=Ta, r_obj=r_obj, geometry=base, ax=axes[1])
+            ps.plot_stability_region(K, Ta=Ta, mu=mu, grasp_type=grasp_type, geometry=base, r_obj=r_obj, ax=axes[0], n_grid=150)
+            ps.plot_area_vs_k(grasp_type, mus=(mu,), K=np.linspace(0.05, 8.0, 60), Ta=Ta, r_obj=r_obj, geometry=base, ax=axes[1])
             axes[1].axvline(K, color="k", lw=0.8, ls=":")
             fig.tight_layout()
             plt.show()
         finally:
             plt.close(fig)
 
-    _wire({**sliders, "mode": mode}, render, out, msg)
-    return w.VBox([w.HBox([w.VBox(list(sliders.values())), w.VBox([mode])]), msg, out])
+    _wire({**sliders, "grasp_type": grasp_type}, render, out, msg)
+    return w.VBox([w.HBox([w.VBox(list(sliders.values())), w.VBox([grasp_type])]), msg, out])
 
 
 def k_ranges_animation(
@@ -171,13 +172,16 @@ def k_ranges_animation(
     mu : float, default 0.5
         Static friction coefficient [dimensionless], >= 0.
     r_obj : float, default 1.5
-        Object radius [length unit], > 0.
+        Object radius [L], > 0.
 
     Returns
     -------
     str
         HTML to display with ``IPython.display.HTML``.
     """
+    Ta_values = np.atleast_1d(real_array("Ta_values", Ta_values, positive=True))
+    mu = real_scalar("mu", mu, nonnegative=True)
+    r_obj = real_scalar("r_obj", r_obj, positive=True)
     import matplotlib.pyplot as plt
     from matplotlib import animation
 

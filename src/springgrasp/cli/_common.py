@@ -16,7 +16,7 @@ __all__ = ["add_common_arguments", "check_common", "error", "number", "count", "
 
 #: Command-line flag of each library parameter name (for error messages).
 FLAGS = {"Ta": "--ta", "mu": "--mu", "r_obj": "--r-obj", "n_k": "--n-k", "mu_range": "--mu-range",
-         "r_obj_range": "--r-obj-range"}
+         "r_obj_range": "--r-obj-range", "samples": "--samples"}
 
 
 class Parser(argparse.ArgumentParser):

@@ -28,6 +28,7 @@ import sys
 import time
 from typing import Any
 
+from .._validation import int_arg, range_arg, real_scalar
 from ..errors import InvalidParameterError
 from ..geometry import load_geometry
 from ._common import add_common_arguments, check_common, count, error, finite_or_none as _f, flag_of, fmt as _fmt, number
@@ -132,7 +133,8 @@ def design_result(geometry, Ta: float, mu: float, r_obj: float, mu_range=None, r
 
     Parameters
     ----------
-    geometry : FingerGeometry
+    geometry : FingerGeometry or None
+        Finger geometry; None gives :data:`springgrasp.TABLE1`.
     Ta, mu, r_obj : float
         Motor torque [N m], friction coefficient, object radius [L].
     mu_range, r_obj_range : (float, float), optional
@@ -146,20 +148,14 @@ def design_result(geometry, Ta: float, mu: float, r_obj: float, mu_range=None, r
     """
     from ..design import DESIGN_MODES, design, robust_design
 
-    if n_k is not None and n_k < 2:
-        raise InvalidParameterError("--n-k", f"must be an integer >= 2, got {n_k}")
-    if samples < 1:
-        raise InvalidParameterError("--samples", f"must be an integer >= 1, got {samples}")
-    for name, rng, kind in (("--mu-range", mu_range, "nonneg"), ("--r-obj-range", r_obj_range, "pos")):
-        if rng is None:
-            continue
-        lo, hi = rng
-        if lo > hi:
-            raise InvalidParameterError(name, f"LO must not exceed HI, got {lo:g} > {hi:g}")
-        if kind == "nonneg" and lo < 0:
-            raise InvalidParameterError(name, f"must be >= 0, got {lo:g}")
-        if kind == "pos" and lo <= 0:
-            raise InvalidParameterError(name, f"must be > 0, got {lo:g}")
+    geometry = load_geometry(geometry)
+    Ta = real_scalar("Ta", Ta, positive=True)
+    mu = real_scalar("mu", mu, nonnegative=True)
+    r_obj = real_scalar("r_obj", r_obj, positive=True)
+    n_k = None if n_k is None else int_arg("n_k", n_k, 2)
+    samples = int_arg("samples", samples, 1)
+    mu_range = None if mu_range is None else range_arg("mu_range", mu_range, nonnegative=True)
+    r_obj_range = None if r_obj_range is None else range_arg("r_obj_range", r_obj_range, positive=True)
     robust = mu_range is not None or r_obj_range is not None
     out: dict[str, Any] = {
         "inputs": {"Ta": Ta, "mu": mu, "r_obj": r_obj,

@@ -51,6 +51,8 @@ from .paper import (
     QUANTITIES,
     QUANTITY_BOUNDS,
     jsonable,
+    paper_optimum_ranges,
+    paper_ranges,
     paper_ratio,
     paper_targets,
     paper_value,
@@ -62,7 +64,7 @@ from .paper import (
 from .report import build_table, pose_diagnostics
 
 __all__ = [
-    "QUANTITIES", "QUANTITY_BOUNDS", "PAPER_ROW_QUANTITY", "paper_value", "paper_values", "paper_targets",
+    "QUANTITIES", "QUANTITY_BOUNDS", "PAPER_ROW_QUANTITY", "paper_value", "paper_values", "paper_ranges", "paper_optimum_ranges", "paper_targets",
     "paper_ratio", "section5_inputs", "printed_decimals", "within_printed_precision", "jsonable",
     "Reading", "DEFAULT_READING", "READING_REASONS", "OFFSET_GEOMETRY", "readings_searched",
     "section5_bounds", "evaluate_readings", "quantities", "discrete_readings", "discrete_search",

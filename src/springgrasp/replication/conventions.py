@@ -24,6 +24,7 @@ from typing import Any, Iterable, Sequence
 import numpy as np
 from numpy.typing import NDArray
 
+from .._validation import int_arg, real_array, real_scalar
 from ..geometry import TABLE1, FingerGeometry
 from ..kinematics import j2_entries, solve_linkage, wrap_angle
 from ..rbounds import r_bounds
@@ -229,7 +230,9 @@ def section5_bounds(mu: float = 0.5, r_obj: float = 1.5, variant: str = "derived
     dict
         ``{quantity: {"R", "theta1", "theta2", "p1", "p2", "feasible"}}`` (angles [rad]).
     """
-    return copy.deepcopy(_section5_bounds_cached(float(mu), float(r_obj), variant, geometry))
+    mu = real_scalar("mu", mu)
+    r_obj = real_scalar("r_obj", r_obj, positive=True)
+    return copy.deepcopy(_section5_bounds_cached(mu, r_obj, variant, geometry))
 
 
 @functools.lru_cache(maxsize=256)
@@ -338,6 +341,9 @@ def evaluate_readings(readings: Sequence[Reading], Ta: float = 1.0, mu: float | 
         NaN where the linkage cannot close at a pose or Eq. (11) is singular.  The
     linkage is solved once per (branch, phi3 offset, d, alpha) group.
     """
+    Ta = real_scalar("Ta", Ta, positive=True)
+    mu = None if mu is None else real_scalar("mu", mu)
+    r_obj = None if r_obj is None else real_scalar("r_obj", r_obj, positive=True)
     inp = section5_inputs()
     mu = inp["mu"] if mu is None else mu
     r_obj = inp["r_obj"] if r_obj is None else r_obj
@@ -448,6 +454,7 @@ def discrete_search(readings: Sequence[Reading] | None = None, top: int = 10) ->
     10 % / printed precision of it), ``joint`` (the ``top`` readings with the
     smallest worst log-error over all four quantities), and ``sign`` counts.
     """
+    top = int_arg("top", top, 1)
     readings = list(discrete_readings(True) if readings is None else readings)
     vals = evaluate_readings(readings)
     tgt = paper_targets()
@@ -536,6 +543,9 @@ def required_y2_over_y1(ratio: float | None = None, mu: float | None = None, r_o
     mu, r_obj : float, optional
         Default Section 5's inputs.
     """
+    ratio = None if ratio is None else real_scalar("ratio", ratio)
+    mu = None if mu is None else real_scalar("mu", mu)
+    r_obj = None if r_obj is None else real_scalar("r_obj", r_obj, positive=True)
     inp = section5_inputs()
     b = section5_bounds(inp["mu"] if mu is None else mu, inp["r_obj"] if r_obj is None else r_obj)
     rho = paper_ratio()["value"] if ratio is None else ratio
@@ -555,6 +565,8 @@ def ratio_test(offsets_deg: Iterable[float] = (-60.0, 60.0, -120.0, 120.0)) -> l
     order and friction sign (the R-bound variant does not change R5min or
     R5max; gamma, gamma0, its unit and the sign of Tk cancel).
     """
+    iterable = hasattr(offsets_deg, "__iter__") and not isinstance(offsets_deg, (str, bytes))
+    offsets_deg = [float(v) for v in real_array("offsets_deg", list(offsets_deg) if iterable else offsets_deg).ravel()]
     target = paper_ratio()
     rows = []
     for br, j2, ms in itertools.product((1, -1), _J2_ORDERS, (1, -1)):
@@ -583,6 +595,7 @@ def solve_ratio_offsets(step_deg: float = 0.01, j2_orders: Sequence[str] = _J2_O
     changes of ``ratio - target``; each root is refined by bisection.  Sign
     changes across a pole (the ratio's denominator vanishing) are dropped.
     """
+    step_deg = real_scalar("step_deg", step_deg, positive=True)
     from scipy.optimize import brentq
 
     target = paper_ratio()["value"]
@@ -618,6 +631,8 @@ def input_scan(mus: Sequence[float] | None = None, r_objs: Sequence[float] | Non
     give the paper's numbers under the default conventions (a check of a misreported input, not a
     reading).  Returns the grid, the 5-point ratio and the best points by worst |log error| and by ratio.
     """
+    mus = None if mus is None else real_array("mus", mus, nonnegative=True)
+    r_objs = None if r_objs is None else real_array("r_objs", r_objs, positive=True)
     mus = np.round(np.linspace(0.0, 1.0, 21), 10) if mus is None else np.asarray(mus, dtype=float)
     r_objs = np.round(np.linspace(0.55, 1.75, 25), 10) if r_objs is None else np.asarray(r_objs, dtype=float)
     tgt = paper_targets()

@@ -14,6 +14,7 @@ from typing import Any, Sequence
 import numpy as np
 from numpy.typing import NDArray
 
+from .._validation import int_arg, real_scalar
 from ..geometry import TABLE1, FingerGeometry
 from ..kinematics import wrap_angle
 from ..statics import _stiffness_for_ratio
@@ -140,6 +141,10 @@ def fit_hidden_parameters(n_starts: int = 40, specs: Sequence[FitSpec] | None = 
         fits, and a roundness check of the best fits.  These are fits: no
         fitted parameter is stated in the paper.
     """
+    n_starts = int_arg("n_starts", n_starts, 1)
+    seed = int_arg("seed", seed, 0)
+    d_max = real_scalar("d_max", d_max, positive=True)
+    match_tol = real_scalar("match_tol", match_tol, positive=True)
     from scipy.optimize import least_squares
 
     specs = list(fit_specs() if specs is None else specs)

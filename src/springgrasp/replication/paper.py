@@ -17,6 +17,7 @@ from typing import Any
 import numpy as np
 from numpy.typing import NDArray
 
+from .._validation import real_scalar
 from ..errors import InvalidParameterError
 
 __all__ = [
@@ -31,6 +32,8 @@ __all__ = [
     "jsonable",
     "within_printed_precision",
     "paper_value",
+    "paper_ranges",
+    "paper_optimum_ranges",
 ]
 
 #: The four independent quantities behind the ten K bounds of Section 5.
@@ -112,6 +115,44 @@ def paper_value(key: str) -> float:
     return float(rows[key]["value"])
 
 
+def paper_ranges(Ta: float = 1.0) -> dict[str, tuple[float, float]]:
+    """The K range of each grasp type printed in Section 5 at motor torque ``Ta`` [N m/rad].
+
+    Parameters
+    ----------
+    Ta : float
+        Motor torque [N m]: 1, 0.5 or 1.5 (the torques of Section 5).
+
+    Returns
+    -------
+    dict of str to (float, float)
+        ``{grasp_type: (K_min, K_max)}`` for the grasp types the paper gives at that ``Ta``.
+    """
+    Ta = real_scalar("Ta", Ta, positive=True)
+    out: dict[str, dict[str, float]] = {}
+    for row in paper_values()["k_bounds"]:
+        if row["Ta"] == Ta:
+            out.setdefault(row["grasp_type"], {})[row["end"]] = float(row["value"])
+    return {gt: (e["min"], e["max"]) for gt, e in out.items() if set(e) == {"min", "max"}}
+
+
+def paper_optimum_ranges(Ta: float = 1.0) -> dict[str, tuple[float, float]]:
+    """The range of the optimal K of each grasp type that Section 5 gives at ``Ta`` [N m/rad].
+
+    Parameters
+    ----------
+    Ta : float
+        Motor torque [N m].
+
+    Returns
+    -------
+    dict of str to (float, float)
+        ``{grasp_type: (low, high)}``.
+    """
+    Ta = real_scalar("Ta", Ta, positive=True)
+    return {r["grasp_type"]: (r["low"], r["high"]) for r in paper_values()["k_optimum"] if r["Ta"] == Ta}
+
+
 def paper_targets() -> NDArray[np.float64]:
     """The paper's values of :data:`QUANTITIES` at ``Ta = 1`` (from ``paper_values.json``)."""
     rows = _paper_rows()
@@ -131,6 +172,7 @@ def printed_decimals(value: float) -> int:
     value : float
         A number as typed from the paper.
     """
+    value = real_scalar("value", value)
     s = repr(float(value))
     return len(s.split(".")[1]) if "." in s and "e" not in s else 0
 
@@ -145,6 +187,7 @@ def within_printed_precision(model: float, paper: float) -> bool:
     paper : float
         The paper's printed value.
     """
+    paper = real_scalar("paper", paper)
     if model is None or not math.isfinite(model):
         return False
     return abs(model - paper) <= 0.5 * 10.0 ** (-printed_decimals(paper)) * (1 + 1e-9)

@@ -1,0 +1,380 @@
+"""One rule for bad numeric input, at every public function.
+
+Every public function of the package that takes a numeric parameter receives
+the same bad values in that parameter (the others valid) and must raise
+:class:`~springgrasp.errors.InvalidParameterError` whose ``parameter`` is the
+parameter's name and whose message is the one of
+:mod:`springgrasp._validation` for that value.  :data:`SPECS` lists the
+functions; :func:`test_specs_cover_every_public_function` checks the list
+against the modules' ``__all__``.
+"""
+from __future__ import annotations
+
+import importlib
+import inspect
+import math
+from dataclasses import dataclass, field
+from typing import Any, Callable
+
+import matplotlib
+
+matplotlib.use("Agg")
+
+import numpy as np  # noqa: E402
+import pytest  # noqa: E402
+
+from springgrasp import TABLE1  # noqa: E402
+from springgrasp._validation import int_arg, range_arg, real_array  # noqa: E402
+from springgrasp.errors import InvalidParameterError  # noqa: E402
+
+#: Values that are not real numbers: rejected by the type rule everywhere.
+NOT_REAL = ["0.5", b"1", True, None, 1 + 2j]
+#: Real but not finite.
+NOT_FINITE = [math.nan, math.inf, -math.inf]
+
+#: Modules whose ``__all__`` is checked (private modules ``_name`` are not public).
+MODULES = [
+    "springgrasp", "springgrasp.geometry", "springgrasp.kinematics", "springgrasp.statics",
+    "springgrasp.grasptypes", "springgrasp.rbounds", "springgrasp.stiffness",
+    "springgrasp.replication", "springgrasp.replication.paper", "springgrasp.replication.conventions",
+    "springgrasp.replication.fits", "springgrasp.replication.report",
+    "springgrasp.cli", "springgrasp.cli.ranges", "springgrasp.cli.design",
+    "springgrasp.plotting", "springgrasp.plotting_stability", "springgrasp.widgets",
+    "springgrasp.stability", "springgrasp.design", "springgrasp.equilibrium", "springgrasp.sim.analytic",
+]
+#: Modules being rewritten to the shared signatures (geometry, grasp_type, K, Ta, mu, r_obj).
+ENGINE = ("springgrasp.stability", "springgrasp.design", "springgrasp.equilibrium", "springgrasp.sim.analytic")
+
+
+#: (function, parameter) pairs of the engine modules that do not follow the rule on this branch yet: their modules are being rewritten to the
+#: shared signatures.  Each pair has at least one failing bad value; the others pass.
+NOT_YET = {
+    "design.optimal_stiffness:" + p for p in ("K_hi", "K_lo", "Ta", "mu", "n_k", "r_obj")
+} | {
+    "equilibrium.eq16_4point:K", "equilibrium.eq17_3point:K",
+    "equilibrium.grasp_theta1:r_obj", "equilibrium.grasp_theta1:theta2",
+    "equilibrium.trajectory_through:p2_i", "equilibrium.trajectory_through:theta2_i",
+    "stability.stability_area:K", "stability.grasp_plane:mu", "stability.grasp_plane:r_obj",
+} | {f"equilibrium.equilibrium_curve:{p}" for p in ("K", "Ta", "mu", "r_obj", "theta2")
+} | {f"equilibrium.equilibrium_residual:{p}" for p in ("K", "Ta", "mu", "p2", "r_obj", "theta2")
+} | {f"equilibrium.residual_coefficients:{p}" for p in ("mu", "r_obj", "theta2")
+} | {f"sim.analytic.{f}:{p}" for f, ps in (("distal_force_sign", ("K", "Ta", "theta2")),
+                                          ("equilibrium_3pt", ("K", "Ta", "mu", "theta2")),
+                                          ("follow", ("K", "Ta", "mu", "p2", "theta2")),
+                                          ("proximal_force_sign", ("K", "Ta", "mu", "p2", "theta2"))) for p in ps
+} | {f"stability.{f}:{p}" for f in ("classify_states", "in_stability_region") for p in ("K", "Ta", "mu", "p2", "r_obj", "theta2")
+} | {f"stability.stability_region:{p}" for p in ("K", "Ta", "mu", "r_obj")}
+
+
+@dataclass
+class Spec:
+    """A public function, valid arguments and the rule of each numeric parameter.
+
+    ``rules`` maps a parameter name to ``"real"``, ``"nonneg"``, ``"positive"``,
+    ``"pose"`` (a computed quantity that is NaN or infinite by definition at some
+    poses: type rule only), ``"int>=N"`` or ``"range"``, optionally with the
+    suffix ``"|None"`` where None is a documented value (the default).
+    """
+
+    qualname: str
+    kwargs: dict[str, Any]
+    rules: dict[str, str]
+    args: tuple = ()
+    lazy: Callable[[], dict[str, Any]] | None = field(default=None, repr=False)
+
+    @property
+    def module(self) -> str:
+        return self.qualname.rsplit(".", 1)[0]
+
+    def function(self) -> Callable:
+        mod, name = self.qualname.rsplit(".", 1)
+        return getattr(importlib.import_module(mod), name)
+
+
+def _bound():
+    from springgrasp.rbounds import r_bounds
+
+    return r_bounds(TABLE1, 0.5, 1.5)["4-point"]["min"]
+
+
+G = {"geometry": None}
+POSE = {"X1": 0.3, "Y1": 0.7, "X2": 0.4, "Y2": 0.6}
+SPECS: list[Spec] = [
+    Spec("springgrasp.geometry.FingerGeometry", {},
+         {n: "positive" for n in ("L0", "L1", "L2", "a", "b", "c")} | {"d": "nonneg"}
+         | {n: "real" for n in ("psi_deg", "alpha_deg", "gamma0_deg", "gamma_offset_deg")}),
+    Spec("springgrasp.kinematics.solve_linkage", {"theta1": 1.2, "theta2": 0.5}, {"theta1": "real", "theta2": "real"}),
+    Spec("springgrasp.kinematics.f3", {"phi1": 0.1, "phi2": 0.2, "phi3": 0.3}, {p: "real" for p in ("phi1", "phi2", "phi3")}),
+    Spec("springgrasp.kinematics.f4", {"phi1": 0.1, "phi2": 0.2, "phi4": 0.3}, {p: "real" for p in ("phi1", "phi2", "phi4")}),
+    Spec("springgrasp.kinematics.wrap_angle", {"x": 4.0}, {"x": "pose"}),
+    Spec("springgrasp.statics.friction_lever", {"theta2": 0.5, "mu": 0.5}, {"theta2": "real", "mu": "nonneg"}),
+    Spec("springgrasp.statics.c_f1", {"theta1": 1.2, "mu": 0.5}, {"theta1": "real", "mu": "nonneg"}),
+    Spec("springgrasp.statics.c_f2", {"theta1": 1.2, "theta2": 0.5, "mu": 0.5},
+         {"theta1": "real", "theta2": "real", "mu": "nonneg"}),
+    Spec("springgrasp.statics.j0_matrix", {"p1": 0.5, "p2": 1.0, "theta2": 0.5, "mu": 0.5},
+         {"p1": "real", "p2": "real", "theta2": "real", "mu": "nonneg"}),
+    Spec("springgrasp.statics.spring_torque", {"K": 1.0, "gamma": 1.0}, {"K": "real", "gamma": "pose"}),
+    Spec("springgrasp.statics.joint_torques", {"Ta": 1.0, "Tk": 0.2} | POSE,
+         {"Ta": "real", "Tk": "real"} | {p: "pose" for p in POSE}),
+    Spec("springgrasp.statics.torque_ratio", {"T1": 1.0, "T2": 0.5}, {"T1": "pose", "T2": "pose"}),
+    Spec("springgrasp.statics.contact_forces", {"Ta": 1.0, "Tk": 0.2, "p1": 0.5, "p2": 1.0, "theta2": 0.5, "mu": 0.5} | POSE,
+         {"Ta": "real", "Tk": "real", "p1": "real", "p2": "real", "theta2": "real", "mu": "nonneg"}
+         | {p: "pose" for p in POSE}),
+    Spec("springgrasp.statics.contact_forces_chain",
+         {"Ta": 1.0, "Tk": 0.2, "p1": 0.5, "p2": 1.0, "theta2": 0.5, "mu": 0.5, "J2": [[0.3, 0.7], [0.4, 0.6]]},
+         {"Ta": "real", "Tk": "real", "p1": "real", "p2": "real", "theta2": "real", "mu": "nonneg", "J2": "pose"}),
+    Spec("springgrasp.statics.stiffness_for_ratio", {"R": 0.3, "Ta": 1.0, "gamma": 1.0} | POSE,
+         {"R": "real", "Ta": "real", "gamma": "pose"} | {p: "pose" for p in POSE}),
+    Spec("springgrasp.statics.finger_statics",
+         {"theta1": 1.2, "theta2": 0.5, "Ta": 1.0, "K": 1.0, "p1": 0.5, "p2": 1.0, "mu": 0.5},
+         {"theta1": "real", "theta2": "real", "Ta": "real", "K": "real", "p1": "real", "p2": "real", "mu": "nonneg"}),
+    *[Spec(f"springgrasp.grasptypes.{f}", {"geometry": TABLE1, "r_obj": 1.5}, {"r_obj": "positive"})
+      for f in ("grasp_feasibility", "five_point_pose", "enveloping_pose", "three_point_max_pose")],
+    *[Spec(f"springgrasp.rbounds.{f}", {"geometry": TABLE1, "mu": 0.5, "r_obj": 1.5}, {"mu": "nonneg", "r_obj": "positive"})
+      for f in ("r5_max", "r5_min", "r4_max", "r4_min", "r3_max", "r3_min", "r2_max", "r2_min", "r_bounds")],
+    Spec("springgrasp.stiffness.k_ranges", {"geometry": None, "Ta": 1.0, "mu": 0.5, "r_obj": 1.5},
+         {"Ta": "positive", "mu": "nonneg", "r_obj": "positive"}),
+    Spec("springgrasp.stiffness.k_at_bound", {"Ta": 1.0}, {"Ta": "positive"}, lazy=lambda: {"bound": _bound()}),
+    Spec("springgrasp.replication.paper.paper_ranges", {"Ta": 1.0}, {"Ta": "positive"}),
+    Spec("springgrasp.replication.paper.paper_optimum_ranges", {"Ta": 1.0}, {"Ta": "positive"}),
+    Spec("springgrasp.replication.paper.printed_decimals", {"value": 0.25}, {"value": "real"}),
+    Spec("springgrasp.replication.paper.within_printed_precision", {"model": 0.25, "paper": 0.25}, {"paper": "real"}),
+    Spec("springgrasp.replication.conventions.section5_bounds", {"mu": 0.5, "r_obj": 1.5}, {"mu": "real", "r_obj": "positive"}),
+    Spec("springgrasp.replication.conventions.evaluate_readings", {"Ta": 1.0, "mu": 0.5, "r_obj": 1.5},
+         {"Ta": "positive", "mu": "real|None", "r_obj": "positive|None"},
+         lazy=lambda: {"readings": [importlib.import_module("springgrasp.replication").DEFAULT_READING]}),
+    Spec("springgrasp.replication.conventions.quantities", {"Ta": 1.0, "mu": 0.5, "r_obj": 1.5},
+         {"Ta": "positive", "mu": "real|None", "r_obj": "positive|None"}),
+    Spec("springgrasp.replication.conventions.required_y2_over_y1", {"ratio": 0.3, "mu": 0.5, "r_obj": 1.5},
+         {"ratio": "real|None", "mu": "real|None", "r_obj": "positive|None"}),
+    Spec("springgrasp.replication.conventions.ratio_test", {"offsets_deg": (-60.0,)}, {"offsets_deg": "real"}),
+    Spec("springgrasp.replication.conventions.solve_ratio_offsets", {"step_deg": 1.0}, {"step_deg": "positive"}),
+    Spec("springgrasp.replication.conventions.input_scan", {"mus": [0.5], "r_objs": [1.5]},
+         {"mus": "nonneg|None", "r_objs": "positive|None"}),
+    Spec("springgrasp.replication.conventions.discrete_search", {"top": 1}, {"top": "int>=1"},
+         lazy=lambda: {"readings": [importlib.import_module("springgrasp.replication").DEFAULT_READING]}),
+    Spec("springgrasp.replication.fits.fit_hidden_parameters", {"n_starts": 1, "seed": 1, "d_max": 1.0, "match_tol": 0.02},
+         {"n_starts": "int>=1", "seed": "int>=0", "d_max": "positive", "match_tol": "positive"}),
+    Spec("springgrasp.cli.ranges.ranges_result", G | {"Ta": 1.0, "mu": 0.5, "r_obj": 1.5},
+         {"Ta": "positive", "mu": "nonneg", "r_obj": "positive"}),
+    Spec("springgrasp.cli.design.design_result", G | {"Ta": 1.0, "mu": 0.5, "r_obj": 1.5, "mu_range": None,
+                                                      "r_obj_range": None, "n_k": 5, "samples": 1},
+         {"Ta": "positive", "mu": "nonneg", "r_obj": "positive", "mu_range": "range>=0|None",
+          "r_obj_range": "range>0|None", "n_k": "int>=2|None", "samples": "int>=1"}),
+    Spec("springgrasp.plotting.draw_finger", {"theta1": 1.2, "theta2": 0.5}, {"theta1": "real", "theta2": "real"}),
+    Spec("springgrasp.plotting.draw_grasp", {"grasp_type": "4-point", "mu": 0.5, "r_obj": 1.5, "Ta": 1.0, "K": 1.0,
+                                             "force_scale": 0.5},
+         {"mu": "nonneg", "r_obj": "positive", "Ta": "positive", "K": "real|None", "force_scale": "positive"}),
+    Spec("springgrasp.plotting.plot_r_bounds", {"mu": 0.5, "r_obj": [1.0, 1.5]}, {"mu": "nonneg", "r_obj": "positive|None"}),
+    Spec("springgrasp.plotting.plot_k_vs_r_obj", {"mu_values": [0.5], "r_obj": [1.0, 1.5], "Ta": 1.0},
+         {"mu_values": "nonneg", "r_obj": "positive|None", "Ta": "positive"}),
+    Spec("springgrasp.plotting.plot_k_ranges", {"mu": 0.5, "r_obj": 1.5, "Ta": 1.0},
+         {"mu": "nonneg", "r_obj": "positive", "Ta": "positive"}),
+    Spec("springgrasp.widgets.k_ranges_animation", {"Ta_values": [1.0], "mu": 0.5, "r_obj": 1.5},
+         {"Ta_values": "positive", "mu": "nonneg", "r_obj": "positive"}),
+    # figures of the stability analysis
+    Spec("springgrasp.plotting_stability.plot_equilibrium_curves",
+         {"grasp_type": "3-point", "K": [1.0], "Ta": 1.0, "mu": 0.5, "r_obj": 1.5},
+         {"K": "positive", "Ta": "positive", "mu": "real", "r_obj": "positive"}),
+    Spec("springgrasp.plotting_stability.plot_stability_region",
+         {"grasp_type": "3-point", "K": 1.0, "Ta": 1.0, "mu": 0.5, "r_obj": 1.5},
+         {"K": "positive", "Ta": "positive", "mu": "real", "r_obj": "positive"}),
+    Spec("springgrasp.plotting_stability.plot_area_vs_k",
+         {"grasp_type": "3-point", "mus": [0.5], "K": [1.0], "Ta": 1.0, "r_obj": 1.5},
+         {"mus": "real", "K": "positive|None", "Ta": "positive", "r_obj": "positive"}),
+    Spec("springgrasp.plotting_stability.plot_area_curves", {"Ta": 1.0, "mu": 0.5, "r_obj": 1.5, "K": [1.0]},
+         {"Ta": "positive", "mu": "real", "r_obj": "positive", "K": "positive|None"}),
+    Spec("springgrasp.plotting_stability.plot_methods_agreement",
+         {"K": 1.0, "grasp_type": "3-point", "Ta": 1.0, "mu": 0.5, "r_obj": 1.5},
+         {"K": "positive", "Ta": "positive", "mu": "real", "r_obj": "positive"}),
+    # the engine, written against the shared signatures
+    Spec("springgrasp.stability.grasp_plane", G | {"grasp_type": "3-point", "mu": 0.5, "r_obj": 1.5},
+         {"mu": "real", "r_obj": "positive"}),
+    *[Spec(f"springgrasp.stability.{f}", G | {"grasp_type": "3-point", "K": 1.0, "Ta": 1.0, "mu": 0.5, "r_obj": 1.5},
+           {"K": "positive", "Ta": "positive", "mu": "real", "r_obj": "positive"})
+      for f in ("stability_area", "stability_region")],
+    *[Spec(f"springgrasp.stability.{f}",
+           G | {"grasp_type": "3-point", "K": 1.0, "Ta": 1.0, "mu": 0.5, "r_obj": 1.5, "theta2": 0.5, "p2": 1.0},
+           {"K": "positive", "Ta": "positive", "mu": "real", "r_obj": "positive", "theta2": "real", "p2": "real"})
+      for f in ("classify_states", "in_stability_region")],
+    Spec("springgrasp.design.optimal_stiffness",
+         G | {"grasp_type": "3-point", "Ta": 1.0, "mu": 0.5, "r_obj": 1.5, "K_lo": 1.0, "K_hi": 2.0, "n_k": 5},
+         {"Ta": "positive", "mu": "nonneg", "r_obj": "positive", "K_lo": "positive", "K_hi": "positive", "n_k": "int>=2"}),
+    Spec("springgrasp.design.design", G | {"Ta": 1.0, "mu": 0.5, "r_obj": 1.5, "n_k": 5},
+         {"Ta": "positive", "mu": "nonneg", "r_obj": "positive", "n_k": "int>=2"}),
+    Spec("springgrasp.design.robust_design", G | {"Ta": 1.0, "mu": 0.5, "r_obj": 1.5, "n_k": 5},
+         {"Ta": "positive", "mu": "nonneg", "r_obj": "positive", "n_k": "int>=2"}),
+    *[Spec(f"springgrasp.equilibrium.{f}", {"theta2": 0.5, "mu": 0.5} | ({"theta1": 1.2} if f != "lever" else {}),
+           {"theta2": "real", "mu": "real"} | ({"theta1": "real"} if f != "lever" else {}))
+      for f in ("lever", "c_f2")],
+    Spec("springgrasp.equilibrium.c_f1", {"theta1": 1.2, "mu": 0.5}, {"theta1": "real", "mu": "real"}),
+    *[Spec(f"springgrasp.equilibrium.{f}", G | {"r_obj": 1.5, "theta2": 0.5}, {"r_obj": "positive", "theta2": "real"})
+      for f in ("theta1_palm_contact", "theta1_two_phalanges")],
+    Spec("springgrasp.equilibrium.grasp_theta1", G | {"grasp_type": "3-point", "r_obj": 1.5, "theta2": 0.5},
+         {"r_obj": "positive", "theta2": "real"}),
+    Spec("springgrasp.equilibrium.transmission_torques", G | {"theta1": 1.2, "theta2": 0.5}, {"theta1": "real", "theta2": "real"}),
+    Spec("springgrasp.equilibrium.residual_coefficients", G | {"grasp_type": "3-point", "mu": 0.5, "r_obj": 1.5, "theta2": 0.5},
+         {"mu": "real", "r_obj": "positive", "theta2": "real"}),
+    Spec("springgrasp.equilibrium.equilibrium_residual",
+         G | {"grasp_type": "3-point", "K": 1.0, "Ta": 1.0, "mu": 0.5, "r_obj": 1.5, "theta2": 0.5, "p2": 1.0},
+         {"K": "positive", "Ta": "positive", "mu": "real", "r_obj": "positive", "theta2": "real", "p2": "real"}),
+    Spec("springgrasp.equilibrium.equilibrium_curve",
+         G | {"grasp_type": "3-point", "K": 1.0, "Ta": 1.0, "mu": 0.5, "r_obj": 1.5, "theta2": 0.5},
+         {"K": "positive", "Ta": "positive", "mu": "real", "r_obj": "positive", "theta2": "real"}),
+    *[Spec(f"springgrasp.equilibrium.{f}", G | {"K": 1.0, "Ta": 1.0, "mu": 0.5, "theta1": 1.2, "theta2": 0.5},
+           {"K": "positive", "Ta": "positive", "mu": "real", "theta1": "real", "theta2": "real"})
+      for f in ("eq16_4point", "eq17_3point")],
+    Spec("springgrasp.equilibrium.trajectory_invariant", G | {"theta2": 0.5, "p2": 1.0}, {"theta2": "real", "p2": "real"}),
+    Spec("springgrasp.equilibrium.trajectory", G | {"theta2": 0.5, "C": 1.0}, {"theta2": "real", "C": "real"}),
+    Spec("springgrasp.equilibrium.trajectory_through", G | {"theta2_i": 0.5, "p2_i": 1.0, "theta2": 0.6},
+         {"theta2_i": "real", "p2_i": "real", "theta2": "real"}),
+    Spec("springgrasp.equilibrium.trajectory_theta2_at", G | {"p2": 1.0, "C": 1.0}, {"p2": "real", "C": "real"}),
+    Spec("springgrasp.equilibrium.c_zero_trajectory", G | {"theta2": 0.5}, {"theta2": "real"}),
+    *[Spec(f"springgrasp.sim.analytic.{f}", G | {"K": 1.0, "Ta": 1.0, "mu": 0.5, "theta2": 0.5} | ({"p2": 1.0} if p2 else {}),
+           {"K": "positive", "Ta": "positive", "mu": "real", "theta2": "real"} | ({"p2": "real"} if p2 else {}))
+      for f, p2 in (("equilibrium_3pt", False), ("proximal_force_sign", True))],
+    Spec("springgrasp.sim.analytic.distal_force_sign", G | {"K": 1.0, "Ta": 1.0, "theta2": 0.5},
+         {"K": "positive", "Ta": "positive", "theta2": "real"}),
+    Spec("springgrasp.sim.analytic.follow", G | {"K": 1.0, "Ta": 1.0, "mu": 0.5, "theta2": 0.5, "p2": 1.0},
+         {"K": "positive", "Ta": "positive", "mu": "real", "theta2": "real", "p2": "real"}),
+]
+
+#: Public functions whose parameters are not numbers (or are results of other
+#: functions, not user input), with the reason.
+NOT_NUMERIC = {
+    "load_geometry": "a geometry source (FingerGeometry, mapping or path); its values go through FingerGeometry",
+    "loop_closure_residual": "takes a LinkagePose (a result of solve_linkage)",
+    "j2_entries": "takes a LinkagePose (a result of solve_linkage)",
+    "j2_matrix": "takes a LinkagePose (a result of solve_linkage)",
+    "r_obj5_max": "geometry only", "r_obj4_max": "geometry and variant only", "r_obj3_max": "geometry only",
+    "r_obj2_limits": "geometry and variant only", "object_size_limits": "geometry and variant only",
+    "paper_values": "no parameters", "paper_targets": "no parameters", "section5_inputs": "no parameters",
+    "paper_ratio": "no parameters", "paper_value": "a row id (str)", "jsonable": "any object, converted for JSON",
+    "readings_searched": "no parameters", "discrete_readings": "a flag", "fit_specs": "no parameters",
+    "pose_diagnostics": "a Reading", "build_table": "results of the search and the fits",
+    "main": "command-line words (str)", "build_parser": "no parameters",
+    "add_parser": "an argparse subparsers object", "run": "parsed command-line arguments (validated by the parser)",
+    "ranges_explorer": "geometry only", "stability_explorer": "geometry only",
+    "safe_render": "a callable and its keyword arguments", "offline_jshtml": "an HTML string",
+    "plot_design": "a design result", "plot_design_ranges": "a design result",
+    "plot_stability_regions": "(K, mu) panels of a figure of the paper", "paper_figure": "a figure number of the paper",
+    "eq15_5point": "geometry only", "Theta1Rule": "a type alias", "area_sweep": "removed (the same as stability.stability_area)",
+}
+
+
+def _bad_values(rule: str) -> list[Any]:
+    base = rule.split("|")[0]
+    values = NOT_REAL + NOT_FINITE if base != "pose" else list(NOT_REAL)
+    if rule.endswith("|None"):
+        values = [v for v in values if v is not None]
+    if base == "nonneg" or base == "range>=0":
+        values += [-1.0]
+    if base == "positive" or base == "range>0":
+        values += [0.0, -1.0]
+    if base.startswith("int>="):
+        values += [int(base[5:]) - 1]
+    return values
+
+
+def _expected(name: str, rule: str, value: Any) -> str:
+    """The message of the one rule for ``value`` in parameter ``name``."""
+    base = rule.split("|")[0]
+    with pytest.raises(InvalidParameterError) as exc:
+        if base.startswith("int>="):
+            int_arg(name, value, int(base[5:]))
+        elif base.startswith("range"):
+            range_arg(name, [value, 1.0] if not isinstance(value, (str, bytes)) and value is not None else value,
+                      positive=base == "range>0", nonnegative=base == "range>=0")
+        else:
+            real_array(name, value, positive=base == "positive", nonnegative=base == "nonneg", finite=base != "pose")
+    return str(exc.value)
+
+
+def _bad_argument(rule: str, value: Any) -> Any:
+    """A range parameter receives the bad value as its lower end."""
+    if rule.startswith("range") and not isinstance(value, (str, bytes)) and value is not None:
+        return [value, 1.0]
+    return value
+
+
+def _cases():
+    for spec in SPECS:
+        for name, rule in spec.rules.items():
+            for value in _bad_values(rule):
+                marks = []
+                if f"{spec.qualname.split('springgrasp.')[-1]}:{name}" in NOT_YET:
+                    marks.append(pytest.mark.xfail(strict=False, reason="engine signatures (grasp_type, K, Ta, mu, r_obj) "
+                                                                        "and validation not on this branch yet"))
+                yield pytest.param(spec, name, rule, value, id=f"{spec.qualname.split('springgrasp.')[-1]}-{name}-{value!r}",
+                                   marks=marks)
+
+
+@pytest.mark.parametrize("spec,name,rule,value", list(_cases()))
+def test_uniform_rejection(spec: Spec, name: str, rule: str, value: Any):
+    kwargs = dict(spec.kwargs)
+    if spec.lazy is not None:
+        kwargs.update(spec.lazy())
+    kwargs[name] = _bad_argument(rule, value)
+    with pytest.raises(InvalidParameterError) as exc:
+        spec.function()(*spec.args, **kwargs)
+    assert exc.value.parameter == name
+    assert str(exc.value) == _expected(name, rule, value)
+
+
+def test_specs_cover_every_public_function():
+    """Every function or class in a module's ``__all__`` is in :data:`SPECS`, or in
+    :data:`NOT_NUMERIC` with a reason, or is a result type (a dataclass of results)."""
+    listed = {s.qualname.rsplit(".", 1)[1] for s in SPECS}
+    missing = []
+    for modname in MODULES:
+        mod = importlib.import_module(modname)
+        for name in getattr(mod, "__all__", []):
+            obj = getattr(mod, name)
+            if not callable(obj) or name in listed or name in NOT_NUMERIC:
+                continue
+            if inspect.isclass(obj) and (issubclass(obj, Exception) or name != "FingerGeometry"):
+                continue  # exceptions and result records (BoundPose, KRange, Pose, Reading, ...)
+            missing.append(f"{modname}.{name}")
+    assert not missing, f"public functions without a validation spec: {missing}"
+
+
+def test_specs_name_real_parameters():
+    """Each rule names a parameter of the function's signature (no stale entries)."""
+    stale = []
+    for spec in SPECS:
+        if spec.module in ENGINE:
+            continue  # checked against the shared signatures once they are in place
+        params = inspect.signature(spec.function()).parameters
+        if any(p.kind is inspect.Parameter.VAR_KEYWORD for p in params.values()):
+            continue  # forwards its keywords (quantities -> evaluate_readings)
+        stale += [f"{spec.qualname}({n})" for n in list(spec.rules) + list(spec.kwargs) if n not in params]
+    assert not stale, stale
+
+
+def test_valid_arguments_are_accepted():
+    """The base arguments of the specs are valid (so each rejection is caused by the bad value alone)."""
+    cheap = [s for s in SPECS if s.module not in ENGINE and s.module != "springgrasp.plotting_stability"
+             and not s.qualname.endswith(("fit_hidden_parameters", "k_ranges_animation", "solve_ratio_offsets",
+                                          "design_result", "input_scan"))]
+    import matplotlib.pyplot as plt
+
+    for spec in cheap:
+        kwargs = dict(spec.kwargs)
+        if spec.lazy is not None:
+            kwargs.update(spec.lazy())
+        spec.function()(*spec.args, **kwargs)
+    plt.close("all")
+
+
+def test_obsolete_keywords_are_gone():
+    """No caller in the package passes the keywords the rule once had (``strings=``, ``strict=``) to it."""
+    import re
+    from pathlib import Path
+
+    import springgrasp
+
+    pattern = re.compile(r"real_array\([^)]*\b(strings|strict)=")
+    hits = [str(p) for p in Path(springgrasp.__file__).parent.rglob("*.py")
+            if p.name not in {"equilibrium.py", "stability.py", "design.py"} and pattern.search(p.read_text())]
+    assert not hits, hits
+    assert np.isfinite(real_array("x", 1.0))
