@@ -3,8 +3,8 @@
 ``src/springgrasp/data/reproduction_design.json``.
 
 Every number in the output is computed here, except the paper's ranges, which
-are read from ``paper_values.json`` (expected values typed from the paper by
-the lead, with their source).  Usage::
+are read from ``paper_values.json`` (expected values typed from the paper,
+with their source).  Usage::
 
     python scripts/make_design_table.py [--out PATH] [--n-k N]
 
@@ -16,7 +16,6 @@ import argparse
 import json
 import math
 import sys
-from importlib import resources
 from pathlib import Path
 
 import numpy as np
@@ -25,6 +24,8 @@ from scipy.optimize import brentq
 from springgrasp import TABLE1
 from springgrasp.design import design, optimal_stiffness
 from springgrasp.equilibrium import residual_coefficients
+from springgrasp.grasptypes import five_point_pose
+from springgrasp.replication.paper import paper_values
 from springgrasp.stability import GraspPlane
 
 DATA = Path(__file__).resolve().parents[1] / "src" / "springgrasp" / "data"
@@ -46,11 +47,11 @@ def clean(x):
     return x
 
 
-def k_touch(mode: str, geometry=TABLE1, theta1_rule=None) -> float:
+def k_touch(grasp_type: str, geometry=TABLE1, theta1_rule=None) -> float:
     """K / Ta at which the top of the equilibrium hump first reaches p2 = L2."""
-    plane = GraspPlane(mode, geometry, MU, R_OBJ, theta1_rule)
+    plane = GraspPlane(grasp_type, geometry, MU, R_OBJ, theta1_rule)
     th = np.linspace(plane.theta_lo, plane.theta_top, 20001)
-    co = residual_coefficients(th, mode, geometry, MU, R_OBJ, theta1_rule)
+    co = residual_coefficients(th, grasp_type, geometry, MU, R_OBJ, theta1_rule)
 
     def peak(k):
         with np.errstate(divide="ignore", invalid="ignore"):
@@ -90,22 +91,21 @@ def main(argv=None) -> int:
     ap.add_argument("--n-k", type=int, default=801)
     args = ap.parse_args(argv)
 
-    paper = json.loads((resources.files("springgrasp") / "data" / "paper_values.json").read_text())
-    targets = paper["k_optimum"]
+    targets = paper_values()["k_optimum"]
 
     planes = {m: GraspPlane(m, TABLE1, MU, R_OBJ) for m in ("3-point", "4-point", "5-point")}
     touch = {m: k_touch(m) for m in ("3-point", "4-point")}
     peak = {m: unconstrained_peak(planes[m]) for m in ("3-point", "4-point")}
     designs = {Ta: design(Ta=Ta, mu=MU, r_obj=R_OBJ, n_k=args.n_k) for Ta in sorted({t["Ta"] for t in targets})}
 
-    # sensitivity of the optimum (K / Ta) to the theta1 rule and to the lead's best fits of d, alpha, phi3 offset
-    t5 = float(np.arccos((R_OBJ**2 - TABLE1.L0**2) / (R_OBJ**2 + TABLE1.L0**2)))  # 5-point pose, Eq. 22
+    # sensitivity of the optimum (K / Ta) to the theta1 rule and to the best fits of d, alpha, phi3 offset
+    t5 = float(five_point_pose(TABLE1, R_OBJ).theta1)  # 5-point pose, Eq. 22
     rules = {"tangent (default 4-point)": "tangent", "palm (default 3-point)": "palm",
              "constant theta1 of the 5-point pose (Eq. 22)": t5}
-    sens = {"theta1_rule_d0": {}, "lead_best_fits": []}
-    for mode in ("3-point", "4-point"):
-        sens["theta1_rule_d0"][mode] = {
-            name: unconstrained_peak(GraspPlane(mode, TABLE1, MU, R_OBJ, rule))[0] for name, rule in rules.items()}
+    sens = {"theta1_rule_d0": {}, "best_fits": []}
+    for grasp_type in ("3-point", "4-point"):
+        sens["theta1_rule_d0"][grasp_type] = {
+            name: unconstrained_peak(GraspPlane(grasp_type, TABLE1, MU, R_OBJ, rule))[0] for name, rule in rules.items()}
     try:
         cs = json.loads((DATA / "convention_search.json").read_text())
         fits = cs["part4_fits"]["best_distinct"][:2]
@@ -119,12 +119,12 @@ def main(argv=None) -> int:
                            alpha_deg=f["alpha_deg"], gamma_sign=sp["gamma_sign"], gamma_offset_deg=sp["gamma_offset_deg"])
         entry = {"d": f["d"], "alpha_deg": f["alpha_deg"], "phi3_offset_deg": f["phi3_offset_deg"], "spec": sp,
                  "fit_max_abs_rel_error_of_K_bounds": f.get("max_abs_rel_error"), "K_opt_over_Ta": {}}
-        for mode in ("3-point", "4-point"):
-            entry["K_opt_over_Ta"][mode] = {}
+        for grasp_type in ("3-point", "4-point"):
+            entry["K_opt_over_Ta"][grasp_type] = {}
             for name, rule in rules.items():
-                K, _ = unconstrained_peak(GraspPlane(mode, g, MU, R_OBJ, rule))
-                entry["K_opt_over_Ta"][mode][name] = K if K < 14.9 else None  # None: no maximum below 15
-        sens["lead_best_fits"].append(entry)
+                K, _ = unconstrained_peak(GraspPlane(grasp_type, g, MU, R_OBJ, rule))
+                entry["K_opt_over_Ta"][grasp_type][name] = K if K < 14.9 else None  # None: no maximum below 15
+        sens["best_fits"].append(entry)
 
     rows = []
     for t in targets:

@@ -1,6 +1,6 @@
 """Benchmarks (pytest-benchmark; disabled by default, run with --benchmark-enable):
 the K ranges of all grasp types over a 200 x 200 grid of (r_obj, mu), vectorised
-and through a plain Python loop over scalars (issue 2)."""
+and through a plain Python loop over scalars."""
 from __future__ import annotations
 
 import numpy as np

@@ -83,7 +83,7 @@ def test_j2_against_finite_differences_of_forward_kinematics(case):
 @given(closed_geometry_and_pose(d_zero=True))
 def test_d_zero_rows_sum_to_one(case):
     # With d = 0 a rigid rotation of the whole loop about O1 is a motion of the
-    # linkage, so X1 + Y1 = X2 + Y2 = 1 (stated in issue 2, derived in geometry.py)
+    # linkage, so X1 + Y1 = X2 + Y2 = 1 (derived in geometry.py)
     g, t1, t2 = case
     X1, Y1, X2, Y2 = j2_entries(solve_linkage(t1, t2, g), g)
     if max(abs(X1), abs(Y1), abs(X2), abs(Y2)) > 1e6:

@@ -62,8 +62,8 @@ def test_table1_r5_min_eq37():
 
 
 def test_table1_r4_min_eq42_printed_vs_derived():
-    # Expected values: the lead's hand evaluation of Eq. 42 at Table 1, mu = 0.5, r_obj = 1.5
-    # (brief of this work package): printed formula 0.22225, re-derived 0.21728.
+    # Expected values: Eq. 42 evaluated by hand at Table 1, mu = 0.5, r_obj = 1.5:
+    # printed formula 0.22225, re-derived 0.21728.
     printed = r4_min(TABLE1, MU, R_OBJ, variant="printed")
     derived = r4_min(TABLE1, MU, R_OBJ, variant="derived")
     assert f(printed.R) == pytest.approx(0.22225, abs=5e-6)

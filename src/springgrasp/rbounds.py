@@ -152,7 +152,7 @@ class BoundPose:
     equations: str = ""
 
 
-# --------------------------------------------------------------------------- helpers
+# --------------------------------------------------------------------------- shared pieces
 def _quiet(fn):
     """Run a bound in ``np.errstate(all="ignore")``: undefined values become NaN and are
     reported through ``feasible``/``reason``, never as warnings (e.g. for huge ``mu``)."""
