@@ -6,24 +6,41 @@ The public API, by the paper's concepts:
 * geometry: :class:`FingerGeometry`, :data:`TABLE1` (Table 1 + documented
   defaults for what the paper leaves unstated), :func:`load_geometry`;
 * kinematics (Eqs. 3-4): :func:`solve_linkage`, :func:`j2_entries`;
-* statics (Eqs. 1-11): :func:`contact_forces`, :func:`joint_torques`,
-  :func:`stiffness_for_ratio`, :func:`finger_statics`;
+* statics (Eqs. 1-14): :func:`friction_lever`, :func:`c_f1`, :func:`c_f2`,
+  :func:`contact_forces`, :func:`joint_torques`, :func:`stiffness_for_ratio`,
+  :func:`finger_statics`;
 * grasp types (Eqs. 19-32): :func:`object_size_limits`, :func:`grasp_feasibility`;
 * R bounds (Eqs. 33-62): :func:`r_bounds`;
 * stiffness ranges (Section 4.1): :func:`k_ranges`;
 * equilibrium, stability regions and design (Sections 4.2, 5): the modules
   :mod:`springgrasp.equilibrium`, :mod:`springgrasp.stability`,
   :mod:`springgrasp.design`;
-* figures: :mod:`springgrasp.plotting`; notebook widgets: :mod:`springgrasp.widgets`.
+* replication of Section 5 (the paper's values, the convention search, the
+  fits and the report): :mod:`springgrasp.replication`;
+* figures: :mod:`springgrasp.plotting`; notebook widgets: :mod:`springgrasp.widgets`;
+  command line: :mod:`springgrasp.cli`.
 
-Invalid input raises :class:`InvalidParameterError` (a :class:`ValueError`).
+Units
+-----
+Lengths are in any consistent unit L: Table 1 is given in it, and the paper's
+numbers are in that unit.  Angles are in rad (degrees only where a name ends
+in ``_deg``).  The motor torque ``Ta``, the spring torque ``Tk`` and the joint
+torques ``T1``, ``T2`` are in [N m]; the stiffness ``K`` in [N m/rad] and the
+ratio ``K_over_Ta = K / Ta`` in [1/rad]; the contact forces ``F1``, ``F2`` in
+[N m / L] (newtons when L is the metre); areas of the grasp-state plane in
+[rad] (``theta2`` [rad] times ``p2 / L2`` [1]).  Docstrings write lengths as
+``[L]``.
+
+Invalid input raises :class:`InvalidParameterError` (a :class:`ValueError`)
+naming the parameter, with the same message for the same fault at every
+public function.
 """
 from .errors import InvalidParameterError, LinkageError
 from .geometry import TABLE1, FingerGeometry, load_geometry
 from .grasptypes import grasp_feasibility, object_size_limits
 from .kinematics import j2_entries, solve_linkage
 from .rbounds import r_bounds
-from .statics import contact_forces, finger_statics, joint_torques, stiffness_for_ratio
+from .statics import c_f1, c_f2, contact_forces, finger_statics, friction_lever, joint_torques, stiffness_for_ratio
 from .stiffness import k_ranges
 
 __all__ = [
@@ -34,6 +51,9 @@ __all__ = [
     "load_geometry",
     "solve_linkage",
     "j2_entries",
+    "friction_lever",
+    "c_f1",
+    "c_f2",
     "contact_forces",
     "joint_torques",
     "stiffness_for_ratio",

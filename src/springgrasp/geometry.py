@@ -27,6 +27,8 @@ counter-clockwise):
   gamma0)`` (Eq. 6) is a restoring torque: the input ``q2 = phi1 - phi2`` of
   ``J3`` (Eq. 3c) is conjugate to ``T_k``, and ``-dV/dq2 = +K (gamma -
   gamma0)`` for ``V = K (gamma - gamma0)^2 / 2``.
+
+Units (see :mod:`springgrasp`): lengths [L], angles [rad], torques [N m], K [N m/rad], forces [N m / L].
 """
 from __future__ import annotations
 

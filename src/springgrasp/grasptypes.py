@@ -17,7 +17,7 @@ Frame and conventions (those of Eqs. 19-20):
   distal phalanx points along ``theta1 + theta2`` [rad];
 * the object's centre is at ``(0, Y_obj)``; ``p1`` (``p2``) is the distance
   from O1 (the distal joint O2) to the contact point on the proximal (distal)
-  phalanx [length unit, the unit of ``L0``].
+  phalanx [L, the unit of ``L0``].
 
 An impossible configuration is a *result*, not an error: every function
 returns a ``feasible`` mask and a ``reason`` string per element; only invalid
@@ -35,6 +35,8 @@ Misprints in the paper handled here
   ``sin th2 = (-k' r +- L2 H3) / (2 L1 (L2^2 + r^2))`` (same sign,
   ``k' = L0^2 - L1^2 - L2^2``).  Eq. (46) takes ``+``; Eq. (47) takes ``-``,
   so ``cos^2 + sin^2 != 1`` in general.  The derived variant uses ``+ L2 H3``.
+
+Units (see :mod:`springgrasp`): lengths [L], angles [rad], torques [N m], K [N m/rad], forces [N m / L].
 """
 from __future__ import annotations
 
@@ -74,7 +76,7 @@ GRASP_TYPES = ("5-point", "4-point", "3-point", "2-point")
 VARIANTS = ("derived", "printed")
 
 #: Absolute tolerance of the pose checks [rad] and, times the largest
-#: phalanx/palm length, [length unit].
+#: phalanx/palm length, [L].
 TOL = 1e-9
 
 
@@ -238,7 +240,7 @@ def _wrap(angle: NDArray[np.float64]) -> NDArray[np.float64]:
 
 # --------------------------------------------------------------------------- size limits
 def r_obj5_max(geometry: FingerGeometry) -> float:
-    """Largest object of the 5-point grasp, Eq. (24) [length unit].
+    """Largest object of the 5-point grasp, Eq. (24) [L].
 
     ``r_obj,5 = (L1 + sqrt(L1^2 - 4 L0^2 + 4 L0 L1)) / 2``: the 5-point pose
     (Eqs. 22-23) with ``theta1 + theta2 = pi/2``.  Returns NaN if the 5-point
@@ -247,12 +249,12 @@ def r_obj5_max(geometry: FingerGeometry) -> float:
     Parameters
     ----------
     geometry : FingerGeometry
-        Finger geometry; only ``L0``, ``L1``, ``L2`` [length unit] are used.
+        Finger geometry; only ``L0``, ``L1``, ``L2`` [L] are used.
 
     Returns
     -------
     float
-        ``r_obj,5`` (Eq. 24) [length unit], or NaN.
+        ``r_obj,5`` (Eq. 24) [L], or NaN.
     """
     g = _geometry(geometry)
     L0, L1, L2 = g.L0, g.L1, g.L2
@@ -275,7 +277,7 @@ def _cardano_r4(L0: float, L1: float, L2: float) -> float:
 
 
 def r_obj4_max(geometry: FingerGeometry, variant: str = "derived") -> float:
-    """Largest object of the 4-point grasp, Eqs. (26)-(28) [length unit].
+    """Largest object of the 4-point grasp, Eqs. (26)-(28) [L].
 
     * ``L0 <= L1 <= L0 + L2``: ``r_obj,4 = r_obj,5`` of Eq. (24) - the
       enveloping pose (Eqs. 39-41) reaches the palm (``Y_obj = r_obj``).  The
@@ -294,14 +296,14 @@ def r_obj4_max(geometry: FingerGeometry, variant: str = "derived") -> float:
     Parameters
     ----------
     geometry : FingerGeometry
-        Finger geometry; only ``L0``, ``L1``, ``L2`` [length unit] are used.
+        Finger geometry; only ``L0``, ``L1``, ``L2`` [L] are used.
     variant : {"derived", "printed"}, default "derived"
         Re-derived factor ``1/2`` (default) or the ``2/2`` printed in Eq. (26).
 
     Returns
     -------
     float
-        ``r_obj,4`` (Eqs. 26-28) [length unit], or NaN.
+        ``r_obj,4`` (Eqs. 26-28) [L], or NaN.
     """
     g = _geometry(geometry)
     variant = _variant(variant)
@@ -315,7 +317,7 @@ def r_obj4_max(geometry: FingerGeometry, variant: str = "derived") -> float:
 
 
 def r_obj3_max(geometry: FingerGeometry) -> float:
-    """Largest object of the 3-point grasp, Eq. (30) [length unit].
+    """Largest object of the 3-point grasp, Eq. (30) [L].
 
     ``theta1 + theta2 = pi/2`` and ``Y_obj = r_obj`` in Eq. (20), limited by
     ``theta1 >= 0`` (``r = L0 + L1`` if ``L1 <= L2 - L0``) or by the tip
@@ -328,12 +330,12 @@ def r_obj3_max(geometry: FingerGeometry) -> float:
     Parameters
     ----------
     geometry : FingerGeometry
-        Finger geometry; only ``L0``, ``L1``, ``L2`` [length unit] are used.
+        Finger geometry; only ``L0``, ``L1``, ``L2`` [L] are used.
 
     Returns
     -------
     float
-        ``r_obj,3`` (Eq. 30) [length unit], or NaN.
+        ``r_obj,3`` (Eq. 30) [L], or NaN.
     """
     g = _geometry(geometry)
     L0, L1, L2 = g.L0, g.L1, g.L2
@@ -348,7 +350,7 @@ def r_obj3_max(geometry: FingerGeometry) -> float:
 
 
 def r_obj2_limits(geometry: FingerGeometry, variant: str = "derived") -> tuple[float, float]:
-    """Open interval ``(lower, upper)`` of 2-point object sizes, Eqs. (31)-(32) [length unit].
+    """Open interval ``(lower, upper)`` of 2-point object sizes, Eqs. (31)-(32) [L].
 
     ``upper = r_obj,3`` if ``L1 <= L0 + L2`` else ``r_obj,4`` (Eq. 31);
     ``lower = max(L0 - L1, 0)`` if ``L1 <= L0 + L2`` else 0 (Eq. 32).
@@ -357,14 +359,14 @@ def r_obj2_limits(geometry: FingerGeometry, variant: str = "derived") -> tuple[f
     Parameters
     ----------
     geometry : FingerGeometry
-        Finger geometry; only ``L0``, ``L1``, ``L2`` [length unit] are used.
+        Finger geometry; only ``L0``, ``L1``, ``L2`` [L] are used.
     variant : {"derived", "printed"}, default "derived"
         Re-derived factor ``1/2`` (default) or the ``2/2`` printed in Eq. (26).
 
     Returns
     -------
     lower, upper : float
-        Exclusive limits of ``r_obj`` (Eqs. 31-32) [length unit].
+        Exclusive limits of ``r_obj`` (Eqs. 31-32) [L].
     """
     g = _geometry(geometry)
     variant = _variant(variant)
@@ -388,7 +390,7 @@ class SizeRange:
     condition : str
         That condition, with its equation number.
     r_min, r_max : float
-        Size limits [length unit]; NaN when ``exists`` is False.
+        Size limits [L]; NaN when ``exists`` is False.
     min_inclusive, max_inclusive : bool
         Whether ``r_min`` / ``r_max`` themselves are admissible.
     equations : str
@@ -420,7 +422,7 @@ def object_size_limits(geometry: FingerGeometry, variant: str = "derived") -> di
     Parameters
     ----------
     geometry : FingerGeometry
-        Only ``L0``, ``L1``, ``L2`` [length unit] are used.
+        Only ``L0``, ``L1``, ``L2`` [L] are used.
     variant : {"derived", "printed"}
         ``"printed"`` keeps the ``2/2`` factor of Eq. (26).
 
@@ -462,12 +464,12 @@ class Pose:
     theta1, theta2 : ndarray
         Joint angles [rad].
     p1 : ndarray
-        Proximal contact distance from O1 [length unit]; NaN for grasp types
+        Proximal contact distance from O1 [L]; NaN for grasp types
         without a proximal contact (3-point).
     p2 : ndarray
-        Distal contact distance from O2 [length unit].
+        Distal contact distance from O2 [L].
     y_obj : ndarray
-        Height of the object's centre above the palm [length unit].
+        Height of the object's centre above the palm [L].
     feasible : ndarray of bool
         The pose exists and is admissible (see :func:`_check_pose`).
     reason : ndarray of object (str)
@@ -594,9 +596,9 @@ def five_point_pose(geometry: FingerGeometry, r_obj: ArrayLike) -> Pose:
     Parameters
     ----------
     geometry : FingerGeometry
-        ``L0``, ``L1``, ``L2`` [length unit].
+        ``L0``, ``L1``, ``L2`` [L].
     r_obj : array_like
-        Object radius [length unit], ``> 0``.
+        Object radius [L], ``> 0``.
 
     Returns
     -------
@@ -643,9 +645,9 @@ def enveloping_pose(geometry: FingerGeometry, r_obj: ArrayLike) -> Pose:
     Parameters
     ----------
     geometry : FingerGeometry
-        ``L0``, ``L1``, ``L2`` [length unit].
+        ``L0``, ``L1``, ``L2`` [L].
     r_obj : array_like
-        Object radius [length unit], ``> 0``.
+        Object radius [L], ``> 0``.
 
     Returns
     -------
@@ -724,9 +726,9 @@ def three_point_max_pose(geometry: FingerGeometry, r_obj: ArrayLike) -> Pose:
     Parameters
     ----------
     geometry : FingerGeometry
-        ``L0``, ``L1``, ``L2`` [length unit].
+        ``L0``, ``L1``, ``L2`` [L].
     r_obj : array_like
-        Object radius [length unit], ``> 0``.
+        Object radius [L], ``> 0``.
 
     Returns
     -------
@@ -771,9 +773,9 @@ def grasp_feasibility(geometry: FingerGeometry, r_obj: ArrayLike, variant: str =
     Parameters
     ----------
     geometry : FingerGeometry
-        ``L0``, ``L1``, ``L2`` [length unit].
+        ``L0``, ``L1``, ``L2`` [L].
     r_obj : array_like
-        Object radius [length unit], ``> 0``; any shape.
+        Object radius [L], ``> 0``; any shape.
     variant : {"derived", "printed"}
         ``"printed"`` uses the ``2/2`` of Eq. (26).
 

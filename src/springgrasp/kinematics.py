@@ -16,6 +16,8 @@ Given the finger pose ``(theta1, theta2)``, B is known; A is the
 intersection of the circle of radius ``a`` about M with the circle of radius
 ``b`` about B, on the branch selected by ``FingerGeometry.branch`` (the sign of
 ``(A - M) x (B - A)``).
+
+Units (see :mod:`springgrasp`): lengths [L], angles [rad], torques [N m], K [N m/rad], forces [N m / L].
 """
 from __future__ import annotations
 

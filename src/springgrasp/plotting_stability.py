@@ -6,6 +6,8 @@ Every function takes an optional ``ax`` (or ``fig``) and returns what it drew
 on, so that the book only calls library code.  ``theta2`` is drawn in degrees;
 areas ``S`` are in [rad] (the plane ``theta2 [rad] x p2 / L2``).
 :func:`paper_figure` maps the paper's figure numbers to these functions.
+
+Units (see :mod:`springgrasp`): lengths [L], angles [rad], torques [N m], K [N m/rad], forces [N m / L].
 """
 from __future__ import annotations
 

@@ -50,6 +50,8 @@ comparison table.  Where they differ from the derivation:
   solution with O2 *below* the palm (``theta1 < 0``), and Eq. (56) lacks the
   factor ``(1 + mu^2)`` of the ``L0 L1 mu H7`` term that Eq. (57) has.  The
   printed variant evaluates them literally (infeasible: undefined).
+
+Units (see :mod:`springgrasp`): lengths [L], angles [rad], torques [N m], K [N m/rad], forces [N m / L].
 """
 from __future__ import annotations
 

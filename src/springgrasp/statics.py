@@ -9,6 +9,8 @@ gives ``G = cos theta2 + mu sin theta2`` in J0 (Eq. 2).  ``t = [Ta, Tk]`` are
 the generalised forces conjugate to the inputs ``q1 = phi1`` and ``q2 = phi1 -
 phi2`` of J3 (Eq. 3c), and ``t = J3^T J2^T J1^T J0^T f`` (Eq. 1) is the
 principle of virtual work.
+
+Units (see :mod:`springgrasp`): lengths [L], angles [rad], torques [N m], K [N m/rad], forces [N m / L].
 """
 from __future__ import annotations
 

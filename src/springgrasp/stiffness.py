@@ -9,6 +9,8 @@ between the stiffness in maximal R and the stiffness in minimal R" (Section
 ``K(R_max)``; both are reported too.
 
 Everything is vectorised: ``mu`` and ``r_obj`` broadcast against each other.
+
+Units (see :mod:`springgrasp`): lengths [L], angles [rad], torques [N m], K [N m/rad], forces [N m / L].
 """
 from __future__ import annotations
 

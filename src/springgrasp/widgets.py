@@ -4,6 +4,8 @@ animations for the static HTML book (matplotlib ``to_jshtml``).
 The widgets only wire sliders to library functions: an impossible combination
 (an invalid geometry, a linkage that cannot close, an object too large) shows a
 one-line message in the output area, never a traceback.
+
+Units (see :mod:`springgrasp`): lengths [L], angles [rad], torques [N m], K [N m/rad], forces [N m / L].
 """
 from __future__ import annotations
 

@@ -152,7 +152,7 @@ class Reading:
         R bounds ``"derived"``, ``"printed"`` (Eq. 42 misprint), or
         ``"printed, R3max by Eqs. 46-47"``.
     d : float
-        Fixed link [length unit]; 0 for every discrete reading.
+        Fixed link [L]; 0 for every discrete reading.
     alpha_deg : float
         Direction of ``d`` [deg].
     """
@@ -219,7 +219,7 @@ def section5_bounds(mu: float = 0.5, r_obj: float = 1.5, variant: str = "derived
     mu : float
         Friction coefficient, either sign [dimensionless].
     r_obj : float
-        Object radius [length unit].
+        Object radius [L].
     variant : {"derived", "printed", "printed, R3max by Eqs. 46-47"}
         R-bound formulas.
     geometry : FingerGeometry

@@ -119,7 +119,7 @@ def fit_hidden_parameters(n_starts: int = 40, specs: Sequence[FitSpec] | None = 
     seed : int
         Seed of the random starts.
     d_max : float
-        Starts draw ``d`` from [0, d_max] [length unit].
+        Starts draw ``d`` from [0, d_max] [L].
     match_tol : float
         A fit matches if every ``|K / K_paper - 1| < match_tol``.
     geometry : FingerGeometry
