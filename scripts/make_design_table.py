@@ -25,7 +25,7 @@ from springgrasp import TABLE1
 from springgrasp.design import design, optimal_stiffness
 from springgrasp.equilibrium import residual_coefficients
 from springgrasp.grasptypes import five_point_pose
-from springgrasp.replication.paper import paper_values
+from springgrasp.replication import paper_values, range_deviation
 from springgrasp.stability import GraspPlane
 
 DATA = Path(__file__).resolve().parents[1] / "src" / "springgrasp" / "data"
@@ -77,11 +77,10 @@ def near_optimal(Ks, S, S_max, frac=0.99):
 
 
 def verdict(model: float, lo: float, hi: float) -> tuple[str, float]:
-    if lo <= model <= hi:
+    dev = range_deviation(model, lo, hi)
+    if dev == 0:
         # inside the printed range, but not evidence of a reproduction (see most_likely_cause)
         return "inside the paper's range", 0.0
-    end = lo if model < lo else hi
-    dev = (model - end) / end
     return ("close" if abs(dev) <= 0.10 else "not reproduced"), dev
 
 

@@ -57,11 +57,12 @@ from .paper import (
     paper_targets,
     paper_value,
     paper_values,
+    read_data,
     printed_decimals,
     section5_inputs,
     within_printed_precision,
 )
-from .report import build_table, pose_diagnostics
+from .report import build_table, pose_diagnostics, range_deviation, stored_design_table, stored_table
 
 __all__ = [
     "QUANTITIES", "QUANTITY_BOUNDS", "PAPER_ROW_QUANTITY", "paper_value", "paper_values", "paper_ranges", "paper_optimum_ranges", "paper_targets",
@@ -70,5 +71,5 @@ __all__ = [
     "section5_bounds", "evaluate_readings", "quantities", "discrete_readings", "discrete_search",
     "ratio_test", "solve_ratio_offsets", "required_y2_over_y1", "input_scan",
     "FitSpec", "fit_specs", "fit_hidden_parameters",
-    "pose_diagnostics", "build_table",
+    "pose_diagnostics", "build_table", "stored_table", "stored_design_table", "read_data", "range_deviation",
 ]

@@ -32,6 +32,7 @@ __all__ = [
     "jsonable",
     "within_printed_precision",
     "paper_value",
+    "read_data",
     "paper_ranges",
     "paper_optimum_ranges",
 ]
@@ -87,9 +88,27 @@ def jsonable(x: Any) -> Any:
 
 
 # --------------------------------------------------------------------------- paper data
+def read_data(name: str) -> dict[str, Any]:
+    """A JSON file stored with the package, ``springgrasp/data/<name>.json``, parsed.
+
+    Parameters
+    ----------
+    name : str
+        File name without ``.json``, e.g. ``"paper_values"``, ``"reproduction"``.
+
+    Returns
+    -------
+    dict
+    """
+    files = sorted(p.name[:-5] for p in resources.files("springgrasp").joinpath("data").iterdir() if p.name.endswith(".json"))
+    if name not in files:
+        raise InvalidParameterError("name", f"must be one of {', '.join(files)}, got {name!r}")
+    return json.loads(resources.files("springgrasp").joinpath(f"data/{name}.json").read_text(encoding="utf-8"))
+
+
 def paper_values() -> dict[str, Any]:
     """``data/paper_values.json``: every number Section 5 reports (expected values)."""
-    return json.loads(resources.files("springgrasp").joinpath("data/paper_values.json").read_text(encoding="utf-8"))
+    return read_data("paper_values")
 
 
 def _paper_rows() -> dict[str, dict[str, Any]]:

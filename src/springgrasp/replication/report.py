@@ -12,19 +12,58 @@ from typing import Any
 
 import numpy as np
 
+from .._validation import real_scalar
 from ..geometry import TABLE1
 from ..kinematics import wrap_angle
 from ..stiffness import k_ranges
-from .paper import PAPER_ROW_QUANTITY, QUANTITIES, QUANTITY_BOUNDS, _paper_rows, paper_ratio, paper_values, printed_decimals, section5_inputs, within_printed_precision
+from .paper import (PAPER_ROW_QUANTITY, QUANTITIES, QUANTITY_BOUNDS, _paper_rows, paper_ratio, paper_values,
+                    printed_decimals, read_data, section5_inputs, within_printed_precision)
 from .conventions import DEFAULT_READING, OFFSET_GEOMETRY, Reading, _gamma, _j2_reorder, _linkage, _logerr, discrete_readings, discrete_search, evaluate_readings, quantities, ratio_test, readings_searched, required_y2_over_y1, section5_bounds, solve_ratio_offsets
 from .fits import fit_hidden_parameters
 
 __all__ = [
+    "range_deviation",
+    "stored_table",
+    "stored_design_table",
     "pose_diagnostics",
     "build_table",
 ]
 
 # --------------------------------------------------------------------------- the table
+def range_deviation(model: float, lo: float, hi: float) -> float:
+    """Relative deviation of ``model`` from the range ``[lo, hi]``: 0 inside, else
+    ``(model - end) / end`` for the nearer end (negative below, positive above).
+
+    Parameters
+    ----------
+    model : float
+        A computed value, e.g. an optimal K [N m/rad].
+    lo, hi : float
+        The range printed in the paper, same unit.
+
+    Returns
+    -------
+    float
+    """
+    model, lo, hi = (real_scalar(n, v) for n, v in (("model", model), ("lo", lo), ("hi", hi)))
+    if lo <= model <= hi:
+        return 0.0
+    end = lo if model < lo else hi
+    return (model - end) / end
+
+
+def stored_table() -> dict[str, Any]:
+    """The comparison table as stored in ``data/reproduction.json`` (written by
+    ``scripts/search_conventions.py`` from :func:`build_table`)."""
+    return read_data("reproduction")
+
+
+def stored_design_table() -> dict[str, Any]:
+    """The optimal-stiffness rows of Section 5 as stored in ``data/reproduction_design.json``
+    (written by ``scripts/make_design_table.py``)."""
+    return read_data("reproduction_design")
+
+
 def _cause_text(row_id: str, q: str, ctx: dict[str, Any]) -> str:
     """Most likely cause of the difference for one row (built from computed values only)."""
     common = ("Not determinable from the paper: Eq. (11) needs J2 and gamma of the actuation linkage at the bound's "
