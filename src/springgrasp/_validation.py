@@ -90,9 +90,9 @@ def real_array(
     if finite and not np.all(np.isfinite(arr)):
         raise InvalidParameterError(name, "must be finite (got NaN or infinity)")
     if positive and not np.all(arr > 0):
-        raise InvalidParameterError(name, f"must be > 0, got {arr[arr <= 0].flat[0]!r}")
+        raise InvalidParameterError(name, f"must be > 0, got {float(arr[arr <= 0].flat[0])!r}")
     if nonnegative and not np.all(arr >= 0):
-        raise InvalidParameterError(name, f"must be >= 0, got {arr[arr < 0].flat[0]!r}")
+        raise InvalidParameterError(name, f"must be >= 0, got {float(arr[arr < 0].flat[0])!r}")
     return arr
 
 

@@ -47,14 +47,13 @@ def finite_or_none(x: Any) -> float | None:
     return x if math.isfinite(x) else None
 
 
-def number(name: str):
-    """An argparse ``type`` accepting a finite float; errors name ``name``."""
-    def parse(text: str) -> float:
+def _typed(name: str, convert, what: str, finite: bool):
+    def parse(text: str):
         try:
-            value = float(text)
+            value = convert(text)
         except ValueError:
-            raise argparse.ArgumentTypeError(f"{name} must be a number, got {text!r}") from None
-        if not math.isfinite(value):
+            raise argparse.ArgumentTypeError(f"{name} must be {what}, got {text!r}") from None
+        if finite and not math.isfinite(value):
             raise argparse.ArgumentTypeError(f"{name} must be finite, got {text!r}")
         return value
 
@@ -62,17 +61,14 @@ def number(name: str):
     return parse
 
 
+def number(name: str):
+    """An argparse ``type`` accepting a finite float; errors name ``name``."""
+    return _typed(name, float, "a number", finite=True)
+
+
 def count(name: str):
     """An argparse ``type`` accepting an integer; errors name ``name``."""
-    def parse(text: str) -> int:
-        try:
-            value = int(text)
-        except ValueError:
-            raise argparse.ArgumentTypeError(f"{name} must be an integer, got {text!r}") from None
-        return value
-
-    parse.__name__ = name
-    return parse
+    return _typed(name, int, "an integer", finite=False)
 
 
 def add_common_arguments(p: argparse.ArgumentParser) -> None:

@@ -37,17 +37,7 @@ __all__ = ["add_parser", "run", "design_result"]
 
 
 def add_parser(subparsers: Any) -> argparse.ArgumentParser:
-    """Register ``design`` on the ``springgrasp`` subparsers.
-
-    Parameters
-    ----------
-    subparsers : argparse._SubParsersAction
-        The object returned by ``ArgumentParser.add_subparsers``.
-
-    Returns
-    -------
-    argparse.ArgumentParser
-    """
+    """Register ``design`` on ``subparsers`` (from ``ArgumentParser.add_subparsers``); returns its parser."""
     p = subparsers.add_parser(
         "design",
         help="stiffness that maximises the stability region per grasp type (Section 5); robust over mu / r_obj",

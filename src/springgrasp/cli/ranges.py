@@ -26,17 +26,7 @@ __all__ = ["add_parser", "ranges_result", "run"]
 
 
 def add_parser(subparsers: Any) -> argparse.ArgumentParser:
-    """Register ``ranges`` on the ``springgrasp`` subparsers.
-
-    Parameters
-    ----------
-    subparsers : argparse._SubParsersAction
-        The object returned by ``ArgumentParser.add_subparsers``.
-
-    Returns
-    -------
-    argparse.ArgumentParser
-    """
+    """Register ``ranges`` on ``subparsers`` (from ``ArgumentParser.add_subparsers``); returns its parser."""
     p = subparsers.add_parser("ranges", help="K range of every grasp type (Section 4.1, Eq. 11)")
     add_common_arguments(p)
     p.set_defaults(func=run)
