@@ -177,3 +177,15 @@ def test_bad_input(name, kwargs):
         j0_matrix(args["p1"], args["p2"], args["theta2"], args["mu"])
     with pytest.raises(InvalidParameterError, match="K"):
         spring_torque(float("nan"), 1.0)
+
+
+@given(st.floats(-3.0, 3.0), st.floats(-3.0, 3.0), st.floats(0.0, 2.0))
+def test_friction_factors_are_one_family(t1, t2, mu):
+    # G (below Eq. 5), C_F1 (Eq. 13) and C_F2 (Eq. 14) are cos x + m sin x at x = theta2,
+    # theta1 and theta1 + theta2 with m = mu, mu, -mu; the private kernels take either sign of mu
+    from springgrasp.statics import _c_f1, _friction_lever, c_f1, c_f2
+
+    assert float(friction_lever(t2, mu)) == pytest.approx(float(c_f1(t2, mu)), abs=1e-12)
+    assert float(c_f2(t1, t2, mu)) == pytest.approx(float(_c_f1(np.float64(t1 + t2), -mu)), abs=1e-12)
+    assert float(_friction_lever(np.float64(t2), -mu)) == pytest.approx(math.cos(t2) - mu * math.sin(t2), abs=1e-12)
+    assert float(friction_lever(t2, mu)) == pytest.approx(math.hypot(1.0, mu) * math.cos(t2 - math.atan(mu)), abs=1e-12)

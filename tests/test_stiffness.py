@@ -11,10 +11,11 @@ from hypothesis import given
 from hypothesis import strategies as st
 
 from springgrasp import TABLE1, InvalidParameterError
+from springgrasp.grasptypes import GRASP_TYPES
 from springgrasp.kinematics import j2_entries, solve_linkage
 from springgrasp.rbounds import r_bounds
 from springgrasp.statics import joint_torques, spring_torque, torque_ratio
-from springgrasp.stiffness import GRASP_TYPES, k_ranges
+from springgrasp.stiffness import k_ranges
 
 PAPER = json.loads(resources.files("springgrasp").joinpath("data/paper_values.json").read_text())
 

@@ -23,13 +23,11 @@ from numpy.typing import ArrayLike, NDArray
 from ._validation import real_array
 from .geometry import FingerGeometry, load_geometry
 from .kinematics import _j2_entries, _solve_linkage, wrap_angle
+from .grasptypes import GRASP_TYPES
 from .rbounds import _r_bounds, _variant
 from .statics import _stiffness_for_ratio
 
-__all__ = ["GRASP_TYPES", "KRange", "k_ranges", "k_at_bound"]
-
-#: Grasp types in the order the paper treats them in Section 3.2.
-GRASP_TYPES = ("5-point", "4-point", "3-point", "2-point")
+__all__ = ["KRange", "k_ranges", "k_at_bound"]
 
 
 _MSG_NO_CLOSE = "the a-b-c linkage cannot close at the pose of this bound"
