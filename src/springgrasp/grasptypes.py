@@ -662,6 +662,23 @@ def enveloping_pose(geometry: FingerGeometry, r_obj: ArrayLike) -> Pose:
     return Pose(**pose, feasible=checks.feasible, reason=checks.reason)
 
 
+def _eq48_square(L0: float, L1: float, L2: float, r):
+    """``H3^2`` of Eq. (48), ``4 L1^2 (L2^2 + r^2) - (L0^2 - L1^2 - L2^2)^2`` [L^4]; trusts its input."""
+    k = L0**2 - L1**2 - L2**2
+    return -(k**2) + 4 * L1**2 * (L2**2 + r**2)
+
+
+def _eqs46_47(L0: float, L1: float, L2: float, r, H3):
+    """``cos th2`` (Eq. 46), ``sin th2`` (its derived partner) and ``sin th2`` as Eq. (47)
+    prints it, at the 3-point pose with ``p2 = L2`` touching the palm; trusts its input."""
+    k = L0**2 - L1**2 - L2**2
+    den = 2 * L1 * (L2**2 + r**2)
+    c2 = (L2 * k + r * H3) / den  # Eq. 46
+    s2_derived = (-k * r + L2 * H3) / den  # derived partner of Eq. 46
+    s2_printed = (r * (-(L0**2) + L1**2 + L2**2) - L2 * H3) / den  # Eq. 47 as printed
+    return c2, s2_derived, s2_printed
+
+
 def _three_point_max(
     g: FingerGeometry, r: NDArray[np.float64], variant: str
 ) -> tuple[dict[str, NDArray[np.float64]], NDArray[np.float64], NDArray[np.float64], _Checks]:
@@ -684,12 +701,8 @@ def _three_point_max(
             p2 = np.full(r.shape, q)
         else:
             # p2 = L2, Y_obj = r_obj
-            k = L0**2 - L1**2 - L2**2
-            H3 = np.sqrt(-(k**2) + 4 * L1**2 * (L2**2 + r**2))  # Eq. 48
-            den = 2 * L1 * (L2**2 + r**2)
-            c2 = (L2 * k + r * H3) / den  # Eq. 46
-            s2_derived = (-k * r + L2 * H3) / den  # derived partner of Eq. 46
-            s2_printed = (r * (-(L0**2) + L1**2 + L2**2) - L2 * H3) / den  # Eq. 47 as printed
+            H3 = np.sqrt(_eq48_square(L0, L1, L2, r))  # Eq. 48
+            c2, s2_derived, s2_printed = _eqs46_47(L0, L1, L2, r, H3)
             th2 = np.arctan2(s2_derived, c2)
             # O1 -> centre is (-L0, r) in the world and (L1 c2 + L2, r - L1 s2) in the
             # frame of the distal phalanx: the difference of the two angles is th1 + th2

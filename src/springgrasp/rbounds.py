@@ -200,6 +200,25 @@ def _broadcast(mu_a: NDArray, r_a: NDArray) -> tuple[NDArray, NDArray]:
     return np.array(np.broadcast_to(mu_a, shape)), np.array(np.broadcast_to(r_a, shape))
 
 
+def _eq35(L1: float, p2, G):
+    """Numerator and denominator of ``R = p2 / (p2 + L1 G)``: ``F1 = 0`` in Eq. (8)
+    (Eq. 35), the form of Eqs. 36, 43, 55 and 61; trusts its input (any sign of ``mu`` in ``G``)."""
+    return p2, p2 + L1 * G
+
+
+def _eq37(L1: float, p1, p2, G, cf1, cf2):
+    """Numerator and denominator of Eq. (37), ``R = p2 C_F1 / ((p2 + L1 G) C_F1 - p1 C_F2)``
+    (``F_palm = 0`` in Eq. 12 with Eq. 8); trusts its input."""
+    return p2 * cf1, (p2 + L1 * G) * cf1 - p1 * cf2
+
+
+def _eq42(L1: float, p2, lever, cf1, mu):
+    """Numerator and denominator of Eq. (42), ``R = p2 C_F1 / ((p2 + L1 lever) C_F1 + mu (L1 - p2))``
+    (Eq. 37 with ``C_F2 = -mu`` and ``p1 = L1 - p2``); ``lever`` is ``G`` (re-derived) or
+    ``C_F1`` (as printed); trusts its input."""
+    return p2 * cf1, (p2 + L1 * lever) * cf1 + mu * (L1 - p2)
+
+
 def _force_terms(g: FingerGeometry, mu, th1, th2, p1, p2, R):
     """Contact forces per unit ``T1``, scaled to avoid dividing by ``p1``, ``p2``.
 
@@ -316,8 +335,8 @@ def _r5_max(g: FingerGeometry, variant: str, mu, r) -> BoundPose:
     pose, checks = _five_point(g, r)
     with np.errstate(invalid="ignore", divide="ignore"):
         G = _ew(_friction_lever, pose["theta2"], mu)
-        den = pose["p2"] + g.L1 * G  # Eq. 35: F1 = 0  <=>  R (p2 + L1 G) = p2
-        R = np.where(den > 0, pose["p2"] / np.where(den > 0, den, 1.0), np.inf)  # Eq. 36
+        num, den = _eq35(g.L1, pose["p2"], G)  # F1 = 0  <=>  R (p2 + L1 G) = p2
+        R = np.where(den > 0, num / np.where(den > 0, den, 1.0), np.inf)  # Eq. 36
     checks.note(den <= 0, "p2 + L1 G <= 0: F1 > 0 for every R, no upper limit (R5max = inf)")
     _force_checks(checks, g, mu, pose, R, f1_zero=False, palm=True)
     return _bound(pose, R, checks, "5-point", "max", variant, "Eqs. 15, 22-23, 33-36")
@@ -369,8 +388,8 @@ def _r5_min(g: FingerGeometry, variant: str, mu, r) -> BoundPose:
         G = _ew(_friction_lever, th2, mu)
         cf1 = _ew(_c_f1, th1, mu)  # Eq. 13
         cf2 = _ew(_c_f2, th1, th2, mu)  # Eq. 14
-        den = (p2 + g.L1 * G) * cf1 - p1 * cf2
-        formula = p2 * cf1 / den  # Eq. 37, second case
+        num, den = _eq37(g.L1, p1, p2, G, cf1, cf2)
+        formula = num / den  # Eq. 37, second case
         if variant == "derived":
             inactive = cf1 <= 0
             checks.fail(~inactive & ~(den > 0), "C_F1 > 0 and (p2 + L1 G) C_F1 - p1 C_F2 <= 0: F_palm < 0 for every R > 0")
@@ -470,8 +489,8 @@ def _r4_min(g: FingerGeometry, variant: str, mu, r) -> BoundPose:
         cf1 = _ew(_c_f1, th1, mu)  # Eq. 13
         G = _ew(_friction_lever, th2, mu)  # lever of F2 about O1 (Eq. 2)
         lever = G if variant == "derived" else cf1  # Eq. 42 printed: L1 (c1 + mu s1)
-        den = (p2 + g.L1 * lever) * cf1 + mu * (g.L1 - p2)
-        R = p2 * cf1 / den  # Eq. 42
+        num, den = _eq42(g.L1, p2, lever, cf1, mu)
+        R = num / den  # Eq. 42
     checks.fail(~(den > 0), "denominator of Eq. 42 <= 0")
     _force_checks(checks, g, mu, pose, R, f1_zero=False, palm=False)
     eq = "Eqs. 12-14, 39-42 (Eq. 42 re-derived)" if variant == "derived" else "Eqs. 39-42 (Eq. 42 as printed)"
@@ -516,9 +535,8 @@ def _r3_max(g: FingerGeometry, variant: str, mu, r) -> BoundPose:
     """Kernel of :func:`r3_max`: trusts its input."""
     pose, c2, s2, checks = _three_point_max(g, r, variant)
     with np.errstate(invalid="ignore", divide="ignore"):
-        G = c2 + mu * s2
-        den = pose["p2"] + g.L1 * G
-        R = pose["p2"] / den  # Eq. 43
+        num, den = _eq35(g.L1, pose["p2"], c2 + mu * s2)  # G from cos th2, sin th2
+        R = num / den  # Eq. 43
     checks.fail(~(den > 0), "p2 + L1 G <= 0: F1 = 0 (Eq. 35) would need R <= 0")
     _force_checks(checks, g, mu, pose, R, f1_zero=True, palm=True)
     if g.L1 <= g.L2 - g.L0:
@@ -615,9 +633,8 @@ def _r3_min(g: FingerGeometry, variant: str, mu, r) -> BoundPose:
     pose, c2, s2 = _palm_loss_three_point(g, mu, r, variant)
     cb = _Checks(r.shape)
     with np.errstate(invalid="ignore", divide="ignore"):
-        G = c2 + mu * s2
-        den = pose["p2"] + g.L1 * G
-        R = pose["p2"] / den  # Eq. 55, second case
+        num, den = _eq35(g.L1, pose["p2"], c2 + mu * s2)  # G from cos th2, sin th2
+        R = num / den  # Eq. 55, second case
     if variant == "derived":
         cb.fail(~np.isfinite(c2), "no 3-point pose with C_F2 = 0 touching the palm (|sin th2| > 1)")
     else:
@@ -702,9 +719,8 @@ def _r2_max(g: FingerGeometry, variant: str, mu, r) -> BoundPose:
         th1 = th12 - th2
         # Y from Eq. (20), y component, with p2 = L2
         y = L1 * _ew(np.sin, th1) + L2 * _ew(np.sin, th12) + r * _ew(np.cos, th12)
-        G = c2 + mu * s2
-        den = L2 + L1 * G
-        R = L2 / den  # Eq. 61
+        num, den = _eq35(L1, L2, c2 + mu * s2)  # G from cos th2, sin th2
+        R = num / den  # Eq. 61
     pose = {"theta1": th1, "theta2": th2, "p1": np.full(r.shape, np.nan), "p2": np.full(r.shape, float(L2)), "y_obj": y}
     _check_pose(checks, g, r, th1, th2, None, pose["p2"], y, palm=False)
     checks.fail(~(den > 0), "L2 + L1 G <= 0: F1 = 0 (Eq. 35) would need R <= 0")

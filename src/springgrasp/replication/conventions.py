@@ -27,7 +27,8 @@ from numpy.typing import NDArray
 from .._validation import int_arg, real_array, real_scalar
 from ..geometry import TABLE1, FingerGeometry
 from ..kinematics import j2_entries, solve_linkage, wrap_angle
-from ..rbounds import r_bounds
+from ..grasptypes import _eq48_square, _eqs46_47
+from ..rbounds import _eq35, _eq37, _eq42, r_bounds
 from ..statics import _c_f1, _c_f2, _friction_lever, _stiffness_for_ratio
 from .paper import QUANTITIES, QUANTITY_BOUNDS, paper_ratio, paper_targets, section5_inputs, within_printed_precision
 
@@ -258,25 +259,26 @@ def _section5_bounds(mu: float = 0.5, r_obj: float = 1.5, variant: str = "derive
     G = float(_friction_lever(t2, mu))
     cf1 = float(_c_f1(t1, mu))  # Eq. 13
     cf2 = float(_c_f2(t1, t2, mu))  # Eq. 14
-    out["K(R5max)"]["R"] = p2 / (p2 + L1 * G)  # Eq. 36
-    out["K(R5min)"]["R"] = p2 * cf1 / ((p2 + L1 * G) * cf1 - p1 * cf2)  # Eq. 37
+    num, den = _eq35(L1, p2, G)
+    out["K(R5max)"]["R"] = num / den  # Eq. 36
+    num, den = _eq37(L1, p1, p2, G, cf1, cf2)
+    out["K(R5min)"]["R"] = num / den  # Eq. 37
     # enveloping pose (Eqs. 39-41), Eq. 42
     e = out["K(R4min)"]
     t1, t2, p2 = e["theta1"], e["theta2"], e["p2"]
     cf1 = float(_c_f1(t1, mu))  # Eq. 13
     lever = float(_friction_lever(t2, mu)) if variant == "derived" else cf1
-    e["R"] = p2 * cf1 / ((p2 + L1 * lever) * cf1 + mu * (L1 - p2))  # Eq. 42
+    num, den = _eq42(L1, p2, lever, cf1, mu)
+    e["R"] = num / den  # Eq. 42
     # 3-point maximum (Eq. 43)
     t = out["K(R3max)"]
     if variant == "printed, R3max by Eqs. 46-47":
-        k = L0**2 - L1**2 - L2**2
-        H3 = math.sqrt(max(-(k**2) + 4 * L1**2 * (L2**2 + r_obj**2), 0.0))  # Eq. 48
-        den = 2 * L1 * (L2**2 + r_obj**2)
-        c2 = (L2 * k + r_obj * H3) / den  # Eq. 46
-        s2 = (r_obj * (-(L0**2) + L1**2 + L2**2) - L2 * H3) / den  # Eq. 47 as printed
-        t["R"] = L2 / (L2 + L1 * (c2 + mu * s2))
+        H3 = math.sqrt(max(_eq48_square(L0, L1, L2, r_obj), 0.0))  # Eq. 48
+        c2, _, s2 = _eqs46_47(L0, L1, L2, r_obj, H3)  # Eqs. 46, 47 as printed
+        num, den = _eq35(L1, L2, c2 + mu * s2)
     else:
-        t["R"] = t["p2"] / (t["p2"] + L1 * float(_friction_lever(t["theta2"], mu)))  # Eq. 43
+        num, den = _eq35(L1, t["p2"], float(_friction_lever(t["theta2"], mu)))
+    t["R"] = num / den  # Eq. 43
     return out
 
 
