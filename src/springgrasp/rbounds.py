@@ -66,7 +66,7 @@ from numpy.typing import ArrayLike, NDArray
 from ._validation import real_array
 from .errors import InvalidParameterError
 from .geometry import FingerGeometry
-from .statics import _c_f1, _c_f2, _friction_lever
+from .statics import _c_f1, _c_f2, _friction_lever, _friction_lever_cs
 from .grasptypes import (
     GRASP_TYPES,
     TOL,
@@ -535,7 +535,7 @@ def _r3_max(g: FingerGeometry, variant: str, mu, r) -> BoundPose:
     """Kernel of :func:`r3_max`: trusts its input."""
     pose, c2, s2, checks = _three_point_max(g, r, variant)
     with np.errstate(invalid="ignore", divide="ignore"):
-        num, den = _eq35(g.L1, pose["p2"], c2 + mu * s2)  # G from cos th2, sin th2
+        num, den = _eq35(g.L1, pose["p2"], _friction_lever_cs(c2, s2, mu))
         R = num / den  # Eq. 43
     checks.fail(~(den > 0), "p2 + L1 G <= 0: F1 = 0 (Eq. 35) would need R <= 0")
     _force_checks(checks, g, mu, pose, R, f1_zero=True, palm=True)
@@ -633,7 +633,7 @@ def _r3_min(g: FingerGeometry, variant: str, mu, r) -> BoundPose:
     pose, c2, s2 = _palm_loss_three_point(g, mu, r, variant)
     cb = _Checks(r.shape)
     with np.errstate(invalid="ignore", divide="ignore"):
-        num, den = _eq35(g.L1, pose["p2"], c2 + mu * s2)  # G from cos th2, sin th2
+        num, den = _eq35(g.L1, pose["p2"], _friction_lever_cs(c2, s2, mu))
         R = num / den  # Eq. 55, second case
     if variant == "derived":
         cb.fail(~np.isfinite(c2), "no 3-point pose with C_F2 = 0 touching the palm (|sin th2| > 1)")
@@ -719,7 +719,7 @@ def _r2_max(g: FingerGeometry, variant: str, mu, r) -> BoundPose:
         th1 = th12 - th2
         # Y from Eq. (20), y component, with p2 = L2
         y = L1 * _ew(np.sin, th1) + L2 * _ew(np.sin, th12) + r * _ew(np.cos, th12)
-        num, den = _eq35(L1, L2, c2 + mu * s2)  # G from cos th2, sin th2
+        num, den = _eq35(L1, L2, _friction_lever_cs(c2, s2, mu))
         R = num / den  # Eq. 61
     pose = {"theta1": th1, "theta2": th2, "p1": np.full(r.shape, np.nan), "p2": np.full(r.shape, float(L2)), "y_obj": y}
     _check_pose(checks, g, r, th1, th2, None, pose["p2"], y, palm=False)

@@ -45,7 +45,13 @@ J3 = np.array([[1.0, 0.0], [1.0, -1.0]])
 
 def _friction_lever(theta2: NDArray[np.float64], mu: NDArray[np.float64] | float) -> NDArray[np.float64]:
     """Kernel of :func:`friction_lever`: trusts its input (any sign of ``mu``)."""
-    return np.cos(theta2) + mu * np.sin(theta2)  # G, below Eq. 5
+    return _friction_lever_cs(np.cos(theta2), np.sin(theta2), mu)
+
+
+def _friction_lever_cs(cos_theta2, sin_theta2, mu):
+    """``G = cos theta2 + mu sin theta2`` (below Eq. 5) from ``cos theta2`` and ``sin theta2``
+    (the closed forms of some poses give those, not the angle); trusts its input."""
+    return cos_theta2 + mu * sin_theta2  # G, below Eq. 5
 
 
 def _c_f1(theta1: NDArray[np.float64], mu: NDArray[np.float64] | float) -> NDArray[np.float64]:

@@ -29,7 +29,7 @@ from ..geometry import TABLE1, FingerGeometry
 from ..kinematics import j2_entries, solve_linkage, wrap_angle
 from ..grasptypes import _eq48_square, _eqs46_47
 from ..rbounds import _eq35, _eq37, _eq42, r_bounds
-from ..statics import _c_f1, _c_f2, _friction_lever, _stiffness_for_ratio
+from ..statics import _c_f1, _c_f2, _friction_lever, _friction_lever_cs, _stiffness_for_ratio
 from .paper import QUANTITIES, QUANTITY_BOUNDS, paper_ratio, paper_targets, section5_inputs, within_printed_precision
 
 __all__ = [
@@ -275,7 +275,7 @@ def _section5_bounds(mu: float = 0.5, r_obj: float = 1.5, variant: str = "derive
     if variant == "printed, R3max by Eqs. 46-47":
         H3 = math.sqrt(max(_eq48_square(L0, L1, L2, r_obj), 0.0))  # Eq. 48
         c2, _, s2 = _eqs46_47(L0, L1, L2, r_obj, H3)  # Eqs. 46, 47 as printed
-        num, den = _eq35(L1, L2, c2 + mu * s2)
+        num, den = _eq35(L1, L2, _friction_lever_cs(c2, s2, mu))
     else:
         num, den = _eq35(L1, t["p2"], float(_friction_lever(t["theta2"], mu)))
     t["R"] = num / den  # Eq. 43
