@@ -288,8 +288,12 @@ def _j2_entries(
     pose: LinkagePose, g: FingerGeometry
 ) -> tuple[NDArray[np.float64], NDArray[np.float64], NDArray[np.float64], NDArray[np.float64]]:
     """Kernel of :func:`j2_entries`: trusts its input."""
-    d, a, b, c, L1, al = g.d, g.a, g.b, g.c, g.L1, g.alpha
-    p1, p2, p3, p4 = pose.phi1, pose.phi2, pose.phi3, pose.phi4
+    return _j2_of_angles(pose.phi1, pose.phi2, pose.phi3, pose.phi4, g.d, g.a, g.b, g.c, g.L1, g.alpha)
+
+
+def _j2_of_angles(p1, p2, p3, p4, d: float, a: float, b: float, c: float, L1: float, al: float):
+    """``X1, Y1, X2, Y2`` of Eq. (3b) from the link directions ``phi1..phi4`` [rad] and the
+    linkage lengths [L] and ``alpha`` [rad]; trusts its input."""
     # the nine distinct sines of the partial derivatives (each used twice)
     s_a1, s_a2, s_a3, s_a4 = np.sin(al - p1), np.sin(al - p2), np.sin(al - p3), np.sin(al - p4)
     s12, s13, s23, s14, s24 = np.sin(p1 - p2), np.sin(p1 - p3), np.sin(p2 - p3), np.sin(p1 - p4), np.sin(p2 - p4)

@@ -16,7 +16,7 @@ from numpy.typing import NDArray
 
 from .._validation import int_arg, real_scalar
 from ..geometry import TABLE1, FingerGeometry
-from ..kinematics import wrap_angle
+from ..kinematics import _j2_of_angles, wrap_angle
 from ..statics import _stiffness_for_ratio
 from .paper import QUANTITIES, paper_targets, section5_inputs
 from .conventions import Reading, _gamma, evaluate_readings, quantities, section5_bounds
@@ -56,9 +56,10 @@ def fit_specs() -> list[FitSpec]:
 
 
 def _fit_values(x: NDArray, spec: FitSpec, poses) -> tuple[NDArray, bool]:
-    """The four quantities at fit parameters ``x = (d, alpha_deg, offset_deg)``: a lean, scalar-geometry
-    copy of :func:`springgrasp.kinematics.solve_linkage` and :func:`~springgrasp.kinematics.j2_entries`
-    for the hot loop of the fits (about 10x faster; tested against :func:`evaluate_readings`)."""
+    """The four quantities at fit parameters ``x = (d, alpha_deg, offset_deg)``: the loop closure of
+    :func:`springgrasp.kinematics.solve_linkage` with a scalar geometry (no :class:`FingerGeometry`
+    per evaluation) for the hot loop of the fits, then J2 by the kernel of
+    :func:`~springgrasp.kinematics.j2_entries` (tested against :func:`evaluate_readings`)."""
     d, alpha_deg, off_deg = float(max(x[0], 0.0)), float(x[1]), float(x[2])
     th1, th2, R, g = poses
     al = math.radians(alpha_deg)
@@ -76,16 +77,7 @@ def _fit_values(x: NDArray, spec: FitSpec, poses) -> tuple[NDArray, bool]:
         return np.full(4, np.nan), False
     p1 = np.angle(dv) - spec.branch * np.arccos(np.clip(cb, -1.0, 1.0))
     p2 = np.angle(bpt - (m + a * np.exp(1j * p1)))
-    p3, p4 = phi3, phi4
-    s = np.sin
-    f3_1 = 2 * d * a * s(al - p1) - 2 * a * b * s(p1 - p2) - 2 * a * c * s(p1 - p3)
-    f3_2 = 2 * d * b * s(al - p2) + 2 * a * b * s(p1 - p2) - 2 * b * c * s(p2 - p3)
-    f3_3 = 2 * d * c * s(al - p3) + 2 * a * c * s(p1 - p3) + 2 * b * c * s(p2 - p3)
-    f4_1 = 2 * d * a * s(al - p1) - 2 * a * b * s(p1 - p2) + 2 * a * L1 * s(p1 - p4)
-    f4_2 = 2 * d * b * s(al - p2) + 2 * a * b * s(p1 - p2) + 2 * b * L1 * s(p2 - p4)
-    f4_4 = -2 * d * L1 * s(al - p4) - 2 * a * L1 * s(p1 - p4) - 2 * b * L1 * s(p2 - p4)
-    with np.errstate(divide="ignore", invalid="ignore"):
-        X1, Y1, X2, Y2 = -f4_1 / f4_4, -f4_2 / f4_4, -f3_1 / f3_3, -f3_2 / f3_3
+    X1, Y1, X2, Y2 = _j2_of_angles(p1, p2, phi3, phi4, d, a, b, c, L1, al)  # Eq. 3b
     gam = _gamma(spec.gamma_def, spec.gamma_sign, spec.gamma_offset_deg, p1, p2)
     gamma0 = gam[4:] if spec.gamma0_def == "initial" else g.gamma0
     dg = wrap_angle(gam[:4] - gamma0)
