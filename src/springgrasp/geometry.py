@@ -28,7 +28,8 @@ counter-clockwise):
   ``J3`` (Eq. 3c) is conjugate to ``T_k``, and ``-dV/dq2 = +K (gamma -
   gamma0)`` for ``V = K (gamma - gamma0)^2 / 2``.
 
-Units (see :mod:`springgrasp`): lengths [L], angles [rad], torques [N m], K [N m/rad], forces [N m / L].
+Units: the lengths ``L0, L1, L2, a, b, c, d`` are in one unit L of the user's choice (Table 1 uses it);
+the fields ending in ``_deg`` are in degrees, the derived angles (``psi``, ``alpha``, ``gamma0``) in rad.
 """
 from __future__ import annotations
 

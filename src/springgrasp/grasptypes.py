@@ -36,7 +36,7 @@ Misprints in the paper handled here
   ``k' = L0^2 - L1^2 - L2^2``).  Eq. (46) takes ``+``; Eq. (47) takes ``-``,
   so ``cos^2 + sin^2 != 1`` in general.  The derived variant uses ``+ L2 H3``.
 
-Units (see :mod:`springgrasp`): lengths [L], angles [rad], torques [N m], K [N m/rad], forces [N m / L].
+Units: ``r_obj, p1, p2, Y_obj`` and the geometry [L]; angles [rad].
 """
 from __future__ import annotations
 

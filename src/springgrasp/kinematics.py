@@ -17,7 +17,8 @@ intersection of the circle of radius ``a`` about M with the circle of radius
 ``b`` about B, on the branch selected by ``FingerGeometry.branch`` (the sign of
 ``(A - M) x (B - A)``).
 
-Units (see :mod:`springgrasp`): lengths [L], angles [rad], torques [N m], K [N m/rad], forces [N m / L].
+Units: angles ``theta1, theta2, phi1..phi4, gamma`` [rad]; lengths [L]; the entries of J2 [1];
+``f3``, ``f4`` [L^2].
 """
 from __future__ import annotations
 

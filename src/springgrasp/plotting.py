@@ -5,7 +5,8 @@ mu (Fig. 8) and the K ranges of the numerical example (Figs. 17, 20, 22).
 Every function takes an optional ``ax`` (or ``fig``) and returns what it drew on,
 so that the book only calls library code.
 
-Units (see :mod:`springgrasp`): lengths [L], angles [rad], torques [N m], K [N m/rad], forces [N m / L].
+Units: lengths on the axes in the unit L of the geometry; angles in degrees on the axes, [rad] as
+arguments; ``K`` [N m/rad], ``Ta`` [N m], contact forces [N m / L].
 """
 from __future__ import annotations
 

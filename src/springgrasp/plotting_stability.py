@@ -7,7 +7,8 @@ on, so that the book only calls library code.  ``theta2`` is drawn in degrees;
 areas ``S`` are in [rad] (the plane ``theta2 [rad] x p2 / L2``).
 :func:`paper_figure` maps the paper's figure numbers to these functions.
 
-Units (see :mod:`springgrasp`): lengths [L], angles [rad], torques [N m], K [N m/rad], forces [N m / L].
+Units: ``K`` [N m/rad], ``Ta`` [N m], ``K / Ta`` [1/rad], ``r_obj`` [L]; areas ``S`` [rad]
+(``theta2`` [rad] times ``p2 / L2`` [1]); ``theta2`` in degrees on the axes.
 """
 from __future__ import annotations
 

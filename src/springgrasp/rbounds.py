@@ -51,7 +51,7 @@ comparison table.  Where they differ from the derivation:
   factor ``(1 + mu^2)`` of the ``L0 L1 mu H7`` term that Eq. (57) has.  The
   printed variant evaluates them literally (infeasible: undefined).
 
-Units (see :mod:`springgrasp`): lengths [L], angles [rad], torques [N m], K [N m/rad], forces [N m / L].
+Units: ``R`` [1]; ``r_obj, p1, p2`` [L]; angles [rad]; ``mu`` [1].
 """
 from __future__ import annotations
 

@@ -10,7 +10,8 @@ the generalised forces conjugate to the inputs ``q1 = phi1`` and ``q2 = phi1 -
 phi2`` of J3 (Eq. 3c), and ``t = J3^T J2^T J1^T J0^T f`` (Eq. 1) is the
 principle of virtual work.
 
-Units (see :mod:`springgrasp`): lengths [L], angles [rad], torques [N m], K [N m/rad], forces [N m / L].
+Units: ``p1, p2, L1`` [L]; angles [rad]; ``Ta, Tk, T1, T2`` [N m]; ``K`` [N m/rad]; contact
+forces ``F1, F2`` [N m / L] (N when L is the metre); ``R, G, C_F1, C_F2`` [1].
 """
 from __future__ import annotations
 

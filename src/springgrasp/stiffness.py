@@ -10,7 +10,7 @@ between the stiffness in maximal R and the stiffness in minimal R" (Section
 
 Everything is vectorised: ``mu`` and ``r_obj`` broadcast against each other.
 
-Units (see :mod:`springgrasp`): lengths [L], angles [rad], torques [N m], K [N m/rad], forces [N m / L].
+Units: ``K`` [N m/rad]; ``Ta`` [N m]; ``r_obj`` and contact locations [L]; ``R`` [1]; angles [rad].
 """
 from __future__ import annotations
 

@@ -5,7 +5,7 @@ The widgets only wire sliders to library functions: an impossible combination
 (an invalid geometry, a linkage that cannot close, an object too large) shows a
 one-line message in the output area, never a traceback.
 
-Units (see :mod:`springgrasp`): lengths [L], angles [rad], torques [N m], K [N m/rad], forces [N m / L].
+Units: the sliders set ``Ta`` [N m], ``K`` [N m/rad], ``mu`` [1] and ``r_obj`` [L].
 """
 from __future__ import annotations
 
