@@ -53,17 +53,17 @@ def k_touch(grasp_type: str, geometry=TABLE1, theta1_rule=None) -> float:
     th = np.linspace(plane.theta_lo, plane.theta_top, 20001)
     co = residual_coefficients(th, grasp_type, geometry, MU, R_OBJ, theta1_rule)
 
-    def peak(k):
+    def peak(K_over_Ta):
         with np.errstate(divide="ignore", invalid="ignore"):
-            e = (co.B0 + co.B1 * k) / (co.A0 + co.A1 * k)
+            e = (co.B0 + co.B1 * K_over_Ta) / (co.A0 + co.A1 * K_over_Ta)
         return float(np.max(np.where(np.isfinite(e) & (e > 0), np.minimum(e, 10 * geometry.L2), 0.0)))
 
     ks = np.linspace(0.01, 20, 400)
-    vals = np.array([peak(k) for k in ks]) - geometry.L2
+    vals = np.array([peak(K_over_Ta) for K_over_Ta in ks]) - geometry.L2
     j = np.flatnonzero(vals >= 0)
     if j.size == 0 or j[0] == 0:
         return math.nan
-    return brentq(lambda k: peak(k) - geometry.L2, ks[j[0] - 1], ks[j[0]], xtol=1e-9)
+    return brentq(lambda K_over_Ta: peak(K_over_Ta) - geometry.L2, ks[j[0] - 1], ks[j[0]], xtol=1e-9)
 
 
 def unconstrained_peak(plane: GraspPlane, k_hi: float = 15.0) -> tuple[float, float]:
@@ -207,11 +207,11 @@ def main(argv=None) -> int:
     agree = []
     for gt in ("3-point", "4-point", "5-point"):
         plane = planes[gt]
-        for k in ((peak[gt][0], 1.0, 4.0) if gt != "5-point" else (1.0,)):
-            Sa = float(plane.area_boundary(k))
-            Sb = float(plane.area_grid(k, n_theta=200))
+        for K_over_Ta in ((peak[gt][0], 1.0, 4.0) if gt != "5-point" else (1.0,)):
+            Sa = float(plane.area_boundary(K_over_Ta))
+            Sb = float(plane.area_grid(K_over_Ta, n_theta=200))
             cell = plane.grid(200)[2]
-            agree.append({"grasp_type": gt, "K_over_Ta": k, "S_boundary": Sa, "S_grid_200": Sb,
+            agree.append({"grasp_type": gt, "K_over_Ta": K_over_Ta, "S_boundary": Sa, "S_grid_200": Sb,
                           "difference": Sa - Sb, "difference_in_cells": (Sa - Sb) / cell})
 
     out = {

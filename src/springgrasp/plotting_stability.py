@@ -99,15 +99,15 @@ def plot_equilibrium_curves(
     co = residual_coefficients(th, grasp_type, g, mu, r_obj, theta1_rule)
     cmap = __import__("matplotlib").colormaps["viridis"]
     Ks = list(K)
-    for i, k in enumerate(Ks):
-        A, B = co.at(float(k) / Ta)
+    for i, K_i in enumerate(Ks):
+        A, B = co.at(float(K_i) / Ta)
         with np.errstate(divide="ignore", invalid="ignore"):
             e = B / A / g.L2
         e = np.where(co.ok & (e > ylim[0] - 0.5) & (e < ylim[1] + 0.5), e, np.nan)
         # break the line at poles
         jump = np.abs(np.diff(e, prepend=e[0])) > 0.5
         e[jump] = np.nan
-        ax.plot(np.degrees(th), e, color=cmap(i / max(len(Ks) - 1, 1)), label=f"K = {k:g}")
+        ax.plot(np.degrees(th), e, color=cmap(i / max(len(Ks) - 1, 1)), label=f"K = {K_i:g}")
     ax.axhline(1.0, color="k", lw=0.8, ls="--", label="$p_2 = L_2$")
     ax.set_xlim(0, 180)
     ax.set_ylim(*ylim)
@@ -162,14 +162,14 @@ def plot_stability_region(
     if plane is None:
         plane = GraspPlane(grasp_type, geometry, mu, r_obj, theta1_rule)
     g = plane.geometry
-    k = float(K) / float(Ta)
+    K_over_Ta = float(K) / float(Ta)
     T, P, _ = plane.grid(n_grid)
-    inside = plane.in_region(T, P, k)
+    inside = plane.in_region(T, P, K_over_Ta)
     deg = np.degrees
     ax.contourf(deg(T), P / g.L2, inside.astype(float), levels=[0.5, 1.5], colors=["#cfe8ff"])
     th = np.linspace(plane.theta_lo, plane.theta_top, 800)
     co = residual_coefficients(th, plane.mode, g, plane.mu, plane.r_obj, plane.theta1_rule)
-    A, B = co.at(k)
+    A, B = co.at(K_over_Ta)
     with np.errstate(divide="ignore", invalid="ignore"):
         e = B / A / g.L2
     e = np.where((e > -0.2) & (e < 1.5), e, np.nan)
@@ -433,16 +433,16 @@ def plot_methods_agreement(
     Ta, mu, r_obj = _conditions(Ta, mu, r_obj)
     ax = _axes(ax, figsize=(6, 4))
     plane = GraspPlane(grasp_type, geometry, mu, r_obj)
-    k = K / Ta
+    K_over_Ta = K / Ta
     T, P, cell = plane.grid(n_grid)
-    a = plane.in_region(T, P, k)
-    out, _ = plane.classify(T, P, k)
+    a = plane.in_region(T, P, K_over_Ta)
+    out, _ = plane.classify(T, P, K_over_Ta)
     b = out == STABLE
     g = plane.geometry
     ax.contourf(np.degrees(T), P / g.L2, b.astype(float), levels=[0.5, 1.5], colors=["#cfe8ff"])
     dis = a != b
     ax.plot(np.degrees(T[dis]), P[dis] / g.L2, "r.", ms=2, label=f"cells that disagree: {int(dis.sum())}")
-    Sa = float(plane.area_boundary(k))
+    Sa = float(plane.area_boundary(K_over_Ta))
     Sb = float(np.count_nonzero(b) * cell)
     ax.set_title(f"{grasp_type}, K = {K:g}: S_a = {Sa:.4f}, S_b = {Sb:.4f} rad ({n_grid}^2 grid)", fontsize="medium")
     ax.set_xlabel(r"$\theta_2$ [deg]")
