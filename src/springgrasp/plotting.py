@@ -140,8 +140,8 @@ def draw_grasp(
         The title states the grasp type, the pose and the forces; where the
         grasp type cannot occur the axes show the reason instead.
     """
-    from .rbounds import r_bounds
-    from .stiffness import k_ranges
+    from .rbounds import _r_bounds
+    from .stiffness import _k_ranges
 
     g = load_geometry(geometry)
     grasp_type = choice_arg("grasp_type", grasp_type, GRASP_TYPES)
@@ -152,14 +152,14 @@ def draw_grasp(
     force_scale = real_scalar("force_scale", force_scale, positive=True)
     bound = choice_arg("bound", bound, ("max", "min"))
     ax = _axes(ax, figsize=(5, 5))
-    b = r_bounds(g, mu, r_obj)[grasp_type][bound]
+    b = _r_bounds(g, np.asarray(mu), np.asarray(r_obj), "derived")[grasp_type][bound]
     if not bool(b.feasible):
         ax.text(0.5, 0.5, f"{grasp_type}: {b.reason}", ha="center", va="center", wrap=True, transform=ax.transAxes)
         ax.set_axis_off()
         return ax
     th1, th2 = float(b.theta1), float(b.theta2)
     if K is None:
-        kr = k_ranges(g, Ta=Ta, mu=mu, r_obj=r_obj)[grasp_type]
+        kr = _k_ranges(g, np.asarray(Ta), np.asarray(mu), np.asarray(r_obj), "derived")[grasp_type]
         K = float(kr.K_at_R_max if bound == "max" else kr.K_at_R_min)
     draw_finger(th1, th2, g, ax=ax)
     y = float(b.y_obj)
@@ -215,13 +215,14 @@ def plot_r_bounds(
     -------
     matplotlib.axes.Axes
     """
-    from .rbounds import r_bounds
+    from .rbounds import _r_bounds, _variant
 
     g = load_geometry(geometry)
     mu = real_scalar("mu", mu, nonnegative=True)
     r = np.linspace(0.05, 3.5, 400) if r_obj is None else real_array("r_obj", r_obj, positive=True)
+    variant = _variant(variant)
     ax = _axes(ax, figsize=(6, 4))
-    bounds = r_bounds(g, mu, r, variant=variant)
+    bounds = _r_bounds(g, np.asarray(mu), r, variant)
     for gt, pair in bounds.items():
         ok = pair["min"].feasible & pair["max"].feasible
         # an inactive bound is R = 0 (lower) or inf (upper); drawn only where both are finite
@@ -272,7 +273,7 @@ def plot_k_vs_r_obj(
     """
     import matplotlib.pyplot as plt
 
-    from .stiffness import k_ranges
+    from .stiffness import _k_ranges
 
     g = load_geometry(geometry)
     mu_values = real_array("mu_values", mu_values, nonnegative=True)
@@ -282,7 +283,7 @@ def plot_k_vs_r_obj(
         fig = plt.figure(figsize=(9, 2.6 * len(grasp_types)))
     axes = fig.subplots(len(grasp_types), 2, squeeze=False, sharex=True)
     for mu in mu_values:
-        res = k_ranges(g, Ta=Ta, mu=float(mu), r_obj=r)
+        res = _k_ranges(g, np.asarray(Ta), np.asarray(mu), r, "derived")
         for i, gt in enumerate(grasp_types):
             kr = res[gt]
             axes[i, 0].plot(r, np.where(kr.feasible, kr.K_at_R_max, np.nan), label=f"mu = {mu:g}")
@@ -345,14 +346,14 @@ def plot_k_ranges(
     -------
     matplotlib.axes.Axes
     """
-    from .stiffness import k_ranges
+    from .stiffness import _k_ranges
 
     g = load_geometry(geometry)
     mu = real_scalar("mu", mu, nonnegative=True)
     r_obj = real_scalar("r_obj", r_obj, positive=True)
     Ta = real_scalar("Ta", Ta, positive=True)
     ax = _axes(ax, figsize=(6, 3))
-    res = k_ranges(g, Ta=Ta, mu=mu, r_obj=r_obj)
+    res = _k_ranges(g, np.asarray(Ta), np.asarray(mu), np.asarray(r_obj), "derived")
     labels = []
     for i, gt in enumerate(("5-point", "4-point", "3-point")):
         kr = res[gt]

@@ -20,7 +20,7 @@ from numpy.typing import ArrayLike, NDArray
 
 from ._validation import real_array
 from .geometry import FingerGeometry, load_geometry
-from .kinematics import LinkagePose, j2_entries, j2_matrix, solve_linkage, wrap_angle
+from .kinematics import _j2_entries, _solve_linkage, wrap_angle
 
 __all__ = [
     "J1",
@@ -435,8 +435,8 @@ def finger_statics(
     g = load_geometry(geometry)
     Ta, K, p1, p2 = _reals(Ta=Ta, K=K, p1=p1, p2=p2)
     mu = real_array("mu", mu, nonnegative=True)
-    pose = solve_linkage(theta1, theta2, g)
-    X1, Y1, X2, Y2 = j2_entries(pose, g)
+    pose = _solve_linkage(real_array("theta1", theta1), real_array("theta2", theta2), g)
+    X1, Y1, X2, Y2 = _j2_entries(pose, g)
     Tk = _spring_torque(K, pose.gamma, g)
     T1, T2 = _joint_torques(Ta, Tk, X1, Y1, X2, Y2)
     F1, F2 = _contact_forces(Ta, Tk, p1, p2, pose.theta2, mu, X1, Y1, X2, Y2, g)

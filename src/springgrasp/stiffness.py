@@ -234,7 +234,12 @@ def k_ranges(
     Ta_a = real_array("Ta", Ta, positive=True)
     mu_a = real_array("mu", mu, nonnegative=True)
     r_a = real_array("r_obj", r_obj, positive=True)
-    bounds = _r_bounds(g, mu_a, r_a, _variant(variant))
+    return _k_ranges(g, Ta_a, mu_a, r_a, _variant(variant))
+
+
+def _k_ranges(g: FingerGeometry, Ta_a: NDArray, mu_a: NDArray, r_a: NDArray, variant: str) -> dict[str, KRange]:
+    """Kernel of :func:`k_ranges`: trusts its input."""
+    bounds = _r_bounds(g, mu_a, r_a, variant)
     cache = _LinkageCache(g)
     out: dict[str, KRange] = {}
     for gt in GRASP_TYPES:

@@ -19,7 +19,7 @@ import numpy as np
 from .._validation import real_scalar
 from ..geometry import FingerGeometry, load_geometry
 from ..grasptypes import GRASP_TYPES
-from ..stiffness import k_ranges
+from ..stiffness import _k_ranges
 from ._common import add_common_arguments, finite_or_none as _finite, fmt as _fmt
 
 __all__ = ["add_parser", "ranges_result", "run"]
@@ -56,7 +56,7 @@ def ranges_result(geometry: FingerGeometry | None, Ta: float, mu: float, r_obj: 
     Ta = real_scalar("Ta", Ta, positive=True)
     mu = real_scalar("mu", mu, nonnegative=True)
     r_obj = real_scalar("r_obj", r_obj, positive=True)
-    ranges = k_ranges(geometry, Ta=Ta, mu=mu, r_obj=r_obj)
+    ranges = _k_ranges(geometry, np.asarray(Ta), np.asarray(mu), np.asarray(r_obj), "derived")
     grasp_types: dict[str, Any] = {}
     for gt in sorted(GRASP_TYPES):
         kr = ranges[gt]
