@@ -109,3 +109,10 @@ def test_fuzz_cli_never_crashes(ta, mu, r):
         _no_nan(json.loads(out.getvalue()))
     else:
         assert err.getvalue().count("\n") == 1 and "Traceback" not in err.getvalue()
+
+
+def test_grasp_types_key_and_its_copy(capsys):
+    # "grasp_types" is the key; "modes" is printed as a copy for one release (README)
+    code, out, _ = run(["ranges", "--json"], capsys)
+    res = json.loads(out)
+    assert code == 0 and res["grasp_types"] == res["modes"] and set(res["grasp_types"]) == set(MODES)
