@@ -10,9 +10,12 @@ import pytest
 
 MODULES = [
     "springgrasp.geometry", "springgrasp.kinematics", "springgrasp.statics", "springgrasp.grasptypes",
-    "springgrasp.rbounds", "springgrasp.stiffness", "springgrasp.plotting", "springgrasp.widgets",
+    "springgrasp.rbounds", "springgrasp.stiffness", "springgrasp.plotting", "springgrasp.plotting_stability",
+    "springgrasp.widgets", "springgrasp.replication.paper", "springgrasp.replication.conventions",
+    "springgrasp.replication.fits", "springgrasp.replication.report", "springgrasp.cli",
+    "springgrasp.cli.ranges", "springgrasp.cli.design",
 ]
-for optional in ("springgrasp.equilibrium", "springgrasp.stability", "springgrasp.design", "springgrasp.replication"):
+for optional in ("springgrasp.equilibrium", "springgrasp.stability", "springgrasp.design"):
     if importlib.util.find_spec(optional) is not None:
         MODULES.append(optional)
 

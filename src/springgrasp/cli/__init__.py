@@ -29,7 +29,18 @@ def build_parser() -> argparse.ArgumentParser:
 
 
 def main(argv: Sequence[str] | None = None) -> int:
-    """Entry point of the ``springgrasp`` console script; returns the exit status."""
+    """Entry point of the ``springgrasp`` console script.
+
+    Parameters
+    ----------
+    argv : sequence of str, optional
+        Command-line words after the program name; default ``sys.argv[1:]``.
+
+    Returns
+    -------
+    int
+        Exit status: 0, or 2 on bad input (one line on stderr naming the parameter).
+    """
     parser = build_parser()
     args = parser.parse_args(argv)
     try:

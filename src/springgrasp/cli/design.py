@@ -37,7 +37,18 @@ __all__ = ["add_parser", "run", "design_result"]
 
 
 def add_parser(subparsers: Any) -> argparse.ArgumentParser:
-    """Register ``design`` on ``subparsers`` (from ``ArgumentParser.add_subparsers``); returns its parser."""
+    """Register the stiffness design subcommand ``design``.
+
+    Parameters
+    ----------
+    subparsers : argparse._SubParsersAction
+        From ``ArgumentParser.add_subparsers`` of the ``springgrasp`` parser.
+
+    Returns
+    -------
+    argparse.ArgumentParser
+        The parser of ``springgrasp design``.
+    """
     p = subparsers.add_parser(
         "design",
         help="stiffness that maximises the stability region per grasp type (Section 5); robust over mu / r_obj",

@@ -26,7 +26,18 @@ __all__ = ["add_parser", "ranges_result", "run"]
 
 
 def add_parser(subparsers: Any) -> argparse.ArgumentParser:
-    """Register ``ranges`` on ``subparsers`` (from ``ArgumentParser.add_subparsers``); returns its parser."""
+    """Register the K ranges subcommand ``ranges``.
+
+    Parameters
+    ----------
+    subparsers : argparse._SubParsersAction
+        From ``ArgumentParser.add_subparsers`` of the ``springgrasp`` parser.
+
+    Returns
+    -------
+    argparse.ArgumentParser
+        The parser of ``springgrasp ranges``.
+    """
     p = subparsers.add_parser("ranges", help="K range of every grasp type (Section 4.1, Eq. 11)")
     add_common_arguments(p)
     p.set_defaults(func=run)
@@ -96,7 +107,18 @@ def ranges_result(geometry: FingerGeometry | None, Ta: float, mu: float, r_obj: 
 
 
 def run(args: argparse.Namespace) -> int:
-    """Execute ``springgrasp ranges``; returns the exit status (0)."""
+    """Execute ``springgrasp ranges``.
+
+    Parameters
+    ----------
+    args : argparse.Namespace
+        Parsed arguments (``ta, mu, r_obj, geometry, json``).
+
+    Returns
+    -------
+    int
+        Exit status 0.
+    """
     geometry = load_geometry(args.geometry)
     res = ranges_result(geometry, args.ta, args.mu, args.r_obj)
     if args.json:
