@@ -37,6 +37,7 @@ Misprints in the paper handled here
   so ``cos^2 + sin^2 != 1`` in general.  The derived variant uses ``+ L2 H3``.
 
 Units: ``r_obj, p1, p2, Y_obj`` and the geometry [L]; angles [rad].
+A ``geometry`` argument of None means :data:`springgrasp.TABLE1`.
 """
 from __future__ import annotations
 
@@ -84,10 +85,10 @@ TOL = 1e-9
 def _geometry(geometry: Any) -> FingerGeometry:
     if isinstance(geometry, FingerGeometry):
         return geometry
-    if isinstance(geometry, (Mapping, str, PathLike)):
+    if geometry is None or isinstance(geometry, (Mapping, str, PathLike)):
         return load_geometry(geometry)
     raise InvalidParameterError(
-        "geometry", f"must be a FingerGeometry or a mapping of its fields, got {type(geometry).__name__}"
+        "geometry", f"must be None, a FingerGeometry or a mapping of its fields, got {type(geometry).__name__}"
     )
 
 
@@ -248,7 +249,7 @@ def r_obj5_max(geometry: FingerGeometry) -> float:
 
     Parameters
     ----------
-    geometry : FingerGeometry
+    geometry : FingerGeometry or None
         Finger geometry; only ``L0``, ``L1``, ``L2`` [L] are used.
 
     Returns
@@ -295,7 +296,7 @@ def r_obj4_max(geometry: FingerGeometry, variant: str = "derived") -> float:
 
     Parameters
     ----------
-    geometry : FingerGeometry
+    geometry : FingerGeometry or None
         Finger geometry; only ``L0``, ``L1``, ``L2`` [L] are used.
     variant : {"derived", "printed"}, default "derived"
         Re-derived factor ``1/2`` (default) or the ``2/2`` printed in Eq. (26).
@@ -329,7 +330,7 @@ def r_obj3_max(geometry: FingerGeometry) -> float:
 
     Parameters
     ----------
-    geometry : FingerGeometry
+    geometry : FingerGeometry or None
         Finger geometry; only ``L0``, ``L1``, ``L2`` [L] are used.
 
     Returns
@@ -358,7 +359,7 @@ def r_obj2_limits(geometry: FingerGeometry, variant: str = "derived") -> tuple[f
 
     Parameters
     ----------
-    geometry : FingerGeometry
+    geometry : FingerGeometry or None
         Finger geometry; only ``L0``, ``L1``, ``L2`` [L] are used.
     variant : {"derived", "printed"}, default "derived"
         Re-derived factor ``1/2`` (default) or the ``2/2`` printed in Eq. (26).
@@ -421,7 +422,7 @@ def object_size_limits(geometry: FingerGeometry, variant: str = "derived") -> di
 
     Parameters
     ----------
-    geometry : FingerGeometry
+    geometry : FingerGeometry or None
         Only ``L0``, ``L1``, ``L2`` [L] are used.
     variant : {"derived", "printed"}
         ``"printed"`` keeps the ``2/2`` factor of Eq. (26).
@@ -595,7 +596,7 @@ def five_point_pose(geometry: FingerGeometry, r_obj: ArrayLike) -> Pose:
 
     Parameters
     ----------
-    geometry : FingerGeometry
+    geometry : FingerGeometry or None
         ``L0``, ``L1``, ``L2`` [L].
     r_obj : array_like
         Object radius [L], ``> 0``.
@@ -644,7 +645,7 @@ def enveloping_pose(geometry: FingerGeometry, r_obj: ArrayLike) -> Pose:
 
     Parameters
     ----------
-    geometry : FingerGeometry
+    geometry : FingerGeometry or None
         ``L0``, ``L1``, ``L2`` [L].
     r_obj : array_like
         Object radius [L], ``> 0``.
@@ -738,7 +739,7 @@ def three_point_max_pose(geometry: FingerGeometry, r_obj: ArrayLike) -> Pose:
 
     Parameters
     ----------
-    geometry : FingerGeometry
+    geometry : FingerGeometry or None
         ``L0``, ``L1``, ``L2`` [L].
     r_obj : array_like
         Object radius [L], ``> 0``.
@@ -785,7 +786,7 @@ def grasp_feasibility(geometry: FingerGeometry, r_obj: ArrayLike, variant: str =
 
     Parameters
     ----------
-    geometry : FingerGeometry
+    geometry : FingerGeometry or None
         ``L0``, ``L1``, ``L2`` [L].
     r_obj : array_like
         Object radius [L], ``> 0``; any shape.

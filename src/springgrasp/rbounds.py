@@ -52,6 +52,7 @@ comparison table.  Where they differ from the derivation:
   printed variant evaluates them literally (infeasible: undefined).
 
 Units: ``R`` [1]; ``r_obj, p1, p2`` [L]; angles [rad]; ``mu`` [1].
+A ``geometry`` argument of None means :data:`springgrasp.TABLE1`.
 """
 from __future__ import annotations
 
@@ -310,7 +311,7 @@ def r5_max(geometry: FingerGeometry, mu: ArrayLike, r_obj: ArrayLike, variant: s
 
     Parameters
     ----------
-    geometry : FingerGeometry
+    geometry : FingerGeometry or None
         ``L0``, ``L1``, ``L2`` [L].
     mu : array_like
         Static friction coefficient [dimensionless], ``>= 0``.
@@ -360,7 +361,7 @@ def r5_min(geometry: FingerGeometry, mu: ArrayLike, r_obj: ArrayLike, variant: s
 
     Parameters
     ----------
-    geometry : FingerGeometry
+    geometry : FingerGeometry or None
         Finger geometry; only ``L0``, ``L1``, ``L2`` [L] are used.
     mu : array_like
         Static friction coefficient [dimensionless], >= 0.
@@ -413,7 +414,7 @@ def r4_max(geometry: FingerGeometry, mu: ArrayLike, r_obj: ArrayLike, variant: s
 
     Parameters
     ----------
-    geometry : FingerGeometry
+    geometry : FingerGeometry or None
         Finger geometry; only ``L0``, ``L1``, ``L2`` [L] are used.
     mu : array_like
         Static friction coefficient [dimensionless], >= 0.
@@ -461,7 +462,7 @@ def r4_min(geometry: FingerGeometry, mu: ArrayLike, r_obj: ArrayLike, variant: s
 
     Parameters
     ----------
-    geometry : FingerGeometry
+    geometry : FingerGeometry or None
         Finger geometry; only ``L0``, ``L1``, ``L2`` [L] are used.
     mu : array_like
         Static friction coefficient [dimensionless], >= 0.
@@ -511,7 +512,7 @@ def r3_max(geometry: FingerGeometry, mu: ArrayLike, r_obj: ArrayLike, variant: s
 
     Parameters
     ----------
-    geometry : FingerGeometry
+    geometry : FingerGeometry or None
         Finger geometry; only ``L0``, ``L1``, ``L2`` [L] are used.
     mu : array_like
         Static friction coefficient [dimensionless], >= 0.
@@ -600,7 +601,7 @@ def r3_min(geometry: FingerGeometry, mu: ArrayLike, r_obj: ArrayLike, variant: s
 
     Parameters
     ----------
-    geometry : FingerGeometry
+    geometry : FingerGeometry or None
         Finger geometry; only ``L0``, ``L1``, ``L2`` [L] are used.
     mu : array_like
         Static friction coefficient [dimensionless], >= 0.
@@ -671,7 +672,7 @@ def r2_max(geometry: FingerGeometry, mu: ArrayLike, r_obj: ArrayLike, variant: s
 
     Parameters
     ----------
-    geometry : FingerGeometry
+    geometry : FingerGeometry or None
         Finger geometry; only ``L0``, ``L1``, ``L2`` [L] are used.
     mu : array_like
         Static friction coefficient [dimensionless], >= 0.
@@ -749,7 +750,7 @@ def r2_min(geometry: FingerGeometry, mu: ArrayLike, r_obj: ArrayLike, variant: s
 
     Parameters
     ----------
-    geometry : FingerGeometry
+    geometry : FingerGeometry or None
         Finger geometry; only ``L0``, ``L1``, ``L2`` [L] are used.
     mu : array_like
         Static friction coefficient [dimensionless], >= 0.
@@ -807,7 +808,7 @@ def r_bounds(geometry: FingerGeometry, mu: ArrayLike, r_obj: ArrayLike, variant:
 
     Parameters
     ----------
-    geometry : FingerGeometry
+    geometry : FingerGeometry or None
         ``L0``, ``L1``, ``L2`` [L] (the linkage is not used).
     mu : array_like
         Static friction coefficient [dimensionless], ``>= 0``.
