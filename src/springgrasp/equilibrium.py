@@ -60,13 +60,14 @@ from typing import Callable, Union
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
-from ._validation import real_array
+from ._validation import choice_arg, real_array
 from .errors import InvalidParameterError, LinkageError
 from .geometry import FingerGeometry, load_geometry
+from .grasptypes import GRASP_TYPES
 from .kinematics import j2_entries, solve_linkage, wrap_angle
 
 __all__ = [
-    "GRASP_MODES",
+    "EQUILIBRIUM_GRASP_TYPES",
     "Theta1Rule",
     "lever",
     "c_f1",
@@ -89,8 +90,9 @@ __all__ = [
     "c_zero_trajectory",
 ]
 
-#: Grasp types that have an equilibrium curve in the grasp-state plane.
-GRASP_MODES = ("3-point", "4-point", "5-point")
+#: Grasp types that have an equilibrium curve in the grasp-state plane (all of
+#: :data:`springgrasp.grasptypes.GRASP_TYPES` but the 2-point grasp, Section 4.2).
+EQUILIBRIUM_GRASP_TYPES = tuple(sorted(t for t in GRASP_TYPES if t != "2-point"))
 
 #: ``None``, ``"palm"``, ``"tangent"``, a constant ``theta1`` [rad] or a callable ``theta2 -> theta1``.
 Theta1Rule = Union[None, str, float, Callable[[NDArray[np.float64]], ArrayLike]]
@@ -98,7 +100,7 @@ Theta1Rule = Union[None, str, float, Callable[[NDArray[np.float64]], ArrayLike]]
 
 # --------------------------------------------------------------------------- validation
 def _arr(name: str, value: ArrayLike, *, positive: bool = False, nonnegative: bool = False) -> NDArray[np.float64]:
-    return real_array(name, value, positive=positive, nonnegative=nonnegative, strings=False)
+    return real_array(name, value, positive=positive, nonnegative=nonnegative)
 
 
 #: Largest admissible ``|mu|`` [dimensionless].
@@ -112,10 +114,8 @@ def _mu(value: ArrayLike) -> NDArray[np.float64]:
     return mu
 
 
-def _mode(mode: str) -> str:
-    if mode not in GRASP_MODES:
-        raise InvalidParameterError("mode", f"must be one of {', '.join(GRASP_MODES)}, got {mode!r}")
-    return mode
+def _grasp_type(grasp_type: str) -> str:
+    return choice_arg("grasp_type", grasp_type, EQUILIBRIUM_GRASP_TYPES)
 
 
 # --------------------------------------------------------------------------- friction terms
@@ -138,8 +138,10 @@ def lever(theta2: ArrayLike, mu: ArrayLike) -> NDArray[np.float64]:
     -------
     ndarray
     """
-    theta2 = _arr("theta2", theta2)
-    mu = _mu(mu)
+    return _lever(_arr("theta2", theta2), _mu(mu))
+
+
+def _lever(theta2, mu):
     return np.cos(theta2) + mu * np.sin(theta2)
 
 
@@ -153,8 +155,10 @@ def c_f1(theta1: ArrayLike, mu: ArrayLike) -> NDArray[np.float64]:
     mu : array_like
         Friction coefficient [dimensionless].
     """
-    theta1 = _arr("theta1", theta1)
-    mu = _mu(mu)
+    return _c_f1(_arr("theta1", theta1), _mu(mu))
+
+
+def _c_f1(theta1, mu):
     return np.cos(theta1) + mu * np.sin(theta1)  # Eq. 13
 
 
@@ -168,9 +172,10 @@ def c_f2(theta1: ArrayLike, theta2: ArrayLike, mu: ArrayLike) -> NDArray[np.floa
     mu : array_like
         Friction coefficient [dimensionless].
     """
-    theta1 = _arr("theta1", theta1)
-    theta2 = _arr("theta2", theta2)
-    mu = _mu(mu)
+    return _c_f2(_arr("theta1", theta1), _arr("theta2", theta2), _mu(mu))
+
+
+def _c_f2(theta1, theta2, mu):
     return np.cos(theta1 + theta2) - mu * np.sin(theta1 + theta2)  # Eq. 14
 
 
@@ -196,16 +201,18 @@ def theta1_palm_contact(theta2: ArrayLike, geometry: FingerGeometry | None = Non
     geometry : FingerGeometry, optional
         Default :data:`springgrasp.TABLE1`.
     r_obj : float
-        Object radius [length unit], > 0.
+        Object radius [L], > 0.
 
     Returns
     -------
     ndarray
         ``theta1`` [rad].
     """
-    g = load_geometry(geometry)
-    t2 = _arr("theta2", theta2)
-    r = float(_arr("r_obj", r_obj, positive=True))
+    return _theta1_palm(_arr("theta2", theta2), load_geometry(geometry), float(_arr("r_obj", r_obj, positive=True)))
+
+
+def _theta1_palm(t2: NDArray[np.float64], g: FingerGeometry, r: float) -> NDArray[np.float64]:
+    """Kernel of :func:`theta1_palm_contact` (trusts its input)."""
     arg = np.clip((r - g.L1 * np.sin(t2)) / np.hypot(g.L0, r), -1.0, 1.0)
     phi = np.arctan2(g.L0, r) + np.arccos(arg)
     return phi - t2
@@ -234,23 +241,25 @@ def theta1_two_phalanges(theta2: ArrayLike, geometry: FingerGeometry | None = No
     geometry : FingerGeometry, optional
         Default :data:`springgrasp.TABLE1`.
     r_obj : float
-        Object radius [length unit], > 0.
+        Object radius [L], > 0.
 
     Returns
     -------
     ndarray
         ``theta1`` [rad].
     """
-    g = load_geometry(geometry)
-    t2 = _arr("theta2", theta2)
-    r = float(_arr("r_obj", r_obj, positive=True))
+    return _theta1_tangent(_arr("theta2", theta2), load_geometry(geometry), float(_arr("r_obj", r_obj, positive=True)))
+
+
+def _theta1_tangent(t2: NDArray[np.float64], g: FingerGeometry, r: float) -> NDArray[np.float64]:
+    """Kernel of :func:`theta1_two_phalanges` (trusts its input)."""
     with np.errstate(over="ignore", invalid="ignore"):
         p1 = g.L1 - r * np.tan(0.5 * np.clip(t2, -np.pi + 1e-9, np.pi - 1e-9))
         return np.arctan2(p1, r) + np.arcsin(np.clip(g.L0 / np.hypot(r, p1), -1.0, 1.0))
 
 
 def grasp_theta1(
-    mode: str,
+    grasp_type: str,
     theta2: ArrayLike,
     geometry: FingerGeometry | None = None,
     r_obj: float = 1.5,
@@ -260,28 +269,49 @@ def grasp_theta1(
 
     Parameters
     ----------
-    mode : {"3-point", "4-point", "5-point"}
+    grasp_type : {"3-point", "4-point", "5-point"}
     theta2 : array_like
         Distal joint angle [rad].
     geometry : FingerGeometry, optional
     r_obj : float
-        Object radius [length unit].
+        Object radius [L].
     theta1_rule : None, "palm", "tangent", float or callable
         ``None`` takes ``"palm"`` (:func:`theta1_palm_contact`) for the 3-point
         and 5-point grasps and ``"tangent"`` (:func:`theta1_two_phalanges`) for
         the 4-point grasp.  A float is a constant ``theta1`` [rad]; a callable
         maps ``theta2`` [rad] to ``theta1`` [rad].
     """
-    _mode(mode)
+    grasp_type = _grasp_type(grasp_type)
     t2 = _arr("theta2", theta2)
-    rule = theta1_rule
+    g = load_geometry(geometry)
+    r = float(_arr("r_obj", r_obj, positive=True))
+    return _grasp_theta1(grasp_type, t2, g, r, _theta1_rule(theta1_rule))
+
+
+def _theta1_rule(rule: Theta1Rule) -> Theta1Rule:
+    """Validate a ``theta1_rule`` once (a callable is checked where it is called)."""
+    if rule is None or callable(rule):
+        return rule
+    if isinstance(rule, str):
+        if rule in ("palm", "tangent"):
+            return rule
+        raise InvalidParameterError("theta1_rule", f"must be 'palm', 'tangent', a number [rad] or a callable, got {rule!r}")
+    val = _arr("theta1_rule", rule)
+    if val.ndim != 0:
+        raise InvalidParameterError("theta1_rule", "a constant theta1 must be a scalar [rad]")
+    return float(val)
+
+
+def _grasp_theta1(grasp_type: str, t2: NDArray[np.float64], g: FingerGeometry, r: float,
+                  rule: Theta1Rule) -> NDArray[np.float64]:
+    """Kernel of :func:`grasp_theta1` (trusts its input; ``rule`` from :func:`_theta1_rule`)."""
     if rule is None:
-        rule = "tangent" if mode == "4-point" else "palm"
+        rule = "tangent" if grasp_type == "4-point" else "palm"
     if isinstance(rule, str):
         if rule == "palm":
-            return theta1_palm_contact(t2, geometry, r_obj)
+            return _theta1_palm(t2, g, r)
         if rule == "tangent":
-            return theta1_two_phalanges(t2, geometry, r_obj)
+            return _theta1_tangent(t2, g, r)
         raise InvalidParameterError("theta1_rule", f"must be 'palm', 'tangent', a number [rad] or a callable, got {rule!r}")
     if callable(rule):
         try:
@@ -291,10 +321,7 @@ def grasp_theta1(
         if not np.all(np.isfinite(out)):
             raise InvalidParameterError("theta1_rule", "callable returned NaN or infinity")
         return out
-    val = _arr("theta1_rule", rule)
-    if val.ndim != 0:
-        raise InvalidParameterError("theta1_rule", "a constant theta1 must be a scalar [rad]")
-    return np.full(t2.shape, float(val))
+    return np.full(t2.shape, float(rule))
 
 
 # --------------------------------------------------------------------------- torques
@@ -338,9 +365,11 @@ def transmission_torques(
         The linkage closes and links a and b are not parallel.  Elsewhere the
         other outputs are NaN.
     """
-    g = load_geometry(geometry)
-    t1 = _arr("theta1", theta1)
-    t2 = _arr("theta2", theta2)
+    return _transmission_torques(_arr("theta1", theta1), _arr("theta2", theta2), load_geometry(geometry))
+
+
+def _transmission_torques(t1: NDArray[np.float64], t2: NDArray[np.float64], g: FingerGeometry):
+    """Kernel of :func:`transmission_torques` (trusts its input)."""
     t1, t2 = np.broadcast_arrays(t1, t2)
     pose = solve_linkage(t1, t2, g, strict=False)
     closes = np.asarray(pose.closes)
@@ -369,11 +398,11 @@ class ResidualCoefficients:
     """K-independent coefficients of the equilibrium residual along ``theta2``.
 
     ``Q / Ta = (A0 + A1 k) p2 - (B0 + B1 k)`` with ``k = K / Ta`` [rad / 1]:
-    ``A`` [dimensionless], ``B`` [length unit].  ``e = B / A``.
+    ``A`` [dimensionless], ``B`` [L].  ``e = B / A``.
 
     Attributes
     ----------
-    mode : str
+    grasp_type : str
     theta2, theta1 : ndarray
         Grid [rad] and the ``theta1`` used there (:func:`grasp_theta1`).
     A0, A1, B0, B1 : ndarray
@@ -381,7 +410,7 @@ class ResidualCoefficients:
         Linkage closes and the transmission is regular; elsewhere NaN.
     """
 
-    mode: str
+    grasp_type: str
     theta2: NDArray[np.float64]
     theta1: NDArray[np.float64]
     A0: NDArray[np.float64]
@@ -404,7 +433,7 @@ class ResidualCoefficients:
 
 def residual_coefficients(
     theta2: ArrayLike,
-    mode: str = "3-point",
+    grasp_type: str = "3-point",
     geometry: FingerGeometry | None = None,
     mu: float = 0.5,
     r_obj: float = 1.5,
@@ -422,45 +451,50 @@ def residual_coefficients(
     ----------
     theta2 : array_like
         Distal joint angles [rad].
-    mode : {"3-point", "4-point", "5-point"}
+    grasp_type : {"3-point", "4-point", "5-point"}
     geometry : FingerGeometry, optional
     mu : float
         Friction coefficient [dimensionless]; any sign (see :func:`lever`),
         ``|mu| <= 100``.
     r_obj : float
-        Object radius [length unit] (enters through ``theta1``).
+        Object radius [L] (enters through ``theta1``).
     theta1_rule : see :func:`grasp_theta1`
     """
     g = load_geometry(geometry)
-    _mode(mode)
+    grasp_type = _grasp_type(grasp_type)
     t2 = _arr("theta2", theta2)
     mu_v = _mu(mu)
     if mu_v.ndim != 0:
         raise InvalidParameterError("mu", "must be a scalar here")
-    mu_v = float(mu_v)
     r = float(_arr("r_obj", r_obj, positive=True))
-    t1 = grasp_theta1(mode, t2, g, r, theta1_rule)
-    if mode == "5-point":
+    return _residual_coefficients(t2, grasp_type, g, float(mu_v), r, _theta1_rule(theta1_rule))
+
+
+def _residual_coefficients(t2: NDArray[np.float64], grasp_type: str, g: FingerGeometry, mu_v: float, r: float,
+                           theta1_rule: Theta1Rule) -> ResidualCoefficients:
+    """Kernel of :func:`residual_coefficients` (trusts its input)."""
+    t1 = _grasp_theta1(grasp_type, t2, g, r, theta1_rule)
+    if grasp_type == "5-point":
         one = np.ones_like(t2)
         zero = np.zeros_like(t2)
-        return ResidualCoefficients(mode, t2, t1, one, zero, (g.L1 - g.L0) * one, zero.copy(), np.ones(t2.shape, bool))  # Eq. 15
-    m11, m12, m21, m22, dg, ok = transmission_torques(t1, t2, g)
+        return ResidualCoefficients(grasp_type, t2, t1, one, zero, (g.L1 - g.L0) * one, zero.copy(), np.ones(t2.shape, bool))  # Eq. 15
+    m11, m12, m21, m22, dg, ok = _transmission_torques(t1, t2, g)
     # T1 = m11 Ta + m12 K dg,  T2 = m21 Ta + m22 K dg   (per unit Ta, k = K / Ta)
     T1a, T1k = m11, m12 * dg
     T2a, T2k = m21, m22 * dg
-    G = lever(t2, mu_v)
-    if mode == "3-point":
+    G = _lever(t2, mu_v)
+    if grasp_type == "3-point":
         A0, A1 = T1a - T2a, T1k - T2k  # Eq. 17: p2 (T1 - T2) - L1 G T2
         B0, B1 = g.L1 * G * T2a, g.L1 * G * T2k
     else:
-        C1 = c_f1(t1, mu_v)
-        C2 = c_f2(t1, t2, mu_v)
+        C1 = _c_f1(t1, mu_v)
+        C2 = _c_f2(t1, t2, mu_v)
         A0, A1 = C1 * (T1a - T2a) - C2 * T2a, C1 * (T1k - T2k) - C2 * T2k  # Eq. 16
         B0, B1 = g.L1 * T2a * (C1 * G - C2), g.L1 * T2k * (C1 * G - C2)
-    return ResidualCoefficients(mode, t2, t1, A0, A1, B0, B1, ok)
+    return ResidualCoefficients(grasp_type, t2, t1, A0, A1, B0, B1, ok)
 
 
-#: Largest admissible magnitude of ``K / Ta`` [1 / rad] and of ``p2`` [length unit]
+#: Largest admissible magnitude of ``K / Ta`` [1 / rad] and of ``p2`` [L]
 #: (beyond it the products in the residual overflow; physically meaningless anyway).
 MAX_MAGNITUDE = 1e12
 
@@ -481,14 +515,14 @@ def equilibrium_residual(
     K: ArrayLike,
     Ta: ArrayLike = 1.0,
     mu: float = 0.5,
-    mode: str = "3-point",
+    grasp_type: str = "3-point",
     geometry: FingerGeometry | None = None,
     r_obj: float = 1.5,
     theta1_rule: Theta1Rule = None,
     *,
     strict: bool = True,
 ) -> NDArray[np.float64]:
-    """Equilibrium residual ``Q(theta2, p2)`` [N m * length unit].
+    """Equilibrium residual ``Q(theta2, p2)`` [N m L].
 
     3-point: ``Q3 = p2 (T1 - T2) - L1 G T2 = p1 p2 F1`` (Eqs. 5, 9, 10, 17).
     4-point: ``Q4 = p1 p2 (F1 C_F1 + F2 C_F2)`` with ``p1 = L1 - p2`` (Eqs. 12-14, 16).
@@ -499,12 +533,12 @@ def equilibrium_residual(
     Parameters
     ----------
     theta2, p2 : array_like
-        Grasp state [rad], [length unit]; broadcast together and with ``K``.
+        Grasp state [rad], [L]; broadcast together and with ``K``.
     K : array_like
         Spring stiffness [N m / rad].
     Ta : array_like
         Motor torque [N m], > 0.
-    mu, mode, geometry, r_obj, theta1_rule :
+    mu, grasp_type, geometry, r_obj, theta1_rule :
         See :func:`residual_coefficients`.
     strict : bool
         If True (default) raise :class:`~springgrasp.errors.LinkageError` where
@@ -523,7 +557,7 @@ def equilibrium_residual(
     k = _k_over_ta(K, Ta)
     Ta_a = _arr("Ta", Ta, positive=True)
     t2b, p2b, kb, Tab = np.broadcast_arrays(t2, p2, k, Ta_a)
-    co = residual_coefficients(t2b.ravel(), mode, geometry, mu, r_obj, theta1_rule)
+    co = residual_coefficients(t2b.ravel(), grasp_type, geometry, mu, r_obj, theta1_rule)
     if strict:
         _check_ok(co)
     A = co.A0 + co.A1 * kb.ravel()
@@ -546,14 +580,14 @@ def equilibrium_curve(
     K: ArrayLike,
     Ta: ArrayLike = 1.0,
     mu: float = 0.5,
-    mode: str = "3-point",
+    grasp_type: str = "3-point",
     geometry: FingerGeometry | None = None,
     r_obj: float = 1.5,
     theta1_rule: Theta1Rule = None,
     *,
     strict: bool = True,
 ) -> NDArray[np.float64]:
-    """Equilibrium position ``e(theta2)`` of the distal contact [length unit]
+    """Equilibrium position ``e(theta2)`` of the distal contact [L]
     (Eq. 15, 16 or 17), vectorised over ``theta2`` and ``K``.
 
     ``e = B / A`` from :func:`residual_coefficients`; ``+-inf`` where ``A = 0``
@@ -571,10 +605,10 @@ def equilibrium_curve(
         Motor torque [N m], > 0.
     mu : float
         Friction coefficient (any sign, ``|mu| <= 100``).
-    mode : {"3-point", "4-point", "5-point"}
+    grasp_type : {"3-point", "4-point", "5-point"}
     geometry : FingerGeometry, optional
     r_obj : float
-        Object radius [length unit] (enters through ``theta1``).
+        Object radius [L] (enters through ``theta1``).
     theta1_rule : see :func:`grasp_theta1`
     strict : bool
         Raise :class:`~springgrasp.errors.LinkageError` where the linkage cannot close.
@@ -584,7 +618,7 @@ def equilibrium_curve(
     t2 = _arr("theta2", theta2)
     k = _k_over_ta(K, Ta)
     t2b, kb = np.broadcast_arrays(t2, k)
-    co = residual_coefficients(t2b.ravel(), mode, geometry, mu, r_obj, theta1_rule)
+    co = residual_coefficients(t2b.ravel(), grasp_type, geometry, mu, r_obj, theta1_rule)
     if strict:
         _check_ok(co)
     A = co.A0 + co.A1 * kb.ravel()
@@ -597,7 +631,7 @@ def equilibrium_curve(
 
 # --------------------------------------------------------------------------- the paper's closed forms
 def eq15_5point(geometry: FingerGeometry | None = None) -> float:
-    """``e = L1 - L0`` (Eq. 15) [length unit].
+    """``e = L1 - L0`` (Eq. 15) [L].
 
     Parameters
     ----------
@@ -617,7 +651,7 @@ def _xy_tk(theta1, theta2, K, Ta, g):
 
 def eq16_4point(theta1: ArrayLike, theta2: ArrayLike, K: ArrayLike, Ta: ArrayLike = 1.0, mu: ArrayLike = 0.5,
                 geometry: FingerGeometry | None = None) -> NDArray[np.float64]:
-    """Eq. (16) as printed, with ``X1 .. Y2`` of Eq. (3b) [length unit]::
+    """Eq. (16) as printed, with ``X1 .. Y2`` of Eq. (3b) [L]::
 
         e = L1 (C_F2 - C_F1 G) [Y1 Ta + (X1 + Y1) Tk]
             / ((Y2 C_F1 + Y1 C_F2) Ta + [(X2 + Y2) C_F1 + (X1 + Y1) C_F2] Tk)
@@ -651,7 +685,7 @@ def eq16_4point(theta1: ArrayLike, theta2: ArrayLike, K: ArrayLike, Ta: ArrayLik
 
 def eq17_3point(theta1: ArrayLike, theta2: ArrayLike, K: ArrayLike, Ta: ArrayLike = 1.0, mu: ArrayLike = 0.5,
                 geometry: FingerGeometry | None = None) -> NDArray[np.float64]:
-    """Eq. (17) as printed, with ``X1 .. Y2`` of Eq. (3b) [length unit]::
+    """Eq. (17) as printed, with ``X1 .. Y2`` of Eq. (3b) [L]::
 
         e = -(L1 Y1 Ta + L1 (X1 + Y1) Tk) / (Y2 Ta + (X2 + Y2) Tk) * G
 
@@ -679,14 +713,14 @@ def eq17_3point(theta1: ArrayLike, theta2: ArrayLike, K: ArrayLike, Ta: ArrayLik
 # --------------------------------------------------------------------------- trajectories (Eq. 18)
 def trajectory_invariant(theta2: ArrayLike, p2: ArrayLike, geometry: FingerGeometry | None = None) -> NDArray[np.float64]:
     """Invariant of the self-adaptive motion ``C = p2^2 + 2 L1 p2 cos theta2``
-    (Eq. 18) [length unit^2]; ``C = |O1 P|^2 - L1^2``.
+    (Eq. 18) [L^2]; ``C = |O1 P|^2 - L1^2``.
 
     Parameters
     ----------
     theta2 : array_like
         Distal joint angle [rad].
     p2 : array_like
-        Distal contact position [length unit].
+        Distal contact position [L].
     geometry : FingerGeometry, optional
     """
     g = load_geometry(geometry)
@@ -697,7 +731,7 @@ def trajectory_invariant(theta2: ArrayLike, p2: ArrayLike, geometry: FingerGeome
 
 def trajectory(theta2: ArrayLike, C: ArrayLike, geometry: FingerGeometry | None = None) -> NDArray[np.float64]:
     """Contact trajectory ``p2(theta2)`` with invariant ``C >= 0`` (Eq. 64 with
-    ``C = p_i^2 + 2 p_i L1 cos theta_i``) [length unit]::
+    ``C = p_i^2 + 2 p_i L1 cos theta_i``) [L]::
 
         p2 = -L1 cos theta2 + sqrt(L1^2 cos^2 theta2 + C)
 
@@ -708,7 +742,7 @@ def trajectory(theta2: ArrayLike, C: ArrayLike, geometry: FingerGeometry | None 
     theta2 : array_like
         Distal joint angle [rad].
     C : array_like
-        Invariant of the trajectory [length unit^2], >= 0.
+        Invariant of the trajectory [L^2], >= 0.
     geometry : FingerGeometry, optional
     """
     g = load_geometry(geometry)
@@ -728,12 +762,12 @@ def _traj(c: NDArray[np.float64], C: NDArray[np.float64]) -> NDArray[np.float64]
 
 def trajectory_through(theta2_i: ArrayLike, p2_i: ArrayLike, theta2: ArrayLike, geometry: FingerGeometry | None = None) -> NDArray[np.float64]:
     """The trajectory through the initial state ``(theta2_i, p2_i)`` evaluated
-    at ``theta2``: Eq. (18) solved for ``p2`` [length unit].
+    at ``theta2``: Eq. (18) solved for ``p2`` [L].
 
     Parameters
     ----------
     theta2_i, p2_i : array_like
-        Initial state [rad], [length unit].
+        Initial state [rad], [L].
     theta2 : array_like
         Where to evaluate the trajectory [rad].
     geometry : FingerGeometry, optional
@@ -757,9 +791,9 @@ def trajectory_theta2_at(p2: ArrayLike, C: ArrayLike, geometry: FingerGeometry |
     Parameters
     ----------
     p2 : array_like
-        Distal contact position [length unit], > 0.
+        Distal contact position [L], > 0.
     C : array_like
-        Invariant of the trajectory [length unit^2].
+        Invariant of the trajectory [L^2].
     geometry : FingerGeometry, optional
     """
     g = load_geometry(geometry)
@@ -772,7 +806,7 @@ def trajectory_theta2_at(p2: ArrayLike, C: ArrayLike, geometry: FingerGeometry |
 
 def c_zero_trajectory(theta2: ArrayLike, geometry: FingerGeometry | None = None) -> NDArray[np.float64]:
     """The ``C = 0`` trajectory ``p2 = -2 L1 cos theta2`` (the last integral
-    of Eq. 63), clipped below at 0 [length unit].
+    of Eq. 63), clipped below at 0 [L].
 
     Parameters
     ----------

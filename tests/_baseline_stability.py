@@ -1,4 +1,8 @@
-"""Stability regions in the grasp-state plane ``(theta2, p2 / L2)`` and their
+"""Frozen copy of the stability module before vectorisation over K, used only
+by the benchmarks and the regression tests as the baseline (not part of the
+library).
+
+Stability regions in the grasp-state plane ``(theta2, p2 / L2)`` and their
 area ``S(K)`` (Section 4.2, Eqs. 63-65), computed two independent ways.
 
 Definitions (from the mechanics; the paper leaves them implicit)
@@ -104,9 +108,26 @@ import numpy as np
 from numpy.typing import ArrayLike, NDArray
 from scipy.special import ellipkinc
 
-from .equilibrium import Theta1Rule, _arr, _mode, _traj, residual_coefficients
-from .errors import InvalidParameterError
-from .geometry import FingerGeometry, load_geometry
+from springgrasp._validation import real_array
+from springgrasp.equilibrium import Theta1Rule, residual_coefficients
+from springgrasp.errors import InvalidParameterError
+from springgrasp.geometry import FingerGeometry, load_geometry
+
+
+def _arr(name, value, *, positive=False, nonnegative=False):
+    return real_array(name, value, positive=positive, nonnegative=nonnegative)
+
+
+def _mode(mode):
+    if mode not in ("3-point", "4-point", "5-point"):
+        raise InvalidParameterError("mode", f"unknown {mode!r}")
+    return mode
+
+
+def _traj(c, C):
+    s = np.sqrt(c * c + C)
+    with np.errstate(divide="ignore", invalid="ignore"):
+        return np.where(c > 0, C / np.where(c > 0, c + s, 1.0), s - c)
 
 __all__ = [
     "STABLE",

@@ -1,0 +1,638 @@
+"""Method (a): the area of the stability region as a boundary integral (Eq. 63),
+from the equilibrium curve and its crossings with the contact trajectories.
+
+In the coordinates ``(theta2, C)`` the region is ``{lo(C) <= theta2 <= hi(C)}``
+(the basin of each trajectory, see :mod:`springgrasp.stability`);
+``dp2 = dC / (2 sqrt(L1^2 cos^2 theta2 + C))`` at fixed ``theta2`` so::
+
+    S L2 = int dC [Phi(hi(C), C) - Phi(lo(C), C)],
+    Phi(theta, C) = F(theta | L1^2 / (L1^2 + C)) / (2 sqrt(L1^2 + C))
+
+with ``F`` the incomplete elliptic integral of the first kind.  This is
+Green's theorem with the primitive ``Phi``: only the parts of the boundary on
+the equilibrium curve and on ``p2 = L2`` contribute (``dC = 0`` on the
+bounding trajectories and on ``C = 0``), exactly the pieces of Eq. (63).
+``lo`` and ``hi`` come from the crossings of each trajectory with the
+equilibrium curve (sign changes of ``h = A p2_C(theta2) - B`` between table
+points); the ``C`` integral is Gauss-Legendre in ``sqrt(C)`` between the
+critical values of ``C`` (tangencies, ends of the curve inside D, corners of D).
+
+Everything is vectorised over ``K / Ta`` (and over planes of the same finger,
+:func:`area_rows`): the equilibrium curve of every ``K`` is clipped to D at
+once, the crossings of all Gauss nodes with the curve are found from the
+values ``v_j = C(theta2_j, e_j)`` of the curve at the table points (``h`` at
+table point ``j`` has the sign of ``sign(A_j) (C - v_j)``), and ``h`` is
+evaluated only at the two ends of the interval that holds a crossing.
+"""
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+from numpy.typing import NDArray
+from scipy.special import ellipkinc
+
+from .plane import GraspPlane, _traj, trajectory_ends
+from .results import CurveSegments, StabilityRegion
+
+__all__ = ["area", "area_rows", "in_region", "region", "curve_segments", "basins"]
+
+_GL_CACHE: dict[int, tuple[NDArray[np.float64], NDArray[np.float64]]] = {}
+_BLOCK = 1 << 21  # booleans per block of the crossing search
+
+
+def _gauss(n: int) -> tuple[NDArray[np.float64], NDArray[np.float64]]:
+    if n not in _GL_CACHE:
+        _GL_CACHE[n] = np.polynomial.legendre.leggauss(n)
+    return _GL_CACHE[n]
+
+
+# --------------------------------------------------------------------------- stacked tables
+@dataclass
+class _Rows:
+    """Tables of the planes and, per row, which plane and which ``K / Ta``."""
+
+    th: NDArray[np.float64]      # (P, n) table of theta2 of each plane
+    cos: NDArray[np.float64]     # (P, n) cos(theta2)
+    ok: NDArray[np.bool_]        # (P, n)
+    lo: NDArray[np.float64]      # (P,) theta_lo
+    top: NDArray[np.float64]     # (P,) theta_top
+    cmax: NDArray[np.float64]    # (P,) C_max
+    L1: float
+    L2: float
+    pid: NDArray[np.intp]        # (R,) plane of each row
+    A: NDArray[np.float64]       # (R, n)
+    B: NDArray[np.float64]       # (R, n)
+
+
+def _rows(planes: list[GraspPlane], pid: NDArray[np.intp], k: NDArray[np.float64]) -> _Rows:
+    tabs = [p.table for p in planes]
+    th = np.stack([t.theta2 for t in tabs])
+    A0 = np.stack([t.A0 for t in tabs])
+    A1 = np.stack([t.A1 for t in tabs])
+    B0 = np.stack([t.B0 for t in tabs])
+    B1 = np.stack([t.B1 for t in tabs])
+    kk = k[:, None]
+    if len(planes) == 1:
+        A = A0[0] + A1[0] * kk
+        B = B0[0] + B1[0] * kk
+    else:
+        A = A0[pid] + A1[pid] * kk
+        B = B0[pid] + B1[pid] * kk
+    p0 = planes[0]
+    return _Rows(th, np.cos(th), np.stack([t.ok for t in tabs]), np.array([p.theta_lo for p in planes]),
+                 np.array([p.theta_top for p in planes]), np.array([p.C_max for p in planes]), p0.L1, p0.L2, pid, A, B)
+
+
+def _take(M: NDArray, row: NDArray[np.intp], col: NDArray[np.intp]) -> NDArray:
+    """``M[row, col]`` for a C-contiguous 2-D ``M``."""
+    return M.ravel()[row * M.shape[1] + col]
+
+
+def _search_right(th: NDArray[np.float64], pid: NDArray[np.intp], x: NDArray[np.float64]) -> NDArray[np.intp]:
+    """``searchsorted(th[pid], x, side="right")`` per element (binary search)."""
+    n = th.shape[1]
+    lo = np.zeros(x.shape, np.intp)
+    hi = np.full(x.shape, n, np.intp)
+    flat = th.ravel()
+    base = pid * n
+    while True:
+        act = lo < hi
+        if not act.any():
+            return lo
+        mid = (lo + hi) >> 1
+        go = act & (flat[base + np.minimum(mid, n - 1)] <= x)
+        lo = np.where(go, mid + 1, lo)
+        hi = np.where(act & ~go, mid, hi)
+
+
+def _interp(th: NDArray[np.float64], pid: NDArray[np.intp], F: NDArray[np.float64], row: NDArray[np.intp],
+            x: NDArray[np.float64], j: NDArray[np.intp]) -> NDArray[np.float64]:
+    """``np.interp(x, th[pid], F[row])`` with ``j = searchsorted(..., "right") - 1`` given
+    (``x`` inside the table), the same arithmetic as NumPy's."""
+    n = th.shape[1]
+    jc = np.clip(j, 0, n - 2)
+    x0 = _take(th, pid, jc)
+    x1 = _take(th, pid, jc + 1)
+    f0 = _take(F, row, jc)
+    f1 = _take(F, row, jc + 1)
+    with np.errstate(invalid="ignore", divide="ignore"):
+        slope = (f1 - f0) / (x1 - x0)
+        out = slope * (x - x0) + f0
+        alt = slope * (x - x1) + f1
+    out = np.where(np.isnan(out), alt, out)
+    out = np.where(x == x0, f0, out)
+    last = j >= n - 1
+    out = np.where(last, _take(F, row, np.full_like(j, n - 1)), out)
+    return np.where(j < 0, _take(F, row, np.zeros_like(j)), out)
+
+
+# --------------------------------------------------------------------------- the curve in D
+def _curve(R: _Rows) -> CurveSegments:
+    """The equilibrium curve of every row inside D as clipped straight pieces.
+
+    Inside each table interval ``A`` and ``B`` are interpolated linearly (they
+    are smooth; ``e = B / A`` is not, near a pole); the constraints ``e >= 0``,
+    ``e <= L2`` and ``C >= 0`` become ``s_A B >= 0``, ``s_A (L2 A - B) >= 0``
+    and ``s_A (B + 2 L1 cos(theta2) A) >= 0`` (``s_A`` the sign of ``A``),
+    linear in the interval's parameter, so the ends of the curve in D are
+    located to second order.  An interval in which ``A`` changes sign holds a
+    pole of ``e``: it is split there (two slots per interval).
+    """
+    A, B, L1, L2 = R.A, R.B, R.L1, R.L2
+    nr, n = A.shape
+    cs = R.cos[R.pid] if R.th.shape[0] > 1 else R.cos[0][None, :]
+    okr = R.ok[R.pid] if R.th.shape[0] > 1 else R.ok[0][None, :]
+    fin = okr & np.isfinite(A) & np.isfinite(B)
+    both = fin[:, :-1] & fin[:, 1:]
+    # intervals where the curve stays on one side of a constraint cannot hold a
+    # piece in D; intervals with both ends inside every constraint (and no pole)
+    # are whole pieces (s0 = 0, s1 = 1); only the others are clipped
+    sA = np.sign(A)
+    with np.errstate(invalid="ignore", over="ignore"):
+        G1 = sA * B
+        G2 = sA * (L2 * A - B)
+        G3 = sA * (B + 2 * L1 * cs * A)
+    out1, out2, out3 = G1 < 0, G2 < 0, G3 < 0
+    inside = (G1 >= 0) & (G2 >= 0) & (G3 >= 0) & (sA != 0)
+    same = (sA[:, :-1] * sA[:, 1:]) > 0
+    never = same & ((out1[:, :-1] & out1[:, 1:]) | (out2[:, :-1] & out2[:, 1:]) | (out3[:, :-1] & out3[:, 1:]))
+    full = both & same & inside[:, :-1] & inside[:, 1:]
+    fr, fi = np.nonzero(full)
+    row, i = np.nonzero(both & ~never & ~full)
+    a0, a1 = _take(A, row, i), _take(A, row, i + 1)
+    b0, b1 = _take(B, row, i), _take(B, row, i + 1)
+    prow = R.pid[row]
+    c0, c1 = _take(R.cos, prow, i), _take(R.cos, prow, i + 1)
+    flip = a0 * a1 < 0
+    with np.errstate(divide="ignore", invalid="ignore"):
+        sp = np.where(flip, a0 / np.where(flip, a0 - a1, 1.0), 1.0)
+    # two slots per interval (the second one only where a pole splits it)
+    s0 = np.stack([np.zeros_like(sp), np.where(flip, sp, 2.0)], axis=-1)
+    s1 = np.stack([np.where(flip, sp, 1.0), np.where(flip, 1.0, -1.0)], axis=-1)
+    sg = np.stack([np.where(a0 != 0, np.sign(a0), np.sign(a1)), np.sign(a1)], axis=-1)
+    A0, A1, B0, B1 = a0[:, None], a1[:, None], b0[:, None], b1[:, None]
+    cos0, cos1 = c0[:, None], c1[:, None]
+    with np.errstate(divide="ignore", invalid="ignore", over="ignore"):
+        for g0, g1 in ((sg * B0, sg * B1),
+                       (sg * (L2 * A0 - B0), sg * (L2 * A1 - B1)),
+                       (sg * (B0 + 2 * L1 * cos0 * A0), sg * (B1 + 2 * L1 * cos1 * A1))):
+            # feasible part of the linear g(s) = g0 + s (g1 - g0) >= 0 within [s0, s1]
+            dg = g1 - g0
+            root = np.where(dg != 0, -g0 / np.where(dg != 0, dg, 1.0), 0.0)
+            nev = ((g0 < 0) & (g1 < 0)) | (sg == 0)
+            s0 = np.where(nev, 2.0, np.where((dg > 0) & (g0 < 0), np.maximum(s0, root), s0))
+            s1 = np.where(nev, -1.0, np.where((dg < 0) & (g1 < 0), np.minimum(s1, root), s1))
+    # merge the whole pieces and the clipped ones in (row, interval, slot) order
+    S0 = np.zeros((nr, n - 1, 2))
+    S1 = np.ones((nr, n - 1, 2))
+    KEEP = np.zeros((nr, n - 1, 2), bool)
+    KEEP[fr, fi, 0] = True
+    KEEP[row, i] = s1 > s0
+    S0[row, i] = s0
+    S1[row, i] = s1
+    idx = np.flatnonzero(KEEP)
+    row = idx // (2 * (n - 1))
+    i = (idx // 2) % (n - 1)
+    s0, s1 = S0.ravel()[idx], S1.ravel()[idx]
+    prow = R.pid[row]
+    A0, A1 = _take(A, row, i), _take(A, row, i + 1)
+    B0, B1 = _take(B, row, i), _take(B, row, i + 1)
+    t0 = _take(R.th, prow, i)
+    dt = _take(R.th, prow, i + 1) - t0
+    ta, tb = t0 + s0 * dt, t0 + s1 * dt
+    Aa, Ab = A0 + s0 * (A1 - A0), A0 + s1 * (A1 - A0)
+    Ba, Bb = B0 + s0 * (B1 - B0), B0 + s1 * (B1 - B0)
+    with np.errstate(divide="ignore", invalid="ignore"):
+        ea = np.clip(np.nan_to_num(Ba / Aa, nan=0.0), 0.0, L2)
+        eb = np.clip(np.nan_to_num(Bb / Ab, nan=0.0), 0.0, L2)
+    Ca = np.maximum(ea * ea + 2 * L1 * ea * np.cos(ta), 0.0)
+    Cb = np.maximum(eb * eb + 2 * L1 * eb * np.cos(tb), 0.0)
+    open_a = s0 > 0
+    open_b = s1 < 1
+    if i.size:
+        cont = (row[1:] == row[:-1]) & (i[1:] == i[:-1] + 1) & ~open_b[:-1] & ~open_a[1:]
+        open_b[:-1] |= ~cont
+        open_a[1:] |= ~cont
+        open_a[0] = True
+        open_b[-1] = True
+    return CurveSegments(row, ta, tb, Ca, Cb, open_a, open_b)
+
+
+def _critical_C(R: _Rows, cur: CurveSegments) -> tuple[NDArray[np.intp], NDArray[np.float64]]:
+    """Critical values of ``C`` of every row, sorted within each row: ``(row, C)``."""
+    nr = R.A.shape[0]
+    rows_all = np.arange(nr)
+    cmax = R.cmax[R.pid]
+    top = R.top[R.pid]
+    parts_r = [rows_all, rows_all]
+    parts_c = [np.zeros(nr), cmax]
+    has_top = top < np.pi
+    if has_top.any():
+        parts_r.append(rows_all[has_top])
+        parts_c.append((R.L2**2 + 2 * R.L1 * R.L2 * np.cos(top))[has_top])
+    parts_r += [cur.row[cur.open_a], cur.row[cur.open_b]]
+    parts_c += [cur.C_a[cur.open_a], cur.C_b[cur.open_b]]
+    if cur.row.size > 1:
+        # local extrema of C along the curve (tangencies), refined by a parabola
+        d = cur.C_b - cur.C_a
+        jj = np.flatnonzero(~cur.open_b[:-1] & (d[:-1] * d[1:] <= 0))
+        if jj.size:
+            x0, x1, x2 = cur.theta_a[jj], cur.theta_b[jj], cur.theta_b[jj + 1]
+            y0, y1, y2 = cur.C_a[jj], cur.C_b[jj], cur.C_b[jj + 1]
+            val = y1.copy()
+            den = (x0 - x1) * (x0 - x2) * (x1 - x2)
+            with np.errstate(divide="ignore", invalid="ignore"):
+                # the interpolating parabola in coordinates centred on x1
+                u0, u2 = x0 - x1, x2 - x1
+                d0, d2 = (y0 - y1) / u0, (y2 - y1) / u2
+                c2 = (d2 - d0) / (u2 - u0)
+                c1 = d0 - c2 * u0
+                xv = -c1 / (2 * c2)
+                yv = y1 + c1 * xv + c2 * xv * xv
+            good = (den != 0) & (c2 != 0) & np.isfinite(yv) & (u0 <= xv) & (xv <= u2)
+            val = np.where(good, yv, val)
+            parts_r.append(cur.row[jj])
+            parts_c.append(val)
+    r = np.concatenate(parts_r)
+    c = np.concatenate(parts_c)
+    c = np.clip(c, 0.0, cmax[r])
+    o = np.lexsort((c, r))
+    r, c = r[o], c[o]
+    keep = np.ones(c.size, bool)
+    keep[1:] = (r[1:] != r[:-1]) | (np.diff(c) > 1e-9 * np.maximum(1.0, cmax[r[1:]]))
+    return r[keep], c[keep]
+
+
+# --------------------------------------------------------------------------- basins
+def _basins(R: _Rows, row: NDArray[np.intp], C: NDArray[np.float64]):
+    """``(lo, hi, nonempty)`` of the basins of the trajectories ``C > 0`` (one per
+    node, ``row`` its row).
+
+    The crossings of trajectory ``C`` with the equilibrium curve are the sign
+    changes of the smooth residual ``h = A p2_C(theta2) - B`` along the
+    trajectory, located on the table (linear interpolation of ``h`` between
+    table points).  Working with ``h`` rather than ``e = B / A`` also catches
+    the near-vertical branches where ``A`` and ``B`` vanish close together
+    (at a K where ``T1 = T2`` where ``G = 0``, every ``p2`` is an equilibrium
+    at that ``theta2``)."""
+    A, B, L1, L2 = R.A, R.B, R.L1, R.L2
+    nr, n = A.shape
+    pid = R.pid[row]
+    th = R.th
+    lo_th, top = R.lo[pid], R.top[pid]
+    # ends of the trajectories in D
+    thL = lo_th
+    pL = _traj(L1 * np.cos(thL), C)
+    cosR = (C - L2 * L2) / (2.0 * L1 * L2)
+    thR_tip = np.where(cosR >= -1.0, np.arccos(np.clip(cosR, -1.0, 1.0)), np.pi)
+    tip = thR_tip <= top
+    thR = np.where(tip, thR_tip, top)
+    pR = np.where(tip, L2, _traj(L1 * np.cos(thR), C))
+    hL = _take(A, row, np.zeros_like(row)) * pL - _take(B, row, np.zeros_like(row))
+    jR = _search_right(th, pid, thR) - 1
+    AR = _interp(th, pid, A, row, thR, jR)
+    BR = _interp(th, pid, B, row, thR, jR)
+    hR = AR * pR - BR
+    kR = np.clip(jR, 0, n - 1)
+    thk = _take(th, pid, kR)
+    pk = _traj(L1 * _take(R.cos, pid, kR), C)
+    hk = np.nan_to_num(_take(A, row, kR) * pk - _take(B, row, kR))
+    first, last, any_full = _crossings(R, row, C, kR)
+
+    def root(j):
+        jc = np.clip(j, 0, n - 2)
+        pa = _traj(L1 * _take(R.cos, pid, jc), C)
+        pb = _traj(L1 * _take(R.cos, pid, jc + 1), C)
+        a0 = np.nan_to_num(pa * _take(A, row, jc) - _take(B, row, jc))
+        a1 = np.nan_to_num(pb * _take(A, row, jc + 1) - _take(B, row, jc + 1))
+        den = a0 - a1
+        with np.errstate(divide="ignore", invalid="ignore"):
+            frac = np.where(den != 0, a0 / np.where(den != 0, den, 1.0), 0.5)
+        t0 = _take(th, pid, jc)
+        return t0 + np.clip(frac, 0.0, 1.0) * (_take(th, pid, jc + 1) - t0)
+
+    last_part = (hk * hR <= 0.0) & (thR > thk)
+    has = any_full | last_part
+    den = hk - hR
+    with np.errstate(divide="ignore", invalid="ignore"):
+        frac = np.where(den != 0, hk / np.where(den != 0, den, 1.0), 0.5)
+    z_part = thk + np.clip(frac, 0.0, 1.0) * (thR - thk)
+    z1 = np.where(any_full, root(first), z_part)
+    z2 = np.where(last_part, z_part, root(last))
+    lo = np.where(hL < 0, thL, z1)
+    hi = np.where(hR > 0, thR, z2)
+    ne = has & (hi > lo)
+    return lo, hi, ne
+
+
+def _crossings(R: _Rows, row: NDArray[np.intp], C: NDArray[np.float64], kR: NDArray[np.intp]):
+    """First and last table interval ``j < kR`` in which ``h`` changes sign along
+    the trajectory ``C`` of each node, and whether there is one.
+
+    At table point ``j`` the trajectory's height ``p2_C`` is increasing in
+    ``C`` and ``h_j = A_j (p2_C - e_j)``, so ``sign h_j = s_j sign(C - v_j)``
+    with ``v_j = C(theta2_j, e_j)`` (``-inf`` where ``e_j`` lies below every
+    trajectory) and ``s_j = sign A_j`` (``-sign B_j`` where ``A_j = 0``; 0 where
+    the residual is undefined, counted as a change as the table search does).
+    An interval holds a sign change for ``C`` in one range (``s`` equal at both
+    ends) or outside one (``s`` opposite, at a pole of ``e``).
+    """
+    A, B, L1, L2 = R.A, R.B, R.L1, R.L2
+    nr, n = A.shape
+    # intervals that can hold a crossing for some 0 <= p2 <= L2 (Q is linear in p2)
+    q0 = -B
+    q1 = L2 * A - B
+    pos = (q0 > 0) & (q1 > 0)
+    neg = (q0 < 0) & (q1 < 0)
+    cand = ~((pos[:, :-1] & pos[:, 1:]) | (neg[:, :-1] & neg[:, 1:]))
+    cr, cj = np.nonzero(cand)
+    cp = R.pid[cr]
+
+    def point(j):
+        a, b = _take(A, cr, j), _take(B, cr, j)
+        c = _take(R.cos, cp, j)
+        with np.errstate(divide="ignore", invalid="ignore", over="ignore"):
+            e = b / a
+            v = e * e + 2 * L1 * e * c
+            below = ~(e >= -L1 * c)
+        v = np.where(below | (a == 0), -np.inf, v)
+        sv = np.where(a != 0, np.sign(a), -np.sign(b))
+        sv = np.nan_to_num(np.where(np.isfinite(a) & np.isfinite(b), sv, 0.0))
+        return v, sv
+
+    va, sa = point(cj)
+    vb, sb = point(cj + 1)
+    vmin, vmax = np.minimum(va, vb), np.maximum(va, vb)
+    always = (sa == 0) | (sb == 0)
+    same = (sa == sb) & ~always
+    opp = ~same & ~always
+    inf = np.inf
+    cmax = R.cmax[cp]
+    # entries (row, j, lo, hi): C in [lo, hi] changes the sign of h in interval j
+    e1 = always | (same & (vmax >= 0) & (vmin <= cmax)) | (opp & (vmin >= 0))
+    e2 = opp & (vmax <= cmax)
+    lo1 = np.where(always, -inf, np.where(same, vmin, -inf))
+    hi1 = np.where(always, inf, np.where(same, vmax, vmin))
+    er = np.concatenate([cr[e1], cr[e2]])
+    ej = np.concatenate([cj[e1], cj[e2]])
+    elo = np.concatenate([lo1[e1], vmax[e2]])
+    ehi = np.concatenate([hi1[e1], np.full(int(e2.sum()), inf)])
+    isr = np.concatenate([same[e1], np.zeros(int(e2.sum()), bool)])
+    va_e = np.concatenate([va[e1], vmax[e2]])
+    vb_e = np.concatenate([vb[e1], vmax[e2]])
+    o = np.lexsort((ej, er))
+    er, ej, elo, ehi, isr, va_e, vb_e = er[o], ej[o], elo[o], ehi[o], isr[o], va_e[o], vb_e[o]
+    m = C.size
+    first = np.zeros(m, np.intp)
+    last = np.zeros(m, np.intp)
+    anyh = np.zeros(m, bool)
+    if er.size == 0 or m == 0:
+        return first, last, anyh
+    # runs of consecutive intervals along which v is monotone: their ranges of C
+    # tile the run's range, so a trajectory crosses a run at most once
+    inc = isr & (vb_e > va_e)
+    dec = isr & (vb_e < va_e)
+    mono = inc | dec
+    brk = np.ones(er.size, bool)
+    brk[1:] = ~((er[1:] == er[:-1]) & (ej[1:] == ej[:-1] + 1) & mono[1:] & mono[:-1] & (inc[1:] == inc[:-1]))
+    rs_ = np.flatnonzero(brk)
+    re_ = np.concatenate([rs_[1:], [er.size]]) - 1
+    run_lo = np.minimum.reduceat(elo, rs_)
+    run_hi = np.maximum.reduceat(ehi, rs_)
+    run_row = er[rs_]
+    run_dec = dec[rs_]
+    key = np.where(dec, -va_e, va_e)
+    cnt = np.bincount(run_row, minlength=nr)
+    emax = int(cnt.max())
+    start = np.concatenate([[0], np.cumsum(cnt)[:-1]])
+    slot = np.arange(rs_.size) - start[run_row]
+    RUN = np.full((nr, emax), -1, np.intp)
+    RUN[run_row, slot] = np.arange(rs_.size)
+    cand_runs = RUN[row]                                  # (m, emax)
+    valid = cand_runs >= 0
+    rc = np.where(valid, cand_runs, 0)
+    hit = valid & (run_lo[rc] <= C[:, None]) & (C[:, None] <= run_hi[rc])
+    hn, hr = np.nonzero(hit)
+    rid = rc[hn, hr]
+    # position inside the run: entries e_s .. e_t, count the keys <= C' after e_s
+    lo_ = rs_[rid] + 1
+    hi_ = re_[rid] + 1
+    cq = np.where(run_dec[rid], -C[hn], C[hn])
+    a, b = lo_.copy(), hi_.copy()
+    while True:
+        act = a < b
+        if not act.any():
+            break
+        mid = (a + b) >> 1
+        go = act & (key[np.minimum(mid, key.size - 1)] <= cq)
+        a = np.where(go, mid + 1, a)
+        b = np.where(act & ~go, mid, b)
+    jstar = ej[a - 1]
+    ok = jstar < kR[hn]
+    big = np.iinfo(np.intp).max
+    F = np.full(hit.shape, big, np.intp)
+    L = np.full(hit.shape, -1, np.intp)
+    F[hn[ok], hr[ok]] = jstar[ok]
+    L[hn[ok], hr[ok]] = jstar[ok]
+    fmin = F.min(axis=1)
+    lmax = L.max(axis=1)
+    anyh = lmax >= 0
+    first = np.where(anyh, fmin, 0)
+    last = np.where(anyh, lmax, 0)
+    return first, last, anyh
+
+
+def _phi(L1: float, theta: NDArray[np.float64], C: NDArray[np.float64]) -> NDArray[np.float64]:
+    """Primitive ``Phi(theta, C) = int_0^theta dtheta' / (2 sqrt(L1^2 cos^2 + C))``."""
+    s = L1**2 + C
+    m = np.minimum(L1**2 / s, 1.0 - 2.0**-52)  # m = 1 only for C = 0 (log singularity at pi/2)
+    return ellipkinc(theta, m) / (2.0 * np.sqrt(s))
+
+
+# --------------------------------------------------------------------------- areas
+def area_rows(planes: list[GraspPlane], pid: NDArray[np.intp], k: NDArray[np.float64],
+              n_gauss: int = 24) -> NDArray[np.float64]:
+    """``S`` [rad] of rows ``(planes[pid[i]], k[i])``, all at once (trusted input).
+
+    The planes must be of one finger (same ``L1``, ``L2``) and have tables of
+    the same length.
+    """
+    if k.size == 0:
+        return np.empty(0)
+    R = _rows(planes, pid, k)
+    cur = _curve(R)
+    cr, cc = _critical_C(R, cur)
+    u_ = np.sqrt(cc)
+    same = cr[1:] == cr[:-1]
+    a, b, ir = u_[:-1][same], u_[1:][same], cr[1:][same]
+    xg, wg = _gauss(n_gauss)
+    half = 0.5 * (b - a)
+    u = ((0.5 * (a + b))[:, None] + half[:, None] * xg[None, :]).ravel()
+    w = (half[:, None] * wg[None, :]).ravel()
+    nrow = np.repeat(ir, n_gauss)
+    C = u * u
+    lo, hi, ne = _basins(R, nrow, C)
+    # Green: S L2 = int dC [Phi(hi) - Phi(lo)]
+    contrib = np.where(ne, _phi(R.L1, np.where(ne, hi, 0.0), C) - _phi(R.L1, np.where(ne, lo, 0.0), C), 0.0)
+    return np.bincount(nrow, weights=w * 2.0 * u * contrib, minlength=k.size) / R.L2
+
+
+def _constant(plane: GraspPlane) -> bool:
+    return not (np.any(plane.table.A1) or np.any(plane.table.B1))
+
+
+def area(plane: GraspPlane, k: NDArray[np.float64], n_gauss: int = 24) -> NDArray[np.float64]:
+    """Area ``S`` by method (a), the boundary integral [rad] (trusted input).
+
+    Parameters
+    ----------
+    plane : GraspPlane
+    k : ndarray
+        ``K / Ta`` [1/rad]; any shape.
+    n_gauss : int
+        Gauss-Legendre nodes in ``sqrt(C)`` per interval between critical
+        values of ``C``.
+    """
+    k = np.asarray(k, dtype=float)
+    out = np.empty(k.shape)
+    if k.size > 1 and _constant(plane):
+        # the residual does not depend on K (5-point grasp, Eq. 15): one evaluation
+        out[...] = float(area_rows([plane], np.zeros(1, np.intp), k.ravel()[:1], n_gauss)[0])
+        return out
+    flat = k.ravel()
+    out.ravel()[:] = area_rows([plane], np.zeros(flat.size, np.intp), flat, n_gauss)
+    return out
+
+
+def curve_segments(plane: GraspPlane, k: NDArray[np.float64]) -> CurveSegments:
+    """The equilibrium curve inside D for every ``K / Ta`` in ``k`` (trusted input)."""
+    k = np.atleast_1d(np.asarray(k, dtype=float))
+    return _curve(_rows([plane], np.zeros(k.size, np.intp), k))
+
+
+def basins(plane: GraspPlane, k: float, C: NDArray[np.float64]):
+    """``(lo, hi, nonempty)`` of the basins of the trajectories ``C`` at one
+    ``K / Ta`` (trusted input; see :func:`_basins`)."""
+    C = np.asarray(C, dtype=float)
+    R = _rows([plane], np.zeros(1, np.intp), np.array([float(k)]))
+    cf = C.ravel()
+    lo, hi, ne = _basins(R, np.zeros(cf.size, np.intp), cf)
+    return lo.reshape(C.shape), hi.reshape(C.shape), ne.reshape(C.shape)
+
+
+def in_region(plane: GraspPlane, t: NDArray[np.float64], p: NDArray[np.float64], k: float) -> NDArray[np.bool_]:
+    """Membership of states in the stability region from the basins of method (a)
+    (no motion is simulated; trusted input).
+
+    Parameters
+    ----------
+    plane : GraspPlane
+    t, p : ndarray
+        States [rad], [L], broadcast together.
+    k : float
+        ``K / Ta`` [1/rad].
+    """
+    C = p * p + 2.0 * plane.L1 * p * np.cos(t)  # Eq. 18 invariant
+    inD = (t >= plane.theta_lo) & (t <= plane.theta_top) & (p >= 0) & (p <= plane.L2) & (C > 0)
+    lo, hi, ne = basins(plane, k, np.where(inD, C, 1.0))
+    return inD & ne & (t >= lo) & (t <= hi)
+
+
+def region(plane: GraspPlane, K: float, Ta: float = 1.0) -> StabilityRegion:
+    """The stability region at ``K`` with its Eq. (63) decomposition (trusted input).
+
+    Parameters
+    ----------
+    plane : GraspPlane
+    K : float
+        Stiffness [N m/rad].
+    Ta : float
+        Motor torque [N m], > 0.
+    """
+    k = K / Ta
+    area_ = float(area(plane, np.array(k))[()])
+    R = _rows([plane], np.zeros(1, np.intp), np.array([k]))
+    cur = _curve(R)
+    A, B = R.A[0], R.B[0]
+    th = plane.table.theta2
+    with np.errstate(divide="ignore", invalid="ignore"):
+        e = B / A
+    nan4 = (np.nan,) * 4
+
+    def ne_of(Cv):
+        return _basins(R, np.zeros(Cv.size, np.intp), Cv)[2]
+
+    # C_star: largest C with a non-empty basin (scan, then a 1024-ary search to 2^-60 of the scan step)
+    Cs = np.linspace(0.0, plane.C_max, 801)[1:]
+    ne = ne_of(Cs)
+    if not ne.any():
+        return StabilityRegion(plane.grasp_type, K, Ta, area_, np.nan, "empty", np.nan, np.nan, np.nan, np.nan, nan4,
+                               np.nan)
+    j = int(np.flatnonzero(ne)[-1])
+    lo_c = Cs[j]
+    hi_c = Cs[j + 1] if j + 1 < Cs.size else plane.C_max
+    for _ in range(6):
+        mids = lo_c + (hi_c - lo_c) * np.arange(1, 1024) / 1024.0
+        nm = ne_of(mids)
+        jj = np.flatnonzero(nm)
+        # the largest mid with a basin whose next mid has none (monotone in practice)
+        if jj.size:
+            lo_c_new = mids[jj[-1]]
+            hi_c = mids[jj[-1] + 1] if jj[-1] + 1 < mids.size else hi_c
+            lo_c = lo_c_new
+        else:
+            hi_c = mids[0]
+    C_star = lo_c
+    lo, hi, _ = _basins(R, np.zeros(1, np.intp), np.array([C_star]))
+    theta_i2 = float(lo[0])
+    _, _, thR, _, tip = trajectory_ends(plane, np.array([C_star]))
+    theta_i3 = float(thR[0]) if tip[0] else np.nan
+    # theta_i1: start of the piece of the curve on which theta_i2 lies
+    ta, tb, open_a = cur.theta_a, cur.theta_b, cur.open_a
+    js = int(np.clip(np.searchsorted(tb, theta_i2), 0, ta.size - 1))
+    while js > 0 and not open_a[js]:
+        js -= 1
+    theta_i1 = float(ta[js])
+    p_i = float(np.interp(theta_i2, th, e))
+    # kind: truncated if the curve exceeds L2 between theta_i2 and theta_i3
+    t_end = theta_i3 if np.isfinite(theta_i3) else plane.theta_top
+    between = (th > theta_i2) & (th < t_end) & plane.table.ok
+    with np.errstate(invalid="ignore"):
+        exceeds = bool(np.any(between & ((e > plane.L2) | (A * plane.L2 - B < 0) & (e < 0))))
+    kind = "truncated" if exceeds else "tangent"
+    if kind == "tangent":
+        # refine the tangency (C stationary along e) on a fine local grid of exact values
+        dth = th[1] - th[0]
+        loc = np.linspace(max(theta_i2 - 3 * dth, th[0]), min(theta_i2 + 3 * dth, th[-1]), 241)
+        co = plane.coefficients(loc)
+        with np.errstate(divide="ignore", invalid="ignore"):
+            el = (co.B0 + co.B1 * k) / (co.A0 + co.A1 * k)
+            Cl = el * el + 2 * plane.L1 * el * np.cos(loc)
+        okl = np.isfinite(Cl) & (el >= 0) & (el <= plane.L2)
+        if okl.any():
+            jm = int(np.nanargmax(np.where(okl, Cl, -np.inf)))
+            if 0 < jm < loc.size - 1:
+                theta_i2, p_i, C_star = float(loc[jm]), float(el[jm]), float(Cl[jm])
+                _, _, thR, _, tip = trajectory_ends(plane, np.array([C_star]))
+                theta_i3 = float(thR[0]) if tip[0] else np.nan
+                t_end = theta_i3 if np.isfinite(theta_i3) else plane.theta_top
+    # Eq. (63) terms
+    L1, L2 = plane.L1, plane.L2
+    tt = np.linspace(theta_i1, theta_i2, 2001)
+    t1 = float(np.trapezoid(np.clip(np.interp(tt, th, e), 0.0, L2), tt)) / L2  # Eq. 63, 1st term (f = e, Eq. 65)
+    tg = np.linspace(theta_i2, t_end, 2001)
+    # Eq. 63, 2nd term (g, Eq. 64, p_i = e(theta_i2))
+    t2 = float(np.trapezoid(np.minimum(_traj(L1 * np.cos(tg), np.full_like(tg, C_star)), L2), tg)) / L2
+    t3 = float(plane.theta_top - theta_i3) if np.isfinite(theta_i3) else 0.0  # Eq. 63, 3rd term (integrand 1)
+    a0 = max(np.pi / 2, plane.theta_lo)
+    if plane.theta_top > a0:
+        t0 = np.linspace(a0, plane.theta_top, 2001)
+        t4 = float(np.trapezoid(np.minimum(-2 * L1 * np.cos(t0), L2), t0)) / L2  # Eq. 63, last term (C = 0 trajectory)
+    else:
+        t4 = 0.0
+    terms = (t1, t2, t3, t4)
+    a63 = t1 + t2 + t3 - t4
+    if abs(a63 - area_) > max(2e-3 * area_, 1e-4):
+        kind = "other"  # not the single-hump region of Eq. (63), e.g. a pocket that slides off the tip
+    return StabilityRegion(plane.grasp_type, K, Ta, area_, C_star, kind, theta_i1, theta_i2, theta_i3, p_i, terms, a63)

@@ -1,0 +1,358 @@
+"""Method (b): classify initial states by following the self-adaptive motion.
+
+Every state moves along its contact trajectory in steps of a ``theta2``
+lattice, in the direction given by the sign of the equilibrium residual, until
+the sign changes (an equilibrium is reached) or it leaves the domain.  It uses
+neither the equilibrium curve nor its crossings with the trajectories (it
+imports nothing from :mod:`springgrasp.stability.boundary`, tested), so its
+agreement with method (a) is a cross-check.
+
+The walker :func:`walk` is the one used by :mod:`springgrasp.sim.analytic`
+too.  It takes a *family of trajectories* and a *rule* for the direction:
+
+* trajectories ``C_r(theta2, p2) = p2^2 + 2 L1 p2 cos theta2 - 2 L1 r
+  sin theta2 = const``: ``r = 0`` is Eq. (18) (the contact point fixed in
+  space), ``r = r_obj`` the distal phalanx sliding on a fixed cylinder of
+  that radius (the distance from O1 to the centre is invariant); on a lattice
+  of ``theta2`` the height is ``p2 = -L1 cos theta2 + sqrt(L1^2 cos^2 theta2 +
+  C_r + 2 L1 r sin theta2)``;
+* friction rule ``"paper"``: the sign of the residual with the friction of
+  Eq. (2) as printed (``G = cos theta2 + mu sin theta2``) decides;
+  ``"coulomb"``: the state closes if the residual with ``+mu`` is positive,
+  opens if the one with ``-mu`` is negative, and otherwise is stuck (static
+  friction holds it);
+* optionally the *release* test: the state ends where the distal contact
+  force is not positive (``F2 <= 0``; the distal phalanx leaves the object).
+
+Direction: ``Q > 0`` (``F1 > 0`` for the 3-point grasp) closes the proximal
+phalanx, the contact point moves towards the joint, ``theta2`` and ``p2``
+decrease along a fixed-contact trajectory; ``Q < 0`` opens it (see
+:mod:`springgrasp.stability`).
+"""
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+from numpy.typing import NDArray
+
+from .plane import GraspPlane, _traj
+from .results import BASE, LIMIT_HIGH, LIMIT_LOW, OUTSIDE, STABLE, TIP
+
+__all__ = ["Lattice", "walk", "classify", "area_grid", "STUCK", "RELEASE"]
+
+#: Extra outcome codes of :func:`walk` (static friction holds the state; the
+#: distal contact force is not positive).
+STUCK, RELEASE = 6, 7
+
+
+@dataclass(frozen=True)
+class Lattice:
+    """Residual tabulated on a ``theta2`` lattice for one or more rows (``K``).
+
+    Attributes
+    ----------
+    theta2 : ndarray (n,)
+        Equidistant lattice [rad].
+    A, B : ndarray (rows, n)
+        Residual ``Q = A p2 - B`` per unit ``Ta`` with the friction of the
+        closing motion (``+mu``).
+    A_open, B_open : ndarray (rows, n) or None
+        The same with ``-mu`` (``"coulomb"`` rule only).
+    F2 : ndarray (rows, n) or None
+        A function with the sign of the distal contact force (release test).
+    """
+
+    theta2: NDArray[np.float64]
+    A: NDArray[np.float64]
+    B: NDArray[np.float64]
+    A_open: NDArray[np.float64] | None = None
+    B_open: NDArray[np.float64] | None = None
+    F2: NDArray[np.float64] | None = None
+
+
+def _height(L1: float, cos_t: NDArray, sin_t: NDArray | None, C: NDArray, r: float) -> NDArray:
+    """``p2`` of the trajectory ``C_r`` at lattice columns [L]."""
+    if r == 0.0:
+        return _traj(L1 * cos_t, C)
+    return _traj(L1 * cos_t, C + 2.0 * L1 * r * sin_t)
+
+
+def walk(lat: Lattice, L1: float, L2: float, row: NDArray[np.intp], theta0: NDArray[np.float64],
+         C: NDArray[np.float64], sgn: NDArray[np.float64], *, r: float = 0.0, release: bool = False,
+         rule: str = "paper") -> tuple[NDArray[np.int8], NDArray[np.float64]]:
+    """Walk states along their trajectories on the lattice (trusted input).
+
+    Parameters
+    ----------
+    lat : Lattice
+    L1, L2 : float
+        Phalanx lengths [L].
+    row : ndarray of int
+        Row of ``lat`` (the ``K``) of each state.
+    theta0 : ndarray
+        Initial ``theta2`` [rad].
+    C : ndarray
+        Trajectory invariant ``C_r`` of each state [L^2].
+    sgn : ndarray
+        Direction: +1 closes (``theta2`` decreases on the lattice), -1 opens.
+        With ``rule="coulomb"`` the residual of the direction of motion is
+        used (``+mu`` closing, ``-mu`` opening).
+    r : float
+        Radius of the trajectory family [L] (0: Eq. 18).
+    release : bool
+        End a walk where ``F2 <= 0`` (outcome :data:`RELEASE`).
+    rule : {"paper", "coulomb"}
+        Which residual decides the end of a closing or opening walk.
+
+    Returns
+    -------
+    outcome : ndarray of int8
+        :data:`STABLE`, :data:`TIP`, :data:`BASE`, :data:`LIMIT_LOW`,
+        :data:`LIMIT_HIGH` or :data:`RELEASE`.
+    theta2_final : ndarray
+        Where the walk ended [rad].
+
+    Notes
+    -----
+    Each walk visits the lattice points beyond ``theta0`` one after the other
+    (blocks of points are evaluated at once; the first end in a block
+    counts).  At each point, in this order: beyond the lattice (joint limit),
+    past the tip (``p2 > L2``, located exactly on the trajectory: stable if
+    the residual changes sign by the tip, else ejection), at the joint
+    (``p2 <= 0``), released (``F2 <= 0``), sign change of the residual
+    (stable).
+    """
+    th = lat.theta2
+    n_last = th.size - 1
+    h = (th[-1] - th[0]) / n_last
+    cos_l = np.cos(th)
+    sin_l = np.sin(th) if r != 0.0 else None
+    m_all = theta0.size
+    outcome = np.full(m_all, OUTSIDE, dtype=np.int8)
+    final = np.full(m_all, np.nan)
+    step = np.where(sgn > 0, -1, 1)
+    pos = (theta0 - th[0]) / h
+    j = np.where(step > 0, np.floor(pos).astype(np.intp) + 1, np.ceil(pos).astype(np.intp) - 1)
+    idx = np.arange(m_all)
+    Cc = C.copy()
+    rows = row.copy()
+    sg = sgn.copy()
+    nl = th.size
+    Aflat, Bflat = lat.A.ravel(), lat.B.ravel()
+    if rule == "coulomb" and lat.A_open is not None:
+        Aoflat, Boflat = lat.A_open.ravel(), lat.B_open.ravel()
+    F2flat = lat.F2.ravel() if (release and lat.F2 is not None) else None
+    m = 8
+    while idx.size:
+        offs = np.arange(m)
+        J = j[:, None] + step[:, None] * offs[None, :]
+        hi_lim = J > n_last
+        lo_lim = J < 0
+        Jc = np.clip(J, 0, n_last)
+        flat = rows[:, None] * nl + Jc
+        pj = _height(L1, cos_l[Jc], None if sin_l is None else sin_l[Jc], Cc[:, None], r)
+        lim = hi_lim | lo_lim
+        over = ~lim & (step[:, None] > 0) & (pj > L2)
+        base = ~lim & (pj <= 0)
+        if rule == "coulomb" and lat.A_open is not None:
+            closing = (sg > 0)[:, None]
+            Aj = np.where(closing, Aflat[flat], Aoflat[flat])
+            Bj = np.where(closing, Bflat[flat], Boflat[flat])
+        else:
+            Aj, Bj = Aflat[flat], Bflat[flat]
+        Qj = Aj * pj - Bj
+        flip = ~lim & (Qj * sg[:, None] <= 0)
+        term = lim | over | base | flip
+        rel = None
+        if F2flat is not None:
+            rel = ~lim & (F2flat[flat] <= 0)
+            term |= rel
+        anyt = term.any(axis=1)
+        f = np.argmax(term, axis=1)
+        ii = np.flatnonzero(anyt)
+        if ii.size:
+            fi = f[ii]
+            g_ = idx[ii]
+            c_hi = hi_lim[ii, fi]
+            c_lo = lo_lim[ii, fi]
+            c_over = over[ii, fi]
+            c_base = base[ii, fi]
+            c_rel = rel[ii, fi] if rel is not None else np.zeros(ii.size, bool)
+            tj = th[Jc[ii, fi]]
+            res = np.full(ii.size, STABLE, dtype=np.int8)
+            fin = tj.copy()
+            res[c_hi] = LIMIT_HIGH
+            fin[c_hi] = th[-1]
+            res[c_lo] = LIMIT_LOW
+            fin[c_lo] = th[0]
+            if c_over.any():
+                o = np.flatnonzero(c_over)
+                Co = Cc[ii[o]]
+                if r == 0.0:
+                    cosx = (Co - L2 * L2) / (2 * L1 * L2)
+                    tx = np.arccos(np.clip(cosx, -1.0, 1.0))
+                else:
+                    tx = _tip_theta(L1, L2, r, Co, th[np.clip(Jc[ii[o], fi[o]] - 1, 0, n_last)], tj[o])
+                ro = rows[ii[o]]
+                if rule == "coulomb" and lat.A_open is not None:
+                    cl = sg[ii[o]] > 0
+                    Ax = np.where(cl, _interp_rows(tx, th, lat.A, ro), _interp_rows(tx, th, lat.A_open, ro))
+                    Bx = np.where(cl, _interp_rows(tx, th, lat.B, ro), _interp_rows(tx, th, lat.B_open, ro))
+                else:
+                    Ax, Bx = _interp_rows(tx, th, lat.A, ro), _interp_rows(tx, th, lat.B, ro)
+                Qx = Ax * L2 - Bx
+                res[o] = np.where(Qx * sg[ii[o]] <= 0, STABLE, TIP)
+                fin[o] = tx
+            nb = c_base & ~c_over & ~c_hi & ~c_lo
+            res[nb] = BASE
+            nr_ = c_rel & ~c_base & ~c_over & ~c_hi & ~c_lo
+            res[nr_] = RELEASE
+            outcome[g_] = res
+            final[g_] = fin
+        keep = ~anyt
+        idx, j, step, sg, Cc, rows = idx[keep], j[keep] + step[keep] * m, step[keep], sg[keep], Cc[keep], rows[keep]
+        m = min(2 * m, 256)
+    return outcome, final
+
+
+def _interp_rows(x: NDArray, th: NDArray, F: NDArray, rows: NDArray) -> NDArray:
+    """``np.interp(x, th, F[row])`` per element."""
+    if F.shape[0] == 1:
+        return np.interp(x, th, F[0])
+    out = np.empty(x.size)
+    for r_ in np.unique(rows):
+        s = rows == r_
+        out[s] = np.interp(x[s], th, F[r_])
+    return out
+
+
+def _tip_theta(L1: float, L2: float, r: float, C: NDArray, ta: NDArray, tb: NDArray) -> NDArray:
+    """``theta2`` where the trajectory ``C_r`` reaches ``p2 = L2`` between ``ta`` and
+    ``tb`` (bisection on ``L2^2 + 2 L1 L2 cos t - 2 L1 r sin t = C``)."""
+    f = lambda t: L2 * L2 + 2 * L1 * L2 * np.cos(t) - 2 * L1 * r * np.sin(t) - C  # noqa: E731
+    a, b = np.minimum(ta, tb), np.maximum(ta, tb)
+    fa = f(a)
+    for _ in range(60):
+        mid = 0.5 * (a + b)
+        fm = f(mid)
+        left = np.sign(fm) == np.sign(fa)
+        a = np.where(left, mid, a)
+        fa = np.where(left, fm, fa)
+        b = np.where(left, b, mid)
+    return 0.5 * (a + b)
+
+
+# --------------------------------------------------------------------------- stability (method b)
+def _lattice(plane: GraspPlane, k: NDArray[np.float64], n_steps: int) -> Lattice:
+    co = plane.lattice(n_steps)
+    kk = k[:, None]
+    return Lattice(co.theta2, co.A0 + co.A1 * kk, co.B0 + co.B1 * kk)
+
+
+def _start(plane: GraspPlane, t: NDArray, p: NDArray, k: NDArray, co0=None):
+    """States of D and their residual at each ``K / Ta`` of ``k``:
+    ``(idx, C, Q0)`` with ``Q0`` of shape (len(k), len(idx))."""
+    L1, L2 = plane.L1, plane.L2
+    C = p * p + 2.0 * L1 * p * np.cos(t)  # Eq. 18 invariant
+    tol = 1e-12 * (L1 * L1 + L2 * L2)  # states on C = 0 up to rounding belong to D
+    inD = plane.in_domain(t, p, C, tol)
+    C = np.maximum(C, 0.0)
+    idx = np.flatnonzero(inD)
+    if co0 is None:
+        co0 = plane.coefficients(t[idx])
+    kk = k[:, None]
+    Q0 = (co0.A0 + co0.A1 * kk) * p[idx] - (co0.B0 + co0.B1 * kk)
+    return idx, C, Q0
+
+
+def _classify_rows(plane: GraspPlane, t: NDArray, p: NDArray, k: NDArray, n_steps: int, co0=None):
+    """Outcomes (len(k), t.size) of the motion from states ``(t, p)`` at every ``k``."""
+    nk = k.size
+    outcome = np.full((nk, t.size), OUTSIDE, dtype=np.int8)
+    final = np.full((nk, t.size), np.nan)
+    idx, C, Q0 = _start(plane, t, p, k, co0)
+    if idx.size == 0:
+        return outcome, final
+    bad = ~np.isfinite(Q0)
+    at_eq = np.isfinite(Q0) & (Q0 == 0)
+    rk, cs = np.nonzero(at_eq)
+    outcome[rk, idx[cs]] = STABLE
+    final[rk, idx[cs]] = t[idx[cs]]
+    act = ~bad & ~at_eq
+    rk, cs = np.nonzero(act)
+    if rk.size == 0:
+        return outcome, final
+    lat = _lattice(plane, k, n_steps)
+    st = idx[cs]
+    out, fin = walk(lat, plane.L1, plane.L2, rk, t[st], C[st], np.sign(Q0[rk, cs]))
+    outcome[rk, st] = out
+    final[rk, st] = fin
+    return outcome, final
+
+
+def classify(plane: GraspPlane, t: NDArray[np.float64], p: NDArray[np.float64], k: float,
+             n_steps: int = 2000) -> tuple[NDArray[np.int8], NDArray[np.float64]]:
+    """Follow the self-adaptive motion from initial states (method b; trusted input).
+
+    Each state moves along its Eq. (18) trajectory in steps of
+    ``(theta_top - theta_lo) / n_steps`` in ``theta2``: towards smaller
+    ``theta2`` while ``Q > 0``, larger while ``Q < 0``, until ``Q`` changes
+    sign (an equilibrium is reached) or the state leaves D.
+
+    Parameters
+    ----------
+    plane : GraspPlane
+    t, p : ndarray
+        Initial states [rad], [L] (same shape).
+    k : float
+        ``K / Ta`` [1/rad].
+    n_steps : int
+        Lattice steps across the ``theta2`` range.
+
+    Returns
+    -------
+    outcome : ndarray of int8
+        :data:`STABLE`, :data:`TIP`, :data:`BASE`, :data:`LIMIT_LOW`,
+        :data:`LIMIT_HIGH` or :data:`OUTSIDE` (see :data:`OUTCOME_NAMES`).
+    theta2_final : ndarray
+        Where the motion ended [rad] (NaN for ``OUTSIDE``).
+    """
+    shape = t.shape
+    out, fin = _classify_rows(plane, t.ravel().astype(float), p.ravel().astype(float), np.array([float(k)]), n_steps)
+    return out[0].reshape(shape), fin[0].reshape(shape)
+
+
+def area_grid(plane: GraspPlane, k: NDArray[np.float64], n_theta: int = 400, n_p: int = 400,
+              n_steps: int = 1600) -> NDArray[np.float64]:
+    """Area ``S`` by method (b): classify the cell centres of a grid by following
+    the motion and count the stable ones [rad] (trusted input; vectorised over ``k``).
+
+    Parameters
+    ----------
+    plane : GraspPlane
+    k : ndarray
+        ``K / Ta`` [1/rad].
+    n_theta, n_p : int
+        Grid cells in ``theta2`` and ``p2``.
+    n_steps : int
+        Lattice of the motion.
+    """
+    k = np.asarray(k, dtype=float)
+    T, P, cell = plane._grid(n_theta, n_p)
+    t, p = T.ravel(), P.ravel()
+    key = ("grid", n_theta, n_p)
+    cache = plane._lattices
+    if key not in cache:
+        C = p * p + 2.0 * plane.L1 * p * np.cos(t)
+        inD = plane.in_domain(t, p, C, 1e-12 * (plane.L1**2 + plane.L2**2))
+        cache[key] = plane.coefficients(t[inD])
+    co0 = cache[key]
+    out = np.empty(k.shape)
+    flat = k.ravel()
+    chunk = max(1, 4 // max(1, (t.size // 40000)))
+    for a in range(0, flat.size, chunk):
+        kk = flat[a:a + chunk]
+        res, _ = _classify_rows(plane, t, p, kk, n_steps, co0)
+        out.ravel()[a:a + chunk] = np.count_nonzero(res == STABLE, axis=1) * cell
+    return out
