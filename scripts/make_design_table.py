@@ -48,7 +48,7 @@ def clean(x):
 
 def k_touch(mode: str, geometry=TABLE1, theta1_rule=None) -> float:
     """K / Ta at which the top of the equilibrium hump first reaches p2 = L2."""
-    plane = GraspPlane(mode, geometry, MU, R_OBJ, theta1_rule)
+    plane = GraspPlane(geometry, mode, MU, R_OBJ, theta1_rule=theta1_rule)
     th = np.linspace(plane.theta_lo, plane.theta_top, 20001)
     co = residual_coefficients(th, mode, geometry, MU, R_OBJ, theta1_rule)
 
@@ -66,7 +66,7 @@ def k_touch(mode: str, geometry=TABLE1, theta1_rule=None) -> float:
 
 
 def unconstrained_peak(plane: GraspPlane, k_hi: float = 15.0) -> tuple[float, float]:
-    K, S, _, _ = optimal_stiffness(1e-6, k_hi, 1.0, plane=plane, n_k=1500)
+    K, S, _, _ = optimal_stiffness(plane.geometry, plane.grasp_type, 1e-6, k_hi, 1.0, plane=plane, n_k=1500)
     return K, S
 
 
@@ -93,7 +93,7 @@ def main(argv=None) -> int:
     paper = json.loads((resources.files("springgrasp") / "data" / "paper_values.json").read_text())
     targets = paper["k_optimum"]
 
-    planes = {m: GraspPlane(m, TABLE1, MU, R_OBJ) for m in ("3-point", "4-point", "5-point")}
+    planes = {m: GraspPlane(TABLE1, m, MU, R_OBJ) for m in ("3-point", "4-point", "5-point")}
     touch = {m: k_touch(m) for m in ("3-point", "4-point")}
     peak = {m: unconstrained_peak(planes[m]) for m in ("3-point", "4-point")}
     designs = {Ta: design(Ta=Ta, mu=MU, r_obj=R_OBJ, n_k=args.n_k) for Ta in sorted({t["Ta"] for t in targets})}
@@ -105,7 +105,7 @@ def main(argv=None) -> int:
     sens = {"theta1_rule_d0": {}, "lead_best_fits": []}
     for mode in ("3-point", "4-point"):
         sens["theta1_rule_d0"][mode] = {
-            name: unconstrained_peak(GraspPlane(mode, TABLE1, MU, R_OBJ, rule))[0] for name, rule in rules.items()}
+            name: unconstrained_peak(GraspPlane(TABLE1, mode, MU, R_OBJ, theta1_rule=rule))[0] for name, rule in rules.items()}
     try:
         cs = json.loads((DATA / "convention_search.json").read_text())
         fits = cs["part4_fits"]["best_distinct"][:2]
@@ -122,14 +122,14 @@ def main(argv=None) -> int:
         for mode in ("3-point", "4-point"):
             entry["K_opt_over_Ta"][mode] = {}
             for name, rule in rules.items():
-                K, _ = unconstrained_peak(GraspPlane(mode, g, MU, R_OBJ, rule))
+                K, _ = unconstrained_peak(GraspPlane(g, mode, MU, R_OBJ, theta1_rule=rule))
                 entry["K_opt_over_Ta"][mode][name] = K if K < 14.9 else None  # None: no maximum below 15
         sens["lead_best_fits"].append(entry)
 
     rows = []
     for t in targets:
         Ta, gt = t["Ta"], t["grasp_type"]
-        md = designs[Ta].modes[gt]
+        md = designs[Ta].grasp_types[gt]
         model = md.K_opt
         v, dev = verdict(model, t["low"], t["high"])
         kt = touch[gt] * Ta
@@ -191,12 +191,12 @@ def main(argv=None) -> int:
     qual.append({
         "claim": "the optimal stiffness grows with the motor torque Ta",
         "source": "Section 5 (comparison of Ta = 0.5, 1, 1.5)",
-        "K_opt_over_Ta": {f"{gt} Ta={Ta:g}": designs[Ta].modes[gt].K_opt / Ta for Ta in designs for gt in ("3-point", "4-point")},
+        "K_opt_over_Ta": {f"{gt} Ta={Ta:g}": designs[Ta].grasp_types[gt].K_opt / Ta for Ta in designs for gt in ("3-point", "4-point")},
         "holds": "yes, and exactly proportionally: the equilibria depend on K only through K / Ta and Eq. (11) is "
                  "proportional to Ta (the paper says the relation is 'difficult to find')",
     })
     for gt in ("3-point", "4-point"):
-        md = designs[1.0].modes[gt]
+        md = designs[1.0].grasp_types[gt]
         qual.append({
             "claim": f"{gt}: the area-maximising K lies inside the grasp type's K range (Fig. 18)",
             "source": "Section 5",

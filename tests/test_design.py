@@ -40,7 +40,7 @@ def test_optimum_scales_exactly_with_Ta(designs):
     d1 = designs[1.0]
     for Ta in (0.5, 1.5):
         for mode in ("3-point", "4-point", "5-point"):
-            a, b = designs[Ta].modes[mode], d1.modes[mode]
+            a, b = designs[Ta].grasp_types[mode], d1.grasp_types[mode]
             assert a.K_opt / Ta == pytest.approx(b.K_opt, abs=b.resolution)
             assert a.S_max == pytest.approx(b.S_max, abs=1e-6)
             assert a.resolution == pytest.approx(Ta * b.resolution)
@@ -48,7 +48,7 @@ def test_optimum_scales_exactly_with_Ta(designs):
 
 def test_optimum_maximises_sampled_curve(designs):
     for mode in ("3-point", "4-point"):
-        m = designs[1.0].modes[mode]
+        m = designs[1.0].grasp_types[mode]
         assert m.feasible
         assert m.K_search[0] <= m.K_opt <= m.K_search[1]
         assert m.S_max >= m.S.max() - 1e-12
@@ -56,13 +56,13 @@ def test_optimum_maximises_sampled_curve(designs):
 
 
 def test_negative_range_searched_from_zero(designs):
-    m = designs[1.0].modes["4-point"]
+    m = designs[1.0].grasp_types["4-point"]
     assert m.K_min < 0 and m.K_search[0] == 0.0
     assert "K <= 0" in m.note
 
 
 def test_5point_midpoint_and_constant_area(designs):
-    m = designs[1.0].modes["5-point"]
+    m = designs[1.0].grasp_types["5-point"]
     assert m.K_opt == pytest.approx(0.5 * (0.8 + 1.1))
     assert np.ptp(m.S) < 1e-9
     assert "midpoint" in m.note
@@ -75,15 +75,15 @@ def test_infeasible_ranges_are_results_not_errors():
     rng["4-point"] = SimpleNamespace(K_min=np.float64(-3.0), K_max=np.float64(-1.0), feasible=np.bool_(True),
                                      reason=np.str_(""))
     d = design(n_k=11, ranges=rng)
-    assert not d.modes["3-point"].feasible and "too large" in d.modes["3-point"].reason
-    assert not d.modes["4-point"].feasible and "K <= 0" in d.modes["4-point"].reason
-    assert d.best_mode == "5-point"
-    assert math.isnan(d.modes["3-point"].K_opt)
+    assert not d.grasp_types["3-point"].feasible and "too large" in d.grasp_types["3-point"].reason
+    assert not d.grasp_types["4-point"].feasible and "K <= 0" in d.grasp_types["4-point"].reason
+    assert d.best_grasp_type == "5-point"
+    assert math.isnan(d.grasp_types["3-point"].K_opt)
 
 
 def test_optimal_stiffness_on_a_known_curve():
-    plane = GraspPlane("4-point")
-    K, S, Ks, Ss = optimal_stiffness(2.0, 3.5, plane=plane, n_k=31)
+    plane = GraspPlane(None, "4-point")
+    K, S, Ks, Ss = optimal_stiffness(None, "4-point", 2.0, 3.5, plane=plane, n_k=31)
     # the 4-point maximum is where the hump first touches L2 (K = 2.7407 Ta for Table 1, see test_stability)
     assert K == pytest.approx(2.7407, abs=2e-3)
     assert S >= Ss.max()
@@ -101,10 +101,10 @@ def test_robust_design_with_fake_ranges():
                                    feasible=np.ones(shp, bool), reason=np.full(shp, "", dtype=object))
         return {"5-point": mk(0.8, 1.1), "4-point": mk(0.5, 4.0), "3-point": mk(1.1, 5.4)}
 
-    rd = robust_design(1.0, 0.5, 1.5, mu_range=(0.3, 0.7), r_obj_range=(1.0, 2.0), n_mu=2, n_r=3, n_k=41, ranges_fn=rf)
+    rd = robust_design(None, 1.0, 0.5, 1.5, mu_range=(0.3, 0.7), r_obj_range=(1.0, 2.0), n_mu=2, n_r=3, n_k=41, ranges_fn=rf)
     assert rd.mu_samples.size == 2 and rd.r_obj_samples.size == 3
     for mode in ("3-point", "4-point"):
-        m = rd.modes[mode]
+        m = rd.grasp_types[mode]
         assert m.worst > 0
         lo, hi = m.robust_interval
         assert lo - 1e-9 <= m.K_worst <= hi + 1e-9
@@ -116,8 +116,8 @@ def test_robust_design_with_fake_ranges():
 
 def test_robust_design_single_sample_equals_nominal():
     rf = lambda g, mu, r, Ta: fake_ranges(Ta)  # noqa: E731
-    rd = robust_design(1.0, 0.5, 1.5, mu_range=(0.5, 0.5), n_k=201, ranges_fn=rf)
-    m = rd.modes["4-point"]
+    rd = robust_design(None, 1.0, 0.5, 1.5, mu_range=(0.5, 0.5), n_k=201, ranges_fn=rf)
+    m = rd.grasp_types["4-point"]
     assert m.K_worst == pytest.approx(m.K_nominal, abs=0.02)
     assert m.area_loss == pytest.approx(0.0, abs=2e-3)
 
@@ -129,11 +129,11 @@ def test_robust_design_single_sample_equals_nominal():
         (lambda: design(mu=-0.1, ranges=fake_ranges()), "mu"),
         (lambda: design(r_obj=np.nan, ranges=fake_ranges()), "r_obj"),
         (lambda: design(n_k=1, ranges=fake_ranges()), "n_k"),
-        (lambda: robust_design(1.0), "mu_range"),
-        (lambda: robust_design(1.0, mu_range=(0.7, 0.3), ranges_fn=lambda *a: fake_ranges()), "mu_range"),
-        (lambda: robust_design(1.0, r_obj_range=(0.0, 1.0), ranges_fn=lambda *a: fake_ranges()), "r_obj_range"),
-        (lambda: robust_design(1.0, mu_range=(0.1, 0.2, 0.3), ranges_fn=lambda *a: fake_ranges()), "mu_range"),
-        (lambda: optimal_stiffness(3.0, 2.0), "K_lo"),
+        (lambda: robust_design(None, 1.0), "mu_range"),
+        (lambda: robust_design(None, 1.0, mu_range=(0.7, 0.3), ranges_fn=lambda *a: fake_ranges()), "mu_range"),
+        (lambda: robust_design(None, 1.0, r_obj_range=(0.0, 1.0), ranges_fn=lambda *a: fake_ranges()), "r_obj_range"),
+        (lambda: robust_design(None, 1.0, mu_range=(0.1, 0.2, 0.3), ranges_fn=lambda *a: fake_ranges()), "mu_range"),
+        (lambda: optimal_stiffness(None, "3-point", 3.0, 2.0), "K_lo"),
     ],
 )
 def test_invalid_input_names_parameter(call, param):
@@ -162,7 +162,7 @@ def test_reproduction_rows_are_current():
         assert rows[key]["paper"] == [lo, hi]
         assert rows[key]["verdict"] in ("inside the paper's range", "close", "not reproduced")
     r = rows[(1.0, "4-point")]
-    K, _, _, _ = optimal_stiffness(r["K_search"][0], r["K_search"][1], Ta=1.0, mode="4-point", n_k=201)
+    K, _, _, _ = optimal_stiffness(None, "4-point", r["K_search"][0], r["K_search"][1], Ta=1.0, n_k=201)
     assert K == pytest.approx(r["model"], abs=r["resolution"])
     # the stored optima scale with Ta
     for gt in ("3-point", "4-point"):
@@ -175,7 +175,7 @@ def test_design_with_lead_k_ranges():
     pytest.importorskip("springgrasp.stiffness")
     d = design(Ta=1.0, n_k=41)
     for mode in ("3-point", "4-point", "5-point"):
-        m = d.modes[mode]
+        m = d.grasp_types[mode]
         if m.feasible:
             assert m.K_search[0] <= m.K_opt <= m.K_search[1]
             assert math.isfinite(m.S_max)
@@ -299,5 +299,5 @@ def test_geometry_whose_linkage_never_closes_gives_infeasible_modes():
     g = TABLE1.replace(a=0.1, b=0.1)
     d = design(geometry=g, n_k=5, ranges=fake_ranges())
     for mode in ("3-point", "4-point"):
-        assert not d.modes[mode].feasible and "cannot close" in d.modes[mode].reason
-    assert d.modes["5-point"].feasible  # Eq. (15) needs no linkage
+        assert not d.grasp_types[mode].feasible and "cannot close" in d.grasp_types[mode].reason
+    assert d.grasp_types["5-point"].feasible  # Eq. (15) needs no linkage

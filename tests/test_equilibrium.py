@@ -111,21 +111,21 @@ def test_eq17_is_zero_set_of_F1(K, Ta, mu):
 
 def test_eq17_residual_changes_sign_only_across_the_curve():
     K = 2.0
-    e = equilibrium_curve(TH2, K, mode="3-point")
+    e = equilibrium_curve(TH2, K, grasp_type="3-point")
     inside = (e > 0.05) & (e < 1.95)
     assert inside.sum() > 10
-    above = equilibrium_residual(TH2[inside], e[inside] + 0.01, K, mode="3-point")
-    below = equilibrium_residual(TH2[inside], e[inside] - 0.01, K, mode="3-point")
+    above = equilibrium_residual(TH2[inside], e[inside] + 0.01, K, grasp_type="3-point")
+    below = equilibrium_residual(TH2[inside], e[inside] - 0.01, K, grasp_type="3-point")
     assert np.all(np.sign(above) == -np.sign(below))
 
 
 def test_3point_independent_of_theta1_when_d_zero():
-    a = equilibrium_curve(TH2, 2.0, mode="3-point", theta1_rule=0.2)
-    b = equilibrium_curve(TH2, 2.0, mode="3-point", theta1_rule=1.1)
+    a = equilibrium_curve(TH2, 2.0, grasp_type="3-point", theta1_rule=0.2)
+    b = equilibrium_curve(TH2, 2.0, grasp_type="3-point", theta1_rule=1.1)
     np.testing.assert_allclose(a, b, rtol=1e-10, atol=1e-12)
     g = TABLE1.replace(d=0.2, alpha_deg=180.0)
-    a = equilibrium_curve(TH2, 2.0, mode="3-point", geometry=g, theta1_rule=0.2)
-    b = equilibrium_curve(TH2, 2.0, mode="3-point", geometry=g, theta1_rule=1.1)
+    a = equilibrium_curve(TH2, 2.0, grasp_type="3-point", geometry=g, theta1_rule=0.2)
+    b = equilibrium_curve(TH2, 2.0, grasp_type="3-point", geometry=g, theta1_rule=1.1)
     assert np.nanmax(np.abs(a - b)) > 1e-3
 
 
@@ -153,18 +153,18 @@ def test_eq16_is_zero_set_of_the_object_force(K, Ta, mu, r):
 
 def test_5point_is_eq15():
     assert eq15_5point() == pytest.approx(TABLE1.L1 - TABLE1.L0)
-    e = equilibrium_curve(TH2, [[0.5], [3.0]], mode="5-point")
+    e = equilibrium_curve(TH2, [[0.5], [3.0]], grasp_type="5-point")
     np.testing.assert_allclose(e, TABLE1.L1 - TABLE1.L0)
 
 
 @pytest.mark.parametrize("mode", ["3-point", "4-point", "5-point"])
 def test_equilibria_depend_on_K_only_through_K_over_Ta(mode):
     for Ta in (0.5, 1.5):
-        a = equilibrium_curve(TH2, 2.0 * Ta, Ta, mode=mode)
-        b = equilibrium_curve(TH2, 2.0, 1.0, mode=mode)
+        a = equilibrium_curve(TH2, 2.0 * Ta, Ta, grasp_type=mode)
+        b = equilibrium_curve(TH2, 2.0, 1.0, grasp_type=mode)
         np.testing.assert_allclose(a, b, rtol=1e-12, atol=1e-12)
-        qa = equilibrium_residual(TH2, 0.8, 2.0 * Ta, Ta, mode=mode)
-        qb = equilibrium_residual(TH2, 0.8, 2.0, 1.0, mode=mode)
+        qa = equilibrium_residual(TH2, 0.8, 2.0 * Ta, Ta, grasp_type=mode)
+        qb = equilibrium_residual(TH2, 0.8, 2.0, 1.0, grasp_type=mode)
         np.testing.assert_allclose(qa, Ta * qb, rtol=1e-12, atol=1e-12)
 
 
@@ -243,14 +243,14 @@ def test_trajectories_increase_and_c_zero():
 @pytest.mark.parametrize(
     "call,param",
     [
-        (lambda: equilibrium_curve(TH2, 1.0, mode="6-point"), "mode"),
+        (lambda: equilibrium_curve(TH2, 1.0, grasp_type="6-point"), "grasp_type"),
         (lambda: equilibrium_curve([0.1, np.nan], 1.0), "theta2"),
         (lambda: equilibrium_curve(TH2, np.inf), "K"),
         (lambda: equilibrium_curve(TH2, 1.0, Ta=0.0), "Ta"),
         (lambda: equilibrium_curve(TH2, 1.0, mu="a"), "mu"),
-        (lambda: equilibrium_curve(TH2, 1.0, r_obj=-1.0, mode="4-point"), "r_obj"),
-        (lambda: equilibrium_curve(TH2, 1.0, mode="4-point", theta1_rule="foo"), "theta1_rule"),
-        (lambda: equilibrium_curve(TH2, 1.0, mode="4-point", theta1_rule=[1.0, 2.0]), "theta1_rule"),
+        (lambda: equilibrium_curve(TH2, 1.0, r_obj=-1.0, grasp_type="4-point"), "r_obj"),
+        (lambda: equilibrium_curve(TH2, 1.0, grasp_type="4-point", theta1_rule="foo"), "theta1_rule"),
+        (lambda: equilibrium_curve(TH2, 1.0, grasp_type="4-point", theta1_rule=[1.0, 2.0]), "theta1_rule"),
         (lambda: equilibrium_residual(TH2, "x", 1.0), "p2"),
         (lambda: trajectory(TH2, -1.0), "C"),
         (lambda: lever(0.1, None), "mu"),

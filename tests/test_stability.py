@@ -39,7 +39,7 @@ N_GRID = 120
 
 @pytest.fixture(scope="module")
 def planes():
-    return {m: GraspPlane(m) for m in ("3-point", "4-point", "5-point")}
+    return {m: GraspPlane(None, m) for m in ("3-point", "4-point", "5-point")}
 
 
 # --------------------------------------------------------------------------- (a) vs (b)
@@ -58,7 +58,7 @@ def planes():
     ],
 )
 def test_boundary_integral_agrees_with_grid_classification(mode, mu, K):
-    plane = GraspPlane(mode, mu=mu)
+    plane = GraspPlane(None, mode, mu)
     Sa = float(plane.area_boundary(K))
     Sb = float(plane.area_grid(K, n_theta=N_GRID))
     _, _, cell = plane.grid(N_GRID)
@@ -70,7 +70,7 @@ def test_degenerate_vertical_equilibrium_line_is_no_outlier():
     """mu = -0.2, K = 5.575: T1 = T2 where G = 0, so A = B = 0 there and every p2
     is an equilibrium at that theta2 (e = B / A is 0/0).  Method (a) works with
     the residual, not with e, and gives no outlier there."""
-    plane = GraspPlane("3-point", mu=-0.2)
+    plane = GraspPlane(None, "3-point", -0.2)
     S = plane.area_boundary(np.array([5.57, 5.575, 5.58]))
     assert S[0] - 1e-6 <= S[1] <= S[2] + 1e-6
 
@@ -85,7 +85,7 @@ def test_agreement_improves_with_resolution(planes):
 
 def test_boundary_integral_converged(planes):
     for mode in ("3-point", "4-point"):
-        fine = GraspPlane(mode, n_table=8193)
+        fine = GraspPlane(None, mode, n_table=8193)
         for K in (1.0, 2.5, 4.0):
             assert float(planes[mode].area_boundary(K)) == pytest.approx(float(fine.area_boundary(K, n_gauss=48)), abs=2e-5)
 
@@ -123,19 +123,19 @@ def test_eq63_terms_sum_to_area_for_single_hump(planes, mode, K, kind):
     assert reg.area_eq63 == pytest.approx(reg.area, abs=2e-4)
     # p_i of Eq. (64) is the equilibrium value at theta_i2, and the bounding
     # trajectory passes through (theta_i2, p_i)
-    assert reg.p_i == pytest.approx(float(equilibrium_curve(reg.theta_i2, K, mode=mode)), rel=1e-3)
+    assert reg.p_i == pytest.approx(float(equilibrium_curve(reg.theta_i2, K, grasp_type=mode)), rel=1e-3)
     assert float(trajectory(reg.theta_i2, reg.C_star)) == pytest.approx(reg.p_i, rel=2e-3)
     assert reg.theta_i1 < reg.theta_i2 < reg.theta_i3
     if kind == "tangent":
         # tangency: C(theta2, e(theta2)) is stationary along e at theta_i2
         h = 1e-4
         t = reg.theta_i2 + np.array([-h, 0.0, h])
-        ee = equilibrium_curve(t, K, mode=mode)
+        ee = equilibrium_curve(t, K, grasp_type=mode)
         C = ee * ee + 2 * TABLE1.L1 * ee * np.cos(t)
         assert abs(C[2] - C[0]) / (2 * h) < 2e-2 * abs(C[1])
     else:
         # truncation: the bounding trajectory reaches L2 where the curve comes back below L2
-        assert float(equilibrium_curve(reg.theta_i3, K, mode=mode)) == pytest.approx(TABLE1.L2, rel=2e-3)
+        assert float(equilibrium_curve(reg.theta_i3, K, grasp_type=mode)) == pytest.approx(TABLE1.L2, rel=2e-3)
 
 
 def test_pocket_case_is_not_eq63(planes):
@@ -214,7 +214,7 @@ def test_classify_outcomes(planes):
 
 def test_base_outcome_on_c_zero():
     """On the C = 0 trajectory above the curve the contact runs into the joint O2."""
-    plane = GraspPlane("3-point", mu=0.0)
+    plane = GraspPlane(None, "3-point", 0.0)
     t = 1.9
     p = -2 * TABLE1.L1 * math.cos(t)
     out, fin = plane.classify(t, p, 10.0)
@@ -232,7 +232,7 @@ def test_in_region_matches_classification(planes):
         b = out == STABLE
         assert np.mean(a == b) > 0.995
         assert a.any() and (~a).any()
-    assert in_stability_region(1.8, 0.9, 2.0).dtype == bool
+    assert in_stability_region(None, "3-point", 1.8, 0.9, 2.0).dtype == bool
 
 
 # --------------------------------------------------------------------------- scaling, claims
@@ -240,8 +240,8 @@ def test_area_depends_on_K_over_Ta_only():
     K = np.array([0.5, 1.3, 2.6, 4.0])
     for Ta in (0.5, 1.5):
         for mode in ("3-point", "4-point"):
-            a = stability_area(K * Ta, Ta=Ta, mode=mode)
-            b = stability_area(K, Ta=1.0, mode=mode)
+            a = stability_area(None, mode, K * Ta, Ta=Ta)
+            b = stability_area(None, mode, K, Ta=1.0)
             np.testing.assert_allclose(a, b, rtol=1e-12, atol=1e-14)
 
 
@@ -287,18 +287,18 @@ def test_soft_interval_small_and_maximum_in_between(planes):
 @pytest.mark.parametrize(
     "call,param",
     [
-        (lambda: GraspPlane("2-point"), "mode"),
-        (lambda: GraspPlane("3-point", n_table=3), "n_table"),
-        (lambda: GraspPlane("3-point", mu=np.nan), "mu"),
-        (lambda: GraspPlane("3-point", r_obj=0.0), "r_obj"),
-        (lambda: GraspPlane("3-point", theta2_limits=(1.0, 0.5)), "theta2_limits"),
-        (lambda: stability_area(1.0, method="monte-carlo"), "method"),
-        (lambda: stability_area([1.0, np.inf]), "K"),
-        (lambda: stability_area(1.0, Ta=-1.0), "Ta"),
-        (lambda: classify_states(1.0, np.nan, 1.0), "p2"),
-        (lambda: stability_region(np.nan), "K"),
-        (lambda: GraspPlane("3-point").area_grid(1.0, n_theta=1.5), "n_theta"),
-        (lambda: GraspPlane("3-point").classify(1.0, 1.0, 1.0, n_steps=0), "n_steps"),
+        (lambda: GraspPlane(None, "2-point"), "grasp_type"),
+        (lambda: GraspPlane(None, "3-point", n_table=3), "n_table"),
+        (lambda: GraspPlane(None, "3-point", np.nan), "mu"),
+        (lambda: GraspPlane(None, "3-point", r_obj=0.0), "r_obj"),
+        (lambda: GraspPlane(None, "3-point", theta2_limits=(1.0, 0.5)), "theta2_limits"),
+        (lambda: stability_area(None, "3-point", 1.0, method="monte-carlo"), "method"),
+        (lambda: stability_area(None, "3-point", [1.0, np.inf]), "K"),
+        (lambda: stability_area(None, "3-point", 1.0, Ta=-1.0), "Ta"),
+        (lambda: classify_states(None, "3-point", 1.0, np.nan, 1.0), "p2"),
+        (lambda: stability_region(None, "3-point", np.nan), "K"),
+        (lambda: GraspPlane(None, "3-point").area_grid(1.0, n_theta=1.5), "n_theta"),
+        (lambda: GraspPlane(None, "3-point").classify(1.0, 1.0, 1.0, n_steps=0), "n_steps"),
     ],
 )
 def test_invalid_input_names_parameter(call, param):
@@ -310,7 +310,7 @@ def test_invalid_input_names_parameter(call, param):
 @given(K=st.floats(-50, 50), mu=st.floats(-1.0, 1.5), r=st.floats(0.3, 4.0),
        mode=st.sampled_from(["3-point", "4-point", "5-point"]))
 def test_fuzz_area_finite_and_bounded(K, mu, r, mode):
-    plane = GraspPlane(mode, mu=mu, r_obj=r, n_table=257)
+    plane = GraspPlane(None, mode, mu, r, n_table=257)
     S = float(plane.area_boundary(K, n_gauss=8))
     assert math.isfinite(S)
     assert -1e-9 <= S <= plane.domain_area() * (1 + 2e-3)
@@ -321,7 +321,7 @@ def test_fuzz_area_finite_and_bounded(K, mu, r, mode):
 def test_fuzz_other_geometries(L1, L2, d, K, mode):
     try:
         g = TABLE1.replace(L1=L1, L2=L2, d=d)
-        plane = GraspPlane(mode, g, n_table=257)
+        plane = GraspPlane(g, mode, n_table=257)
     except InvalidParameterError:
         return
     S = float(plane.area_boundary(K, n_gauss=8))

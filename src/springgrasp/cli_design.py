@@ -137,7 +137,7 @@ def _mode_entry(md) -> dict[str, Any]:
         e["reason"] = md.reason or "this grasp type cannot occur for this object"
     if md.note:
         e["note"] = md.note
-    if md.mode == "5-point":
+    if md.grasp_type == "5-point":
         e["K_opt_rule"] = "midpoint of the K range: the 5-point equilibrium (Eq. 15) and hence S do not depend on K"
     return e
 
@@ -160,7 +160,7 @@ def design_result(geometry, Ta: float, mu: float, r_obj: float, mu_range=None, r
     progress : callable, optional
         ``progress(done, total)``.
     """
-    from .design import DESIGN_MODES, design, robust_design
+    from .design import DESIGN_GRASP_TYPES, design, robust_design
 
     if n_k is not None and n_k < 2:
         raise InvalidParameterError("--n-k", f"must be an integer >= 2, got {n_k}")
@@ -191,12 +191,12 @@ def design_result(geometry, Ta: float, mu: float, r_obj: float, mu_range=None, r
         rd = robust_design(Ta=Ta, mu=mu, r_obj=r_obj, mu_range=mu_range, r_obj_range=r_obj_range, geometry=geometry,
                            n_mu=samples, n_r=samples, n_k=201 if n_k is None else n_k, progress=progress)
         d = rd.nominal
-    out["modes"] = {m: _mode_entry(d.modes[m]) for m in DESIGN_MODES}
-    out["best_mode"] = d.best_mode
+    out["modes"] = {m: _mode_entry(d.grasp_types[m]) for m in DESIGN_GRASP_TYPES}
+    out["best_mode"] = d.best_grasp_type
     if robust:
         rob: dict[str, Any] = {}
-        for m in DESIGN_MODES:
-            r = rd.modes[m]
+        for m in DESIGN_GRASP_TYPES:
+            r = rd.grasp_types[m]
             lo, hi = r.robust_interval
             rob[m] = {
                 "K_worst": _f(r.K_worst), "S_worst": _f(r.worst),

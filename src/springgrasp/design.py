@@ -1,4 +1,4 @@
-"""Stiffness design (Section 5): S(K) sweeps, the K in each grasp type's range
+"""Stiffness design (Section 5): the K in each grasp type's range
 that maximises the area of the stability region, and a robust design over
 ranges of friction and object size (beyond the paper).
 
@@ -16,7 +16,8 @@ The procedure of Section 5
 Conventions:
 
 * A range that reaches ``K <= 0`` is searched on ``K >= 0`` only (a spring
-  stiffness is not negative; the lead's ``physical`` flag marks such ranges).
+  stiffness is not negative; the ``physical`` flag of the K ranges marks such
+  ranges).
 * The 5-point equilibrium (Eq. 15) does not depend on K, so neither does
   ``S``; its ``K_opt`` is reported as the **midpoint** of the range (the K
   with the largest margin to both ends), ``S_max`` as the constant area.
@@ -30,7 +31,9 @@ spring ``K`` gives is ``S_ij(K)`` if ``K`` lies in that sample's range of the
 grasp type and 0 otherwise (the grasp type does not occur).  Per grasp type
 the robust stiffness maximises the worst case ``min_ij S_ij(K)`` (and,
 separately, the mean); the resulting grasp type is the one with the largest
-worst-case area.  The loss against the nominal design is the area the robust
+worst-case area.  The areas of all samples at one ``K`` are computed in one
+vectorised evaluation of method (a) over the planes of the samples
+(:func:`springgrasp.stability.boundary.area_rows`).  The loss against the nominal design is the area the robust
 ``K`` gives up at the nominal ``(mu, r_obj)``: ``S_nom(K_nominal) -
 S_nom(K_worst)``.
 """
@@ -41,108 +44,60 @@ from dataclasses import dataclass, field
 from typing import Any, Callable, Mapping, Sequence
 
 import numpy as np
-from numpy.typing import ArrayLike, NDArray
-from scipy.optimize import minimize_scalar
+from numpy.typing import NDArray
 
-from .equilibrium import Theta1Rule, _arr
+from ._validation import int_arg, range_arg, real_scalar
+from .equilibrium import Theta1Rule, _theta1_rule
 from .errors import InvalidParameterError
 from .geometry import FingerGeometry, load_geometry
-from .stability import GraspPlane
+from .grasptypes import GRASP_TYPES
+from .stability import boundary as _boundary
+from .stability.plane import GraspPlane
 
 __all__ = [
-    "DESIGN_MODES",
-    "ModeDesign",
+    "DESIGN_GRASP_TYPES",
+    "GraspTypeDesign",
     "Design",
-    "RobustMode",
+    "RobustGraspType",
     "RobustDesign",
-    "area_sweep",
     "optimal_stiffness",
     "design",
     "robust_design",
 ]
 
 #: Grasp types that the design procedure treats (the 2-point grasp is not stable, Section 4.2).
-DESIGN_MODES = ("3-point", "4-point", "5-point")
+DESIGN_GRASP_TYPES = tuple(sorted(t for t in GRASP_TYPES if t != "2-point"))
 
 Progress = Callable[[int, int], None]
 
 
-def _int_arg(name: str, value: Any, lo: int) -> int:
-    if isinstance(value, bool) or not isinstance(value, (int, np.integer)) or value < lo:
-        raise InvalidParameterError(name, f"must be an integer >= {lo}, got {value!r}")
-    return int(value)
+def _mu_arg(name: str, mu: Any) -> float:
+    mu = real_scalar(name, mu, nonnegative=True)
+    if mu > 100:
+        raise InvalidParameterError(name, "must be <= 100")
+    return mu
 
 
-def _range_arg(name: str, value: Any, *, positive: bool = False, nonnegative: bool = False) -> tuple[float, float]:
-    arr = _arr(name, value)
-    if arr.shape != (2,):
-        raise InvalidParameterError(name, "must be two numbers LO HI")
-    lo, hi = float(arr[0]), float(arr[1])
-    if lo > hi:
-        raise InvalidParameterError(name, f"LO must not exceed HI, got {lo:g} > {hi:g}")
-    if positive and not lo > 0:
-        raise InvalidParameterError(name, f"must be > 0, got {lo:g}")
-    if nonnegative and not lo >= 0:
-        raise InvalidParameterError(name, f"must be >= 0, got {lo:g}")
-    return lo, hi
+def _area(plane: GraspPlane, K: NDArray[np.float64], Ta: float) -> NDArray[np.float64]:
+    return _boundary.area(plane, np.asarray(K, dtype=float) / Ta)
 
 
-def _check_scalar_inputs(Ta: Any, mu: Any, r_obj: Any) -> tuple[float, float, float]:
-    Ta_a = _arr("Ta", Ta, positive=True)
-    mu_a = _arr("mu", mu, nonnegative=True)
-    r_a = _arr("r_obj", r_obj, positive=True)
-    for name, a in (("Ta", Ta_a), ("mu", mu_a), ("r_obj", r_a)):
-        if a.ndim != 0:
-            raise InvalidParameterError(name, "must be a scalar")
-    if float(mu_a) > 100:
-        raise InvalidParameterError("mu", "must be <= 100")
-    return float(Ta_a), float(mu_a), float(r_a)
+def _minimize_bounded(f: Callable[[float], float], a: float, b: float, xatol: float):
+    from scipy.optimize import minimize_scalar  # only the refinement needs SciPy's optimiser
+
+    return minimize_scalar(f, bounds=(a, b), method="bounded", options={"xatol": xatol})
 
 
 # --------------------------------------------------------------------------- sweeps
-def area_sweep(
-    K: ArrayLike,
-    Ta: float = 1.0,
-    mu: float = 0.5,
-    r_obj: float = 1.5,
-    mode: str = "3-point",
-    geometry: FingerGeometry | None = None,
-    theta1_rule: Theta1Rule = None,
-    plane: GraspPlane | None = None,
-) -> NDArray[np.float64]:
-    """``S(K)`` [rad] by the boundary integral (method a), vectorised over ``K``.
-
-    Parameters
-    ----------
-    K : array_like
-        Stiffnesses [N m / rad].
-    Ta : float
-        Motor torque [N m], > 0.
-    mu : float
-        Friction coefficient.
-    r_obj : float
-        Object radius [length unit].
-    mode : {"3-point", "4-point", "5-point"}
-    geometry : FingerGeometry, optional
-    theta1_rule : see :func:`springgrasp.equilibrium.grasp_theta1`
-    plane : GraspPlane, optional
-        A prepared plane (then ``mu, r_obj, mode, geometry, theta1_rule`` are ignored).
-    """
-    K = _arr("K", K)
-    Ta = float(_arr("Ta", Ta, positive=True))
-    if plane is None:
-        plane = GraspPlane(mode, geometry, mu, r_obj, theta1_rule)
-    return plane.area_boundary(K / Ta)
-
-
 def optimal_stiffness(
+    geometry: FingerGeometry | None,
+    grasp_type: str,
     K_lo: float,
     K_hi: float,
     Ta: float = 1.0,
     mu: float = 0.5,
     r_obj: float = 1.5,
-    mode: str = "3-point",
-    geometry: FingerGeometry | None = None,
+    *,
     theta1_rule: Theta1Rule = None,
     n_k: int = 401,
     xatol: float | None = None,
@@ -152,51 +107,61 @@ def optimal_stiffness(
 
     Parameters
     ----------
+    geometry : FingerGeometry or None
+        ``None`` takes :data:`springgrasp.TABLE1`.
+    grasp_type : {"3-point", "4-point", "5-point"}
     K_lo, K_hi : float
-        Search interval [N m / rad].
+        Search interval [N m/rad].
     Ta : float
         Motor torque [N m], > 0.
     mu : float
         Friction coefficient.
     r_obj : float
-        Object radius [length unit].
-    mode : {"3-point", "4-point", "5-point"}
-    geometry : FingerGeometry, optional
+        Object radius [L].
     theta1_rule : see :func:`springgrasp.equilibrium.grasp_theta1`
     n_k : int
         Points of the uniform sweep (>= 2).
     xatol : float, optional
-        Tolerance of the final bounded search [N m / rad]; default ``1e-6``
+        Tolerance of the final bounded search [N m/rad]; default ``1e-6``
         times the scale of the interval.
     plane : GraspPlane, optional
-        A prepared plane.
+        A prepared plane (then ``geometry, grasp_type, mu, r_obj, theta1_rule``
+        are not used).
 
     Returns
     -------
     K_opt : float
-        [N m / rad].
+        [N m/rad].
     S_max : float
         [rad].
     K, S : ndarray
         The sampled sweep (``n_k`` points).
     """
-    K_lo = float(_arr("K_lo", K_lo))
-    K_hi = float(_arr("K_hi", K_hi))
+    K_lo = real_scalar("K_lo", K_lo)
+    K_hi = real_scalar("K_hi", K_hi)
     if not K_lo <= K_hi:
         raise InvalidParameterError("K_lo", f"must not exceed K_hi, got {K_lo:g} > {K_hi:g}")
-    n_k = _int_arg("n_k", n_k, 2)
-    Ta = float(_arr("Ta", Ta, positive=True))
+    n_k = int_arg("n_k", n_k, 2)
+    Ta = real_scalar("Ta", Ta, positive=True)
+    if xatol is not None:
+        xatol = real_scalar("xatol", xatol, positive=True)
     if plane is None:
-        plane = GraspPlane(mode, geometry, mu, r_obj, theta1_rule)
+        plane = GraspPlane(geometry, grasp_type, mu, r_obj, theta1_rule=theta1_rule)
+    return _optimal(plane, K_lo, K_hi, Ta, n_k, xatol)
+
+
+def _optimal(plane: GraspPlane, K_lo: float, K_hi: float, Ta: float, n_k: int, xatol: float | None,
+             S: NDArray[np.float64] | None = None):
+    """Kernel of :func:`optimal_stiffness` (trusted input; ``S`` the sweep if already computed)."""
     Ks = np.linspace(K_lo, K_hi, n_k)
-    S = plane.area_boundary(Ks / Ta)
+    if S is None:
+        S = _area(plane, Ks, Ta)
     i = int(np.argmax(S))
     if K_hi == K_lo:
         return K_lo, float(S[0]), Ks, S
     tol = xatol if xatol is not None else 1e-6 * max(abs(K_hi), abs(K_lo), Ta)
     a, b = Ks[max(i - 1, 0)], Ks[min(i + 1, n_k - 1)]
-    res = minimize_scalar(lambda K: -float(plane.area_boundary(K / Ta)), bounds=(a, b), method="bounded",
-                          options={"xatol": tol})
+    res = _minimize_bounded(lambda K: -float(_area(plane, np.array(K), Ta)), a, b, tol)
     if res.success and -res.fun >= S[i]:
         return float(res.x), float(-res.fun), Ks, S
     return float(Ks[i]), float(S[i]), Ks, S
@@ -204,29 +169,29 @@ def optimal_stiffness(
 
 # --------------------------------------------------------------------------- nominal design
 @dataclass(frozen=True)
-class ModeDesign:
+class GraspTypeDesign:
     """Design result of one grasp type.
 
     Attributes
     ----------
-    mode : str
+    grasp_type : str
     feasible : bool
         The grasp type can occur and its K range is usable (``K_max > 0``).
     reason : str
         Why not, if not feasible; otherwise empty.
     K_min, K_max : float
-        The K range from :func:`springgrasp.stiffness.k_ranges` [N m / rad]
+        The K range from :func:`springgrasp.stiffness.k_ranges` [N m/rad]
         (NaN if not feasible).
     K_search : tuple of float
-        The interval searched: ``[max(K_min, 0), K_max]`` [N m / rad].
+        The interval searched: ``[max(K_min, 0), K_max]`` [N m/rad].
     K_opt : float
-        Maximiser of ``S`` in the range [N m / rad] (5-point: the midpoint).
+        Maximiser of ``S`` in the range [N m/rad] (5-point: the midpoint).
     S_max : float
         ``S(K_opt)`` [rad].
     K, S : ndarray
         The sampled curve ``S(K)`` over ``K_search``.
     resolution : float
-        Sweep step [N m / rad].
+        Sweep step [N m/rad].
     K_peak, S_peak : float
         Maximiser and maximum of ``S`` over a wide sweep ``[0, K_wide]``
         regardless of the range (NaN for the 5-point grasp).
@@ -234,7 +199,7 @@ class ModeDesign:
         How ``K_opt`` was chosen when that is not a maximisation.
     """
 
-    mode: str
+    grasp_type: str
     feasible: bool
     reason: str
     K_min: float
@@ -258,8 +223,8 @@ class Design:
     ----------
     Ta, mu, r_obj : float
     geometry : FingerGeometry
-    modes : dict of str to ModeDesign
-    best_mode : str or None
+    grasp_types : dict of str to GraspTypeDesign
+    best_grasp_type : str or None
         Feasible grasp type with the largest ``S_max``.
     """
 
@@ -267,12 +232,12 @@ class Design:
     mu: float
     r_obj: float
     geometry: FingerGeometry
-    modes: dict[str, ModeDesign]
-    best_mode: str | None
+    grasp_types: dict[str, GraspTypeDesign]
+    best_grasp_type: str | None
 
 
-def _lead_ranges(geometry: FingerGeometry, mu: ArrayLike, r_obj: ArrayLike, Ta: float) -> Mapping[str, Any]:
-    from .stiffness import k_ranges  # the lead's module (Section 4.1)
+def _k_ranges(geometry: FingerGeometry, mu: Any, r_obj: Any, Ta: float) -> Mapping[str, Any]:
+    from .stiffness import k_ranges  # Section 4.1, Eq. 11
 
     return k_ranges(geometry, mu=mu, r_obj=r_obj, Ta=Ta)
 
@@ -291,10 +256,11 @@ def _range_of(entry: Any, idx: tuple = ()) -> tuple[bool, float, float, str]:
 
 
 def design(
+    geometry: FingerGeometry | None = None,
     Ta: float = 1.0,
     mu: float = 0.5,
     r_obj: float = 1.5,
-    geometry: FingerGeometry | None = None,
+    *,
     theta1_rule: Theta1Rule = None,
     n_k: int = 401,
     K_wide: float | None = None,
@@ -305,95 +271,108 @@ def design(
 
     Parameters
     ----------
+    geometry : FingerGeometry or None
+        ``None`` takes :data:`springgrasp.TABLE1`.
     Ta : float
         Motor torque [N m], > 0.
     mu : float
         Friction coefficient, >= 0.
     r_obj : float
-        Object radius [length unit], > 0.
-    geometry : FingerGeometry, optional
+        Object radius [L], > 0.
     theta1_rule : see :func:`springgrasp.equilibrium.grasp_theta1`
     n_k : int
         Points of the K sweep over each range (>= 2).
     K_wide : float, optional
         Upper end of the range-independent sweep for ``K_peak``; default
-        ``10 Ta`` [N m / rad].
+        ``10 Ta`` [N m/rad].
     ranges : mapping, optional
         K ranges keyed by grasp type with attributes ``K_min``, ``K_max``,
         ``feasible``, ``reason`` (default: :func:`springgrasp.stiffness.k_ranges`).
     progress : callable, optional
         Called as ``progress(done, total)``.
     """
-    Ta, mu, r_obj = _check_scalar_inputs(Ta, mu, r_obj)
     g = load_geometry(geometry)
-    n_k = _int_arg("n_k", n_k, 2)
-    K_wide = 10.0 * Ta if K_wide is None else float(_arr("K_wide", K_wide, positive=True))
+    Ta = real_scalar("Ta", Ta, positive=True)
+    mu = _mu_arg("mu", mu)
+    r_obj = real_scalar("r_obj", r_obj, positive=True)
+    rule = _theta1_rule(theta1_rule)
+    n_k = int_arg("n_k", n_k, 2)
+    K_wide = 10.0 * Ta if K_wide is None else real_scalar("K_wide", K_wide, positive=True)
+    return _design(g, Ta, mu, r_obj, rule, n_k, K_wide, ranges, progress)
+
+
+def _design(g: FingerGeometry, Ta: float, mu: float, r_obj: float, rule: Theta1Rule, n_k: int, K_wide: float,
+            ranges: Mapping[str, Any] | None, progress: Progress | None,
+            planes: Mapping[str, GraspPlane | None] | None = None) -> Design:
+    """Kernel of :func:`design` (trusted input)."""
     if ranges is None:
-        ranges = _lead_ranges(g, mu, r_obj, Ta)
-    out: dict[str, ModeDesign] = {}
-    total = len(DESIGN_MODES)
-    for n, mode in enumerate(DESIGN_MODES):
-        out[mode] = _design_mode(mode, ranges.get(mode), Ta, mu, r_obj, g, theta1_rule, n_k, K_wide)
+        ranges = _k_ranges(g, mu, r_obj, Ta)
+    out: dict[str, GraspTypeDesign] = {}
+    total = len(DESIGN_GRASP_TYPES)
+    for n, gt in enumerate(DESIGN_GRASP_TYPES):
+        plane = planes.get(gt) if planes is not None else None
+        out[gt] = _design_grasp_type(gt, ranges.get(gt), Ta, mu, r_obj, g, rule, n_k, K_wide, plane)
         if progress is not None:
             progress(n + 1, total)
-    feas = [m for m in DESIGN_MODES if out[m].feasible]
+    feas = [m for m in DESIGN_GRASP_TYPES if out[m].feasible]
     best = max(feas, key=lambda m: out[m].S_max) if feas else None
     return Design(Ta, mu, r_obj, g, out, best)
 
 
-def _plane_or_reason(mode, g, mu, r_obj, theta1_rule) -> tuple[GraspPlane | None, str]:
+def _plane_or_reason(grasp_type, g, mu, r_obj, theta1_rule) -> tuple[GraspPlane | None, str]:
     try:
-        return GraspPlane(mode, g, mu, r_obj, theta1_rule), ""
+        return GraspPlane._trusted(g, grasp_type, mu, r_obj, theta1_rule), ""
     except InvalidParameterError as exc:
         if exc.parameter != "geometry":
             raise
         return None, exc.condition
 
 
-def _design_mode(mode, entry, Ta, mu, r_obj, g, theta1_rule, n_k, K_wide, plane=None) -> ModeDesign:
+def _design_grasp_type(grasp_type, entry, Ta, mu, r_obj, g, theta1_rule, n_k, K_wide, plane=None) -> GraspTypeDesign:
     nan = math.nan
     if plane is None:
-        plane, why = _plane_or_reason(mode, g, mu, r_obj, theta1_rule)
+        plane, why = _plane_or_reason(grasp_type, g, mu, r_obj, theta1_rule)
         if plane is None:
-            return ModeDesign(mode, False, why, nan, nan, (nan, nan), nan, nan, np.empty(0), np.empty(0), nan, nan, nan)
-    if mode == "5-point":
+            return GraspTypeDesign(grasp_type, False, why, nan, nan, (nan, nan), nan, nan, np.empty(0), np.empty(0),
+                                   nan, nan, nan)
+    feas, kmin, kmax, reason = _range_of(entry) if entry is not None else (False, nan, nan, "")
+    lo, hi = (max(kmin, 0.0), kmax) if feas else (nan, nan)
+    # one vectorised evaluation for the wide sweep and the sweep over the range
+    Kw = np.linspace(0.0, K_wide, 201) if grasp_type != "5-point" else np.empty(0)
+    Ks = np.linspace(lo, hi, n_k) if feas else np.empty(0)
+    S_all = _area(plane, np.concatenate([Kw, Ks]), Ta) if (Kw.size + Ks.size) else np.empty(0)
+    Sw, S = S_all[:Kw.size], S_all[Kw.size:]
+    if grasp_type == "5-point":
         K_peak, S_peak = nan, nan
     else:
-        Kw = np.linspace(0.0, K_wide, 201)
-        Sw = plane.area_boundary(Kw / Ta)
         K_peak, S_peak = float(Kw[int(np.argmax(Sw))]), float(np.max(Sw))
     if entry is None:
-        return ModeDesign(mode, False, "no K range for this grasp type", nan, nan, (nan, nan), nan, nan,
-                          np.empty(0), np.empty(0), nan, K_peak, S_peak)
-    feas, kmin, kmax, reason = _range_of(entry)
+        return GraspTypeDesign(grasp_type, False, "no K range for this grasp type", nan, nan, (nan, nan), nan, nan,
+                               np.empty(0), np.empty(0), nan, K_peak, S_peak)
     if not feas:
-        return ModeDesign(mode, False, reason or "this grasp type cannot occur for this object", kmin if feas else nan,
-                          kmax if feas else nan, (nan, nan), nan, nan, np.empty(0), np.empty(0), nan, K_peak, S_peak)
-    lo, hi = max(kmin, 0.0), kmax
+        return GraspTypeDesign(grasp_type, False, reason or "this grasp type cannot occur for this object", nan, nan,
+                               (nan, nan), nan, nan, np.empty(0), np.empty(0), nan, K_peak, S_peak)
     note = "" if kmin > 0 else "the K range reaches K <= 0; searched on K >= 0 only"
-    if mode == "5-point":
-        Ks = np.linspace(lo, hi, n_k)
-        S = plane.area_boundary(Ks / Ta)
-        K_opt = 0.5 * (lo + hi)
-        S_max = float(plane.area_boundary(K_opt / Ta))
-        note = (note + "; " if note else "") + "S does not depend on K (Eq. 15): K_opt is the midpoint of the range"
-        res = (hi - lo) / (n_k - 1)
-        return ModeDesign(mode, True, "", kmin, kmax, (lo, hi), K_opt, S_max, Ks, S, res, K_peak, S_peak, note)
-    K_opt, S_max, Ks, S = optimal_stiffness(lo, hi, Ta, mode=mode, n_k=n_k, plane=plane)
     res = (hi - lo) / (n_k - 1)
-    return ModeDesign(mode, True, "", kmin, kmax, (lo, hi), K_opt, S_max, Ks, S, res, K_peak, S_peak, note)
+    if grasp_type == "5-point":
+        K_opt = 0.5 * (lo + hi)
+        S_max = float(_area(plane, np.array(K_opt), Ta))
+        note = (note + "; " if note else "") + "S does not depend on K (Eq. 15): K_opt is the midpoint of the range"
+        return GraspTypeDesign(grasp_type, True, "", kmin, kmax, (lo, hi), K_opt, S_max, Ks, S, res, K_peak, S_peak, note)
+    K_opt, S_max, Ks, S = _optimal(plane, lo, hi, Ta, n_k, None, S)
+    return GraspTypeDesign(grasp_type, True, "", kmin, kmax, (lo, hi), K_opt, S_max, Ks, S, res, K_peak, S_peak, note)
 
 
 # --------------------------------------------------------------------------- robust design
 @dataclass(frozen=True)
-class RobustMode:
+class RobustGraspType:
     """Robust design of one grasp type over the sampled ``(mu, r_obj)``.
 
     Attributes
     ----------
-    mode : str
+    grasp_type : str
     K : ndarray
-        Candidate stiffnesses [N m / rad] (union of the sampled ranges, K >= 0).
+        Candidate stiffnesses [N m/rad] (union of the sampled ranges, K >= 0).
     S_worst, S_mean : ndarray
         Worst-case and mean area over the samples at each candidate [rad].
     K_worst, worst : float
@@ -416,7 +395,7 @@ class RobustMode:
         Fraction of the samples for which the grasp type can occur at all.
     """
 
-    mode: str
+    grasp_type: str
     K: NDArray[np.float64]
     S_worst: NDArray[np.float64]
     S_mean: NDArray[np.float64]
@@ -443,7 +422,7 @@ class RobustDesign:
     Ta : float
     mu_samples, r_obj_samples : ndarray
     nominal : Design
-    modes : dict of str to RobustMode
+    grasp_types : dict of str to RobustGraspType
     grasp_type : str or None
         Grasp type with the largest worst-case area (None if every worst case is 0).
     grasp_type_mean : str or None
@@ -454,18 +433,19 @@ class RobustDesign:
     mu_samples: NDArray[np.float64]
     r_obj_samples: NDArray[np.float64]
     nominal: Design
-    modes: dict[str, RobustMode] = field(default_factory=dict)
+    grasp_types: dict[str, RobustGraspType] = field(default_factory=dict)
     grasp_type: str | None = None
     grasp_type_mean: str | None = None
 
 
 def robust_design(
+    geometry: FingerGeometry | None = None,
     Ta: float = 1.0,
     mu: float = 0.5,
     r_obj: float = 1.5,
+    *,
     mu_range: Sequence[float] | None = None,
     r_obj_range: Sequence[float] | None = None,
-    geometry: FingerGeometry | None = None,
     theta1_rule: Theta1Rule = None,
     n_mu: int = 5,
     n_r: int = 5,
@@ -477,12 +457,13 @@ def robust_design(
 
     Parameters
     ----------
+    geometry : FingerGeometry or None
+        ``None`` takes :data:`springgrasp.TABLE1`.
     Ta, mu, r_obj : float
-        Motor torque [N m] and the nominal friction and object radius.
+        Motor torque [N m] and the nominal friction and object radius [L].
     mu_range, r_obj_range : (float, float), optional
         Ranges sampled with ``n_mu`` / ``n_r`` points; if one is omitted its
         nominal value is used alone.
-    geometry : FingerGeometry, optional
     theta1_rule : see :func:`springgrasp.equilibrium.grasp_theta1`
     n_mu, n_r : int
         Samples of the ranges.
@@ -494,42 +475,51 @@ def robust_design(
     progress : callable, optional
         ``progress(done, total)``.
     """
-    Ta, mu, r_obj = _check_scalar_inputs(Ta, mu, r_obj)
     g = load_geometry(geometry)
-    n_mu = _int_arg("n_mu", n_mu, 1)
-    n_r = _int_arg("n_r", n_r, 1)
-    n_k = _int_arg("n_k", n_k, 2)
+    Ta = real_scalar("Ta", Ta, positive=True)
+    mu = _mu_arg("mu", mu)
+    r_obj = real_scalar("r_obj", r_obj, positive=True)
+    rule = _theta1_rule(theta1_rule)
+    n_mu = int_arg("n_mu", n_mu, 1)
+    n_r = int_arg("n_r", n_r, 1)
+    n_k = int_arg("n_k", n_k, 2)
     if mu_range is None and r_obj_range is None:
         raise InvalidParameterError("mu_range", "give mu_range and/or r_obj_range for a robust design")
     mus = np.array([mu])
     rs = np.array([r_obj])
     if mu_range is not None:
-        lo, hi = _range_arg("mu_range", mu_range, nonnegative=True)
+        lo, hi = range_arg("mu_range", mu_range, nonnegative=True)
         if hi > 100:
             raise InvalidParameterError("mu_range", "must be <= 100")
         mus = np.linspace(lo, hi, n_mu) if hi > lo else np.array([lo])
     if r_obj_range is not None:
-        lo, hi = _range_arg("r_obj_range", r_obj_range, positive=True)
+        lo, hi = range_arg("r_obj_range", r_obj_range, positive=True)
         rs = np.linspace(lo, hi, n_r) if hi > lo else np.array([lo])
-    rf = ranges_fn if ranges_fn is not None else _lead_ranges
+    return _robust_design(g, Ta, mu, r_obj, mus, rs, rule, n_k, ranges_fn, progress)
+
+
+def _robust_design(g: FingerGeometry, Ta: float, mu: float, r_obj: float, mus: NDArray[np.float64],
+                   rs: NDArray[np.float64], theta1_rule: Theta1Rule, n_k: int, ranges_fn, progress) -> RobustDesign:
+    """Kernel of :func:`robust_design` (trusted input)."""
+    rf = ranges_fn if ranges_fn is not None else _k_ranges
     M, Rr = np.meshgrid(mus, rs, indexing="ij")
     ranges = rf(g, M, Rr, Ta)
     nominal_ranges = rf(g, mu, r_obj, Ta)
     n_samples = M.size
-    total = len(DESIGN_MODES) * (n_samples + 1)
+    total = len(DESIGN_GRASP_TYPES) * (n_samples + 1)
     done = 0
-    nominal_modes: dict[str, ModeDesign] = {}
-    robust: dict[str, RobustMode] = {}
-    for mode in DESIGN_MODES:
-        nominal_plane, why = _plane_or_reason(mode, g, mu, r_obj, theta1_rule)
+    nominal_gts: dict[str, GraspTypeDesign] = {}
+    robust: dict[str, RobustGraspType] = {}
+    for gt in DESIGN_GRASP_TYPES:
+        nominal_plane, why = _plane_or_reason(gt, g, mu, r_obj, theta1_rule)
         if nominal_plane is None:
             raise InvalidParameterError("geometry", why)
-        nominal_modes[mode] = _design_mode(mode, nominal_ranges.get(mode), Ta, mu, r_obj, g, theta1_rule, 401, 10 * Ta,
-                                           plane=nominal_plane)
+        nominal_gts[gt] = _design_grasp_type(gt, nominal_ranges.get(gt), Ta, mu, r_obj, g, theta1_rule, 401, 10 * Ta,
+                                             plane=nominal_plane)
         done += 1
         if progress is not None:
             progress(done, total)
-        entry = ranges.get(mode)
+        entry = ranges.get(gt)
         samples = []
         for idx in np.ndindex(M.shape):
             if entry is None:
@@ -550,33 +540,49 @@ def robust_design(
         keys = []
         for idx, (feas, _, _) in zip(np.ndindex(M.shape), samples):
             mu_s, r_s = float(M[idx]), float(Rr[idx])
-            if mode == "5-point":
+            if gt == "5-point":
                 key: tuple = ("5",)
-            elif mode == "3-point" and g.d == 0 and theta1_rule in (None, "palm", "tangent"):
+            elif gt == "3-point" and g.d == 0 and theta1_rule in (None, "palm", "tangent"):
                 key = (mu_s,)
             else:
                 key = (mu_s, r_s)
             keys.append(key)
             if feas and key not in planes:
-                planes[key] = GraspPlane(mode, g, mu_s, r_s, theta1_rule)
+                planes[key] = GraspPlane._trusted(g, gt, mu_s, r_s, theta1_rule)
+        plane_list = list(planes.values())
+        plane_id = {key: i for i, key in enumerate(planes)}
+        lo_s = np.array([s[1] if s[0] else np.inf for s in samples])
+        hi_s = np.array([s[2] if s[0] else -np.inf for s in samples])
+        sid = np.array([plane_id.get(key, -1) for key in keys])
 
-        def sample_areas(K: NDArray[np.float64], report: bool = False) -> NDArray[np.float64]:
-            nonlocal done
+        def sample_areas(K: NDArray[np.float64]) -> NDArray[np.float64]:
+            """``S_ij(K)`` (samples x K): one vectorised evaluation over the planes and
+            the ``K`` inside each sample's range."""
             K = np.atleast_1d(np.asarray(K, dtype=float))
+            inr = (K[None, :] >= lo_s[:, None]) & (K[None, :] <= hi_s[:, None])  # (samples, K)
             out = np.zeros((n_samples, K.size))
-            cache: dict[tuple, NDArray] = {}
-            for s_i, (key, (feas, kmin, kmax)) in enumerate(zip(keys, samples)):
-                if feas:
-                    if key not in cache:
-                        cache[key] = planes[key].area_boundary(K / Ta)
-                    out[s_i] = np.where((K >= kmin) & (K <= kmax), cache[key], 0.0)
-                if report:
-                    done += 1
-                    if progress is not None:
-                        progress(done, total)
+            if not plane_list or not inr.any():
+                return out
+            need = np.zeros((len(plane_list), K.size), bool)
+            ok_s = sid >= 0
+            np.logical_or.at(need, sid[ok_s], inr[ok_s])
+            pid, kk = np.nonzero(need)
+            if gt == "5-point" or all(_boundary._constant(p) for p in plane_list):
+                vals = np.full(pid.size, float(_boundary.area(plane_list[0], np.array(K[0] / Ta))))
+            else:
+                vals = np.empty(pid.size)
+                chunk = 2000
+                for a in range(0, pid.size, chunk):
+                    vals[a:a + chunk] = _boundary.area_rows(plane_list, pid[a:a + chunk], K[kk[a:a + chunk]] / Ta)
+            table = np.zeros((len(plane_list), K.size))
+            table[pid, kk] = vals
+            out[ok_s] = np.where(inr[ok_s], table[sid[ok_s]], 0.0)
             return out
 
-        Smat = sample_areas(Kc, report=True)
+        Smat = sample_areas(Kc)
+        done += n_samples
+        if progress is not None:
+            progress(done, total)
         S_worst = Smat.min(axis=0)
         S_mean = Smat.mean(axis=0)
 
@@ -587,15 +593,15 @@ def robust_design(
                 return math.nan, 0.0
             if Kc.size > 2:
                 a, b = Kc[max(i - 1, 0)], Kc[min(i + 1, Kc.size - 1)]
-                res = minimize_scalar(lambda K: -float(reduce(sample_areas(np.array([K])))[0]), bounds=(a, b),
-                                      method="bounded", options={"xatol": 1e-6 * max(abs(Khi), Ta)})
+                res = _minimize_bounded(lambda K: -float(reduce(sample_areas(np.array([K])))[0]), a, b,
+                                        1e-6 * max(abs(Khi), Ta))
                 if res.success and -res.fun > best_v:
                     best_k, best_v = float(res.x), float(-res.fun)
             return best_k, best_v
 
         K_worst, worst = refine(S_worst, lambda m: m.min(axis=0))
         K_mean, mean = refine(S_mean, lambda m: m.mean(axis=0))
-        if mode == "5-point" and worst > 0:
+        if gt == "5-point" and worst > 0:
             ok = Kc[S_worst >= worst - 1e-12]
             K_worst = float(0.5 * (ok.min() + ok.max()))
         if len(feas_s) == n_samples and feas_s:
@@ -603,10 +609,10 @@ def robust_design(
             interval = (ilo, ihi) if ilo <= ihi else (math.nan, math.nan)
         else:
             interval = (math.nan, math.nan)
-        nom = nominal_modes[mode]
+        nom = nominal_gts[gt]
         K_nom = nom.K_opt
         if nom.feasible and math.isfinite(K_worst):
-            S_nom_rob = float(nominal_plane.area_boundary(K_worst / Ta)) if nom.K_search[0] <= K_worst <= nom.K_search[1] else 0.0
+            S_nom_rob = float(_area(nominal_plane, np.array(K_worst), Ta)) if nom.K_search[0] <= K_worst <= nom.K_search[1] else 0.0
         else:
             S_nom_rob = math.nan
         S_nom_nom = nom.S_max if nom.feasible else math.nan
@@ -616,13 +622,13 @@ def robust_design(
             worst_nom = float(sample_areas(np.array([K_nom])).min())
         else:
             worst_nom = math.nan
-        robust[mode] = RobustMode(mode, Kc, S_worst, S_mean, K_worst, worst, K_mean, mean, interval, K_nom,
-                                  S_nom_nom, S_nom_rob, loss, frac, worst_nom, len(feas_s) / n_samples)
-    feas_nom = [m for m in DESIGN_MODES if nominal_modes[m].feasible]
-    best_nom = max(feas_nom, key=lambda m: nominal_modes[m].S_max) if feas_nom else None
-    nominal = Design(Ta, mu, r_obj, g, nominal_modes, best_nom)
-    cand = [m for m in DESIGN_MODES if robust[m].worst > 0]
-    gt = max(cand, key=lambda m: robust[m].worst) if cand else None
-    cand = [m for m in DESIGN_MODES if robust[m].mean > 0]
+        robust[gt] = RobustGraspType(gt, Kc, S_worst, S_mean, K_worst, worst, K_mean, mean, interval, K_nom,
+                                     S_nom_nom, S_nom_rob, loss, frac, worst_nom, len(feas_s) / n_samples)
+    feas_nom = [m for m in DESIGN_GRASP_TYPES if nominal_gts[m].feasible]
+    best_nom = max(feas_nom, key=lambda m: nominal_gts[m].S_max) if feas_nom else None
+    nominal = Design(Ta, mu, r_obj, g, nominal_gts, best_nom)
+    cand = [m for m in DESIGN_GRASP_TYPES if robust[m].worst > 0]
+    gt_worst = max(cand, key=lambda m: robust[m].worst) if cand else None
+    cand = [m for m in DESIGN_GRASP_TYPES if robust[m].mean > 0]
     gt_mean = max(cand, key=lambda m: robust[m].mean) if cand else None
-    return RobustDesign(Ta, mus, rs, nominal, robust, gt, gt_mean)
+    return RobustDesign(Ta, mus, rs, nominal, robust, gt_worst, gt_mean)

@@ -147,7 +147,7 @@ def plot_stability_region(
     """
     ax = _axes(ax, figsize=(6, 4))
     if plane is None:
-        plane = GraspPlane(mode, geometry, mu, r_obj, theta1_rule)
+        plane = GraspPlane(geometry, mode, mu, r_obj, theta1_rule=theta1_rule)
     g = plane.geometry
     k = float(K) / float(Ta)
     T, P, _ = plane.grid(n_grid)
@@ -155,7 +155,7 @@ def plot_stability_region(
     deg = np.degrees
     ax.contourf(deg(T), P / g.L2, inside.astype(float), levels=[0.5, 1.5], colors=["#cfe8ff"])
     th = np.linspace(plane.theta_lo, plane.theta_top, 800)
-    co = residual_coefficients(th, plane.mode, g, plane.mu, plane.r_obj, plane.theta1_rule)
+    co = plane.coefficients(th)
     A, B = co.at(k)
     with np.errstate(divide="ignore", invalid="ignore"):
         e = B / A / g.L2
@@ -175,7 +175,7 @@ def plot_stability_region(
     ax.set_ylim(0, 1.05)
     ax.set_xlabel(r"$\theta_2$ [deg]")
     ax.set_ylabel(r"$p_2 / L_2$")
-    ax.set_title(f"{plane.mode}, K = {K:g}, mu = {plane.mu:g}: S = {reg.area:.3f} rad ({reg.kind})", fontsize="medium")
+    ax.set_title(f"{plane.grasp_type}, K = {K:g}, mu = {plane.mu:g}: S = {reg.area:.3f} rad ({reg.kind})", fontsize="medium")
     ax.legend(fontsize="x-small", loc="upper left")
     return ax
 
@@ -218,7 +218,7 @@ def plot_stability_regions(
     planes: dict[float, GraspPlane] = {}
     for ax, (K, mu) in zip(axes, panels):
         if mu not in planes:
-            planes[mu] = GraspPlane(mode, geometry, mu, r_obj, theta1_rule)
+            planes[mu] = GraspPlane(geometry, mode, mu, r_obj, theta1_rule=theta1_rule)
         plot_stability_region(K, Ta, ax=ax, n_grid=n_grid, plane=planes[mu])
     for ax in axes[n:]:
         ax.set_visible(False)
@@ -258,7 +258,7 @@ def plot_area_vs_k(
     ax = _axes(ax, figsize=(6, 4))
     Ks = np.linspace(0.02, 8.0, 400) * Ta if K is None else np.asarray(K, dtype=float)
     for mu in mus:
-        plane = GraspPlane(mode, geometry, mu, r_obj, theta1_rule)
+        plane = GraspPlane(geometry, mode, mu, r_obj, theta1_rule=theta1_rule)
         S = plane.area_boundary(Ks / Ta)
         (line,) = ax.plot(Ks, S, label=f"mu = {mu:g}")
         i = int(np.argmax(S))
@@ -301,7 +301,7 @@ def plot_area_curves(
     ax = _axes(ax, figsize=(6, 4))
     Ks = np.linspace(0.02, 10.0, 400) * Ta if K is None else np.asarray(K, dtype=float)
     for m in modes:
-        S = GraspPlane(m, geometry, mu, r_obj).area_boundary(Ks / Ta)
+        S = GraspPlane(geometry, m, mu, r_obj).area_boundary(Ks / Ta)
         ax.plot(Ks, S, color=_COLORS.get(m), label=m)
     ax.set_xlabel("K [N m / rad]")
     ax.set_ylabel("S [rad]")
@@ -335,7 +335,7 @@ def plot_design(
     """
     ax = _axes(ax, figsize=(7, 4))
     for m in modes:
-        md = design_result.modes.get(m)
+        md = design_result.grasp_types.get(m)
         if md is None or not md.feasible:
             continue
         c = _COLORS.get(m)
@@ -370,7 +370,7 @@ def plot_design_ranges(design_result: Any, *, ax=None, modes: Sequence[str] = ("
     ax = _axes(ax, figsize=(6, 3))
     labels = []
     for i, m in enumerate(modes):
-        md = design_result.modes.get(m)
+        md = design_result.grasp_types.get(m)
         labels.append(m)
         if md is None or not md.feasible:
             ax.text(0.0, i, "  not feasible", va="center", fontsize="small")
@@ -412,7 +412,7 @@ def plot_methods_agreement(
     matplotlib.axes.Axes
     """
     ax = _axes(ax, figsize=(6, 4))
-    plane = GraspPlane(mode, geometry, mu, r_obj)
+    plane = GraspPlane(geometry, mode, mu, r_obj)
     k = K / Ta
     T, P, cell = plane.grid(n_grid)
     a = plane.in_region(T, P, k)
