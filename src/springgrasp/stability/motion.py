@@ -212,7 +212,7 @@ def walk(lat: Lattice, L1: float, L2: float, row: NDArray[np.intp], theta0: NDAr
             final[g_] = fin
         keep = ~anyt
         idx, j, step, sg, Cc, rows = idx[keep], j[keep] + step[keep] * m, step[keep], sg[keep], Cc[keep], rows[keep]
-        m = min(2 * m, 256)
+        m = min(m + 8, 32)
     return outcome, final
 
 
@@ -241,6 +241,155 @@ def _tip_theta(L1: float, L2: float, r: float, C: NDArray, ta: NDArray, tb: NDAr
         fa = np.where(left, fm, fa)
         b = np.where(left, b, mid)
     return 0.5 * (a + b)
+
+
+# --------------------------------------------------------------------------- first sign change along a trajectory
+def _sparse_max(key: NDArray[np.float64]) -> list[NDArray[np.float64]]:
+    """Sparse tables of running maxima over ``2^k`` lattice points, forward
+    (``T[k][..., j] = max key[..., j : j + 2^k]``)."""
+    T = [key]
+    w = 1
+    while 2 * w <= key.shape[-1]:
+        prev = T[-1]
+        nxt = prev.copy()
+        nxt[..., :-w] = np.maximum(prev[..., :-w], prev[..., w:])
+        T.append(nxt)
+        w *= 2
+    return T
+
+
+def _first_at_least(T: list[NDArray], Tb: list[NDArray], slab: NDArray[np.intp], j0: NDArray[np.intp],
+                    forward: NDArray[np.bool_], q: NDArray[np.float64]) -> NDArray[np.intp]:
+    """First lattice index from ``j0`` on (towards larger indices where
+    ``forward``, else smaller) whose key in slab ``slab`` is ``>= q``; ``n``
+    (forward) or ``-1`` (backward) if there is none.  Greedy descent over the
+    sparse tables: a block whose maximum is below ``q`` is passed in one step."""
+    n = T[0].shape[-1]
+    flat = [t.reshape(-1, n) for t in T]
+    flatb = [t.reshape(-1, n) for t in Tb]
+    j = j0.copy()
+    for k in range(len(T) - 1, -1, -1):
+        w = 1 << k
+        # forward: block [j, j + w); backward: block (j - w, j]
+        inside_f = forward & (j >= 0) & (j + w <= n)
+        inside_b = ~forward & (j - w + 1 >= 0) & (j < n)
+        jf = np.clip(j, 0, n - 1)
+        mf = np.where(inside_f, flat[k][slab, jf], np.inf)
+        mb = np.where(inside_b, flatb[k][slab, jf], np.inf)
+        pass_f = inside_f & (mf < q)
+        pass_b = inside_b & (mb < q)
+        j = np.where(pass_f, j + w, np.where(pass_b, j - w, j))
+    # j is now the first candidate; check it (it may lie outside the lattice)
+    jc = np.clip(j, 0, n - 1)
+    valid = (j >= 0) & (j < n) & (flat[0][slab, jc] >= q)
+    return np.where(valid, j, np.where(forward, n, -1))
+
+
+def _walk_paper(lat: Lattice, L1: float, L2: float, row: NDArray[np.intp], theta0: NDArray[np.float64],
+                C: NDArray[np.float64], sgn: NDArray[np.float64]) -> tuple[NDArray[np.int8], NDArray[np.float64]]:
+    """:func:`walk` for the paper's rule on fixed-contact trajectories (``r = 0``,
+    no release test), without visiting every lattice point.
+
+    On lattice column ``j`` the residual is linear in ``p2`` and the
+    trajectory's height ``p2_C(theta2_j)`` increases with ``C``, so the sign of
+    ``Q`` on trajectory ``C`` there is ``sign(A_j) sign(C - v_j)`` with ``v_j``
+    the ``C`` of the trajectory through the zero of ``Q`` on that column.  The
+    first column along the walk at which ``Q`` changes sign is then the first
+    column whose key (``v_j`` or ``-v_j``, by the sign of ``A_j``) reaches
+    ``C`` (or ``-C``), found by a search over sparse tables of running maxima.
+    The result is the one of stepping through the lattice (up to rounding at
+    exact ties); the other ends of a walk (joint limit, tip, joint O2) are
+    located directly.
+    """
+    th = lat.theta2
+    nl = th.size
+    n_last = nl - 1
+    h = (th[-1] - th[0]) / n_last
+    cos_l = np.cos(th)
+    A, B = lat.A, lat.B
+    with np.errstate(divide="ignore", invalid="ignore", over="ignore"):
+        e = B / A
+        v = e * e + 2 * L1 * e * cos_l[None, :]
+        below = ~(e >= -L1 * cos_l[None, :])
+    v = np.where(below | (A == 0), -np.inf, v)
+    sig = np.where(A != 0, np.sign(A), -np.sign(B))
+    finite = np.isfinite(A) & np.isfinite(B)
+    zero = finite & (sig == 0)
+    pos = finite & (sig > 0)
+    neg = finite & (sig < 0)
+    ninf = -np.inf
+    # slabs: 0: closing (s0 = +1) vs C, 1: closing vs -C, 2: opening vs C, 3: opening vs -C
+    keys = np.stack([np.where(zero, np.inf, np.where(pos, v, ninf)),
+                     np.where(neg, -v, ninf),
+                     np.where(zero, np.inf, np.where(neg, v, ninf)),
+                     np.where(pos, -v, ninf)], axis=1)  # (rows, 4, nl)
+    T = _sparse_max(keys)
+    Tb = [t[..., ::-1] for t in _sparse_max(keys[..., ::-1])]
+    Tb = [np.ascontiguousarray(t) for t in Tb]
+    # backward table: Tb[k][j] = max key[j - 2^k + 1 : j + 1]
+    step = np.where(sgn > 0, -1, 1)
+    forward = step > 0
+    pos0 = (theta0 - th[0]) / h
+    j0 = np.where(forward, np.floor(pos0).astype(np.intp) + 1, np.ceil(pos0).astype(np.intp) - 1)
+    closing = sgn > 0
+    s1 = row * 4 + np.where(closing, 0, 2)
+    s2 = row * 4 + np.where(closing, 1, 3)
+    jf = np.where(forward, np.minimum(_first_at_least(T, Tb, s1, j0, forward, C),
+                                      _first_at_least(T, Tb, s2, j0, forward, -C)),
+                  np.maximum(_first_at_least(T, Tb, s1, j0, forward, C),
+                             _first_at_least(T, Tb, s2, j0, forward, -C)))
+    big = nl + 1
+    # order along the walk: distance from j0
+    dist = lambda jj: np.where(forward, jj - j0, j0 - jj)  # noqa: E731
+    d_flip = np.where((jf >= 0) & (jf < nl), dist(jf), big + 1)
+    j_lim = np.where(forward, np.maximum(j0, n_last + 1), np.minimum(j0, -1))
+    d_lim = dist(j_lim)
+    # the tip (forward only): first column with p2_C > L2
+    cosx = (C - L2 * L2) / (2 * L1 * L2)
+    tx_all = np.arccos(np.clip(cosx, -1.0, 1.0))
+    jt = np.where(cosx > 1.0, j0, np.floor((tx_all - th[0]) / h).astype(np.intp) + 1)
+    jt = np.maximum(jt, j0)
+    for _ in range(2):  # make "first column with p2 > L2" exact on the lattice
+        jm = np.clip(jt - 1, 0, n_last)
+        back = (jt - 1 >= j0) & (_traj(L1 * cos_l[jm], C) > L2)
+        jt = np.where(back, jt - 1, jt)
+        jc = np.clip(jt, 0, n_last)
+        fwd = (jt <= n_last) & ~(_traj(L1 * cos_l[jc], C) > L2)
+        jt = np.where(fwd, jt + 1, jt)
+    never_tip = cosx < -1.0
+    d_tip = np.where(forward & ~never_tip & (jt <= n_last), dist(jt), big + 1)
+    # the joint O2 (p2 = 0 only on C = 0 where cos theta2 >= 0)
+    zc = C == 0
+    j_base = np.full(C.shape, -5, np.intp)
+    if zc.any():
+        cpos = np.flatnonzero(cos_l >= 0)  # a prefix of the lattice (theta2 <= pi / 2)
+        last_pos = int(cpos[-1]) if cpos.size else -1
+        jb_f = np.where(j0 <= last_pos, j0, big * 2)
+        jb_b = np.where(j0 <= last_pos, j0, last_pos)
+        j_base = np.where(zc, np.where(forward, jb_f, jb_b), j_base)
+    d_base = np.where(zc & (j_base >= 0) & (j_base <= n_last), dist(j_base), big + 1)
+    d_min = np.minimum.reduce([d_lim, d_tip, d_base, d_flip])
+    outcome = np.full(C.shape, STABLE, dtype=np.int8)
+    jend = np.where(forward, j0 + d_min, j0 - d_min)
+    final = th[np.clip(jend, 0, n_last)].copy()
+    is_lim = d_lim == d_min
+    is_tip = ~is_lim & (d_tip == d_min)
+    is_base = ~is_lim & ~is_tip & (d_base == d_min)
+    hi_l = is_lim & forward
+    lo_l = is_lim & ~forward
+    outcome[hi_l] = LIMIT_HIGH
+    final[hi_l] = th[-1]
+    outcome[lo_l] = LIMIT_LOW
+    final[lo_l] = th[0]
+    if is_tip.any():
+        o = np.flatnonzero(is_tip)
+        tx = tx_all[o]
+        ro = row[o]
+        Qx = _interp_rows(tx, th, A, ro) * L2 - _interp_rows(tx, th, B, ro)
+        outcome[o] = np.where(Qx * sgn[o] <= 0, STABLE, TIP)
+        final[o] = tx
+    outcome[is_base] = BASE
+    return outcome, final
 
 
 # --------------------------------------------------------------------------- stability (method b)
@@ -285,7 +434,7 @@ def _classify_rows(plane: GraspPlane, t: NDArray, p: NDArray, k: NDArray, n_step
         return outcome, final
     lat = _lattice(plane, k, n_steps)
     st = idx[cs]
-    out, fin = walk(lat, plane.L1, plane.L2, rk, t[st], C[st], np.sign(Q0[rk, cs]))
+    out, fin = _walk_paper(lat, plane.L1, plane.L2, rk, t[st], C[st], np.sign(Q0[rk, cs]))
     outcome[rk, st] = out
     final[rk, st] = fin
     return outcome, final
