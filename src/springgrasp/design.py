@@ -82,10 +82,90 @@ def _area(plane: GraspPlane, K: NDArray[np.float64], Ta: float) -> NDArray[np.fl
     return _boundary.area(plane, np.asarray(K, dtype=float) / Ta)
 
 
-def _minimize_bounded(f: Callable[[float], float], a: float, b: float, xatol: float):
-    from scipy.optimize import minimize_scalar  # only the refinement needs SciPy's optimiser
+@dataclass(frozen=True)
+class _Minimum:
+    x: float
+    fun: float
+    success: bool
 
-    return minimize_scalar(f, bounds=(a, b), method="bounded", options={"xatol": xatol})
+
+def _minimize_bounded(func: Callable[[float], float], x1: float, x2: float, xatol: float,
+                      maxiter: int = 500) -> _Minimum:
+    """Brent's bounded scalar minimisation (golden section and parabolic steps;
+    Forsythe, Malcolm and Moler, *Computer Methods for Mathematical
+    Computations*, 1977): the iteration of ``scipy.optimize.minimize_scalar(...,
+    method="bounded")``, step for step, so that the command line does not
+    need to import SciPy (0.2-0.5 s of its start-up)."""
+    sqrt_eps = math.sqrt(2.2e-16)
+    golden_mean = 0.5 * (3.0 - math.sqrt(5.0))
+    a, b = x1, x2
+    fulc = a + golden_mean * (b - a)
+    nfc, xf = fulc, fulc
+    rat = e = 0.0
+    x = xf
+    fx = func(x)
+    num = 1
+    fu = math.inf
+    ffulc = fnfc = fx
+    xm = 0.5 * (a + b)
+    tol1 = sqrt_eps * abs(xf) + xatol / 3.0
+    tol2 = 2.0 * tol1
+    ok = True
+    while abs(xf - xm) > (tol2 - 0.5 * (b - a)):
+        golden = True
+        if abs(e) > tol1:  # parabolic fit
+            golden = False
+            r = (xf - nfc) * (fx - ffulc)
+            q = (xf - fulc) * (fx - fnfc)
+            p = (xf - fulc) * q - (xf - nfc) * r
+            q = 2.0 * (q - r)
+            if q > 0.0:
+                p = -p
+            q = abs(q)
+            r = e
+            e = rat
+            if (abs(p) < abs(0.5 * q * r)) and (p > q * (a - xf)) and (p < q * (b - xf)):
+                rat = (p + 0.0) / q
+                x = xf + rat
+                if ((x - a) < tol2) or ((b - x) < tol2):
+                    si = float(np.sign(xm - xf)) + ((xm - xf) == 0)
+                    rat = tol1 * si
+            else:
+                golden = True
+        if golden:  # golden-section step
+            e = (a - xf) if xf >= xm else (b - xf)
+            rat = golden_mean * e
+        si = float(np.sign(rat)) + (rat == 0)
+        x = xf + si * max(abs(rat), tol1)
+        fu = func(x)
+        num += 1
+        if fu <= fx:
+            if x >= xf:
+                a = xf
+            else:
+                b = xf
+            fulc, ffulc = nfc, fnfc
+            nfc, fnfc = xf, fx
+            xf, fx = x, fu
+        else:
+            if x < xf:
+                a = x
+            else:
+                b = x
+            if (fu <= fnfc) or (nfc == xf):
+                fulc, ffulc = nfc, fnfc
+                nfc, fnfc = x, fu
+            elif (fu <= ffulc) or (fulc == xf) or (fulc == nfc):
+                fulc, ffulc = x, fu
+        xm = 0.5 * (a + b)
+        tol1 = sqrt_eps * abs(xf) + xatol / 3.0
+        tol2 = 2.0 * tol1
+        if num >= maxiter:
+            ok = False
+            break
+    if math.isnan(xf) or math.isnan(fx) or math.isnan(fu):
+        ok = False
+    return _Minimum(float(xf), float(fx), ok)
 
 
 # --------------------------------------------------------------------------- sweeps
@@ -161,7 +241,7 @@ def _optimal(plane: GraspPlane, K_lo: float, K_hi: float, Ta: float, n_k: int, x
         return K_lo, float(S[0]), Ks, S
     tol = xatol if xatol is not None else 1e-6 * max(abs(K_hi), abs(K_lo), Ta)
     a, b = Ks[max(i - 1, 0)], Ks[min(i + 1, n_k - 1)]
-    res = _minimize_bounded(lambda K: -float(_area(plane, np.array(K), Ta)), a, b, tol)
+    res = _minimize_bounded(lambda K: -float(_area(plane, np.array(K), Ta)), float(a), float(b), tol)
     if res.success and -res.fun >= S[i]:
         return float(res.x), float(-res.fun), Ks, S
     return float(Ks[i]), float(S[i]), Ks, S
@@ -593,7 +673,7 @@ def _robust_design(g: FingerGeometry, Ta: float, mu: float, r_obj: float, mus: N
                 return math.nan, 0.0
             if Kc.size > 2:
                 a, b = Kc[max(i - 1, 0)], Kc[min(i + 1, Kc.size - 1)]
-                res = _minimize_bounded(lambda K: -float(reduce(sample_areas(np.array([K])))[0]), a, b,
+                res = _minimize_bounded(lambda K: -float(reduce(sample_areas(np.array([K])))[0]), float(a), float(b),
                                         1e-6 * max(abs(Khi), Ta))
                 if res.success and -res.fun > best_v:
                     best_k, best_v = float(res.x), float(-res.fun)

@@ -30,7 +30,6 @@ from dataclasses import dataclass
 
 import numpy as np
 from numpy.typing import NDArray
-from scipy.special import ellipkinc
 
 from .plane import GraspPlane, _traj, trajectory_ends
 from .results import CurveSegments, StabilityRegion
@@ -443,11 +442,50 @@ def _crossings(R: _Rows, row: NDArray[np.intp], C: NDArray[np.float64], kR: NDAr
     return first, last, anyh
 
 
+def _carlson_rf(x: NDArray[np.float64], y: NDArray[np.float64], z: NDArray[np.float64]) -> NDArray[np.float64]:
+    """Carlson's symmetric elliptic integral ``R_F(x, y, z)`` (duplication theorem,
+    B. C. Carlson, Numer. Algorithms 10 (1995) 13-26), to rounding error."""
+    x, y, z = np.broadcast_arrays(np.asarray(x, float), np.asarray(y, float), np.asarray(z, float))
+    x, y, z = x.copy(), y.copy(), z.copy()
+    for it in range(64):
+        if it >= 6:
+            A = (x + y + z) / 3.0
+            r = float(np.max(np.maximum(np.abs(A - x), np.maximum(np.abs(A - y), np.abs(A - z))) / A)) if A.size else 0.0
+            if r < 1.5e-3:  # truncation error of the series below < r^6 / 4 ~ 3e-18
+                break
+        sx, sy, sz = np.sqrt(x), np.sqrt(y), np.sqrt(z)
+        lam = sx * (sy + sz) + sy * sz
+        x, y, z = 0.25 * (x + lam), 0.25 * (y + lam), 0.25 * (z + lam)
+    A = (x + y + z) / 3.0
+    X, Y = (A - x) / A, (A - y) / A
+    Z = -(X + Y)
+    E2 = X * Y - Z * Z
+    E3 = X * Y * Z
+    return (1.0 - E2 / 10.0 + E3 / 14.0 + E2 * E2 / 24.0 - 3.0 * E2 * E3 / 44.0) / np.sqrt(A)
+
+
+def _ellip_f(phi: NDArray[np.float64], m: NDArray[np.float64]) -> NDArray[np.float64]:
+    """Incomplete elliptic integral of the first kind ``F(phi | m)`` for
+    ``0 <= phi <= pi``, ``0 <= m < 1``:
+    ``F = sin(phi) R_F(cos^2 phi, 1 - m sin^2 phi, 1)`` on ``[0, pi/2]`` and
+    ``F(phi) = 2 K(m) - F(pi - phi)`` beyond (``K(m) = R_F(0, 1 - m, 1)``)."""
+    phi, m = np.broadcast_arrays(phi, m)
+    up = phi > 0.5 * np.pi
+    ph = np.where(up, np.pi - phi, phi)
+    s, c = np.sin(ph), np.cos(ph)
+    F = s * _carlson_rf(c * c, 1.0 - m * s * s, np.ones_like(s))
+    if up.any():
+        K = _carlson_rf(np.zeros(int(up.sum())), 1.0 - m[up], np.ones(int(up.sum())))
+        F = F.copy()
+        F[up] = 2.0 * K - F[up]
+    return F
+
+
 def _phi(L1: float, theta: NDArray[np.float64], C: NDArray[np.float64]) -> NDArray[np.float64]:
     """Primitive ``Phi(theta, C) = int_0^theta dtheta' / (2 sqrt(L1^2 cos^2 + C))``."""
     s = L1**2 + C
     m = np.minimum(L1**2 / s, 1.0 - 2.0**-52)  # m = 1 only for C = 0 (log singularity at pi/2)
-    return ellipkinc(theta, m) / (2.0 * np.sqrt(s))
+    return _ellip_f(theta, m) / (2.0 * np.sqrt(s))
 
 
 # --------------------------------------------------------------------------- areas
@@ -474,7 +512,16 @@ def area_rows(planes: list[GraspPlane], pid: NDArray[np.intp], k: NDArray[np.flo
     C = u * u
     lo, hi, ne = _basins(R, nrow, C)
     # Green: S L2 = int dC [Phi(hi) - Phi(lo)]
-    contrib = np.where(ne, _phi(R.L1, np.where(ne, hi, 0.0), C) - _phi(R.L1, np.where(ne, lo, 0.0), C), 0.0)
+    contrib = np.zeros(C.size)
+    i = np.flatnonzero(ne)
+    if i.size:
+        # Phi(0, C) = 0: only the basins that start inside the plane need the lower term
+        both_ = np.concatenate([hi[i], lo[i]])
+        Cb = np.concatenate([C[i], C[i]])
+        nz = both_ != 0.0
+        ph = np.zeros(both_.size)
+        ph[nz] = _phi(R.L1, both_[nz], Cb[nz])
+        contrib[i] = ph[:i.size] - ph[i.size:]
     return np.bincount(nrow, weights=w * 2.0 * u * contrib, minlength=k.size) / R.L2
 
 
