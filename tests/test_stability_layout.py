@@ -189,3 +189,44 @@ def test_validation_once_per_design_call(monkeypatch):
     ranges = D._k_ranges(orig_load(None), 0.5, 1.5, 1.0)
     D.design(None, 1.0, 0.5, 1.5, n_k=41, ranges=ranges)
     assert calls == {"mu": 1, "geometry": 1}
+
+
+def test_range_search_walk_equals_stepping_walk():
+    """The paper's walk by sparse-table search gives the outcomes of stepping
+    through the lattice point by point (the general walker)."""
+    from springgrasp.stability import motion
+
+    for grasp_type, mu, K in (("3-point", 0.5, 2.5), ("4-point", 0.5, 2.76), ("3-point", -0.2, 5.6)):
+        plane = GraspPlane(None, grasp_type, mu)
+        rng = np.random.default_rng(11)
+        t, p = rng.uniform(0.0, plane.theta_top, 5000), rng.uniform(0.0, 2.0, 5000)
+        idx, C, Q0 = motion._start(plane, t, p, np.array([K]))
+        act = np.isfinite(Q0[0]) & (Q0[0] != 0)
+        st = idx[act]
+        lat = motion._lattice(plane, np.array([K]), 800)
+        row = np.zeros(st.size, np.intp)
+        a = motion.walk(lat, plane.L1, plane.L2, row, t[st], C[st], np.sign(Q0[0, act]))
+        b = motion._walk_paper(lat, plane.L1, plane.L2, row, t[st], C[st], np.sign(Q0[0, act]))
+        np.testing.assert_array_equal(a[0], b[0])
+        np.testing.assert_allclose(a[1], b[1], rtol=0, atol=1e-12)
+
+
+def test_coulomb_metric_without_friction_on_a_thin_cylinder_is_the_paper_metric():
+    from springgrasp.stability import stability_area
+
+    for K in (1.0, 2.5):
+        paper = stability_area(None, "3-point", K, mu=0.0, method="grid", n_theta=80)
+        coulomb = stability_area(None, "3-point", K, mu=0.0, r_obj=1e-9, method="grid", metric="coulomb", n_theta=80)
+        assert float(coulomb) == pytest.approx(float(paper), abs=2 * (2.3 / 80) * (1 / 80))
+    # with friction the static-friction band holds states at rest: a different, larger region near the optimum
+    a = stability_area(None, "3-point", 3.0, method="grid", metric="coulomb", n_theta=80)
+    b = stability_area(None, "3-point", 3.0, method="grid", n_theta=80)
+    assert float(a) > float(b)
+    from springgrasp import InvalidParameterError
+
+    with pytest.raises(InvalidParameterError) as ei:
+        stability_area(None, "3-point", 1.0, metric="coulomb")
+    assert ei.value.parameter == "metric"
+    with pytest.raises(InvalidParameterError) as ei:
+        stability_area(None, "4-point", 1.0, method="grid", metric="coulomb")
+    assert ei.value.parameter == "grasp_type"

@@ -651,7 +651,7 @@ def _robust_design(g: FingerGeometry, Ta: float, mu: float, r_obj: float, mus: N
                 vals = np.full(pid.size, float(_boundary.area(plane_list[0], np.array(K[0] / Ta))))
             else:
                 vals = np.empty(pid.size)
-                chunk = 2000
+                chunk = _boundary._ROWS
                 for a in range(0, pid.size, chunk):
                     vals[a:a + chunk] = _boundary.area_rows(plane_list, pid[a:a + chunk], K[kk[a:a + chunk]] / Ta)
             table = np.zeros((len(plane_list), K.size))

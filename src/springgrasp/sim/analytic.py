@@ -34,6 +34,24 @@ where it is (``"stuck"``: static friction holds it; a band of equilibria
 between ``e(+mu)`` and ``e(-mu)`` rather than one curve).
 
 With ``d = 0`` (Table 1 default) nothing here depends on ``theta1``.
+
+Relation to the walker of the stability metric
+----------------------------------------------
+:func:`follow` and :func:`springgrasp.stability.motion.walk` follow the same
+motion (same trajectories, friction rules and release test) but are kept
+apart on purpose.  :func:`follow` is the prediction the MuJoCo simulation is
+scored against: it starts from arbitrary simulated states, evaluates the
+printed kinematics (Eqs. 3b, 5) afresh at every step of a continuous walk
+along the trajectory (Newton-projected), reports the poses where Eq. (3b) is
+0/0 as ``"singular"`` and ends at the tip without testing whether ``F1``
+changes sign there, exactly as the stored campaign outcomes were produced.
+The stability walker works on a lattice of the residual tabulated once per
+stiffness (by virtual work, regular where Eq. 3b is 0/0), counts a sign change
+reached by the tip as a stable end, and is what the area of the stability
+region is computed with, including the Coulomb-aware variant
+(``springgrasp.stability.stability_area(..., method="grid", metric="coulomb")``).
+Making :func:`follow` use the lattice would change the campaign's outcomes at
+the lattice resolution and its singular set, so the two stay separate.
 """
 from __future__ import annotations
 

@@ -37,7 +37,7 @@ from .results import CurveSegments, StabilityRegion
 __all__ = ["area", "area_rows", "in_region", "region", "curve_segments", "basins"]
 
 _GL_CACHE: dict[int, tuple[NDArray[np.float64], NDArray[np.float64]]] = {}
-_BLOCK = 1 << 21  # booleans per block of the crossing search
+_ROWS = 64  # rows (K values) evaluated together
 
 
 def _gauss(n: int) -> tuple[NDArray[np.float64], NDArray[np.float64]]:
@@ -548,7 +548,11 @@ def area(plane: GraspPlane, k: NDArray[np.float64], n_gauss: int = 24) -> NDArra
         out[...] = float(area_rows([plane], np.zeros(1, np.intp), k.ravel()[:1], n_gauss)[0])
         return out
     flat = k.ravel()
-    out.ravel()[:] = area_rows([plane], np.zeros(flat.size, np.intp), flat, n_gauss)
+    res = np.empty(flat.size)
+    for a in range(0, flat.size, _ROWS):  # blocks of rows that stay in the cache
+        kk = flat[a:a + _ROWS]
+        res[a:a + kk.size] = area_rows([plane], np.zeros(kk.size, np.intp), kk, n_gauss)
+    out.ravel()[:] = res
     return out
 
 

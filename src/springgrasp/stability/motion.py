@@ -505,3 +505,67 @@ def area_grid(plane: GraspPlane, k: NDArray[np.float64], n_theta: int = 400, n_p
         res, _ = _classify_rows(plane, t, p, kk, n_steps, co0)
         out.ravel()[a:a + chunk] = np.count_nonzero(res == STABLE, axis=1) * cell
     return out
+
+
+def area_grid_coulomb(plane: GraspPlane, k: NDArray[np.float64], Ta: float, n_theta: int = 400, n_p: int = 400,
+                      n_steps: int = 1600) -> NDArray[np.float64]:
+    """Area of the region that ends at rest under the Coulomb sign rule [rad]
+    (3-point grasp; trusted input; vectorised over ``k``).
+
+    Each cell centre follows the trajectory of a distal phalanx sliding on the
+    fixed cylinder of radius ``r_obj`` (``C_r`` with ``r = r_obj``, see the
+    module docstring): it closes if the residual with ``+mu`` is positive,
+    opens if the one with ``-mu`` is negative, and otherwise static friction
+    holds it where it is (counted as at rest).  A walk ends at rest where the
+    residual of its direction of motion changes sign, and not at rest at the
+    tip, at the joint O2, at a joint limit or where the distal contact force
+    ``F2 = T2 / p2`` is not positive (the distal phalanx leaves the object).
+    With ``mu = 0`` and ``r_obj -> 0`` it tends to the paper's construction
+    plus the release test.
+
+    Parameters
+    ----------
+    plane : GraspPlane
+        A 3-point plane; its ``mu`` is the friction coefficient (``>= 0``).
+    k : ndarray
+        ``K / Ta`` [1/rad].
+    Ta : float
+        Motor torque [N m] (only ``K / Ta`` matters; kept for the signature).
+    n_theta, n_p, n_steps : int
+        Grid cells and lattice steps.
+    """
+    from .._validation import choice_arg
+    from ..equilibrium import _transmission_torques
+
+    choice_arg("grasp_type", plane.grasp_type, ("3-point",))
+    mu, r = abs(plane.mu), plane.r_obj
+    k = np.asarray(k, dtype=float)
+    T, P, cell = plane._grid(n_theta, n_p)
+    t, p = T.ravel(), P.ravel()
+    L1, L2 = plane.L1, plane.L2
+    close = GraspPlane._trusted(plane.geometry, "3-point", mu, r, plane.theta1_rule)
+    opening = GraspPlane._trusted(plane.geometry, "3-point", -mu, r, plane.theta1_rule)
+    th = np.linspace(plane.theta_lo, plane.theta_top, n_steps + 1)
+    cc, co = close.coefficients(th), opening.coefficients(th)
+    _, _, m21, m22, dg, _ = _transmission_torques(cc.theta1, th, plane.geometry)
+    Cr = p * p + 2.0 * L1 * p * np.cos(t) - 2.0 * L1 * r * np.sin(t)
+    inD = plane.in_domain(t, p, p * p + 2.0 * L1 * p * np.cos(t), 1e-12 * (L1**2 + L2**2))
+    idx = np.flatnonzero(inD)
+    c0, o0 = close.coefficients(t[idx]), opening.coefficients(t[idx])
+    _, _, n21, n22, ndg, _ = _transmission_torques(c0.theta1, t[idx], plane.geometry)
+    out = np.empty(k.shape)
+    for i, kk in np.ndenumerate(k):
+        Qc = (c0.A0 + c0.A1 * kk) * p[idx] - (c0.B0 + c0.B1 * kk)
+        Qo = (o0.A0 + o0.A1 * kk) * p[idx] - (o0.B0 + o0.B1 * kk)
+        F2 = n21 + n22 * kk * ndg  # T2 per unit Ta, the sign of F2 (Eq. 10)
+        sgn = np.where(Qc > 0, 1.0, np.where(Qo < 0, -1.0, 0.0))
+        ok = np.isfinite(Qc) & np.isfinite(Qo) & np.isfinite(F2)
+        rest = ok & (sgn == 0) & (F2 > 0)
+        move = ok & (sgn != 0) & (F2 > 0)
+        lat = Lattice(th, (cc.A0 + cc.A1 * kk)[None, :], (cc.B0 + cc.B1 * kk)[None, :],
+                      (co.A0 + co.A1 * kk)[None, :], (co.B0 + co.B1 * kk)[None, :], (m21 + m22 * kk * dg)[None, :])
+        mv = idx[move]
+        res, _ = walk(lat, L1, L2, np.zeros(mv.size, np.intp), t[mv], Cr[mv], sgn[move], r=r, release=True,
+                      rule="coulomb")
+        out[i] = (np.count_nonzero(rest) + np.count_nonzero(res == STABLE)) * cell
+    return out
