@@ -246,7 +246,7 @@ def test_area_depends_on_K_over_Ta_only():
 
 
 def test_4point_maximum_where_hump_touches_L2_and_3point_not(planes):
-    """The issue's statement holds for the 4-point grasp of Table 1; for the
+    """The maximum of S sits where the hump touches L2 for the 4-point grasp of Table 1; for the
     3-point grasp S keeps growing for a while after the hump is truncated."""
     from scipy.optimize import brentq, minimize_scalar
 

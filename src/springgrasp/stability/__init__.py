@@ -97,7 +97,8 @@ import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
 from .._validation import choice_arg, int_arg, real_array, real_scalar
-from ..equilibrium import MAX_MAGNITUDE, Theta1Rule
+from ..equilibrium import Theta1Rule
+from ..equilibrium import _k_over_ta as _eq_k_over_ta
 from ..errors import InvalidParameterError
 from ..geometry import FingerGeometry
 from .plane import STABILITY_GRASP_TYPES, GraspPlane, grasp_plane
@@ -141,13 +142,8 @@ METRICS = ("paper", "coulomb")
 
 
 def _k_over_ta(K: ArrayLike, Ta: Any) -> tuple[NDArray[np.float64], float]:
-    K = real_array("K", K)
     Ta = real_scalar("Ta", Ta, positive=True)
-    with np.errstate(over="ignore"):
-        k = K / Ta
-    if not np.all(np.abs(k) <= MAX_MAGNITUDE):
-        raise InvalidParameterError("K", f"K / Ta must not exceed {MAX_MAGNITUDE:g} in magnitude")
-    return k, Ta
+    return _eq_k_over_ta(K, Ta), Ta
 
 
 def stability_area(

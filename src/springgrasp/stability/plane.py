@@ -215,12 +215,6 @@ class GraspPlane:
         return motion.area_grid(self, k, n_theta, n_p, n_steps)
 
 
-def trajectory_height(c: NDArray[np.float64], C: NDArray[np.float64]) -> NDArray[np.float64]:
-    """``p2`` of the trajectory ``C`` at ``c = L1 cos theta2`` (Eq. 64), without
-    cancellation [L]."""
-    return _traj(c, C)
-
-
 def trajectory_ends(plane: GraspPlane, C: NDArray[np.float64]):
     """Left and right ends of the trajectories ``C > 0`` inside D and their ``p2``:
     ``(thL, pL, thR, pR, tip)`` (``tip``: the right end is at ``p2 = L2``)."""
