@@ -123,7 +123,7 @@ def _grasp_type_entry(md) -> dict[str, Any]:
         e["reason"] = md.reason or "this grasp type cannot occur for this object"
     if md.note:
         e["note"] = md.note
-    if getattr(md, "grasp_type", getattr(md, "mode", None)) == "5-point":
+    if md.grasp_type == "5-point":
         e["K_opt_rule"] = "midpoint of the K range: the 5-point equilibrium (Eq. 15) and hence S do not depend on K"
     return e
 
@@ -147,7 +147,7 @@ def design_result(geometry, Ta: float, mu: float, r_obj: float, mu_range=None, r
     progress : callable, optional
         ``progress(done, total)``.
     """
-    from ..design import DESIGN_MODES, design, robust_design
+    from ..design import DESIGN_GRASP_TYPES, design, robust_design
 
     geometry = load_geometry(geometry)
     Ta = real_scalar("Ta", Ta, positive=True)
@@ -172,14 +172,14 @@ def design_result(geometry, Ta: float, mu: float, r_obj: float, mu_range=None, r
         rd = robust_design(Ta=Ta, mu=mu, r_obj=r_obj, mu_range=mu_range, r_obj_range=r_obj_range, geometry=geometry,
                            n_mu=samples, n_r=samples, n_k=201 if n_k is None else n_k, progress=progress)
         d = rd.nominal
-    out["grasp_types"] = {gt: _grasp_type_entry(d.modes[gt]) for gt in DESIGN_MODES}
+    out["grasp_types"] = {gt: _grasp_type_entry(d.grasp_types[gt]) for gt in DESIGN_GRASP_TYPES}
     out["modes"] = out["grasp_types"]  # copy kept for one release
-    out["best_grasp_type"] = d.best_mode
+    out["best_grasp_type"] = d.best_grasp_type
     out["best_mode"] = out["best_grasp_type"]  # copy kept for one release
     if robust:
         rob: dict[str, Any] = {}
-        for gt in DESIGN_MODES:
-            r = rd.modes[gt]
+        for gt in DESIGN_GRASP_TYPES:
+            r = rd.grasp_types[gt]
             lo, hi = r.robust_interval
             rob[gt] = {
                 "K_worst": _f(r.K_worst), "S_worst": _f(r.worst),
