@@ -10,9 +10,8 @@ from hypothesis import given
 from hypothesis import strategies as st
 
 from springgrasp import TABLE1, InvalidParameterError
+from springgrasp.statics import c_f1, c_f2, friction_lever
 from springgrasp.equilibrium import (
-    c_f1,
-    c_f2,
     c_zero_trajectory,
     eq15_5point,
     eq16_4point,
@@ -20,7 +19,6 @@ from springgrasp.equilibrium import (
     equilibrium_curve,
     equilibrium_residual,
     grasp_theta1,
-    lever,
     residual_coefficients,
     theta1_palm_contact,
     theta1_two_phalanges,
@@ -253,7 +251,7 @@ def test_trajectories_increase_and_c_zero():
         (lambda: equilibrium_curve(TH2, 1.0, grasp_type="4-point", theta1_rule=[1.0, 2.0]), "theta1_rule"),
         (lambda: equilibrium_residual(TH2, "x", 1.0), "p2"),
         (lambda: trajectory(TH2, -1.0), "C"),
-        (lambda: lever(0.1, None), "mu"),
+        (lambda: friction_lever(0.1, None), "mu"),
     ],
 )
 def test_invalid_input_names_parameter(call, param):

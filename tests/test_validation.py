@@ -42,28 +42,16 @@ MODULES = [
     "springgrasp.plotting", "springgrasp.plotting_stability", "springgrasp.widgets",
     "springgrasp.stability", "springgrasp.design", "springgrasp.equilibrium", "springgrasp.sim.analytic",
 ]
-#: Modules being rewritten to the shared signatures (geometry, grasp_type, K, Ta, mu, r_obj).
+#: Modules whose functions are written against the shared signatures (geometry, grasp_type, K, Ta, mu, r_obj).
 ENGINE = ("springgrasp.stability", "springgrasp.design", "springgrasp.equilibrium", "springgrasp.sim.analytic")
 
 
-#: (function, parameter) pairs of the engine modules that do not follow the rule on this branch yet: their modules are being rewritten to the
-#: shared signatures.  Each pair has at least one failing bad value; the others pass.
-NOT_YET = {
-    "design.optimal_stiffness:" + p for p in ("K_hi", "K_lo", "Ta", "mu", "n_k", "r_obj")
-} | {
-    "equilibrium.eq16_4point:K", "equilibrium.eq17_3point:K",
-    "equilibrium.grasp_theta1:r_obj", "equilibrium.grasp_theta1:theta2",
-    "equilibrium.trajectory_through:p2_i", "equilibrium.trajectory_through:theta2_i",
-    "stability.stability_area:K", "stability.grasp_plane:mu", "stability.grasp_plane:r_obj",
-} | {f"equilibrium.equilibrium_curve:{p}" for p in ("K", "Ta", "mu", "r_obj", "theta2")
-} | {f"equilibrium.equilibrium_residual:{p}" for p in ("K", "Ta", "mu", "p2", "r_obj", "theta2")
-} | {f"equilibrium.residual_coefficients:{p}" for p in ("mu", "r_obj", "theta2")
-} | {f"sim.analytic.{f}:{p}" for f, ps in (("distal_force_sign", ("K", "Ta", "theta2")),
-                                          ("equilibrium_3pt", ("K", "Ta", "mu", "theta2")),
-                                          ("follow", ("K", "Ta", "mu", "p2", "theta2")),
-                                          ("proximal_force_sign", ("K", "Ta", "mu", "p2", "theta2"))) for p in ps
-} | {f"stability.{f}:{p}" for f in ("classify_states", "in_stability_region") for p in ("K", "Ta", "mu", "p2", "r_obj", "theta2")
-} | {f"stability.stability_region:{p}" for p in ("K", "Ta", "mu", "r_obj")}
+#: (function, parameter) pairs of ``springgrasp.sim.analytic`` that do not follow the rule yet: each has at least one
+#: failing bad value; the others pass.
+NOT_YET = {f"sim.analytic.{f}:{p}" for f, ps in (("distal_force_sign", ("K", "Ta", "theta2")),
+                                                    ("equilibrium_3pt", ("K", "Ta", "mu", "theta2")),
+                                                    ("follow", ("K", "Ta", "mu", "p2", "theta2")),
+                                                    ("proximal_force_sign", ("K", "Ta", "mu", "p2", "theta2"))) for p in ps}
 
 
 @dataclass
@@ -107,10 +95,10 @@ SPECS: list[Spec] = [
     Spec("springgrasp.kinematics.f3", {"phi1": 0.1, "phi2": 0.2, "phi3": 0.3}, {p: "real" for p in ("phi1", "phi2", "phi3")}),
     Spec("springgrasp.kinematics.f4", {"phi1": 0.1, "phi2": 0.2, "phi4": 0.3}, {p: "real" for p in ("phi1", "phi2", "phi4")}),
     Spec("springgrasp.kinematics.wrap_angle", {"x": 4.0}, {"x": "pose"}),
-    Spec("springgrasp.statics.friction_lever", {"theta2": 0.5, "mu": 0.5}, {"theta2": "real", "mu": "nonneg"}),
-    Spec("springgrasp.statics.c_f1", {"theta1": 1.2, "mu": 0.5}, {"theta1": "real", "mu": "nonneg"}),
+    Spec("springgrasp.statics.friction_lever", {"theta2": 0.5, "mu": 0.5}, {"theta2": "real", "mu": "real"}),
+    Spec("springgrasp.statics.c_f1", {"theta1": 1.2, "mu": 0.5}, {"theta1": "real", "mu": "real"}),
     Spec("springgrasp.statics.c_f2", {"theta1": 1.2, "theta2": 0.5, "mu": 0.5},
-         {"theta1": "real", "theta2": "real", "mu": "nonneg"}),
+         {"theta1": "real", "theta2": "real", "mu": "real"}),
     Spec("springgrasp.statics.j0_matrix", {"p1": 0.5, "p2": 1.0, "theta2": 0.5, "mu": 0.5},
          {"p1": "real", "p2": "real", "theta2": "real", "mu": "nonneg"}),
     Spec("springgrasp.statics.spring_torque", {"K": 1.0, "gamma": 1.0}, {"K": "real", "gamma": "pose"}),
@@ -193,23 +181,19 @@ SPECS: list[Spec] = [
     Spec("springgrasp.stability.grasp_plane", G | {"grasp_type": "3-point", "mu": 0.5, "r_obj": 1.5},
          {"mu": "real", "r_obj": "positive"}),
     *[Spec(f"springgrasp.stability.{f}", G | {"grasp_type": "3-point", "K": 1.0, "Ta": 1.0, "mu": 0.5, "r_obj": 1.5},
-           {"K": "positive", "Ta": "positive", "mu": "real", "r_obj": "positive"})
+           {"K": "nonneg", "Ta": "positive", "mu": "real", "r_obj": "positive"})
       for f in ("stability_area", "stability_region")],
     *[Spec(f"springgrasp.stability.{f}",
            G | {"grasp_type": "3-point", "K": 1.0, "Ta": 1.0, "mu": 0.5, "r_obj": 1.5, "theta2": 0.5, "p2": 1.0},
-           {"K": "positive", "Ta": "positive", "mu": "real", "r_obj": "positive", "theta2": "real", "p2": "real"})
+           {"K": "nonneg", "Ta": "positive", "mu": "real", "r_obj": "positive", "theta2": "real", "p2": "real"})
       for f in ("classify_states", "in_stability_region")],
     Spec("springgrasp.design.optimal_stiffness",
          G | {"grasp_type": "3-point", "Ta": 1.0, "mu": 0.5, "r_obj": 1.5, "K_lo": 1.0, "K_hi": 2.0, "n_k": 5},
-         {"Ta": "positive", "mu": "nonneg", "r_obj": "positive", "K_lo": "positive", "K_hi": "positive", "n_k": "int>=2"}),
+         {"Ta": "positive", "mu": "real", "r_obj": "positive", "K_lo": "nonneg", "K_hi": "nonneg", "n_k": "int>=2"}),
     Spec("springgrasp.design.design", G | {"Ta": 1.0, "mu": 0.5, "r_obj": 1.5, "n_k": 5},
          {"Ta": "positive", "mu": "nonneg", "r_obj": "positive", "n_k": "int>=2"}),
     Spec("springgrasp.design.robust_design", G | {"Ta": 1.0, "mu": 0.5, "r_obj": 1.5, "n_k": 5},
          {"Ta": "positive", "mu": "nonneg", "r_obj": "positive", "n_k": "int>=2"}),
-    *[Spec(f"springgrasp.equilibrium.{f}", {"theta2": 0.5, "mu": 0.5} | ({"theta1": 1.2} if f != "lever" else {}),
-           {"theta2": "real", "mu": "real"} | ({"theta1": "real"} if f != "lever" else {}))
-      for f in ("lever", "c_f2")],
-    Spec("springgrasp.equilibrium.c_f1", {"theta1": 1.2, "mu": 0.5}, {"theta1": "real", "mu": "real"}),
     *[Spec(f"springgrasp.equilibrium.{f}", G | {"r_obj": 1.5, "theta2": 0.5}, {"r_obj": "positive", "theta2": "real"})
       for f in ("theta1_palm_contact", "theta1_two_phalanges")],
     Spec("springgrasp.equilibrium.grasp_theta1", G | {"grasp_type": "3-point", "r_obj": 1.5, "theta2": 0.5},
@@ -219,12 +203,12 @@ SPECS: list[Spec] = [
          {"mu": "real", "r_obj": "positive", "theta2": "real"}),
     Spec("springgrasp.equilibrium.equilibrium_residual",
          G | {"grasp_type": "3-point", "K": 1.0, "Ta": 1.0, "mu": 0.5, "r_obj": 1.5, "theta2": 0.5, "p2": 1.0},
-         {"K": "positive", "Ta": "positive", "mu": "real", "r_obj": "positive", "theta2": "real", "p2": "real"}),
+         {"K": "nonneg", "Ta": "positive", "mu": "real", "r_obj": "positive", "theta2": "real", "p2": "real"}),
     Spec("springgrasp.equilibrium.equilibrium_curve",
          G | {"grasp_type": "3-point", "K": 1.0, "Ta": 1.0, "mu": 0.5, "r_obj": 1.5, "theta2": 0.5},
-         {"K": "positive", "Ta": "positive", "mu": "real", "r_obj": "positive", "theta2": "real"}),
+         {"K": "nonneg", "Ta": "positive", "mu": "real", "r_obj": "positive", "theta2": "real"}),
     *[Spec(f"springgrasp.equilibrium.{f}", G | {"K": 1.0, "Ta": 1.0, "mu": 0.5, "theta1": 1.2, "theta2": 0.5},
-           {"K": "positive", "Ta": "positive", "mu": "real", "theta1": "real", "theta2": "real"})
+           {"K": "nonneg", "Ta": "positive", "mu": "real", "theta1": "real", "theta2": "real"})
       for f in ("eq16_4point", "eq17_3point")],
     Spec("springgrasp.equilibrium.trajectory_invariant", G | {"theta2": 0.5, "p2": 1.0}, {"theta2": "real", "p2": "real"}),
     Spec("springgrasp.equilibrium.trajectory", G | {"theta2": 0.5, "C": 1.0}, {"theta2": "real", "C": "real"}),
@@ -306,8 +290,7 @@ def _cases():
             for value in _bad_values(rule):
                 marks = []
                 if f"{spec.qualname.split('springgrasp.')[-1]}:{name}" in NOT_YET:
-                    marks.append(pytest.mark.xfail(strict=False, reason="engine signatures (grasp_type, K, Ta, mu, r_obj) "
-                                                                        "and validation not on this branch yet"))
+                    marks.append(pytest.mark.xfail(strict=False, reason="sim.analytic does not validate this parameter by the rule yet"))
                 yield pytest.param(spec, name, rule, value, id=f"{spec.qualname.split('springgrasp.')[-1]}-{name}-{value!r}",
                                    marks=marks)
 
@@ -345,8 +328,6 @@ def test_specs_name_real_parameters():
     """Each rule names a parameter of the function's signature (no stale entries)."""
     stale = []
     for spec in SPECS:
-        if spec.module in ENGINE:
-            continue  # checked against the shared signatures once they are in place
         params = inspect.signature(spec.function()).parameters
         if any(p.kind is inspect.Parameter.VAR_KEYWORD for p in params.values()):
             continue  # forwards its keywords (quantities -> evaluate_readings)

@@ -52,7 +52,7 @@ from .errors import InvalidParameterError
 from .geometry import FingerGeometry, load_geometry
 from .grasptypes import GRASP_TYPES
 from .stability import boundary as _boundary
-from .stability.plane import GraspPlane
+from .stability import GraspPlane
 
 __all__ = [
     "DESIGN_GRASP_TYPES",
@@ -217,8 +217,8 @@ def optimal_stiffness(
     K, S : ndarray
         The sampled sweep (``n_k`` points).
     """
-    K_lo = real_scalar("K_lo", K_lo)
-    K_hi = real_scalar("K_hi", K_hi)
+    K_lo = real_scalar("K_lo", K_lo, nonnegative=True)
+    K_hi = real_scalar("K_hi", K_hi, nonnegative=True)
     if not K_lo <= K_hi:
         raise InvalidParameterError("K_lo", f"must not exceed K_hi, got {K_lo:g} > {K_hi:g}")
     n_k = int_arg("n_k", n_k, 2)

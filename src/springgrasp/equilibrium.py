@@ -62,6 +62,7 @@ from numpy.typing import ArrayLike, NDArray
 
 from ._validation import choice_arg, real_array
 from .errors import InvalidParameterError, LinkageError
+from .statics import _c_f1, _c_f2, _friction_lever
 from .geometry import FingerGeometry, load_geometry
 from .grasptypes import GRASP_TYPES
 from .kinematics import j2_entries, solve_linkage, wrap_angle
@@ -69,9 +70,6 @@ from .kinematics import j2_entries, solve_linkage, wrap_angle
 __all__ = [
     "EQUILIBRIUM_GRASP_TYPES",
     "Theta1Rule",
-    "lever",
-    "c_f1",
-    "c_f2",
     "theta1_palm_contact",
     "theta1_two_phalanges",
     "grasp_theta1",
@@ -119,66 +117,6 @@ def _grasp_type(grasp_type: str) -> str:
 
 
 # --------------------------------------------------------------------------- friction terms
-def lever(theta2: ArrayLike, mu: ArrayLike) -> NDArray[np.float64]:
-    """``G = cos theta2 + mu sin theta2`` (below Eq. 5) [dimensionless].
-
-    Unlike :func:`springgrasp.statics.distal_lever`, ``mu`` may be negative:
-    the paper's Figs. 10 and 13 use ``mu = +-0.2, +-0.5``; the sign of ``mu``
-    is the direction of the friction at the distal contact (``mu > 0``: the
-    friction on the object points towards the tip, as in the closing motion).
-
-    Parameters
-    ----------
-    theta2 : array_like
-        Distal joint angle [rad].
-    mu : array_like
-        Friction coefficient [dimensionless], ``|mu| <= 100``.
-
-    Returns
-    -------
-    ndarray
-    """
-    return _lever(_arr("theta2", theta2), _mu(mu))
-
-
-def _lever(theta2, mu):
-    return np.cos(theta2) + mu * np.sin(theta2)
-
-
-def c_f1(theta1: ArrayLike, mu: ArrayLike) -> NDArray[np.float64]:
-    """``C_F1 = cos theta1 + mu sin theta1`` (Eq. 13) [dimensionless].
-
-    Parameters
-    ----------
-    theta1 : array_like
-        Proximal phalanx angle from the palm [rad].
-    mu : array_like
-        Friction coefficient [dimensionless].
-    """
-    return _c_f1(_arr("theta1", theta1), _mu(mu))
-
-
-def _c_f1(theta1, mu):
-    return np.cos(theta1) + mu * np.sin(theta1)  # Eq. 13
-
-
-def c_f2(theta1: ArrayLike, theta2: ArrayLike, mu: ArrayLike) -> NDArray[np.float64]:
-    """``C_F2 = cos(theta1 + theta2) - mu sin(theta1 + theta2)`` (Eq. 14) [dimensionless].
-
-    Parameters
-    ----------
-    theta1, theta2 : array_like
-        Proximal phalanx angle and distal joint angle [rad].
-    mu : array_like
-        Friction coefficient [dimensionless].
-    """
-    return _c_f2(_arr("theta1", theta1), _arr("theta2", theta2), _mu(mu))
-
-
-def _c_f2(theta1, theta2, mu):
-    return np.cos(theta1 + theta2) - mu * np.sin(theta1 + theta2)  # Eq. 14
-
-
 # --------------------------------------------------------------------------- theta1 rules
 def theta1_palm_contact(theta2: ArrayLike, geometry: FingerGeometry | None = None, r_obj: float = 1.5) -> NDArray[np.float64]:
     """``theta1`` of the 3-point grasp: the object, centred on the symmetry line
@@ -454,7 +392,7 @@ def residual_coefficients(
     grasp_type : {"3-point", "4-point", "5-point"}
     geometry : FingerGeometry, optional
     mu : float
-        Friction coefficient [dimensionless]; any sign (see :func:`lever`),
+        Friction coefficient [dimensionless]; any sign (see :func:`springgrasp.statics.friction_lever`),
         ``|mu| <= 100``.
     r_obj : float
         Object radius [L] (enters through ``theta1``).
@@ -482,7 +420,7 @@ def _residual_coefficients(t2: NDArray[np.float64], grasp_type: str, g: FingerGe
     # T1 = m11 Ta + m12 K dg,  T2 = m21 Ta + m22 K dg   (per unit Ta, k = K / Ta)
     T1a, T1k = m11, m12 * dg
     T2a, T2k = m21, m22 * dg
-    G = _lever(t2, mu_v)
+    G = _friction_lever(t2, mu_v)  # below Eq. 5
     if grasp_type == "3-point":
         A0, A1 = T1a - T2a, T1k - T2k  # Eq. 17: p2 (T1 - T2) - L1 G T2
         B0, B1 = g.L1 * G * T2a, g.L1 * G * T2k
@@ -500,7 +438,7 @@ MAX_MAGNITUDE = 1e12
 
 
 def _k_over_ta(K: ArrayLike, Ta: ArrayLike) -> NDArray[np.float64]:
-    K = _arr("K", K)
+    K = _arr("K", K, nonnegative=True)
     Ta = _arr("Ta", Ta, positive=True)
     with np.errstate(over="ignore"):
         k = K / Ta
@@ -673,7 +611,7 @@ def eq16_4point(theta1: ArrayLike, theta2: ArrayLike, K: ArrayLike, Ta: ArrayLik
     """
     g = load_geometry(geometry)
     t1, t2 = _arr("theta1", theta1), _arr("theta2", theta2)
-    K, Ta, mu = _arr("K", K), _arr("Ta", Ta, positive=True), _arr("mu", mu)
+    K, Ta, mu = _arr("K", K, nonnegative=True), _arr("Ta", Ta, positive=True), _arr("mu", mu)
     X1, Y1, X2, Y2, Tk = _xy_tk(t1, t2, K, Ta, g)
     G = np.cos(t2) + mu * np.sin(t2)
     C1 = np.cos(t1) + mu * np.sin(t1)  # Eq. 13
@@ -703,7 +641,7 @@ def eq17_3point(theta1: ArrayLike, theta2: ArrayLike, K: ArrayLike, Ta: ArrayLik
     """
     g = load_geometry(geometry)
     t1, t2 = _arr("theta1", theta1), _arr("theta2", theta2)
-    K, Ta, mu = _arr("K", K), _arr("Ta", Ta, positive=True), _arr("mu", mu)
+    K, Ta, mu = _arr("K", K, nonnegative=True), _arr("Ta", Ta, positive=True), _arr("mu", mu)
     X1, Y1, X2, Y2, Tk = _xy_tk(t1, t2, K, Ta, g)
     G = np.cos(t2) + mu * np.sin(t2)
     with np.errstate(divide="ignore", invalid="ignore"):
@@ -778,6 +716,7 @@ def trajectory_through(theta2_i: ArrayLike, p2_i: ArrayLike, theta2: ArrayLike, 
         If the initial state has ``C < 0`` (outside the grasp-state domain, see
         :mod:`springgrasp.stability`).
     """
+    theta2_i, p2_i = _arr("theta2_i", theta2_i), _arr("p2_i", p2_i)
     C = trajectory_invariant(theta2_i, p2_i, geometry)
     if np.any(C < 0):
         raise InvalidParameterError("p2_i", "initial state has C = p2^2 + 2 L1 p2 cos theta2 < 0 (contact nearer to O1 than O2 is)")

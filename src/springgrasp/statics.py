@@ -74,14 +74,16 @@ def friction_lever(theta2: ArrayLike, mu: ArrayLike) -> NDArray[np.float64]:
     theta2 : array_like
         Distal joint angle [rad].
     mu : array_like
-        Static friction coefficient [dimensionless], >= 0.
+        Friction coefficient [dimensionless], any sign: the sign is the direction
+        of the friction on the object (``mu > 0``: towards the tip, as in the
+        closing motion; the paper's Figs. 10 and 13 use ``mu = +-0.2, +-0.5``).
 
     Returns
     -------
     ndarray
         Lever ``G`` of the distal force about O1 per unit ``L1`` [dimensionless].
     """
-    return _friction_lever(real_array("theta2", theta2), real_array("mu", mu, nonnegative=True))
+    return _friction_lever(real_array("theta2", theta2), real_array("mu", mu))
 
 
 def c_f1(theta1: ArrayLike, mu: ArrayLike) -> NDArray[np.float64]:
@@ -92,14 +94,16 @@ def c_f1(theta1: ArrayLike, mu: ArrayLike) -> NDArray[np.float64]:
     theta1 : array_like
         Proximal phalanx angle from the palm [rad].
     mu : array_like
-        Static friction coefficient [dimensionless], >= 0.
+        Friction coefficient [dimensionless], any sign: the sign is the direction
+        of the friction on the object (``mu > 0``: towards the tip, as in the
+        closing motion; the paper's Figs. 10 and 13 use ``mu = +-0.2, +-0.5``).
 
     Returns
     -------
     ndarray
         Projection factor of ``F1`` on the symmetry axis (Eq. 12) [dimensionless].
     """
-    return _c_f1(real_array("theta1", theta1), real_array("mu", mu, nonnegative=True))
+    return _c_f1(real_array("theta1", theta1), real_array("mu", mu))
 
 
 def c_f2(theta1: ArrayLike, theta2: ArrayLike, mu: ArrayLike) -> NDArray[np.float64]:
@@ -110,14 +114,16 @@ def c_f2(theta1: ArrayLike, theta2: ArrayLike, mu: ArrayLike) -> NDArray[np.floa
     theta1, theta2 : array_like
         Proximal phalanx angle from the palm and distal joint angle [rad].
     mu : array_like
-        Static friction coefficient [dimensionless], >= 0.
+        Friction coefficient [dimensionless], any sign: the sign is the direction
+        of the friction on the object (``mu > 0``: towards the tip, as in the
+        closing motion; the paper's Figs. 10 and 13 use ``mu = +-0.2, +-0.5``).
 
     Returns
     -------
     ndarray
         Projection factor of ``F2`` on the symmetry axis (Eq. 12) [dimensionless].
     """
-    return _c_f2(real_array("theta1", theta1), real_array("theta2", theta2), real_array("mu", mu, nonnegative=True))
+    return _c_f2(real_array("theta1", theta1), real_array("theta2", theta2), real_array("mu", mu))
 
 
 def j0_matrix(p1: ArrayLike, p2: ArrayLike, theta2: ArrayLike, mu: ArrayLike, geometry: FingerGeometry | None = None) -> NDArray[np.float64]:

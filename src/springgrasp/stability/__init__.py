@@ -101,7 +101,7 @@ from ..equilibrium import Theta1Rule
 from ..equilibrium import _k_over_ta as _eq_k_over_ta
 from ..errors import InvalidParameterError
 from ..geometry import FingerGeometry
-from .plane import STABILITY_GRASP_TYPES, GraspPlane, grasp_plane
+from .plane import STABILITY_GRASP_TYPES, PlaneSetup
 from .results import (
     BASE,
     LIMIT_HIGH,
@@ -133,6 +133,97 @@ __all__ = [
     "classify_states",
     "in_stability_region",
 ]
+
+
+class GraspPlane(PlaneSetup):
+    """The grasp-state plane of one grasp type for one finger, friction and
+    object, with both area methods attached.
+
+    The set-up (:class:`~springgrasp.stability.plane.PlaneSetup`) is computed
+    once; :meth:`area_boundary`, :meth:`in_region` and :meth:`region` are
+    method (a) (:mod:`springgrasp.stability.boundary`), :meth:`classify` and
+    :meth:`area_grid` method (b) (:mod:`springgrasp.stability.motion`).  The
+    two modules share only the set-up, so their agreement is a cross-check.
+
+    Parameters
+    ----------
+    geometry : FingerGeometry or None
+        ``None`` takes :data:`springgrasp.TABLE1`.
+    grasp_type : {"3-point", "4-point", "5-point"}
+    mu : float
+        Friction coefficient [dimensionless], any sign, ``|mu| <= 100``.
+    r_obj : float
+        Object radius [L], > 0 (enters through ``theta1``).
+    theta1_rule : see :func:`springgrasp.equilibrium.grasp_theta1`
+    n_table : int
+        Points of the ``theta2`` table used by method (a) (default 1025).
+    theta2_limits : (float, float)
+        Joint limits of ``theta2`` [rad] (default ``(0, pi)``).
+    """
+
+    def area_boundary(self, K_over_Ta: ArrayLike, n_gauss: int = 24) -> NDArray[np.float64]:
+        """Area ``S`` by method (a); see :func:`springgrasp.stability.boundary.area`."""
+        from . import boundary
+
+        k = real_array("K_over_Ta", K_over_Ta)
+        return boundary.area(self, k, int_arg("n_gauss", n_gauss, 2))
+
+    def in_region(self, theta2: ArrayLike, p2: ArrayLike, K_over_Ta: float) -> NDArray[np.bool_]:
+        """Membership by method (a); see :func:`springgrasp.stability.boundary.in_region`."""
+        from . import boundary
+
+        t, p = np.broadcast_arrays(real_array("theta2", theta2), real_array("p2", p2))
+        return boundary.in_region(self, t, p, real_scalar("K_over_Ta", K_over_Ta))
+
+    def region(self, K: float, Ta: float = 1.0) -> Any:
+        """The region at ``K`` with its Eq. (63) terms; see :func:`springgrasp.stability.boundary.region`."""
+        from . import boundary
+
+        return boundary.region(self, real_scalar("K", K, nonnegative=True), real_scalar("Ta", Ta, positive=True))
+
+    def classify(self, theta2: ArrayLike, p2: ArrayLike, K_over_Ta: float, n_steps: int = 2000):
+        """Outcome of the motion (method b); see :func:`springgrasp.stability.motion.classify`."""
+        from . import boundary
+
+        t, p = np.broadcast_arrays(real_array("theta2", theta2), real_array("p2", p2))
+        return motion.classify(self, t, p, real_scalar("K_over_Ta", K_over_Ta), int_arg("n_steps", n_steps, 4))
+
+    def area_grid(self, K_over_Ta: ArrayLike, n_theta: int = 400, n_p: int | None = None,
+                  n_steps: int | None = None) -> NDArray[np.float64]:
+        """Area ``S`` by method (b); see :func:`springgrasp.stability.motion.area_grid`."""
+        from . import motion
+
+        k = real_array("K_over_Ta", K_over_Ta)
+        n_theta = int_arg("n_theta", n_theta, 2)
+        n_p = n_theta if n_p is None else int_arg("n_p", n_p, 2)
+        n_steps = 4 * n_theta if n_steps is None else int_arg("n_steps", n_steps, 4)
+        return motion.area_grid(self, k, n_theta, n_p, n_steps)
+
+
+def grasp_plane(
+    geometry: FingerGeometry | None = None,
+    grasp_type: str = "3-point",
+    mu: float = 0.5,
+    r_obj: float = 1.5,
+    *,
+    theta1_rule: Theta1Rule = None,
+    **kw: Any,
+) -> GraspPlane:
+    """Build a :class:`GraspPlane`.
+
+    Parameters
+    ----------
+    geometry : FingerGeometry or None
+    grasp_type : {"3-point", "4-point", "5-point"}
+    mu : float
+        Friction coefficient (any sign).
+    r_obj : float
+        Object radius [L].
+    theta1_rule : see :func:`springgrasp.equilibrium.grasp_theta1`
+    **kw :
+        ``n_table``, ``theta2_limits`` of :class:`GraspPlane`.
+    """
+    return GraspPlane(geometry, grasp_type, mu, r_obj, theta1_rule=theta1_rule, **kw)
 
 #: Methods of :func:`stability_area`.
 METHODS = ("boundary", "grid")
@@ -238,7 +329,7 @@ def stability_region(
     """
     from . import boundary
 
-    K = real_scalar("K", K)
+    K = real_scalar("K", K, nonnegative=True)
     Ta = real_scalar("Ta", Ta, positive=True)
     return boundary.region(GraspPlane(geometry, grasp_type, mu, r_obj, theta1_rule=theta1_rule), K, Ta)
 
@@ -282,7 +373,7 @@ def classify_states(
     from . import motion
 
     t, p = np.broadcast_arrays(real_array("theta2", theta2), real_array("p2", p2))
-    K = real_scalar("K", K)
+    K = real_scalar("K", K, nonnegative=True)
     Ta = real_scalar("Ta", Ta, positive=True)
     n_steps = int_arg("n_steps", n_steps, 4)
     plane = GraspPlane(geometry, grasp_type, mu, r_obj, theta1_rule=theta1_rule)
@@ -323,7 +414,7 @@ def in_stability_region(
     from . import boundary
 
     t, p = np.broadcast_arrays(real_array("theta2", theta2), real_array("p2", p2))
-    K = real_scalar("K", K)
+    K = real_scalar("K", K, nonnegative=True)
     Ta = real_scalar("Ta", Ta, positive=True)
     plane = GraspPlane(geometry, grasp_type, mu, r_obj, theta1_rule=theta1_rule)
     return boundary.in_region(plane, t, p, K / Ta)

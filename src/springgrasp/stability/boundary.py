@@ -31,7 +31,7 @@ from dataclasses import dataclass
 import numpy as np
 from numpy.typing import NDArray
 
-from .plane import GraspPlane, _traj, trajectory_ends
+from .plane import PlaneSetup, _traj, trajectory_ends
 from .results import CurveSegments, StabilityRegion
 
 __all__ = ["area", "area_rows", "in_region", "region", "curve_segments", "basins"]
@@ -64,7 +64,7 @@ class _Rows:
     B: NDArray[np.float64]       # (R, n)
 
 
-def _rows(planes: list[GraspPlane], pid: NDArray[np.intp], k: NDArray[np.float64]) -> _Rows:
+def _rows(planes: list[PlaneSetup], pid: NDArray[np.intp], k: NDArray[np.float64]) -> _Rows:
     tabs = [p.table for p in planes]
     th = np.stack([t.theta2 for t in tabs])
     A0 = np.stack([t.A0 for t in tabs])
@@ -489,7 +489,7 @@ def _phi(L1: float, theta: NDArray[np.float64], C: NDArray[np.float64]) -> NDArr
 
 
 # --------------------------------------------------------------------------- areas
-def area_rows(planes: list[GraspPlane], pid: NDArray[np.intp], k: NDArray[np.float64],
+def area_rows(planes: list[PlaneSetup], pid: NDArray[np.intp], k: NDArray[np.float64],
               n_gauss: int = 24) -> NDArray[np.float64]:
     """``S`` [rad] of rows ``(planes[pid[i]], k[i])``, all at once (trusted input).
 
@@ -525,16 +525,16 @@ def area_rows(planes: list[GraspPlane], pid: NDArray[np.intp], k: NDArray[np.flo
     return np.bincount(nrow, weights=w * 2.0 * u * contrib, minlength=k.size) / R.L2
 
 
-def _constant(plane: GraspPlane) -> bool:
+def _constant(plane: PlaneSetup) -> bool:
     return not (np.any(plane.table.A1) or np.any(plane.table.B1))
 
 
-def area(plane: GraspPlane, k: NDArray[np.float64], n_gauss: int = 24) -> NDArray[np.float64]:
+def area(plane: PlaneSetup, k: NDArray[np.float64], n_gauss: int = 24) -> NDArray[np.float64]:
     """Area ``S`` by method (a), the boundary integral [rad] (trusted input).
 
     Parameters
     ----------
-    plane : GraspPlane
+    plane : PlaneSetup
     k : ndarray
         ``K / Ta`` [1/rad]; any shape.
     n_gauss : int
@@ -556,13 +556,13 @@ def area(plane: GraspPlane, k: NDArray[np.float64], n_gauss: int = 24) -> NDArra
     return out
 
 
-def curve_segments(plane: GraspPlane, k: NDArray[np.float64]) -> CurveSegments:
+def curve_segments(plane: PlaneSetup, k: NDArray[np.float64]) -> CurveSegments:
     """The equilibrium curve inside D for every ``K / Ta`` in ``k`` (trusted input)."""
     k = np.atleast_1d(np.asarray(k, dtype=float))
     return _curve(_rows([plane], np.zeros(k.size, np.intp), k))
 
 
-def basins(plane: GraspPlane, k: float, C: NDArray[np.float64]):
+def basins(plane: PlaneSetup, k: float, C: NDArray[np.float64]):
     """``(lo, hi, nonempty)`` of the basins of the trajectories ``C`` at one
     ``K / Ta`` (trusted input; see :func:`_basins`)."""
     C = np.asarray(C, dtype=float)
@@ -572,13 +572,13 @@ def basins(plane: GraspPlane, k: float, C: NDArray[np.float64]):
     return lo.reshape(C.shape), hi.reshape(C.shape), ne.reshape(C.shape)
 
 
-def in_region(plane: GraspPlane, t: NDArray[np.float64], p: NDArray[np.float64], k: float) -> NDArray[np.bool_]:
+def in_region(plane: PlaneSetup, t: NDArray[np.float64], p: NDArray[np.float64], k: float) -> NDArray[np.bool_]:
     """Membership of states in the stability region from the basins of method (a)
     (no motion is simulated; trusted input).
 
     Parameters
     ----------
-    plane : GraspPlane
+    plane : PlaneSetup
     t, p : ndarray
         States [rad], [L], broadcast together.
     k : float
@@ -590,12 +590,12 @@ def in_region(plane: GraspPlane, t: NDArray[np.float64], p: NDArray[np.float64],
     return inD & ne & (t >= lo) & (t <= hi)
 
 
-def region(plane: GraspPlane, K: float, Ta: float = 1.0) -> StabilityRegion:
+def region(plane: PlaneSetup, K: float, Ta: float = 1.0) -> StabilityRegion:
     """The stability region at ``K`` with its Eq. (63) decomposition (trusted input).
 
     Parameters
     ----------
-    plane : GraspPlane
+    plane : PlaneSetup
     K : float
         Stiffness [N m/rad].
     Ta : float

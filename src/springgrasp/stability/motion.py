@@ -36,7 +36,7 @@ from dataclasses import dataclass
 import numpy as np
 from numpy.typing import NDArray
 
-from .plane import GraspPlane, _traj
+from .plane import PlaneSetup, _traj
 from .results import BASE, LIMIT_HIGH, LIMIT_LOW, OUTSIDE, STABLE, TIP
 
 __all__ = ["Lattice", "walk", "classify", "area_grid", "STUCK", "RELEASE"]
@@ -393,13 +393,13 @@ def _walk_paper(lat: Lattice, L1: float, L2: float, row: NDArray[np.intp], theta
 
 
 # --------------------------------------------------------------------------- stability (method b)
-def _lattice(plane: GraspPlane, k: NDArray[np.float64], n_steps: int) -> Lattice:
+def _lattice(plane: PlaneSetup, k: NDArray[np.float64], n_steps: int) -> Lattice:
     co = plane.lattice(n_steps)
     kk = k[:, None]
     return Lattice(co.theta2, co.A0 + co.A1 * kk, co.B0 + co.B1 * kk)
 
 
-def _start(plane: GraspPlane, t: NDArray, p: NDArray, k: NDArray, co0=None):
+def _start(plane: PlaneSetup, t: NDArray, p: NDArray, k: NDArray, co0=None):
     """States of D and their residual at each ``K / Ta`` of ``k``:
     ``(idx, C, Q0)`` with ``Q0`` of shape (len(k), len(idx))."""
     L1, L2 = plane.L1, plane.L2
@@ -415,7 +415,7 @@ def _start(plane: GraspPlane, t: NDArray, p: NDArray, k: NDArray, co0=None):
     return idx, C, Q0
 
 
-def _classify_rows(plane: GraspPlane, t: NDArray, p: NDArray, k: NDArray, n_steps: int, co0=None):
+def _classify_rows(plane: PlaneSetup, t: NDArray, p: NDArray, k: NDArray, n_steps: int, co0=None):
     """Outcomes (len(k), t.size) of the motion from states ``(t, p)`` at every ``k``."""
     nk = k.size
     outcome = np.full((nk, t.size), OUTSIDE, dtype=np.int8)
@@ -440,7 +440,7 @@ def _classify_rows(plane: GraspPlane, t: NDArray, p: NDArray, k: NDArray, n_step
     return outcome, final
 
 
-def classify(plane: GraspPlane, t: NDArray[np.float64], p: NDArray[np.float64], k: float,
+def classify(plane: PlaneSetup, t: NDArray[np.float64], p: NDArray[np.float64], k: float,
              n_steps: int = 2000) -> tuple[NDArray[np.int8], NDArray[np.float64]]:
     """Follow the self-adaptive motion from initial states (method b; trusted input).
 
@@ -451,7 +451,7 @@ def classify(plane: GraspPlane, t: NDArray[np.float64], p: NDArray[np.float64], 
 
     Parameters
     ----------
-    plane : GraspPlane
+    plane : PlaneSetup
     t, p : ndarray
         Initial states [rad], [L] (same shape).
     k : float
@@ -472,14 +472,14 @@ def classify(plane: GraspPlane, t: NDArray[np.float64], p: NDArray[np.float64], 
     return out[0].reshape(shape), fin[0].reshape(shape)
 
 
-def area_grid(plane: GraspPlane, k: NDArray[np.float64], n_theta: int = 400, n_p: int = 400,
+def area_grid(plane: PlaneSetup, k: NDArray[np.float64], n_theta: int = 400, n_p: int = 400,
               n_steps: int = 1600) -> NDArray[np.float64]:
     """Area ``S`` by method (b): classify the cell centres of a grid by following
     the motion and count the stable ones [rad] (trusted input; vectorised over ``k``).
 
     Parameters
     ----------
-    plane : GraspPlane
+    plane : PlaneSetup
     k : ndarray
         ``K / Ta`` [1/rad].
     n_theta, n_p : int
@@ -507,7 +507,7 @@ def area_grid(plane: GraspPlane, k: NDArray[np.float64], n_theta: int = 400, n_p
     return out
 
 
-def area_grid_coulomb(plane: GraspPlane, k: NDArray[np.float64], Ta: float, n_theta: int = 400, n_p: int = 400,
+def area_grid_coulomb(plane: PlaneSetup, k: NDArray[np.float64], Ta: float, n_theta: int = 400, n_p: int = 400,
                       n_steps: int = 1600) -> NDArray[np.float64]:
     """Area of the region that ends at rest under the Coulomb sign rule [rad]
     (3-point grasp; trusted input; vectorised over ``k``).
@@ -525,7 +525,7 @@ def area_grid_coulomb(plane: GraspPlane, k: NDArray[np.float64], Ta: float, n_th
 
     Parameters
     ----------
-    plane : GraspPlane
+    plane : PlaneSetup
         A 3-point plane; its ``mu`` is the friction coefficient (``>= 0``).
     k : ndarray
         ``K / Ta`` [1/rad].
@@ -543,8 +543,8 @@ def area_grid_coulomb(plane: GraspPlane, k: NDArray[np.float64], Ta: float, n_th
     T, P, cell = plane._grid(n_theta, n_p)
     t, p = T.ravel(), P.ravel()
     L1, L2 = plane.L1, plane.L2
-    close = GraspPlane._trusted(plane.geometry, "3-point", mu, r, plane.theta1_rule)
-    opening = GraspPlane._trusted(plane.geometry, "3-point", -mu, r, plane.theta1_rule)
+    close = PlaneSetup._trusted(plane.geometry, "3-point", mu, r, plane.theta1_rule)
+    opening = PlaneSetup._trusted(plane.geometry, "3-point", -mu, r, plane.theta1_rule)
     th = np.linspace(plane.theta_lo, plane.theta_top, n_steps + 1)
     cc, co = close.coefficients(th), opening.coefficients(th)
     _, _, m21, m22, dg, _ = _transmission_torques(cc.theta1, th, plane.geometry)

@@ -39,20 +39,22 @@ from ..equilibrium import (
 from ..errors import InvalidParameterError
 from ..geometry import FingerGeometry, load_geometry
 
-__all__ = ["GraspPlane", "grasp_plane", "STABILITY_GRASP_TYPES"]
+__all__ = ["PlaneSetup", "trajectory_ends", "STABILITY_GRASP_TYPES"]
 
 #: Grasp types with a stability region (those with an equilibrium curve).
 STABILITY_GRASP_TYPES = EQUILIBRIUM_GRASP_TYPES
 
 
-class GraspPlane:
-    """The grasp-state plane of one grasp type for one finger, friction and object.
+class PlaneSetup:
+    """The set-up of the grasp-state plane of one grasp type for one finger,
+    friction and object, shared by both area methods.
 
-    Everything that does not depend on ``K / Ta`` is computed once here; the
-    methods then evaluate the stability region for any number of stiffnesses:
-    :meth:`area_boundary`, :meth:`in_region` and :meth:`region` are method (a)
-    (:mod:`springgrasp.stability.boundary`), :meth:`classify` and
-    :meth:`area_grid` method (b) (:mod:`springgrasp.stability.motion`).
+    Everything that does not depend on ``K / Ta`` is computed once here: the
+    domain D, the joint limits and the tabulated equilibrium residual.  The
+    two methods (:mod:`springgrasp.stability.boundary`,
+    :mod:`springgrasp.stability.motion`) take a plane and evaluate the region
+    for any number of stiffnesses; :class:`springgrasp.stability.GraspPlane`
+    is this set-up with both methods attached.
 
     Parameters
     ----------
@@ -61,7 +63,7 @@ class GraspPlane:
     grasp_type : {"3-point", "4-point", "5-point"}
     mu : float
         Friction coefficient [dimensionless], any sign (see
-        :func:`springgrasp.equilibrium.lever`), ``|mu| <= 100``.
+        :func:`springgrasp.statics.friction_lever`), ``|mu| <= 100``.
     r_obj : float
         Object radius [L], > 0 (enters through ``theta1``).
     theta1_rule : see :func:`springgrasp.equilibrium.grasp_theta1`
@@ -98,7 +100,7 @@ class GraspPlane:
 
     @classmethod
     def _trusted(cls, g: FingerGeometry, grasp_type: str, mu: float, r_obj: float, theta1_rule: Theta1Rule = None,
-                 n_table: int = 1025, theta2_limits: tuple[float, float] = (0.0, np.pi)) -> "GraspPlane":
+                 n_table: int = 1025, theta2_limits: tuple[float, float] = (0.0, np.pi)) -> "PlaneSetup":
         """A plane from validated input (private kernels call this)."""
         self = cls.__new__(cls)
         self._setup(g, grasp_type, mu, r_obj, theta1_rule, n_table, theta2_limits)
@@ -175,47 +177,8 @@ class GraspPlane:
         """States of D (``C >= -tol``) [trusted float arrays]."""
         return (t >= self.theta_lo) & (t <= self.theta_top) & (p >= 0) & (p <= self.L2) & (C >= -tol)
 
-    # ------------------------------------------------------------------ the two methods
-    def area_boundary(self, K_over_Ta: ArrayLike, n_gauss: int = 24) -> NDArray[np.float64]:
-        """Area ``S`` by method (a); see :func:`springgrasp.stability.boundary.area`."""
-        from . import boundary
 
-        k = real_array("K_over_Ta", K_over_Ta)
-        return boundary.area(self, k, int_arg("n_gauss", n_gauss, 2))
-
-    def in_region(self, theta2: ArrayLike, p2: ArrayLike, K_over_Ta: float) -> NDArray[np.bool_]:
-        """Membership by method (a); see :func:`springgrasp.stability.boundary.in_region`."""
-        from . import boundary
-
-        t, p = np.broadcast_arrays(real_array("theta2", theta2), real_array("p2", p2))
-        return boundary.in_region(self, t, p, real_scalar("K_over_Ta", K_over_Ta))
-
-    def region(self, K: float, Ta: float = 1.0) -> Any:
-        """The region at ``K`` with its Eq. (63) terms; see :func:`springgrasp.stability.boundary.region`."""
-        from . import boundary
-
-        return boundary.region(self, real_scalar("K", K), real_scalar("Ta", Ta, positive=True))
-
-    def classify(self, theta2: ArrayLike, p2: ArrayLike, K_over_Ta: float, n_steps: int = 2000):
-        """Outcome of the motion (method b); see :func:`springgrasp.stability.motion.classify`."""
-        from . import motion
-
-        t, p = np.broadcast_arrays(real_array("theta2", theta2), real_array("p2", p2))
-        return motion.classify(self, t, p, real_scalar("K_over_Ta", K_over_Ta), int_arg("n_steps", n_steps, 4))
-
-    def area_grid(self, K_over_Ta: ArrayLike, n_theta: int = 400, n_p: int | None = None,
-                  n_steps: int | None = None) -> NDArray[np.float64]:
-        """Area ``S`` by method (b); see :func:`springgrasp.stability.motion.area_grid`."""
-        from . import motion
-
-        k = real_array("K_over_Ta", K_over_Ta)
-        n_theta = int_arg("n_theta", n_theta, 2)
-        n_p = n_theta if n_p is None else int_arg("n_p", n_p, 2)
-        n_steps = 4 * n_theta if n_steps is None else int_arg("n_steps", n_steps, 4)
-        return motion.area_grid(self, k, n_theta, n_p, n_steps)
-
-
-def trajectory_ends(plane: GraspPlane, C: NDArray[np.float64]):
+def trajectory_ends(plane: PlaneSetup, C: NDArray[np.float64]):
     """Left and right ends of the trajectories ``C > 0`` inside D and their ``p2``:
     ``(thL, pL, thR, pR, tip)`` (``tip``: the right end is at ``p2 = L2``)."""
     L1, L2 = plane.L1, plane.L2
@@ -238,29 +201,3 @@ def _longest_run(mask: NDArray[np.bool_]) -> tuple[int, int]:
         return 0, -1
     j = int(np.argmax(ends - starts))  # first of the longest runs
     return int(starts[j]), int(ends[j])
-
-
-def grasp_plane(
-    geometry: FingerGeometry | None = None,
-    grasp_type: str = "3-point",
-    mu: float = 0.5,
-    r_obj: float = 1.5,
-    *,
-    theta1_rule: Theta1Rule = None,
-    **kw: Any,
-) -> GraspPlane:
-    """Build a :class:`GraspPlane`.
-
-    Parameters
-    ----------
-    geometry : FingerGeometry or None
-    grasp_type : {"3-point", "4-point", "5-point"}
-    mu : float
-        Friction coefficient (any sign).
-    r_obj : float
-        Object radius [L].
-    theta1_rule : see :func:`springgrasp.equilibrium.grasp_theta1`
-    **kw :
-        ``n_table``, ``theta2_limits`` of :class:`GraspPlane`.
-    """
-    return GraspPlane(geometry, grasp_type, mu, r_obj, theta1_rule=theta1_rule, **kw)
