@@ -51,7 +51,7 @@ def k_touch(grasp_type: str, geometry=TABLE1, theta1_rule=None) -> float:
     """K / Ta at which the top of the equilibrium hump first reaches p2 = L2."""
     plane = GraspPlane(geometry, grasp_type, MU, R_OBJ, theta1_rule=theta1_rule)
     th = np.linspace(plane.theta_lo, plane.theta_top, 20001)
-    co = residual_coefficients(th, grasp_type, geometry, MU, R_OBJ, theta1_rule)
+    co = residual_coefficients(th, geometry, grasp_type, mu=MU, r_obj=R_OBJ, theta1_rule=theta1_rule)
 
     def peak(K_over_Ta):
         with np.errstate(divide="ignore", invalid="ignore"):

@@ -109,7 +109,13 @@ from numpy.typing import ArrayLike, NDArray
 from scipy.special import ellipkinc
 
 from springgrasp._validation import real_array
-from springgrasp.equilibrium import Theta1Rule, residual_coefficients
+from springgrasp.equilibrium import Theta1Rule
+from springgrasp.equilibrium import residual_coefficients as _residual_coefficients
+
+
+def residual_coefficients(theta2, mode, geometry, mu, r_obj, theta1_rule):
+    """The residual coefficients in the argument order this frozen copy was written for."""
+    return _residual_coefficients(theta2, geometry, mode, mu=mu, r_obj=r_obj, theta1_rule=theta1_rule)
 from springgrasp.errors import InvalidParameterError
 from springgrasp.geometry import FingerGeometry, load_geometry
 

@@ -39,16 +39,16 @@ def test_optimum_scales_exactly_with_Ta(designs):
     to Ta, so K_opt / Ta is the same for every Ta - to the sweep resolution."""
     d1 = designs[1.0]
     for Ta in (0.5, 1.5):
-        for mode in ("3-point", "4-point", "5-point"):
-            a, b = designs[Ta].grasp_types[mode], d1.grasp_types[mode]
+        for grasp_type in ("3-point", "4-point", "5-point"):
+            a, b = designs[Ta].grasp_types[grasp_type], d1.grasp_types[grasp_type]
             assert a.K_opt / Ta == pytest.approx(b.K_opt, abs=b.resolution)
             assert a.S_max == pytest.approx(b.S_max, abs=1e-6)
             assert a.resolution == pytest.approx(Ta * b.resolution)
 
 
 def test_optimum_maximises_sampled_curve(designs):
-    for mode in ("3-point", "4-point"):
-        m = designs[1.0].grasp_types[mode]
+    for grasp_type in ("3-point", "4-point"):
+        m = designs[1.0].grasp_types[grasp_type]
         assert m.feasible
         assert m.K_search[0] <= m.K_opt <= m.K_search[1]
         assert m.S_max >= m.S.max() - 1e-12
@@ -103,8 +103,8 @@ def test_robust_design_with_fake_ranges():
 
     rd = robust_design(None, 1.0, 0.5, 1.5, mu_range=(0.3, 0.7), r_obj_range=(1.0, 2.0), n_mu=2, n_r=3, n_k=41, ranges_fn=rf)
     assert rd.mu_samples.size == 2 and rd.r_obj_samples.size == 3
-    for mode in ("3-point", "4-point"):
-        m = rd.grasp_types[mode]
+    for grasp_type in ("3-point", "4-point"):
+        m = rd.grasp_types[grasp_type]
         assert m.worst > 0
         lo, hi = m.robust_interval
         assert lo - 1e-9 <= m.K_worst <= hi + 1e-9
@@ -174,8 +174,8 @@ def test_reproduction_rows_are_current():
 def test_design_with_lead_k_ranges():
     pytest.importorskip("springgrasp.stiffness")
     d = design(Ta=1.0, n_k=41)
-    for mode in ("3-point", "4-point", "5-point"):
-        m = d.grasp_types[mode]
+    for grasp_type in ("3-point", "4-point", "5-point"):
+        m = d.grasp_types[grasp_type]
         if m.feasible:
             assert m.K_search[0] <= m.K_opt <= m.K_search[1]
             assert math.isfinite(m.S_max)
@@ -276,20 +276,20 @@ def test_plotting_functions_return_axes_and_figures():
 
     from springgrasp import plotting_stability as ps
 
-    ax = ps.plot_equilibrium_curves("3-point", K=(1.0, 2.5))
+    ax = ps.plot_equilibrium_curves(None, "3-point", K=(1.0, 2.5))
     assert ax.get_lines()
-    ax = ps.plot_stability_region(2.0, n_grid=40, trajectories=2)
+    ax = ps.plot_stability_region(None, "3-point", 2.0, n_grid=40, trajectories=2)
     assert "S =" in ax.get_title()
-    fig = ps.plot_stability_regions("4-point", panels=((2.0, 0.5), (3.0, -0.5)), n_grid=30)
+    fig = ps.plot_stability_regions(None, "4-point", panels=((2.0, 0.5), (3.0, -0.5)), n_grid=30)
     assert len([a for a in fig.axes if a.get_visible()]) == 2
-    ax = ps.plot_area_vs_k("3-point", mus=(0.5,), K=np.linspace(0.1, 5, 20))
+    ax = ps.plot_area_vs_k(None, "3-point", np.linspace(0.1, 5, 20), mus=(0.5,))
     assert ax.get_lines()
     ax = ps.plot_area_curves(K=np.linspace(0.1, 5, 10))
     assert len(ax.get_lines()) == 3
     d = design(n_k=11, ranges=fake_ranges())
     assert ps.plot_design(d, paper={"4-point": (2.5, 3.0)}).get_lines()
     assert ps.plot_design_ranges(d).patches
-    assert "disagree" in ps.plot_methods_agreement(2.5, n_grid=40).get_legend().get_texts()[0].get_text()
+    assert "disagree" in ps.plot_methods_agreement(None, "3-point", 2.5, n_grid=40).get_legend().get_texts()[0].get_text()
     with pytest.raises(InvalidParameterError):
         ps.paper_figure(17)
     plt.close("all")
@@ -298,6 +298,6 @@ def test_plotting_functions_return_axes_and_figures():
 def test_geometry_whose_linkage_never_closes_gives_infeasible_modes():
     g = TABLE1.replace(a=0.1, b=0.1)
     d = design(geometry=g, n_k=5, ranges=fake_ranges())
-    for mode in ("3-point", "4-point"):
-        assert not d.grasp_types[mode].feasible and "cannot close" in d.grasp_types[mode].reason
+    for grasp_type in ("3-point", "4-point"):
+        assert not d.grasp_types[grasp_type].feasible and "cannot close" in d.grasp_types[grasp_type].reason
     assert d.grasp_types["5-point"].feasible  # Eq. (15) needs no linkage

@@ -87,8 +87,8 @@ def test_torques_regular_where_eq_3b_is_0_over_0():
 @pytest.mark.parametrize("K,Ta,mu", [(0.5, 1.0, 0.5), (2.0, 1.0, 0.2), (3.0, 1.5, 0.5), (2.0, 0.5, -0.5)])
 def test_eq17_is_zero_set_of_F1(K, Ta, mu):
     th1 = 0.6
-    e = equilibrium_curve(TH2, K, Ta, mu, "3-point")
-    lit = eq17_3point(th1, TH2, K, Ta, mu)
+    e = equilibrium_curve(TH2, None, "3-point", K=K, Ta=Ta, mu=mu)
+    lit = eq17_3point(th1, TH2, K=K, Ta=Ta, mu=mu)
     np.testing.assert_allclose(e, lit, rtol=1e-7, atol=1e-9)
     # the residual p2 (T1 - T2) - L1 G T2 vanishes exactly on Eq. (17) ...
     m11, m12, m21, m22, dg, _ = transmission_torques(th1, TH2)
@@ -102,28 +102,28 @@ def test_eq17_is_zero_set_of_F1(K, Ta, mu):
     p1 = 0.7
     if mu >= 0:
         _, _, F1, _ = _statics(th1, TH2, K, Ta, p1, p2, mu)
-        Q = equilibrium_residual(TH2, p2, K, Ta, mu, "3-point")
+        Q = equilibrium_residual(TH2, p2, None, "3-point", K=K, Ta=Ta, mu=mu)
         np.testing.assert_allclose(Q, p1 * p2 * F1, rtol=1e-7, atol=1e-9)
         np.testing.assert_allclose(Q, p2 * (T1 - T2) - TABLE1.L1 * G * T2, rtol=1e-9, atol=1e-12)
 
 
 def test_eq17_residual_changes_sign_only_across_the_curve():
     K = 2.0
-    e = equilibrium_curve(TH2, K, grasp_type="3-point")
+    e = equilibrium_curve(TH2, grasp_type="3-point", K=K)
     inside = (e > 0.05) & (e < 1.95)
     assert inside.sum() > 10
-    above = equilibrium_residual(TH2[inside], e[inside] + 0.01, K, grasp_type="3-point")
-    below = equilibrium_residual(TH2[inside], e[inside] - 0.01, K, grasp_type="3-point")
+    above = equilibrium_residual(TH2[inside], e[inside] + 0.01, grasp_type="3-point", K=K)
+    below = equilibrium_residual(TH2[inside], e[inside] - 0.01, grasp_type="3-point", K=K)
     assert np.all(np.sign(above) == -np.sign(below))
 
 
 def test_3point_independent_of_theta1_when_d_zero():
-    a = equilibrium_curve(TH2, 2.0, grasp_type="3-point", theta1_rule=0.2)
-    b = equilibrium_curve(TH2, 2.0, grasp_type="3-point", theta1_rule=1.1)
+    a = equilibrium_curve(TH2, grasp_type="3-point", K=2.0, theta1_rule=0.2)
+    b = equilibrium_curve(TH2, grasp_type="3-point", K=2.0, theta1_rule=1.1)
     np.testing.assert_allclose(a, b, rtol=1e-10, atol=1e-12)
     g = TABLE1.replace(d=0.2, alpha_deg=180.0)
-    a = equilibrium_curve(TH2, 2.0, grasp_type="3-point", geometry=g, theta1_rule=0.2)
-    b = equilibrium_curve(TH2, 2.0, grasp_type="3-point", geometry=g, theta1_rule=1.1)
+    a = equilibrium_curve(TH2, g, "3-point", K=2.0, theta1_rule=0.2)
+    b = equilibrium_curve(TH2, g, "3-point", K=2.0, theta1_rule=1.1)
     assert np.nanmax(np.abs(a - b)) > 1e-3
 
 
@@ -131,8 +131,8 @@ def test_3point_independent_of_theta1_when_d_zero():
 @pytest.mark.parametrize("K,Ta,mu,r", [(1.0, 1.0, 0.5, 1.5), (2.7, 1.0, 0.5, 1.5), (3.0, 1.5, 0.2, 2.0), (2.0, 1.0, 0.0, 1.0)])
 def test_eq16_is_zero_set_of_the_object_force(K, Ta, mu, r):
     th1 = theta1_two_phalanges(TH2, TABLE1, r)
-    e = equilibrium_curve(TH2, K, Ta, mu, "4-point", r_obj=r)
-    lit = eq16_4point(th1, TH2, K, Ta, mu)
+    e = equilibrium_curve(TH2, None, "4-point", K=K, Ta=Ta, mu=mu, r_obj=r)
+    lit = eq16_4point(th1, TH2, K=K, Ta=Ta, mu=mu)
     np.testing.assert_allclose(e, lit, rtol=1e-7, atol=1e-9)
     # F1 C_F1 + F2 C_F2 = 0 (F_palm = 0, Eq. 12) exactly on Eq. (16), with p1 = L1 - p2
     fin = np.isfinite(e) & (e > 0.01) & (e < TABLE1.L1 - 0.01)
@@ -144,30 +144,30 @@ def test_eq16_is_zero_set_of_the_object_force(K, Ta, mu, r):
     # and the residual is p1 p2 (F1 C_F1 + F2 C_F2) off the curve
     q2 = np.linspace(0.1, 1.4, TH2.size)
     _, _, F1, F2 = _statics(th1, TH2, K, Ta, TABLE1.L1 - q2, q2, mu)
-    Q = equilibrium_residual(TH2, q2, K, Ta, mu, "4-point", r_obj=r)
+    Q = equilibrium_residual(TH2, q2, None, "4-point", K=K, Ta=Ta, mu=mu, r_obj=r)
     ref = (TABLE1.L1 - q2) * q2 * (F1 * c_f1(th1, mu) + F2 * c_f2(th1, TH2, mu))
     np.testing.assert_allclose(Q, ref, rtol=1e-7, atol=1e-9)
 
 
 def test_5point_is_eq15():
     assert eq15_5point() == pytest.approx(TABLE1.L1 - TABLE1.L0)
-    e = equilibrium_curve(TH2, [[0.5], [3.0]], grasp_type="5-point")
+    e = equilibrium_curve(TH2, grasp_type="5-point", K=[[0.5], [3.0]])
     np.testing.assert_allclose(e, TABLE1.L1 - TABLE1.L0)
 
 
-@pytest.mark.parametrize("mode", ["3-point", "4-point", "5-point"])
-def test_equilibria_depend_on_K_only_through_K_over_Ta(mode):
+@pytest.mark.parametrize("grasp_type", ["3-point", "4-point", "5-point"])
+def test_equilibria_depend_on_K_only_through_K_over_Ta(grasp_type):
     for Ta in (0.5, 1.5):
-        a = equilibrium_curve(TH2, 2.0 * Ta, Ta, grasp_type=mode)
-        b = equilibrium_curve(TH2, 2.0, 1.0, grasp_type=mode)
+        a = equilibrium_curve(TH2, grasp_type=grasp_type, K=2.0 * Ta, Ta=Ta)
+        b = equilibrium_curve(TH2, grasp_type=grasp_type, K=2.0, Ta=1.0)
         np.testing.assert_allclose(a, b, rtol=1e-12, atol=1e-12)
-        qa = equilibrium_residual(TH2, 0.8, 2.0 * Ta, Ta, grasp_type=mode)
-        qb = equilibrium_residual(TH2, 0.8, 2.0, 1.0, grasp_type=mode)
+        qa = equilibrium_residual(TH2, 0.8, grasp_type=grasp_type, K=2.0 * Ta, Ta=Ta)
+        qb = equilibrium_residual(TH2, 0.8, grasp_type=grasp_type, K=2.0, Ta=1.0)
         np.testing.assert_allclose(qa, Ta * qb, rtol=1e-12, atol=1e-12)
 
 
 def test_coefficients_linear_in_k():
-    co = residual_coefficients(TH2, "4-point")
+    co = residual_coefficients(TH2, None, "4-point")
     A, B = co.at([1.0, 2.0, 3.0])
     np.testing.assert_allclose(A[1], 0.5 * (A[0] + A[2]), rtol=1e-12, atol=1e-12)
     np.testing.assert_allclose(B[1], 0.5 * (B[0] + B[2]), rtol=1e-12, atol=1e-12)
@@ -204,10 +204,10 @@ def test_theta1_tangent_rule_touches_both_lines_on_symmetry_line():
 
 def test_theta1_rules_options():
     t2 = np.array([0.3, 1.0])
-    np.testing.assert_allclose(grasp_theta1("4-point", t2, theta1_rule=0.7), 0.7)
-    np.testing.assert_allclose(grasp_theta1("4-point", t2, theta1_rule=lambda t: 2 * t), 2 * t2)
-    np.testing.assert_allclose(grasp_theta1("4-point", t2), theta1_two_phalanges(t2))
-    np.testing.assert_allclose(grasp_theta1("3-point", t2), theta1_palm_contact(t2))
+    np.testing.assert_allclose(grasp_theta1(t2, None, "4-point", theta1_rule=0.7), 0.7)
+    np.testing.assert_allclose(grasp_theta1(t2, None, "4-point", theta1_rule=lambda t: 2 * t), 2 * t2)
+    np.testing.assert_allclose(grasp_theta1(t2, None, "4-point"), theta1_two_phalanges(t2))
+    np.testing.assert_allclose(grasp_theta1(t2, None, "3-point"), theta1_palm_contact(t2))
 
 
 # --------------------------------------------------------------------------- trajectories, Eq. 18
@@ -241,15 +241,15 @@ def test_trajectories_increase_and_c_zero():
 @pytest.mark.parametrize(
     "call,param",
     [
-        (lambda: equilibrium_curve(TH2, 1.0, grasp_type="6-point"), "grasp_type"),
-        (lambda: equilibrium_curve([0.1, np.nan], 1.0), "theta2"),
-        (lambda: equilibrium_curve(TH2, np.inf), "K"),
-        (lambda: equilibrium_curve(TH2, 1.0, Ta=0.0), "Ta"),
-        (lambda: equilibrium_curve(TH2, 1.0, mu="a"), "mu"),
-        (lambda: equilibrium_curve(TH2, 1.0, r_obj=-1.0, grasp_type="4-point"), "r_obj"),
-        (lambda: equilibrium_curve(TH2, 1.0, grasp_type="4-point", theta1_rule="foo"), "theta1_rule"),
-        (lambda: equilibrium_curve(TH2, 1.0, grasp_type="4-point", theta1_rule=[1.0, 2.0]), "theta1_rule"),
-        (lambda: equilibrium_residual(TH2, "x", 1.0), "p2"),
+        (lambda: equilibrium_curve(TH2, grasp_type="6-point", K=1.0), "grasp_type"),
+        (lambda: equilibrium_curve([0.1, np.nan], K=1.0), "theta2"),
+        (lambda: equilibrium_curve(TH2, K=np.inf), "K"),
+        (lambda: equilibrium_curve(TH2, K=1.0, Ta=0.0), "Ta"),
+        (lambda: equilibrium_curve(TH2, K=1.0, mu="a"), "mu"),
+        (lambda: equilibrium_curve(TH2, grasp_type="4-point", K=1.0, r_obj=-1.0), "r_obj"),
+        (lambda: equilibrium_curve(TH2, grasp_type="4-point", K=1.0, theta1_rule="foo"), "theta1_rule"),
+        (lambda: equilibrium_curve(TH2, grasp_type="4-point", K=1.0, theta1_rule=[1.0, 2.0]), "theta1_rule"),
+        (lambda: equilibrium_residual(TH2, "x", K=1.0), "p2"),
         (lambda: trajectory(TH2, -1.0), "C"),
         (lambda: friction_lever(0.1, None), "mu"),
     ],
@@ -270,12 +270,12 @@ _anyfloat = st.floats(allow_nan=True, allow_infinity=True, width=64)
     Ta=st.one_of(st.floats(0.01, 5), _anyfloat),
     mu=st.one_of(st.floats(-1, 1), _anyfloat),
     r=st.one_of(st.floats(0.2, 4), _anyfloat),
-    mode=st.sampled_from(["3-point", "4-point", "5-point"]),
+    grasp_type=st.sampled_from(["3-point", "4-point", "5-point"]),
 )
-def test_fuzz_only_invalid_parameter_errors_and_no_silent_nan(theta2, p2, K, Ta, mu, r, mode):
+def test_fuzz_only_invalid_parameter_errors_and_no_silent_nan(theta2, p2, K, Ta, mu, r, grasp_type):
     try:
-        e = equilibrium_curve(theta2, K, Ta, mu, mode, r_obj=r)
-        q = equilibrium_residual(theta2, p2, K, Ta, mu, mode, r_obj=r)
+        e = equilibrium_curve(theta2, None, grasp_type, K=K, Ta=Ta, mu=mu, r_obj=r)
+        q = equilibrium_residual(theta2, p2, None, grasp_type, K=K, Ta=Ta, mu=mu, r_obj=r)
     except InvalidParameterError:
         return
     # NaN never comes back silently (a pose where the linkage cannot close raises

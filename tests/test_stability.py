@@ -49,7 +49,7 @@ def planes():
 
 # --------------------------------------------------------------------------- (a) vs (b)
 @pytest.mark.parametrize(
-    "mode,mu,K",
+    "grasp_type,mu,K",
     [
         ("3-point", 0.5, 1.0),
         ("3-point", 0.5, 2.5),  # truncated hump
@@ -62,8 +62,8 @@ def planes():
         ("5-point", 0.5, 1.0),
     ],
 )
-def test_boundary_integral_agrees_with_grid_classification(mode, mu, K):
-    plane = GraspPlane(None, mode, mu)
+def test_boundary_integral_agrees_with_grid_classification(grasp_type, mu, K):
+    plane = GraspPlane(None, grasp_type, mu)
     Sa = float(plane.area_boundary(K))
     Sb = float(plane.area_grid(K, n_theta=N_GRID))
     _, _, cell = plane.grid(N_GRID)
@@ -89,10 +89,10 @@ def test_agreement_improves_with_resolution(planes):
 
 
 def test_boundary_integral_converged(planes):
-    for mode in ("3-point", "4-point"):
-        fine = GraspPlane(None, mode, n_table=8193)
+    for grasp_type in ("3-point", "4-point"):
+        fine = GraspPlane(None, grasp_type, n_table=8193)
         for K in (1.0, 2.5, 4.0):
-            assert float(planes[mode].area_boundary(K)) == pytest.approx(float(fine.area_boundary(K, n_gauss=48)), abs=2e-5)
+            assert float(planes[grasp_type].area_boundary(K)) == pytest.approx(float(fine.area_boundary(K, n_gauss=48)), abs=2e-5)
 
 
 # --------------------------------------------------------------------------- closed forms
@@ -119,28 +119,28 @@ def test_5point_area_closed_form(planes):
         assert float(planes["5-point"].area_boundary(K)) == pytest.approx(exact, abs=2e-6)
 
 
-@pytest.mark.parametrize("mode,K,kind", [("3-point", 1.0, "tangent"), ("3-point", 2.0, "tangent"),
+@pytest.mark.parametrize("grasp_type,K,kind", [("3-point", 1.0, "tangent"), ("3-point", 2.0, "tangent"),
                                          ("3-point", 2.5, "truncated"), ("3-point", 4.0, "truncated"),
                                          ("4-point", 2.0, "tangent"), ("4-point", 3.5, "truncated")])
-def test_eq63_terms_sum_to_area_for_single_hump(planes, mode, K, kind):
-    reg = planes[mode].region(K)
+def test_eq63_terms_sum_to_area_for_single_hump(planes, grasp_type, K, kind):
+    reg = planes[grasp_type].region(K)
     assert reg.kind == kind
     assert reg.area_eq63 == pytest.approx(reg.area, abs=2e-4)
     # p_i of Eq. (64) is the equilibrium value at theta_i2, and the bounding
     # trajectory passes through (theta_i2, p_i)
-    assert reg.p_i == pytest.approx(float(equilibrium_curve(reg.theta_i2, K, grasp_type=mode)), rel=1e-3)
+    assert reg.p_i == pytest.approx(float(equilibrium_curve(reg.theta_i2, grasp_type=grasp_type, K=K)), rel=1e-3)
     assert float(trajectory(reg.theta_i2, reg.C_star)) == pytest.approx(reg.p_i, rel=2e-3)
     assert reg.theta_i1 < reg.theta_i2 < reg.theta_i3
     if kind == "tangent":
         # tangency: C(theta2, e(theta2)) is stationary along e at theta_i2
         h = 1e-4
         t = reg.theta_i2 + np.array([-h, 0.0, h])
-        ee = equilibrium_curve(t, K, grasp_type=mode)
+        ee = equilibrium_curve(t, grasp_type=grasp_type, K=K)
         C = ee * ee + 2 * TABLE1.L1 * ee * np.cos(t)
         assert abs(C[2] - C[0]) / (2 * h) < 2e-2 * abs(C[1])
     else:
         # truncation: the bounding trajectory reaches L2 where the curve comes back below L2
-        assert float(equilibrium_curve(reg.theta_i3, K, grasp_type=mode)) == pytest.approx(TABLE1.L2, rel=2e-3)
+        assert float(equilibrium_curve(reg.theta_i3, grasp_type=grasp_type, K=K)) == pytest.approx(TABLE1.L2, rel=2e-3)
 
 
 def test_pocket_case_is_not_eq63(planes):
@@ -186,7 +186,7 @@ def test_direction_from_virtual_work(theta2, p2, theta1, K):
     F1, _ = contact_forces(1.0, Tk, p1, p2, theta2, 0.0, X1, Y1, X2, Y2, g)
     work = T1 * 1.0 + T2 * dth2  # per unit d(theta1)
     assert work == pytest.approx(p1 * F1, rel=1e-5, abs=1e-7)
-    Q = equilibrium_residual(theta2, p2, K, 1.0, 0.0, "3-point")
+    Q = equilibrium_residual(theta2, p2, None, "3-point", K=K, Ta=1.0, mu=0.0)
     assert np.sign(Q) == np.sign(F1) or abs(F1) < 1e-9
 
 
@@ -196,7 +196,7 @@ def test_classify_outcomes(planes):
     reg = plane.region(K)
     # a state on the equilibrium curve stays there
     t = 1.8
-    e = float(equilibrium_curve(t, K))
+    e = float(equilibrium_curve(t, K=K))
     out, fin = plane.classify(t, e, K)
     assert out == STABLE and fin == pytest.approx(t)
     # states just above / below the curve converge onto it
@@ -204,7 +204,7 @@ def test_classify_outcomes(planes):
         out, fin = plane.classify(t, e + dp, K)
         assert out == STABLE
         pe = float(trajectory(fin, float(e + dp) ** 2 + 2 * TABLE1.L1 * (e + dp) * math.cos(t)))
-        assert abs(float(equilibrium_residual(fin, pe, K))) < 1e-2
+        assert abs(float(equilibrium_residual(fin, pe, K=K))) < 1e-2
     # high on the left: F1 > 0, the finger straightens to the joint limit
     out, fin = plane.classify(0.5, 1.5, K)
     assert out == LIMIT_LOW and fin == pytest.approx(0.0)
@@ -228,8 +228,8 @@ def test_base_outcome_on_c_zero():
 
 def test_in_region_matches_classification(planes):
     rng = np.random.default_rng(3)
-    for mode, K in (("3-point", 2.0), ("4-point", 3.0)):
-        plane = planes[mode]
+    for grasp_type, K in (("3-point", 2.0), ("4-point", 3.0)):
+        plane = planes[grasp_type]
         t = rng.uniform(0, plane.theta_top, 3000)
         p = rng.uniform(0, TABLE1.L2, 3000)
         a = plane.in_region(t, p, K)
@@ -237,16 +237,16 @@ def test_in_region_matches_classification(planes):
         b = out == STABLE
         assert np.mean(a == b) > 0.995
         assert a.any() and (~a).any()
-    assert in_stability_region(None, "3-point", 1.8, 0.9, 2.0).dtype == bool
+    assert in_stability_region(1.8, 0.9, None, "3-point", 2.0).dtype == bool
 
 
 # --------------------------------------------------------------------------- scaling, claims
 def test_area_depends_on_K_over_Ta_only():
     K = np.array([0.5, 1.3, 2.6, 4.0])
     for Ta in (0.5, 1.5):
-        for mode in ("3-point", "4-point"):
-            a = stability_area(None, mode, K * Ta, Ta=Ta)
-            b = stability_area(None, mode, K, Ta=1.0)
+        for grasp_type in ("3-point", "4-point"):
+            a = stability_area(None, grasp_type, K * Ta, Ta=Ta)
+            b = stability_area(None, grasp_type, K, Ta=1.0)
             np.testing.assert_allclose(a, b, rtol=1e-12, atol=1e-14)
 
 
@@ -258,8 +258,8 @@ def test_4point_maximum_where_hump_touches_L2_and_3point_not(planes):
     from springgrasp.equilibrium import residual_coefficients
 
     th = np.linspace(0.01, 2.29, 40001)
-    for mode in ("3-point", "4-point"):
-        co = residual_coefficients(th, mode)
+    for grasp_type in ("3-point", "4-point"):
+        co = residual_coefficients(th, None, grasp_type)
 
         def peak(K):
             with np.errstate(divide="ignore", invalid="ignore"):
@@ -268,20 +268,20 @@ def test_4point_maximum_where_hump_touches_L2_and_3point_not(planes):
 
         k_touch = brentq(lambda K: peak(K) - TABLE1.L2, 1.0, 3.5, xtol=1e-7)
         ks = np.linspace(1.5, 4.0, 126)
-        S = planes[mode].area_boundary(ks)
+        S = planes[grasp_type].area_boundary(ks)
         i = int(np.argmax(S))
-        res = minimize_scalar(lambda K: -float(planes[mode].area_boundary(K)), bounds=(ks[i - 1], ks[i + 1]),
+        res = minimize_scalar(lambda K: -float(planes[grasp_type].area_boundary(K)), bounds=(ks[i - 1], ks[i + 1]),
                               method="bounded", options={"xatol": 1e-6})
-        if mode == "4-point":
+        if grasp_type == "4-point":
             assert abs(res.x - k_touch) <= 1e-3
         else:
             assert res.x > k_touch + 0.2
 
 
 def test_soft_interval_small_and_maximum_in_between(planes):
-    for mode in ("3-point", "4-point"):
+    for grasp_type in ("3-point", "4-point"):
         ks = np.linspace(0.05, 10, 400)
-        S = planes[mode].area_boundary(ks)
+        S = planes[grasp_type].area_boundary(ks)
         i = int(np.argmax(S))
         assert 0 < i < ks.size - 1
         assert S[0] < 0.05 * S[i]
@@ -300,7 +300,7 @@ def test_soft_interval_small_and_maximum_in_between(planes):
         (lambda: stability_area(None, "3-point", 1.0, method="monte-carlo"), "method"),
         (lambda: stability_area(None, "3-point", [1.0, np.inf]), "K"),
         (lambda: stability_area(None, "3-point", 1.0, Ta=-1.0), "Ta"),
-        (lambda: classify_states(None, "3-point", 1.0, np.nan, 1.0), "p2"),
+        (lambda: classify_states(1.0, np.nan, None, "3-point", 1.0), "p2"),
         (lambda: stability_region(None, "3-point", np.nan), "K"),
         (lambda: GraspPlane(None, "3-point").area_grid(1.0, n_theta=1.5), "n_theta"),
         (lambda: GraspPlane(None, "3-point").classify(1.0, 1.0, 1.0, n_steps=0), "n_steps"),
@@ -313,20 +313,20 @@ def test_invalid_input_names_parameter(call, param):
 
 
 @given(K=st.floats(-50, 50), mu=st.floats(-1.0, 1.5), r=st.floats(0.3, 4.0),
-       mode=st.sampled_from(["3-point", "4-point", "5-point"]))
-def test_fuzz_area_finite_and_bounded(K, mu, r, mode):
-    plane = GraspPlane(None, mode, mu, r, n_table=257)
+       grasp_type=st.sampled_from(["3-point", "4-point", "5-point"]))
+def test_fuzz_area_finite_and_bounded(K, mu, r, grasp_type):
+    plane = GraspPlane(None, grasp_type, mu, r, n_table=257)
     S = float(plane.area_boundary(K, n_gauss=8))
     assert math.isfinite(S)
     assert -1e-9 <= S <= plane.domain_area() * (1 + 2e-3)
 
 
 @given(L1=st.floats(0.5, 3.0), L2=st.floats(0.5, 3.0), d=st.floats(0.0, 0.5), K=st.floats(0.0, 10.0),
-       mode=st.sampled_from(["3-point", "4-point"]))
-def test_fuzz_other_geometries(L1, L2, d, K, mode):
+       grasp_type=st.sampled_from(["3-point", "4-point"]))
+def test_fuzz_other_geometries(L1, L2, d, K, grasp_type):
     try:
         g = TABLE1.replace(L1=L1, L2=L2, d=d)
-        plane = GraspPlane(g, mode, n_table=257)
+        plane = GraspPlane(g, grasp_type, n_table=257)
     except InvalidParameterError:
         return
     S = float(plane.area_boundary(K, n_gauss=8))
@@ -418,7 +418,7 @@ def test_region_and_membership_equal_baseline(grasp_type, K):
     T, P, _ = pn.grid(90)
     np.testing.assert_array_equal(pn.in_region(T, P, K), po.in_region(T, P, K))
     ra, rb = po.region(K), pn.region(K)
-    assert rb.kind == ra.kind and rb.grasp_type == ra.mode
+    assert rb.kind == ra.kind and rb.grasp_type == ra.mode  # the baseline names it mode
     for f in ("area", "C_star", "theta_i1", "theta_i2", "theta_i3", "p_i", "area_eq63"):
         x, y = getattr(ra, f), getattr(rb, f)
         assert (np.isnan(x) and np.isnan(y)) or abs(x - y) <= 1e-9 * max(1.0, abs(x)), (f, x, y)

@@ -145,7 +145,7 @@ def test_eq11_realises_R_and_is_proportional_to_Ta(case, R, Ta):
 def test_eq8_form_of_the_forces():
     """Eq. 8: F1 = T1/p1 (1 - R (p2 + L1 G)/p2), F2 = T1 R / p2."""
     th1, th2, p1, p2, mu = 0.7, 0.9, 0.6, 1.1, 0.3
-    s = finger_statics(th1, th2, 1.0, 0.8, p1, p2, mu, TABLE1)
+    s = finger_statics(th1, th2, p1, p2, TABLE1, K=0.8, Ta=1.0, mu=mu)
     G = friction_lever(th2, mu)
     assert math.isclose(s["F1"], s["T1"] / p1 * (1 - s["R"] * (p2 + TABLE1.L1 * G) / p2), rel_tol=1e-12)
     assert math.isclose(s["F2"], s["T1"] * s["R"] / p2, rel_tol=1e-12)

@@ -197,9 +197,10 @@ def _theta1_tangent(t2: NDArray[np.float64], g: FingerGeometry, r: float) -> NDA
 
 
 def grasp_theta1(
-    grasp_type: str,
     theta2: ArrayLike,
     geometry: FingerGeometry | None = None,
+    grasp_type: str = "3-point",
+    *,
     r_obj: float = 1.5,
     theta1_rule: Theta1Rule = None,
 ) -> NDArray[np.float64]:
@@ -371,8 +372,9 @@ class ResidualCoefficients:
 
 def residual_coefficients(
     theta2: ArrayLike,
-    grasp_type: str = "3-point",
     geometry: FingerGeometry | None = None,
+    grasp_type: str = "3-point",
+    *,
     mu: float = 0.5,
     r_obj: float = 1.5,
     theta1_rule: Theta1Rule = None,
@@ -450,14 +452,14 @@ def _k_over_ta(K: ArrayLike, Ta: ArrayLike) -> NDArray[np.float64]:
 def equilibrium_residual(
     theta2: ArrayLike,
     p2: ArrayLike,
+    geometry: FingerGeometry | None = None,
+    grasp_type: str = "3-point",
+    *,
     K: ArrayLike,
     Ta: ArrayLike = 1.0,
     mu: float = 0.5,
-    grasp_type: str = "3-point",
-    geometry: FingerGeometry | None = None,
     r_obj: float = 1.5,
     theta1_rule: Theta1Rule = None,
-    *,
     strict: bool = True,
 ) -> NDArray[np.float64]:
     """Equilibrium residual ``Q(theta2, p2)`` [N m L].
@@ -495,7 +497,7 @@ def equilibrium_residual(
     k = _k_over_ta(K, Ta)
     Ta_a = _arr("Ta", Ta, positive=True)
     t2b, p2b, kb, Tab = np.broadcast_arrays(t2, p2, k, Ta_a)
-    co = residual_coefficients(t2b.ravel(), grasp_type, geometry, mu, r_obj, theta1_rule)
+    co = residual_coefficients(t2b.ravel(), geometry, grasp_type, mu=mu, r_obj=r_obj, theta1_rule=theta1_rule)
     if strict:
         _check_ok(co)
     A = co.A0 + co.A1 * kb.ravel()
@@ -515,14 +517,14 @@ def _check_ok(co: ResidualCoefficients) -> None:
 
 def equilibrium_curve(
     theta2: ArrayLike,
+    geometry: FingerGeometry | None = None,
+    grasp_type: str = "3-point",
+    *,
     K: ArrayLike,
     Ta: ArrayLike = 1.0,
     mu: float = 0.5,
-    grasp_type: str = "3-point",
-    geometry: FingerGeometry | None = None,
     r_obj: float = 1.5,
     theta1_rule: Theta1Rule = None,
-    *,
     strict: bool = True,
 ) -> NDArray[np.float64]:
     """Equilibrium position ``e(theta2)`` of the distal contact [L]
@@ -556,7 +558,7 @@ def equilibrium_curve(
     t2 = _arr("theta2", theta2)
     k = _k_over_ta(K, Ta)
     t2b, kb = np.broadcast_arrays(t2, k)
-    co = residual_coefficients(t2b.ravel(), grasp_type, geometry, mu, r_obj, theta1_rule)
+    co = residual_coefficients(t2b.ravel(), geometry, grasp_type, mu=mu, r_obj=r_obj, theta1_rule=theta1_rule)
     if strict:
         _check_ok(co)
     A = co.A0 + co.A1 * kb.ravel()
@@ -587,8 +589,8 @@ def _xy_tk(theta1, theta2, K, Ta, g):
     return X1, Y1, X2, Y2, Tk
 
 
-def eq16_4point(theta1: ArrayLike, theta2: ArrayLike, K: ArrayLike, Ta: ArrayLike = 1.0, mu: ArrayLike = 0.5,
-                geometry: FingerGeometry | None = None) -> NDArray[np.float64]:
+def eq16_4point(theta1: ArrayLike, theta2: ArrayLike, geometry: FingerGeometry | None = None, *, K: ArrayLike,
+                Ta: ArrayLike = 1.0, mu: ArrayLike = 0.5) -> NDArray[np.float64]:
     """Eq. (16) as printed, with ``X1 .. Y2`` of Eq. (3b) [L]::
 
         e = L1 (C_F2 - C_F1 G) [Y1 Ta + (X1 + Y1) Tk]
@@ -621,8 +623,8 @@ def eq16_4point(theta1: ArrayLike, theta2: ArrayLike, K: ArrayLike, Ta: ArrayLik
                 / ((Y2 * C1 + Y1 * C2) * Ta + ((X2 + Y2) * C1 + (X1 + Y1) * C2) * Tk))  # Eq. 16
 
 
-def eq17_3point(theta1: ArrayLike, theta2: ArrayLike, K: ArrayLike, Ta: ArrayLike = 1.0, mu: ArrayLike = 0.5,
-                geometry: FingerGeometry | None = None) -> NDArray[np.float64]:
+def eq17_3point(theta1: ArrayLike, theta2: ArrayLike, geometry: FingerGeometry | None = None, *, K: ArrayLike,
+                Ta: ArrayLike = 1.0, mu: ArrayLike = 0.5) -> NDArray[np.float64]:
     """Eq. (17) as printed, with ``X1 .. Y2`` of Eq. (3b) [L]::
 
         e = -(L1 Y1 Ta + L1 (X1 + Y1) Tk) / (Y2 Ta + (X2 + Y2) Tk) * G

@@ -103,13 +103,13 @@ def draw_finger(
 
 
 def draw_grasp(
-    grasp_type: str,
     geometry: FingerGeometry | None = None,
+    grasp_type: str = "5-point",
     *,
+    K: float | None = None,
+    Ta: float = 1.0,
     mu: float = 0.5,
     r_obj: float = 1.5,
-    Ta: float = 1.0,
-    K: float | None = None,
     bound: str = "max",
     ax=None,
     force_scale: float = 0.5,
@@ -170,7 +170,7 @@ def draw_grasp(
     o2 = o1 + g.L1 * u1
     p1 = float(b.p1) if np.isfinite(b.p1) else 0.0
     p2 = float(b.p2)
-    s = finger_statics(th1, th2, Ta, K, max(p1, 1e-9), p2, mu, g)
+    s = finger_statics(th1, th2, max(p1, 1e-9), p2, g, K=K, Ta=Ta, mu=mu)
     F1 = float(s["F1"]) if np.isfinite(b.p1) else 0.0
     F2 = float(s["F2"])
     rot = np.array([[0.0, -1.0], [1.0, 0.0]])

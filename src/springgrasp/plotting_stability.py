@@ -53,14 +53,14 @@ def _axes(ax=None, **kw):
 
 
 def plot_equilibrium_curves(
+    geometry: FingerGeometry | None = None,
     grasp_type: str = "3-point",
     K: Sequence[float] = (0.5, 1.0, 1.5, 2.0, 2.5, 3.0),
     Ta: float = 1.0,
     mu: float = 0.5,
     r_obj: float = 1.5,
-    geometry: FingerGeometry | None = None,
-    theta1_rule: Theta1Rule = None,
     *,
+    theta1_rule: Theta1Rule = None,
     ax=None,
     n: int = 801,
     ylim: tuple[float, float] = (0.0, 1.2),
@@ -96,7 +96,7 @@ def plot_equilibrium_curves(
     g = load_geometry(geometry)
     ax = _axes(ax, figsize=(6, 4))
     th = np.linspace(0.0, np.pi, n)
-    co = residual_coefficients(th, grasp_type, g, mu, r_obj, theta1_rule)
+    co = residual_coefficients(th, g, grasp_type, mu=mu, r_obj=r_obj, theta1_rule=theta1_rule)
     cmap = __import__("matplotlib").colormaps["viridis"]
     Ks = list(K)
     for i, K_i in enumerate(Ks):
@@ -119,14 +119,14 @@ def plot_equilibrium_curves(
 
 
 def plot_stability_region(
-    K: float,
+    geometry: FingerGeometry | None = None,
+    grasp_type: str = "3-point",
+    K: float = 2.5,
     Ta: float = 1.0,
     mu: float = 0.5,
-    grasp_type: str = "3-point",
-    geometry: FingerGeometry | None = None,
     r_obj: float = 1.5,
-    theta1_rule: Theta1Rule = None,
     *,
+    theta1_rule: Theta1Rule = None,
     ax=None,
     n_grid: int = 300,
     trajectories: int = 8,
@@ -194,13 +194,13 @@ def plot_stability_region(
 
 
 def plot_stability_regions(
+    geometry: FingerGeometry | None = None,
     grasp_type: str = "3-point",
-    panels: Sequence[tuple[float, float]] = ((1.5, 0.2), (2.5, 0.2), (1.5, 0.5), (2.5, 0.5)),
     Ta: float = 1.0,
     r_obj: float = 1.5,
-    geometry: FingerGeometry | None = None,
-    theta1_rule: Theta1Rule = None,
     *,
+    panels: Sequence[tuple[float, float]] = ((1.5, 0.2), (2.5, 0.2), (1.5, 0.5), (2.5, 0.5)),
+    theta1_rule: Theta1Rule = None,
     fig=None,
     n_grid: int = 200,
 ):
@@ -232,7 +232,7 @@ def plot_stability_regions(
     for ax, (K, mu) in zip(axes, panels):
         if mu not in planes:
             planes[mu] = GraspPlane(geometry, grasp_type, mu, r_obj, theta1_rule=theta1_rule)
-        plot_stability_region(K, Ta, ax=ax, n_grid=n_grid, plane=planes[mu])
+        plot_stability_region(geometry, grasp_type, K, Ta, ax=ax, n_grid=n_grid, plane=planes[mu])
     for ax in axes[n:]:
         ax.set_visible(False)
     fig.tight_layout()
@@ -240,14 +240,14 @@ def plot_stability_regions(
 
 
 def plot_area_vs_k(
+    geometry: FingerGeometry | None = None,
     grasp_type: str = "3-point",
-    mus: Sequence[float] = (0.2, 0.5, -0.2, -0.5),
     K: ArrayLike | None = None,
     Ta: float = 1.0,
     r_obj: float = 1.5,
-    geometry: FingerGeometry | None = None,
-    theta1_rule: Theta1Rule = None,
     *,
+    mus: Sequence[float] = (0.2, 0.5, -0.2, -0.5),
+    theta1_rule: Theta1Rule = None,
     ax=None,
 ):
     """Area ``S`` of the stability region against K for several frictions
@@ -287,11 +287,11 @@ def plot_area_vs_k(
 
 
 def plot_area_curves(
+    geometry: FingerGeometry | None = None,
+    K: ArrayLike | None = None,
     Ta: float = 1.0,
     mu: float = 0.5,
     r_obj: float = 1.5,
-    geometry: FingerGeometry | None = None,
-    K: ArrayLike | None = None,
     *,
     grasp_types: Sequence[str] = ("3-point", "4-point", "5-point"),
     ax=None,
@@ -404,12 +404,12 @@ def plot_design_ranges(design_result: Any, *, ax=None, grasp_types: Sequence[str
 
 
 def plot_methods_agreement(
-    K: float,
+    geometry: FingerGeometry | None = None,
     grasp_type: str = "3-point",
+    K: float = 2.5,
     Ta: float = 1.0,
     mu: float = 0.5,
     r_obj: float = 1.5,
-    geometry: FingerGeometry | None = None,
     *,
     n_grid: int = 150,
     ax=None,
@@ -503,11 +503,11 @@ def paper_figure(number: int, *, ax=None, paper: bool = True, **kw: Any):
     """
     if number in (9, 12, 15):
         grasp_type = {9: "3-point", 12: "4-point", 15: "5-point"}[number]
-        return plot_equilibrium_curves(grasp_type, ax=ax, **kw)
+        return plot_equilibrium_curves(None, grasp_type, ax=ax, **kw)
     if number in (10, 13):
-        return plot_stability_regions({10: "3-point", 13: "4-point"}[number], **kw)
+        return plot_stability_regions(None, {10: "3-point", 13: "4-point"}[number], **kw)
     if number in (11, 14):
-        return plot_area_vs_k({11: "3-point", 14: "4-point"}[number], ax=ax, **kw)
+        return plot_area_vs_k(None, {11: "3-point", 14: "4-point"}[number], ax=ax, **kw)
     if number in (16, 19):
         return plot_area_curves(Ta={16: 1.0, 19: 0.5}[number], ax=ax, **kw)
     if number in (18, 21, 23):

@@ -400,12 +400,13 @@ def _stiffness_for_ratio(R, Ta, dgamma, X1, Y1, X2, Y2) -> NDArray[np.float64]:
 def finger_statics(
     theta1: ArrayLike,
     theta2: ArrayLike,
-    Ta: ArrayLike,
-    K: ArrayLike,
     p1: ArrayLike,
     p2: ArrayLike,
-    mu: ArrayLike,
     geometry: FingerGeometry | None = None,
+    *,
+    K: ArrayLike,
+    Ta: ArrayLike = 1.0,
+    mu: ArrayLike = 0.5,
 ) -> dict[str, NDArray[np.float64]]:
     """Everything the statics give at a pose: a convenience wrapper.
 

@@ -98,7 +98,7 @@ def ranges_explorer(geometry: FingerGeometry | None = None):
         g = _geometry_from(base, L1=L1, L2=L2, a=a, b=b, c=c)
         fig, axes = plt.subplots(1, 2, figsize=(11, 4.5))
         try:
-            plotting.draw_grasp("5-point", g, mu=mu, r_obj=r_obj, Ta=Ta, bound="max", ax=axes[0])
+            plotting.draw_grasp(g, "5-point", mu=mu, r_obj=r_obj, Ta=Ta, bound="max", ax=axes[0])
             plotting.plot_k_ranges(g, mu=mu, r_obj=r_obj, Ta=Ta, ax=axes[1])
             fig.tight_layout()
             plt.show()
@@ -143,8 +143,8 @@ def stability_explorer(geometry: FingerGeometry | None = None):
     def render(K, Ta, mu, r_obj, grasp_type):
         fig, axes = plt.subplots(1, 2, figsize=(11, 4.2))
         try:
-            ps.plot_stability_region(K, Ta=Ta, mu=mu, grasp_type=grasp_type, geometry=base, r_obj=r_obj, ax=axes[0], n_grid=150)
-            ps.plot_area_vs_k(grasp_type, mus=(mu,), K=np.linspace(0.05, 8.0, 60), Ta=Ta, r_obj=r_obj, geometry=base, ax=axes[1])
+            ps.plot_stability_region(base, grasp_type, K, Ta, mu, r_obj, ax=axes[0], n_grid=150)
+            ps.plot_area_vs_k(base, grasp_type, np.linspace(0.05, 8.0, 60), Ta, r_obj, mus=(mu,), ax=axes[1])
             axes[1].axvline(K, color="k", lw=0.8, ls=":")
             fig.tight_layout()
             plt.show()

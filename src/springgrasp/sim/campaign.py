@@ -391,8 +391,8 @@ def run_campaign(
         doc["library_region"] = {"source": "springgrasp.stability.in_stability_region(grasp_type='3-point')"}
         doc["fine"]["library"] = {}
         for K in Ks:
-            doc["library_region"][f"{K:g}"] = in_stability_region(g, "3-point", T, P, K, Ta, mu, r_obj)
-            doc["fine"]["library"][f"{K:g}"] = in_stability_region(g, "3-point", FT, FP, K, Ta, mu, r_obj)
+            doc["library_region"][f"{K:g}"] = in_stability_region(T, P, g, "3-point", K, Ta, mu, r_obj)
+            doc["fine"]["library"][f"{K:g}"] = in_stability_region(FT, FP, g, "3-point", K, Ta, mu, r_obj)
     except Exception as exc:  # noqa: BLE001 - optional: that module is developed alongside
         doc["library_region"] = {"error": f"{type(exc).__name__}: {exc}"}
     ct = np.linspace(0.0, math.radians(130.0), 261)

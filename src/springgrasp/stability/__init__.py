@@ -335,10 +335,10 @@ def stability_region(
 
 
 def classify_states(
-    geometry: FingerGeometry | None,
-    grasp_type: str,
     theta2: ArrayLike,
     p2: ArrayLike,
+    geometry: FingerGeometry | None,
+    grasp_type: str,
     K: float,
     Ta: float = 1.0,
     mu: float = 0.5,
@@ -352,10 +352,10 @@ def classify_states(
 
     Parameters
     ----------
-    geometry : FingerGeometry or None
-    grasp_type : {"3-point", "4-point", "5-point"}
     theta2, p2 : array_like
         Initial states [rad], [L].
+    geometry : FingerGeometry or None
+    grasp_type : {"3-point", "4-point", "5-point"}
     K : float
         Stiffness [N m/rad].
     Ta : float
@@ -381,10 +381,10 @@ def classify_states(
 
 
 def in_stability_region(
-    geometry: FingerGeometry | None,
-    grasp_type: str,
     theta2: ArrayLike,
     p2: ArrayLike,
+    geometry: FingerGeometry | None,
+    grasp_type: str,
     K: float,
     Ta: float = 1.0,
     mu: float = 0.5,
@@ -396,10 +396,10 @@ def in_stability_region(
 
     Parameters
     ----------
-    geometry : FingerGeometry or None
-    grasp_type : {"3-point", "4-point", "5-point"}
     theta2, p2 : array_like
         States [rad], [L].
+    geometry : FingerGeometry or None
+    grasp_type : {"3-point", "4-point", "5-point"}
     K : float
         Stiffness [N m/rad].
     Ta : float
