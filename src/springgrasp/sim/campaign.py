@@ -354,7 +354,7 @@ def run_campaign(
     try:  # the K ranges of the library (Section 4.1), for the record
         from ..stiffness import k_ranges
 
-        kr = k_ranges(g, mu, r_obj, Ta)
+        kr = k_ranges(g, Ta=Ta, mu=mu, r_obj=r_obj)
         doc["k_ranges"] = {name: {"K_min": float(v.K_min), "K_max": float(v.K_max), "feasible": bool(v.feasible)}
                            for name, v in kr.items()}
     except Exception as exc:  # noqa: BLE001 - the library may still be in flux
