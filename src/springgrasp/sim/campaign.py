@@ -355,7 +355,7 @@ def run_campaign(
     try:  # the K ranges of the library (Section 4.1), for the record
         from ..stiffness import k_ranges
 
-        kr = k_ranges(g, mu, r_obj, Ta)
+        kr = k_ranges(g, Ta=Ta, mu=mu, r_obj=r_obj)
         doc["k_ranges"] = {name: {"K_min": float(v.K_min), "K_max": float(v.K_max), "feasible": bool(v.feasible)}
                            for name, v in kr.items()}
     except Exception as exc:  # noqa: BLE001 - the library may still be in flux
@@ -389,11 +389,11 @@ def run_campaign(
     try:
         from ..stability import in_stability_region
 
-        doc["library_region"] = {"source": "springgrasp.stability.in_stability_region(mode='3-point')"}
+        doc["library_region"] = {"source": "springgrasp.stability.in_stability_region(grasp_type='3-point')"}
         doc["fine"]["library"] = {}
         for K in Ks:
-            doc["library_region"][f"{K:g}"] = in_stability_region(T, P, K, Ta, mu, "3-point", g, r_obj)
-            doc["fine"]["library"][f"{K:g}"] = in_stability_region(FT, FP, K, Ta, mu, "3-point", g, r_obj)
+            doc["library_region"][f"{K:g}"] = in_stability_region(T, P, g, "3-point", K, Ta, mu, r_obj)
+            doc["fine"]["library"][f"{K:g}"] = in_stability_region(FT, FP, g, "3-point", K, Ta, mu, r_obj)
     except Exception as exc:  # noqa: BLE001 - optional: that module is developed alongside
         doc["library_region"] = {"error": f"{type(exc).__name__}: {exc}"}
     ct = np.linspace(0.0, math.radians(130.0), 261)
