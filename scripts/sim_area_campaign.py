@@ -169,7 +169,7 @@ def analyse(records, runs, out_path, bench=()):
     plane = PlaneGrid(**header["plane"])
     for cat, mu_e, K, v, i, j in EXAMPLES:
         th, p2 = plane.centre(0, i, j)
-        r = simulate(None, th, p2, K=K, Ta=1.0, mu=mu_e, r_obj=header["r_obj"],
+        r = simulate(th, p2, None, K=K, Ta=1.0, mu=mu_e, r_obj=header["r_obj"],
                      params=base_p.replace(**VARIANTS[v]), record_every=10)  # as the campaign: the same run
         stored = recs.get(Case(mu_e, 1.0, K, v).tag() + f"|0|{i}|{j}")
         hist = {k: [None if not math.isfinite(x) else float(f"{x:.5g}") for x in vals] for k, vals in r.history.items()}

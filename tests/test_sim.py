@@ -44,7 +44,7 @@ def test_spring_torque_sign_matches_eq6():
 
 
 def test_initial_state_geometry_and_loop_closure():
-    s = initial_state(None, T3, Q3 * 2.0, 1.5)
+    s = initial_state(T3, Q3 * 2.0, None, 1.5)
     assert s.feasible
     # the object centre (0, y_obj) lies r_obj from the distal line, on its inner side, at p2
     g = TABLE1
@@ -71,9 +71,9 @@ def test_initial_state_geometry_and_loop_closure():
 
 
 def test_infeasible_states_are_reported():
-    s = initial_state(None, math.radians(100), 0.4, 1.5)
+    s = initial_state(math.radians(100), 0.4, None, 1.5)
     assert not s.feasible and s.reason
-    r = simulate(None, math.radians(100), 0.4, K=2.0)
+    r = simulate(math.radians(100), 0.4, None, K=2.0)
     assert r.outcome == "infeasible" and r.wall_time == 0.0
 
 
@@ -88,10 +88,10 @@ def test_infeasible_states_are_reported():
         (lambda: SimParams(object_shape="cube"), "object_shape"),
         (lambda: SimParams(substeps=0), "substeps"),
         (lambda: SimParams(timestep=0.01), "contact_timeconst"),
-        (lambda: initial_state(None, 1.0, 2.5, 1.5), "p2"),
-        (lambda: initial_state(None, float("nan"), 1.0, 1.5), "theta2"),
-        (lambda: simulate(None, 1.0, 1.0, K=1.0, Ta=0.0), "Ta"),
-        (lambda: simulate(None, 1.0, 1.0, K=1.0, record_every=0), "record_every"),
+        (lambda: initial_state(1.0, 2.5, None, 1.5), "p2"),
+        (lambda: initial_state(float("nan"), 1.0, None, 1.5), "theta2"),
+        (lambda: simulate(1.0, 1.0, None, K=1.0, Ta=0.0), "Ta"),
+        (lambda: simulate(1.0, 1.0, None, K=1.0, record_every=0), "record_every"),
         (lambda: follow(1.0, 1.0, K=1.0, friction="viscous"), "friction"),
         (lambda: run_campaign([], modes=("free",)), "K_values"),
         (lambda: run_campaign([1.0], modes=("floating",)), "modes"),
@@ -126,7 +126,7 @@ def test_three_point_grasp_and_halving():
     """One closing that settles in a 3-point grasp (palm + distal phalanges);
     the outcome and the final contact point do not change when the time step,
     the damping or the closing rate is halved."""
-    base = simulate(None, T3, Q3 * 2.0, K=K3)
+    base = simulate(T3, Q3 * 2.0, None, K=K3)
     assert base.outcome == "3-point" and base.settled
     assert base.contacts["palm"] > 0 and base.contacts["distal"] > 0 and base.contacts["proximal"] == 0
     # the settled contact point lies in the static-friction band of Eq. 17
@@ -138,7 +138,7 @@ def test_three_point_grasp_and_halving():
     assert analytic_category(str(a["outcome"])) == "distal"
     p = SimParams()
     for change in ({"timestep": p.timestep / 2}, {"damping": p.damping / 2}, {"ramp": p.ramp * 2}):
-        r = simulate(None, T3, Q3 * 2.0, K=K3, params=p.replace(**change))
+        r = simulate(T3, Q3 * 2.0, None, K=K3, params=p.replace(**change))
         assert r.outcome == base.outcome, change
         assert abs(r.p2 - base.p2) < 0.02 * TABLE1.L2, change
     assert len(base.history["t"]) > 5 and np.all(np.diff(base.history["t"]) > 0)
@@ -150,7 +150,7 @@ def test_release_to_the_stop():
     t, p2 = math.radians(40.714), 0.3125 * 2.0
     a = follow(t, p2, K=1.0, theta2_range=theta2_limits())
     assert str(a["outcome"]) == "release"
-    r = simulate(None, t, p2, K=1.0)
+    r = simulate(t, p2, None, K=1.0)
     assert sim_category(r.outcome, r.theta2, theta2_limits()) == analytic_category("release") == "limit"
 
 

@@ -50,7 +50,7 @@ def test_coulomb_walker_agrees_with_follow_on_the_3point_plane():
     inD = P**2 + 2 * 1.5 * P * np.cos(T) >= 0
     for K in (2.0, 6.0):
         for friction, rc in (("coulomb", 1.5), ("paper", 0.0)):
-            a = coulomb_outcomes(None, "3-point", T, P, K, r_contact=rc, friction=friction)
+            a = coulomb_outcomes(T, P, None, "3-point", K, r_contact=rc, friction=friction)
             b = follow(T, P, K=K, r_contact=rc, friction=friction, theta2_range=theta2_limits())["outcome"]
             assert np.mean((a == b)[inD]) > 0.995, (K, friction)
 
@@ -62,14 +62,14 @@ def test_coulomb_walker_stuck_band():
     th, K = math.radians(85.0), 6.0
     ep, em = float(equilibrium_3pt(th, K, 1.0, 0.5)), float(equilibrium_3pt(th, K, 1.0, -0.5))
     p = 0.5 * (ep + em)
-    assert str(coulomb_outcomes(None, "3-point", th, p, K)) == "stuck"
-    assert str(coulomb_outcomes(None, "3-point", th, p, K, mu=0.0)) != "stuck"
+    assert str(coulomb_outcomes(th, p, None, "3-point", K)) == "stuck"
+    assert str(coulomb_outcomes(th, p, None, "3-point", K, mu=0.0)) != "stuck"
 
 
 @pytest.mark.parametrize("call, name", [
-    (lambda: coulomb_outcomes(None, "5-point", 1.0, 1.0, 2.0), "grasp_type"),
-    (lambda: coulomb_outcomes(None, "3-point", 1.0, 1.0, -2.0), "K"),
-    (lambda: coulomb_outcomes(None, "3-point", 1.0, 1.0, 2.0, friction="viscous"), "friction"),
+    (lambda: coulomb_outcomes(1.0, 1.0, None, "5-point", 2.0), "grasp_type"),
+    (lambda: coulomb_outcomes(1.0, 1.0, None, "3-point", -2.0), "K"),
+    (lambda: coulomb_outcomes(1.0, 1.0, None, "3-point", 2.0, friction="viscous"), "friction"),
     (lambda: plane_grid(n_theta=1), "n_theta"),
     (lambda: SimParams(decide=-1.0), "decide"),
 ])
@@ -95,8 +95,8 @@ def test_decided_run_keeps_the_outcome():
     """Ending once the outcome is decided changes neither outcome nor label (two states)."""
     lim = theta2_limits()
     for t, p, K in ((math.radians(79.29), 1.375, 4.5), (math.radians(40.7), 1.6, 1.0)):
-        full = simulate(None, t, p, K=K)
-        short = simulate(None, t, p, K=K, params=STUDY_PARAMS)
+        full = simulate(t, p, None, K=K)
+        short = simulate(t, p, None, K=K, params=STUDY_PARAMS)
         assert short.outcome == full.outcome
         assert sim_label(short.outcome, short.theta2, lim) == sim_label(full.outcome, full.theta2, lim)
         assert short.sim_time <= full.sim_time
@@ -208,7 +208,7 @@ def test_area_figure_and_offline_animation():
     assert len(fig.axes) == 1
     with pytest.raises(InvalidParameterError):
         plot_area_curves(_tiny_study(), "3-point", "nope")
-    r = simulate(None, math.radians(85.0), 1.7, K=6.0, params=STUDY_PARAMS, record_every=25)
+    r = simulate(math.radians(85.0), 1.7, None, K=6.0, params=STUDY_PARAMS, record_every=25)
     html = animate_closing({"history": {k: v.tolist() for k, v in r.history.items()}, "title": "t"}, frames=4)
     assert "<img" in html and "http" not in html.replace("http://www.w3.org", "")
     with pytest.raises(InvalidParameterError):

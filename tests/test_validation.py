@@ -46,12 +46,8 @@ MODULES = [
 ENGINE = ("springgrasp.stability", "springgrasp.design", "springgrasp.equilibrium", "springgrasp.sim.analytic")
 
 
-#: (function, parameter) pairs of ``springgrasp.sim.analytic`` that do not follow the rule yet: each has at least one
-#: failing bad value; the others pass.
-NOT_YET = {f"sim.analytic.{f}:{p}" for f, ps in (("distal_force_sign", ("K", "Ta", "theta2")),
-                                                    ("equilibrium_3pt", ("K", "Ta", "mu", "theta2")),
-                                                    ("follow", ("K", "Ta", "mu", "p2", "theta2")),
-                                                    ("proximal_force_sign", ("K", "Ta", "mu", "p2", "theta2"))) for p in ps}
+#: (function, parameter) pairs that do not follow the rule yet (none).
+NOT_YET: set[str] = set()
 
 
 @dataclass
@@ -217,12 +213,12 @@ SPECS: list[Spec] = [
     Spec("springgrasp.equilibrium.trajectory_theta2_at", G | {"p2": 1.0, "C": 1.0}, {"p2": "real", "C": "real"}),
     Spec("springgrasp.equilibrium.c_zero_trajectory", G | {"theta2": 0.5}, {"theta2": "real"}),
     *[Spec(f"springgrasp.sim.analytic.{f}", G | {"K": 1.0, "Ta": 1.0, "mu": 0.5, "theta2": 0.5} | ({"p2": 1.0} if p2 else {}),
-           {"K": "positive", "Ta": "positive", "mu": "real", "theta2": "real"} | ({"p2": "real"} if p2 else {}))
+           {"K": "nonneg", "Ta": "positive", "mu": "real", "theta2": "real"} | ({"p2": "real"} if p2 else {}))
       for f, p2 in (("equilibrium_3pt", False), ("proximal_force_sign", True))],
     Spec("springgrasp.sim.analytic.distal_force_sign", G | {"K": 1.0, "Ta": 1.0, "theta2": 0.5},
-         {"K": "positive", "Ta": "positive", "theta2": "real"}),
+         {"K": "nonneg", "Ta": "positive", "theta2": "real"}),
     Spec("springgrasp.sim.analytic.follow", G | {"K": 1.0, "Ta": 1.0, "mu": 0.5, "theta2": 0.5, "p2": 1.0},
-         {"K": "positive", "Ta": "positive", "mu": "real", "theta2": "real", "p2": "real"}),
+         {"K": "nonneg", "Ta": "positive", "mu": "real", "theta2": "real", "p2": "real"}),
 ]
 
 #: Public functions whose parameters are not numbers (or are results of other

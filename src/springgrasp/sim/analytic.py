@@ -57,9 +57,12 @@ from __future__ import annotations
 
 import math
 
+from typing import Any
+
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
+from .._validation import real_array, real_scalar
 from ..errors import InvalidParameterError
 from ..geometry import FingerGeometry, load_geometry
 from ..kinematics import j2_entries, solve_linkage
@@ -110,9 +113,13 @@ def equilibrium_3pt(theta2: ArrayLike, K: float, Ta: float = 1.0, mu: float = 0.
         ``e`` [length].
     """
     g = load_geometry(geometry)
-    th = np.asarray(theta2, dtype=float)
-    num1, num2, _ = _terms(th, float(K), float(Ta), g)
-    G = np.cos(th) + float(mu) * np.sin(th)
+    return _equilibrium_3pt(real_array("theta2", theta2), _K(K), _Ta(Ta), real_scalar("mu", mu), g)
+
+
+def _equilibrium_3pt(th: NDArray, K: float, Ta: float, mu: float, g: FingerGeometry) -> NDArray[np.float64]:
+    """Kernel of :func:`equilibrium_3pt` (trusts its input)."""
+    num1, num2, _ = _terms(th, K, Ta, g)
+    G = np.cos(th) + mu * np.sin(th)
     with np.errstate(divide="ignore", invalid="ignore"):
         return -g.L1 * G * num1 / num2  # Eq. 17
 
@@ -140,9 +147,14 @@ def proximal_force_sign(theta2: ArrayLike, p2: ArrayLike, K: float, Ta: float = 
     ndarray
     """
     g = load_geometry(geometry)
-    th = np.asarray(theta2, dtype=float)
-    p2 = np.asarray(p2, dtype=float)
-    num1, num2, det = _terms(th, float(K), float(Ta), g)
+    return _proximal_force_sign(real_array("theta2", theta2), real_array("p2", p2), _K(K), _Ta(Ta),
+                                real_array("mu", mu), g)
+
+
+def _proximal_force_sign(th: NDArray, p2: NDArray, K: float, Ta: float, mu: ArrayLike,
+                         g: FingerGeometry) -> NDArray[np.float64]:
+    """Kernel of :func:`proximal_force_sign` (trusts its input)."""
+    num1, num2, det = _terms(th, K, Ta, g)
     G = np.cos(th) + np.asarray(mu, dtype=float) * np.sin(th)
     with np.errstate(invalid="ignore", divide="ignore"):
         return np.sign((p2 * num2 + g.L1 * G * num1) / (p2 * det))  # numerator of F1, Eq. 5 (F1 p1)
@@ -170,24 +182,22 @@ def distal_force_sign(theta2: ArrayLike, K: float, Ta: float = 1.0,
         +1 where the distal phalanx presses, -1 where it would pull.
     """
     g = load_geometry(geometry)
-    th = np.asarray(theta2, dtype=float)
-    num1, _, det = _terms(th, float(K), float(Ta), g)
+    return _distal_force_sign(real_array("theta2", theta2), _K(K), _Ta(Ta), g)
+
+
+def _distal_force_sign(th: NDArray, K: float, Ta: float, g: FingerGeometry) -> NDArray[np.float64]:
+    """Kernel of :func:`distal_force_sign` (trusts its input)."""
+    num1, _, det = _terms(th, K, Ta, g)
     with np.errstate(invalid="ignore", divide="ignore"):
         return np.sign(-num1 / det)  # Eq. 10: T2 = -[Y1 Ta + (X1 + Y1) Tk] / det
 
 
-def _check(name, v, lo=None, strict=False):
-    if isinstance(v, bool):
-        raise InvalidParameterError(name, f"must be a real number, got {v!r}")
-    try:
-        v = float(v)
-    except (TypeError, ValueError):
-        raise InvalidParameterError(name, f"must be a real number, got {v!r}") from None
-    if not math.isfinite(v):
-        raise InvalidParameterError(name, f"must be finite, got {v!r}")
-    if lo is not None and ((v <= lo) if strict else (v < lo)):
-        raise InvalidParameterError(name, f"must be {'>' if strict else '>='} {lo:g}, got {v!r}")
-    return v
+def _K(K: Any) -> float:
+    return real_scalar("K", K, nonnegative=True)
+
+
+def _Ta(Ta: Any) -> float:
+    return real_scalar("Ta", Ta, positive=True)
 
 
 def follow(
@@ -233,30 +243,30 @@ def follow(
         ``p2`` (final state; at ``"stable"`` the equilibrium point).
     """
     g = load_geometry(geometry)
-    K = _check("K", K, 0.0)
-    Ta = _check("Ta", Ta, 0.0, strict=True)
-    mu = _check("mu", mu, 0.0)
-    r = _check("r_contact", r_contact, 0.0)
+    K = _K(K)
+    Ta = _Ta(Ta)
+    mu = real_scalar("mu", mu, nonnegative=True)
+    r = real_scalar("r_contact", r_contact, nonnegative=True)
     if friction not in ("paper", "coulomb"):
         raise InvalidParameterError("friction", f"must be 'paper' or 'coulomb', got {friction!r}")
-    th, pp = np.broadcast_arrays(np.asarray(theta2, dtype=float), np.asarray(p2, dtype=float))
+    th, pp = np.broadcast_arrays(real_array("theta2", theta2), real_array("p2", p2))
     th = th.ravel().copy()
     pp = pp.ravel().copy()
     L1, L2 = g.L1, g.L2
     n = th.size
     out = np.full(n, "", dtype=object)
-    s_close = proximal_force_sign(th, pp, K, Ta, mu, g)
+    s_close = _proximal_force_sign(th, pp, K, Ta, mu, g)
     if friction == "paper":
         direction = s_close.copy()  # +1 close, -1 open
         mu_run = np.full(n, mu)
     else:
-        s_open = proximal_force_sign(th, pp, K, Ta, -mu, g)
+        s_open = _proximal_force_sign(th, pp, K, Ta, -mu, g)
         direction = np.where(s_close > 0, 1.0, np.where(s_open < 0, -1.0, 0.0))
         direction[np.isnan(s_close) | np.isnan(s_open)] = np.nan
         mu_run = np.where(direction > 0, mu, -mu)
         out[direction == 0] = "stuck"
     out[np.isnan(direction)] = "singular"
-    out[(out == "") & (distal_force_sign(th, K, Ta, g) <= 0)] = "release"
+    out[(out == "") & (_distal_force_sign(th, K, Ta, g) <= 0)] = "release"
     active = out == ""
     out[active & (pp <= 0)] = "joint"
     out[active & (pp >= L2)] = "tip"
@@ -291,13 +301,13 @@ def follow(
             ok = np.abs(dcp) > 1e-9
             p_new = np.where(ok, p_new - Cn / np.where(ok, dcp, 1.0), p_new)
         th[i], pp[i] = t_new, p_new
-        sgn_now = proximal_force_sign(t_new, np.clip(p_new, 1e-9, None), K, Ta, mu_run[i], g)
+        sgn_now = _proximal_force_sign(t_new, np.clip(p_new, 1e-9, None), K, Ta, mu_run[i], g)
         res = np.full(i.size, "", dtype=object)
         res[p_new <= 0] = "joint"
         res[(res == "") & (p_new >= L2)] = "tip"
         res[(res == "") & ((t_new < theta2_range[0]) | (t_new > theta2_range[1]))] = "limit"
         res[(res == "") & np.isnan(sgn_now)] = "singular"
-        res[(res == "") & (distal_force_sign(t_new, K, Ta, g) <= 0)] = "release"
+        res[(res == "") & (_distal_force_sign(t_new, K, Ta, g) <= 0)] = "release"
         res[(res == "") & (sgn_now != direction[i])] = "stable"
         out[i] = np.where(res == "", out[i], res)
         active = out == ""

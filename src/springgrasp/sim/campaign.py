@@ -33,7 +33,7 @@ import numpy as np
 
 from ..errors import InvalidParameterError
 from ..geometry import FingerGeometry, load_geometry
-from .analytic import equilibrium_3pt, follow
+from .analytic import _equilibrium_3pt, equilibrium_3pt, follow
 from .model import SimParams, theta2_limits
 from .run import initial_state, simulate
 
@@ -169,14 +169,14 @@ def setup_bound(theta2: float, r_obj: float, geometry: FingerGeometry | None = N
     float
     """
     g = load_geometry(geometry)
-    if not initial_state(g, theta2, g.L2 * (1 - tol), r_obj).feasible:
+    if not initial_state(theta2, g.L2 * (1 - tol), g, r_obj).feasible:
         return 1.0
     lo, hi = tol, 1 - tol
-    if initial_state(g, theta2, g.L2 * lo, r_obj).feasible:
+    if initial_state(theta2, g.L2 * lo, g, r_obj).feasible:
         return lo
     for _ in range(30):
         mid = 0.5 * (lo + hi)
-        if initial_state(g, theta2, g.L2 * mid, r_obj).feasible:
+        if initial_state(theta2, g.L2 * mid, g, r_obj).feasible:
             hi = mid
         else:
             lo = mid
@@ -186,7 +186,7 @@ def setup_bound(theta2: float, r_obj: float, geometry: FingerGeometry | None = N
 def _one(args):
     """Worker: one simulation -> the numbers the campaign keeps."""
     t, q, K, Ta, mu, r_obj, gdict, pdict = args
-    r = simulate(FingerGeometry.from_dict(gdict), t, q, K=K, Ta=Ta, mu=mu, r_obj=r_obj,
+    r = simulate(t, q, FingerGeometry.from_dict(gdict), K=K, Ta=Ta, mu=mu, r_obj=r_obj,
                  params=SimParams(**pdict), record_every=10)
     return {"outcome": r.outcome, "settled": bool(r.settled), "theta1": r.theta1, "theta2": r.theta2, "p1": r.p1,
             "p2": r.p2, "y_obj": r.y_obj, "F_palm": r.contacts["palm"], "F_prox": r.contacts["proximal"],
@@ -343,7 +343,7 @@ def run_campaign(
     if robustness:  # model checks, not halvings: the object's primitive and the enforced symmetry
         variants["sphere_object"] = {"object_shape": "sphere"}
         variants["object_free_x"] = {"object_free_x": True}
-    n_feas_half = sum(initial_state(g, th2[i], P2[i, j], r_obj).feasible for i, j in halving_pts)
+    n_feas_half = sum(initial_state(th2[i], P2[i, j], g, r_obj).feasible for i, j in halving_pts)
     if isinstance(workers, bool) or not isinstance(workers, int) or workers < 1:
         raise InvalidParameterError("workers", f"must be an integer >= 1, got {workers!r}")
     counter = [0, len(modes) * len(Ks) * th2.size * q.size + (len(variants) * len(Ks) * n_feas_half if halving else 0)]
@@ -375,7 +375,7 @@ def run_campaign(
     fq = np.linspace(0.5 / fine_shape[1], 1 - 0.5 / fine_shape[1], fine_shape[1])
     FT, FP = np.meshgrid(ft, fq * g.L2, indexing="ij")
     codes = {"stable": 0, "stuck": 1, "joint": 2, "tip": 3, "limit": 4, "release": 5, "singular": 6, "stall": 7}
-    feas_fine = np.array([[initial_state(g, a, b, r_obj).feasible for b in fq * g.L2] for a in ft])
+    feas_fine = np.array([[initial_state(a, b, g, r_obj).feasible for b in fq * g.L2] for a in ft])
     doc["fine"] = {"theta2_deg": np.degrees(ft), "p2_frac": fq, "codes": codes, "feasible_free": feas_fine}
     for name, (rm, fr) in ANALYTIC_VARIANTS.items():
         doc["analytic"][name] = {}
@@ -402,7 +402,7 @@ def run_campaign(
         doc["curves"][f"{K:g}"] = {"e_plus": equilibrium_3pt(ct, K, Ta, mu, g), "e_minus": equilibrium_3pt(ct, K, Ta, -mu, g)}
     if halving:
         base = doc["sim"].get("free")
-        feas_pts = [(i, j) for i, j in halving_pts if initial_state(g, th2[i], P2[i, j], r_obj).feasible]
+        feas_pts = [(i, j) for i, j in halving_pts if initial_state(th2[i], P2[i, j], g, r_obj).feasible]
         half: dict[str, Any] = {"points": [[float(np.degrees(th2[i])), float(Q[i, j])] for i, j in feas_pts],
                                 "variants": {k: v for k, v in variants.items()}, "runs": {}}
         pfree = p.replace(fixed_object=False)
@@ -437,7 +437,7 @@ def run_campaign(
                     if c is None or c in seen:
                         continue
                     seen.add(c)
-                    r = simulate(g, th2[i], P2[i, j], K=K, Ta=Ta, mu=mu, r_obj=r_obj, params=pfree, record_every=10)
+                    r = simulate(th2[i], P2[i, j], g, K=K, Ta=Ta, mu=mu, r_obj=r_obj, params=pfree, record_every=10)
                     doc["examples"].append({
                         "K": K, "theta2_deg": float(np.degrees(th2[i])), "p2_frac": float(Q[i, j]), "category": c,
                         "outcome": r.outcome, "L2": g.L2, "history": {k: v for k, v in r.history.items()},
@@ -522,8 +522,8 @@ def summarize(doc: dict[str, Any]) -> dict[str, Any]:
             # equilibrium-point errors of the distal equilibria (settled runs only)
             settled = np.asarray(s["settled"], dtype=bool)
             dmask = np.isin(oc, ["3-point", "2-point"]) & np.isfinite(pp) & (cat_s == "distal") & settled
-            e_p = equilibrium_3pt(th, K, Ta, mu, g)
-            e_m = equilibrium_3pt(th, K, Ta, -mu, g)
+            e_p = _equilibrium_3pt(th, K, Ta, mu, g)  # final states, NaN where infeasible
+            e_m = _equilibrium_3pt(th, K, Ta, -mu, g)
             err = np.abs(pp - e_p)[dmask] / L2
             lo, hi = np.minimum(e_p, e_m), np.maximum(e_p, e_m)
             inband = ((pp >= lo - 0.01 * L2) & (pp <= hi + 0.01 * L2))[dmask]

@@ -84,18 +84,18 @@ def _num(name: str, value: Any) -> float:
 
 
 def initial_state(
-    geometry: FingerGeometry | None, theta2: float, p2: float, r_obj: float = 1.5, *, fixed_object: bool = False
+    theta2: float, p2: float, geometry: FingerGeometry | None = None, r_obj: float = 1.5, *, fixed_object: bool = False
 ) -> InitialState:
     """Finger pose and object height for the contact state ``(theta2, p2)``.
 
     Parameters
     ----------
-    geometry : FingerGeometry or None
-        ``None`` takes :data:`springgrasp.TABLE1`.
     theta2 : float
         Distal joint angle [rad].
     p2 : float
         Contact location on the distal phalanx, ``0 < p2 < L2`` [L].
+    geometry : FingerGeometry or None
+        ``None`` takes :data:`springgrasp.TABLE1`.
     r_obj : float
         Object radius [L], > 0.  Default 1.5.
     fixed_object : bool
@@ -301,9 +301,9 @@ def _classify(forces: dict[str, float], tol: float) -> str:
 
 
 def simulate(
-    geometry: FingerGeometry | None,
     theta2: float,
     p2: float,
+    geometry: FingerGeometry | None,
     K: float,
     Ta: float = 1.0,
     mu: float = 0.5,
@@ -316,12 +316,12 @@ def simulate(
 
     Parameters
     ----------
-    geometry : FingerGeometry or None
-        ``None`` takes :data:`springgrasp.TABLE1`.
     theta2 : float
         Initial distal joint angle [rad].
     p2 : float
-        Initial contact location on the distal phalanx [length], in ``(0, L2)``.
+        Initial contact location on the distal phalanx [L], in ``(0, L2)``.
+    geometry : FingerGeometry or None
+        ``None`` takes :data:`springgrasp.TABLE1`.
     K : float
         Spring stiffness [N m / rad], >= 0.
     Ta : float
@@ -362,7 +362,7 @@ def simulate(
         raise InvalidParameterError("mu", f"must be >= 0, got {mu!r}")
     if isinstance(record_every, bool) or not isinstance(record_every, (int, np.integer)) or record_every < 1:
         raise InvalidParameterError("record_every", f"must be an integer >= 1, got {record_every!r}")
-    init = initial_state(g, theta2, p2, r_obj, fixed_object=p.fixed_object)
+    init = initial_state(theta2, p2, g, r_obj, fixed_object=p.fixed_object)
     nan = math.nan
     if not init.feasible:
         return SimResult("infeasible", {"palm": 0.0, "proximal": 0.0, "distal": 0.0}, nan, nan, nan, nan, nan,

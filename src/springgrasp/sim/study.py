@@ -242,7 +242,7 @@ def plane_grid(geometry: FingerGeometry | None = None, mu: float = 0.5, r_obj: f
     g = load_geometry(geometry)
     n_theta = int_arg("n_theta", n_theta, 2)
     n_p = int_arg("n_p", n_p, 2)
-    pl = GraspPlane("3-point", g, mu, r_obj)
+    pl = GraspPlane(g, "3-point", mu, r_obj)
     return PlaneGrid(float(pl.theta_lo), float(pl.theta_top), g.L1, g.L2, n_theta, n_p)
 
 
@@ -442,7 +442,7 @@ def adaptive_area(plane: PlaneGrid, label_fn: Callable[[list[tuple[int, int, int
 WALK_OUTCOMES = ("stable", "stuck", "joint", "tip", "limit", "release", "singular")
 
 
-def coulomb_outcomes(geometry: FingerGeometry | None, grasp_type: str, theta2: Any, p2: Any, K: float, Ta: float = 1.0,
+def coulomb_outcomes(theta2: Any, p2: Any, geometry: FingerGeometry | None, grasp_type: str, K: float, Ta: float = 1.0,
                      mu: float = 0.5, r_obj: float = 1.5, *, r_contact: float | None = None,
                      friction: str = "coulomb", n_steps: int = 2000) -> np.ndarray:
     """End of the self-adaptive motion with Coulomb friction, for the 3- or
@@ -467,12 +467,12 @@ def coulomb_outcomes(geometry: FingerGeometry | None, grasp_type: str, theta2: A
 
     Parameters
     ----------
+    theta2, p2 : array_like
+        Initial states [rad], [L].
     geometry : FingerGeometry or None
         ``None`` takes Table 1.
     grasp_type : {"3-point", "4-point"}
         Plane.
-    theta2, p2 : array_like
-        Initial states [rad], [L].
     K : float
         Spring stiffness [N m/rad].
     Ta : float
@@ -514,17 +514,17 @@ def coulomb_outcomes(geometry: FingerGeometry | None, grasp_type: str, theta2: A
     L1, L2 = g.L1, g.L2
 
     def Q(th, pp, m):
-        co = residual_coefficients(th, grasp_type, g, m, r_obj)
+        co = residual_coefficients(th, g, grasp_type, mu=m, r_obj=r_obj)
         return (co.A0 + co.A1 * k) * pp - (co.B0 + co.B1 * k)
 
     def T2(th):
-        co = residual_coefficients(th, grasp_type, g, mu, r_obj)
+        co = residual_coefficients(th, g, grasp_type, mu=mu, r_obj=r_obj)
         _, _, m21, m22, dg, _ = transmission_torques(co.theta1, th, g)
         return m21 + m22 * dg * k  # Eq. 10 per unit Ta
 
     lat_Qp, lat_Qm, lat_T2 = Q(lat, 0.0, mu), None, T2(lat)
-    co_p = residual_coefficients(lat, grasp_type, g, mu, r_obj)
-    co_m = residual_coefficients(lat, grasp_type, g, -mu, r_obj)
+    co_p = residual_coefficients(lat, g, grasp_type, mu=mu, r_obj=r_obj)
+    co_m = residual_coefficients(lat, g, grasp_type, mu=-mu, r_obj=r_obj)
     Ap, Bp = co_p.A0 + co_p.A1 * k, co_p.B0 + co_p.B1 * k
     Am, Bm = co_m.A0 + co_m.A1 * k, co_m.B0 + co_m.B1 * k
     del lat_Qp, lat_Qm
@@ -569,7 +569,7 @@ def coulomb_outcomes(geometry: FingerGeometry | None, grasp_type: str, theta2: A
 
 @functools.lru_cache(maxsize=200_000)
 def _feasible(theta2: float, p2: float, r_obj: float, gkey: tuple, fixed: bool = False) -> bool:
-    return initial_state(FingerGeometry.from_dict(dict(gkey)), theta2, p2, r_obj, fixed_object=fixed).feasible
+    return initial_state(theta2, p2, FingerGeometry.from_dict(dict(gkey)), r_obj, fixed_object=fixed).feasible
 
 
 def coulomb_labeler(geometry: FingerGeometry | None, grasp_type: str, K: float, Ta: float = 1.0, mu: float = 0.5,
@@ -613,7 +613,7 @@ def coulomb_labeler(geometry: FingerGeometry | None, grasp_type: str, K: float, 
     def fn(cells):
         t = np.array([c[3] for c in cells])
         p = np.array([c[4] for c in cells])
-        o = coulomb_outcomes(g, grasp_type, t, p, K, Ta, mu, r_obj, r_contact=r_contact, friction=friction)
+        o = coulomb_outcomes(t, p, g, grasp_type, K, Ta, mu, r_obj, r_contact=r_contact, friction=friction)
         lab = np.isin(o, ["stable", "stuck"]).astype(int) * bit
         if feasible_only:
             gkey = tuple(sorted(g.to_dict().items()))
@@ -676,7 +676,7 @@ def record_key(case: Case, level: int, i: int, j: int) -> str:
 
 def _sim_task(args):
     key, t, p, K, Ta, mu, r_obj, gdict, pdict = args
-    r = simulate(FingerGeometry.from_dict(gdict), t, p, K=K, Ta=Ta, mu=mu, r_obj=r_obj,
+    r = simulate(t, p, FingerGeometry.from_dict(gdict), K=K, Ta=Ta, mu=mu, r_obj=r_obj,
                  params=SimParams(**pdict), record_every=10)
     f = lambda x: None if not math.isfinite(x) else float(f"{x:.9g}")  # noqa: E731
     return {"key": key, "o": r.outcome, "t1": f(r.theta1), "t2": f(r.theta2), "p2": f(r.p2), "y": f(r.y_obj),
@@ -816,7 +816,7 @@ def run_area_campaign(
         for tag, key, t, pp in batch:
             fk = (key, fixed[tag])
             if fk not in feas_cache:
-                feas_cache[fk] = initial_state(g, t, pp, r_obj, fixed_object=fixed[tag]).feasible
+                feas_cache[fk] = initial_state(t, pp, g, r_obj, fixed_object=fixed[tag]).feasible
             if not feas_cache[fk]:
                 keys.append(None)
                 continue
@@ -968,7 +968,7 @@ def analytic_curves(geometry: FingerGeometry | None, K_values: Sequence[float], 
     plane = plane_grid(g, mu, r_obj)
     out: dict[str, dict[str, list[float]]] = {}
     for gt in BIT:
-        cur: dict[str, list[float]] = {"paper": [float(v) for v in stability_area(np.asarray(Ks), Ta, mu, gt, g, r_obj)]}
+        cur: dict[str, list[float]] = {"paper": [float(v) for v in stability_area(g, gt, np.asarray(Ks), Ta, mu, r_obj)]}
         for name, kw in (("coulomb", {}), ("coulomb_feasible", {"feasible_only": True, "object_mode": object_mode}),
                          ("paper_feasible", {"feasible_only": True, "friction": "paper", "r_contact": 0.0,
                                              "object_mode": object_mode})):
