@@ -55,6 +55,19 @@ def test_coulomb_walker_agrees_with_follow_on_the_3point_plane():
             assert np.mean((a == b)[inD]) > 0.995, (K, friction)
 
 
+@pytest.mark.parametrize("grasp_type", ["3-point", "4-point"])
+def test_coulomb_walker_agrees_with_the_engine_area(grasp_type):
+    """The adaptive area of this module's walker and the engine's Coulomb-aware
+    area (springgrasp.stability, method b) agree within their sampling errors."""
+    from springgrasp.stability import stability_area
+
+    Ks = [2.5, 6.0]
+    eng = stability_area(None, grasp_type, Ks, method="grid", metric="coulomb", n_theta=200)
+    for K, e in zip(Ks, eng):
+        r = adaptive_area(plane_grid(), coulomb_labeler(None, grasp_type, K), levels=2)
+        assert abs(r.area[grasp_type] - e) <= 3 * r.std_error[grasp_type] + 0.003, (K, r.area[grasp_type], e)
+
+
 def test_coulomb_walker_stuck_band():
     """A state between e(-mu) and e(+mu) is held by static friction; with mu = 0 nothing sticks."""
     from springgrasp.sim.analytic import equilibrium_3pt

@@ -79,7 +79,7 @@ __all__ = [
     "BIT", "TIP_BIT", "AREA_MASKS", "TIP_FRACTION", "record_label", "VARIANTS", "STUDY_PARAMS", "PlaneGrid", "AreaResult", "Case", "plane_grid", "sim_label", "adaptive_area",
     "coulomb_outcomes", "coulomb_labeler", "WALK_OUTCOMES", "record_key", "run_area_campaign", "read_records", "campaign_areas",
     "default_records_path", "resimulate", "default_study_path", "load_study", "verdict",
-    "analytic_curves", "compare_curves", "METRICS", "coulomb_area",
+    "analytic_curves", "compare_curves", "METRICS",
 ]
 
 #: Label bit of each grasp type of the stability planes.
@@ -929,12 +929,12 @@ def analytic_curves(geometry: FingerGeometry | None, K_values: Sequence[float], 
     * ``paper`` -- Eq. (63), :func:`springgrasp.stability.stability_area`
       (the book's metric: contact point fixed in space, friction of a closing
       motion);
-    * ``coulomb`` -- :func:`coulomb_outcomes` on the cylinder trajectory with
-      Coulomb friction and the release test: states that end ``stable`` or
-      ``stuck``, by :func:`adaptive_area` (24 x 24 cells, ``levels``
-      refinements);
-    * ``coulomb_feasible`` -- the same, counting only the states that can be
-      set up in the simulation (``object_mode``: the object free on the
+    * ``coulomb`` -- the Coulomb-aware rule (cylinder trajectory, Coulomb
+      friction, release test): :func:`springgrasp.stability.stability_area`
+      with ``method="grid", metric="coulomb"`` on 400 x 400 cells;
+    * ``coulomb_feasible`` -- the same rule (:func:`coulomb_outcomes`, by
+      :func:`adaptive_area`: 24 x 24 cells, ``levels`` refinements), counting
+      only the states that can be set up in the simulation (``object_mode``: the object free on the
       symmetry line, or held fixed in space);
     * ``paper_feasible`` -- the paper's motion rule (Eq. 18, ``friction="paper"``)
       counting only those states.
@@ -969,7 +969,10 @@ def analytic_curves(geometry: FingerGeometry | None, K_values: Sequence[float], 
     out: dict[str, dict[str, list[float]]] = {}
     for gt in BIT:
         cur: dict[str, list[float]] = {"paper": [float(v) for v in stability_area(g, gt, np.asarray(Ks), Ta, mu, r_obj)]}
-        for name, kw in (("coulomb", {}), ("coulomb_feasible", {"feasible_only": True, "object_mode": object_mode}),
+        # the engine's Coulomb-aware area (method b, 400 x 400 cells); its sampling error is below 1e-3 rad
+        cur["coulomb"] = [float(v) for v in stability_area(g, gt, np.asarray(Ks), Ta, mu, r_obj, method="grid",
+                                                           metric="coulomb", n_theta=400)]
+        for name, kw in (("coulomb_feasible", {"feasible_only": True, "object_mode": object_mode}),
                          ("paper_feasible", {"feasible_only": True, "friction": "paper", "r_contact": 0.0,
                                              "object_mode": object_mode})):
             res = [adaptive_area(plane, coulomb_labeler(g, gt, K, Ta, mu, r_obj, **kw), levels) for K in Ks]
@@ -1015,53 +1018,3 @@ def compare_curves(K_values: Sequence[float], S_sim: Sequence[float], curves: di
                                 "regret": float(ss[i] / smax) if smax > 0 else None, "spearman": rho}
     return out
 
-
-def coulomb_area(geometry: FingerGeometry | None, grasp_type: str, K: Any, Ta: float = 1.0, mu: float = 0.5,
-                 r_obj: float = 1.5, *, levels: int = 2, n_theta: int = 24, feasible_only: bool = False) -> np.ndarray:
-    """Area ``S(K)`` of the stability region by the Coulomb-aware rule [rad], vectorised over ``K``.
-
-    The states of the paper's plane (:class:`PlaneGrid`) from which
-    :func:`coulomb_outcomes` (cylinder trajectory, Coulomb friction, release
-    where ``F2 <= 0``) ends ``stable`` or ``stuck``, measured by
-    :func:`adaptive_area` (``n_theta x n_theta`` cells, ``levels`` refinements).
-
-    Parameters
-    ----------
-    geometry : FingerGeometry or None
-        Default Table 1.
-    grasp_type : {"3-point", "4-point"}
-        Plane.
-    K : array_like
-        Spring stiffness [N m/rad], >= 0.
-    Ta : float
-        Motor torque [N m], > 0.
-    mu : float
-        Friction coefficient, >= 0.
-    r_obj : float
-        Object radius [L], > 0.
-    levels : int
-        Refinements of the adaptive area.
-    n_theta : int
-        Cells of level 0 along each axis.
-    feasible_only : bool
-        Count only the states that can be set up with the object free on the symmetry line.
-
-    Returns
-    -------
-    ndarray
-        ``S`` [rad], the shape of ``K``.
-    """
-    from .._validation import real_array
-
-    g = load_geometry(geometry)
-    grasp_type = choice_arg("grasp_type", grasp_type, tuple(BIT))
-    Ks = real_array("K", K, nonnegative=True)
-    Ta = real_scalar("Ta", Ta, positive=True)
-    mu = real_scalar("mu", mu, nonnegative=True)
-    r_obj = real_scalar("r_obj", r_obj, positive=True)
-    plane = plane_grid(g, mu, r_obj, n_theta=n_theta, n_p=n_theta)
-    out = np.empty(Ks.shape)
-    for idx, k in np.ndenumerate(Ks):
-        lab = coulomb_labeler(g, grasp_type, float(k), Ta, mu, r_obj, feasible_only=feasible_only)
-        out[idx] = adaptive_area(plane, lab, levels).area[grasp_type]
-    return out

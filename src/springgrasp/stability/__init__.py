@@ -273,7 +273,7 @@ def stability_area(
         only one method (a) computes); ``"coulomb"`` follows the motion with
         the Coulomb sign rule, on the trajectories of a distal phalanx sliding
         on the cylinder of radius ``r_obj``, and ends it where ``F2 <= 0``
-        (3-point grasp only).
+        (3- and 4-point grasps).
     n_gauss : int
         Method (a): Gauss-Legendre nodes per interval of ``sqrt(C)``.
     n_theta, n_p, n_steps : int

@@ -510,7 +510,7 @@ def area_grid(plane: PlaneSetup, k: NDArray[np.float64], n_theta: int = 400, n_p
 def area_grid_coulomb(plane: PlaneSetup, k: NDArray[np.float64], Ta: float, n_theta: int = 400, n_p: int = 400,
                       n_steps: int = 1600) -> NDArray[np.float64]:
     """Area of the region that ends at rest under the Coulomb sign rule [rad]
-    (3-point grasp; trusted input; vectorised over ``k``).
+    (3- and 4-point planes; trusted input; vectorised over ``k``).
 
     Each cell centre follows the trajectory of a distal phalanx sliding on the
     fixed cylinder of radius ``r_obj`` (``C_r`` with ``r = r_obj``, see the
@@ -521,12 +521,14 @@ def area_grid_coulomb(plane: PlaneSetup, k: NDArray[np.float64], Ta: float, n_th
     tip, at the joint O2, at a joint limit or where the distal contact force
     ``F2 = T2 / p2`` is not positive (the distal phalanx leaves the object).
     With ``mu = 0`` and ``r_obj -> 0`` it tends to the paper's construction
-    plus the release test.
+    plus the release test.  On the 4-point plane the residual is that of
+    Eq. (16) (``C_F1``, ``C_F2`` and ``G`` at ``+mu`` and ``-mu``, ``theta1`` from
+    the plane's rule), as the paper treats that plane like the 3-point one.
 
     Parameters
     ----------
     plane : PlaneSetup
-        A 3-point plane; its ``mu`` is the friction coefficient (``>= 0``).
+        A 3- or 4-point plane; its ``mu`` is the friction coefficient (``>= 0``).
     k : ndarray
         ``K / Ta`` [1/rad].
     Ta : float
@@ -537,14 +539,14 @@ def area_grid_coulomb(plane: PlaneSetup, k: NDArray[np.float64], Ta: float, n_th
     from .._validation import choice_arg
     from ..equilibrium import _transmission_torques
 
-    choice_arg("grasp_type", plane.grasp_type, ("3-point",))
+    gt = choice_arg("grasp_type", plane.grasp_type, ("3-point", "4-point"))
     mu, r = abs(plane.mu), plane.r_obj
     k = np.asarray(k, dtype=float)
     T, P, cell = plane._grid(n_theta, n_p)
     t, p = T.ravel(), P.ravel()
     L1, L2 = plane.L1, plane.L2
-    close = PlaneSetup._trusted(plane.geometry, "3-point", mu, r, plane.theta1_rule)
-    opening = PlaneSetup._trusted(plane.geometry, "3-point", -mu, r, plane.theta1_rule)
+    close = PlaneSetup._trusted(plane.geometry, gt, mu, r, plane.theta1_rule)
+    opening = PlaneSetup._trusted(plane.geometry, gt, -mu, r, plane.theta1_rule)
     th = np.linspace(plane.theta_lo, plane.theta_top, n_steps + 1)
     cc, co = close.coefficients(th), opening.coefficients(th)
     _, _, m21, m22, dg, _ = _transmission_torques(cc.theta1, th, plane.geometry)
