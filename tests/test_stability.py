@@ -547,5 +547,5 @@ def test_coulomb_metric_without_friction_on_a_thin_cylinder_is_the_paper_metric(
         stability_area(None, "3-point", 1.0, metric="coulomb")
     assert ei.value.parameter == "metric"
     with pytest.raises(InvalidParameterError) as ei:
-        stability_area(None, "4-point", 1.0, method="grid", metric="coulomb")
+        stability_area(None, "5-point", 1.0, method="grid", metric="coulomb")
     assert ei.value.parameter == "grasp_type"

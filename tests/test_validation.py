@@ -187,9 +187,9 @@ SPECS: list[Spec] = [
          G | {"grasp_type": "3-point", "Ta": 1.0, "mu": 0.5, "r_obj": 1.5, "K_lo": 1.0, "K_hi": 2.0, "n_k": 5},
          {"Ta": "positive", "mu": "real", "r_obj": "positive", "K_lo": "nonneg", "K_hi": "nonneg", "n_k": "int>=2"}),
     Spec("springgrasp.design.design", G | {"Ta": 1.0, "mu": 0.5, "r_obj": 1.5, "n_k": 5},
-         {"Ta": "positive", "mu": "nonneg", "r_obj": "positive", "n_k": "int>=2"}),
+         {"Ta": "positive", "mu": "nonneg", "r_obj": "positive", "n_k": "int>=2|None"}),
     Spec("springgrasp.design.robust_design", G | {"Ta": 1.0, "mu": 0.5, "r_obj": 1.5, "n_k": 5},
-         {"Ta": "positive", "mu": "nonneg", "r_obj": "positive", "n_k": "int>=2"}),
+         {"Ta": "positive", "mu": "nonneg", "r_obj": "positive", "n_k": "int>=2|None"}),
     *[Spec(f"springgrasp.equilibrium.{f}", G | {"r_obj": 1.5, "theta2": 0.5}, {"r_obj": "positive", "theta2": "real"})
       for f in ("theta1_palm_contact", "theta1_two_phalanges")],
     Spec("springgrasp.equilibrium.grasp_theta1", G | {"grasp_type": "3-point", "r_obj": 1.5, "theta2": 0.5},

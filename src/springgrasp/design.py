@@ -24,6 +24,35 @@ Conventions:
 * Since the equilibria depend on K only through ``K / Ta`` and Eq. (11) is
   proportional to ``Ta``, ``K_opt`` is exactly proportional to ``Ta``.
 
+The metric
+----------
+``metric="paper"`` (the default) is the paper's ``S(K)``: Eq. (63), the
+boundary integral of :mod:`springgrasp.stability`.  ``metric="coulomb"`` is the
+area of the states of the same plane from which the *Coulomb-aware* motion
+ends at rest (:func:`springgrasp.stability.stability_area` with
+``method="grid", metric="coulomb"``), the rule that predicts the simulated
+gripper of :mod:`springgrasp.sim` (see the book's simulation chapter).  With
+the residual ``Q = A p2 - B`` of the grasp type (Eq. 17: ``Q3 = p1 p2 F1``;
+Eq. 16 for the 4-point plane, ``theta1`` from the plane's rule):
+
+* the state closes (``theta2`` decreases) if ``Q(+mu) > 0``, opens if
+  ``Q(-mu) < 0`` (the friction of Eq. 2 takes the sign of the motion), and
+  otherwise static friction holds it: a band of equilibria between
+  ``e(-mu)`` and ``e(+mu)`` instead of the curve of Eq. (17);
+* it moves along ``p2^2 + 2 L1 p2 cos theta2 - 2 L1 r_obj sin theta2 =
+  const``, the contact of a distal phalanx sliding on a fixed cylinder
+  (Eq. 18 is the case ``r_obj = 0``);
+* it ends, not at rest, where the distal contact force ``F2 = T2 / p2``
+  (Eqs. 8, 10) is not positive: the spring opens the distal phalanx and the
+  contact of the paper's construction would have to pull.
+
+It changes the area, not the procedure: the same K ranges, the same sweep
+over each range.  The area is counted on ``100 x 100`` cells (sampling error
+of a few 1e-3 rad), so ``S(K)`` is a step function of ``K``: ``K_opt`` is the
+best point of the sweep (default ``n_k = 81`` points, robust design 41), with
+no bounded search.  The 5-point area (Eq. 15) does not depend on K and is the
+paper's under both metrics.
+
 Robust design
 -------------
 For samples ``(mu_i, r_j)`` on a grid over the given ranges, the area a
@@ -46,13 +75,13 @@ from typing import Any, Callable, Mapping, Sequence
 import numpy as np
 from numpy.typing import NDArray
 
-from ._validation import int_arg, range_arg, real_scalar
+from ._validation import choice_arg, int_arg, range_arg, real_scalar
 from .equilibrium import Theta1Rule, _theta1_rule
 from .errors import InvalidParameterError
 from .geometry import FingerGeometry, load_geometry
 from .grasptypes import GRASP_TYPES
+from .stability import METRICS, GraspPlane
 from .stability import boundary as _boundary
-from .stability import GraspPlane
 
 __all__ = [
     "DESIGN_GRASP_TYPES",
@@ -78,8 +107,23 @@ def _mu_arg(name: str, mu: Any) -> float:
     return mu
 
 
-def _area(plane: GraspPlane, K: NDArray[np.float64], Ta: float) -> NDArray[np.float64]:
+#: Cells per axis of the Coulomb-aware area (metric "coulomb").
+COULOMB_CELLS = 100
+#: Default sweep points of the Coulomb-aware design (nominal, robust).
+COULOMB_N_K = (81, 41)
+
+
+def _area(plane: GraspPlane, K: NDArray[np.float64], Ta: float, metric: str = "paper") -> NDArray[np.float64]:
+    if metric == "coulomb" and plane.grasp_type != "5-point":
+        from .stability import motion as _motion
+
+        n = COULOMB_CELLS
+        return _motion.area_grid_coulomb(plane, np.asarray(K, dtype=float) / Ta, Ta, n, n, 4 * n)
     return _boundary.area(plane, np.asarray(K, dtype=float) / Ta)
+
+
+def _metric_arg(metric: Any) -> str:
+    return choice_arg("metric", metric, METRICS)
 
 
 @dataclass(frozen=True)
@@ -231,14 +275,14 @@ def optimal_stiffness(
 
 
 def _optimal(plane: GraspPlane, K_lo: float, K_hi: float, Ta: float, n_k: int, xatol: float | None,
-             S: NDArray[np.float64] | None = None):
+             S: NDArray[np.float64] | None = None, metric: str = "paper"):
     """Kernel of :func:`optimal_stiffness` (trusted input; ``S`` the sweep if already computed)."""
     Ks = np.linspace(K_lo, K_hi, n_k)
     if S is None:
-        S = _area(plane, Ks, Ta)
+        S = _area(plane, Ks, Ta, metric)
     i = int(np.argmax(S))
-    if K_hi == K_lo:
-        return K_lo, float(S[0]), Ks, S
+    if K_hi == K_lo or metric == "coulomb":  # a step function of K: the best sample (module docstring)
+        return (K_lo, float(S[0]), Ks, S) if K_hi == K_lo else (float(Ks[i]), float(S[i]), Ks, S)
     tol = xatol if xatol is not None else 1e-6 * max(abs(K_hi), abs(K_lo), Ta)
     a, b = Ks[max(i - 1, 0)], Ks[min(i + 1, n_k - 1)]
     res = _minimize_bounded(lambda K: -float(_area(plane, np.array(K), Ta)), float(a), float(b), tol)
@@ -306,6 +350,8 @@ class Design:
     grasp_types : dict of str to GraspTypeDesign
     best_grasp_type : str or None
         Feasible grasp type with the largest ``S_max``.
+    metric : str
+        The area used: ``"paper"`` (Eq. 63) or ``"coulomb"`` (module docstring).
     """
 
     Ta: float
@@ -314,6 +360,7 @@ class Design:
     geometry: FingerGeometry
     grasp_types: dict[str, GraspTypeDesign]
     best_grasp_type: str | None
+    metric: str = "paper"
 
 
 def _k_ranges(geometry: FingerGeometry, mu: Any, r_obj: Any, Ta: float) -> Mapping[str, Any]:
@@ -342,10 +389,11 @@ def design(
     r_obj: float = 1.5,
     *,
     theta1_rule: Theta1Rule = None,
-    n_k: int = 401,
+    n_k: int | None = None,
     K_wide: float | None = None,
     ranges: Mapping[str, Any] | None = None,
     progress: Progress | None = None,
+    metric: str = "paper",
 ) -> Design:
     """The design procedure of Section 5 for one set of conditions.
 
@@ -360,8 +408,9 @@ def design(
     r_obj : float
         Object radius [L], > 0.
     theta1_rule : see :func:`springgrasp.equilibrium.grasp_theta1`
-    n_k : int
-        Points of the K sweep over each range (>= 2).
+    n_k : int, optional
+        Points of the K sweep over each range (>= 2); default 401 (``metric="paper"``)
+        or 81 (``"coulomb"``).
     K_wide : float, optional
         Upper end of the range-independent sweep for ``K_peak``; default
         ``10 Ta`` [N m/rad].
@@ -370,20 +419,24 @@ def design(
         ``feasible``, ``reason`` (default: :func:`springgrasp.stiffness.k_ranges`).
     progress : callable, optional
         Called as ``progress(done, total)``.
+    metric : {"paper", "coulomb"}
+        The area ``S(K)`` that is maximised: the paper's Eq. (63), or the
+        Coulomb-aware area (module docstring).  Default ``"paper"``.
     """
     g = load_geometry(geometry)
     Ta = real_scalar("Ta", Ta, positive=True)
     mu = _mu_arg("mu", mu)
     r_obj = real_scalar("r_obj", r_obj, positive=True)
     rule = _theta1_rule(theta1_rule)
-    n_k = int_arg("n_k", n_k, 2)
+    metric = _metric_arg(metric)
+    n_k = (401 if metric == "paper" else COULOMB_N_K[0]) if n_k is None else int_arg("n_k", n_k, 2)
     K_wide = 10.0 * Ta if K_wide is None else real_scalar("K_wide", K_wide, positive=True)
-    return _design(g, Ta, mu, r_obj, rule, n_k, K_wide, ranges, progress)
+    return _design(g, Ta, mu, r_obj, rule, n_k, K_wide, ranges, progress, metric=metric)
 
 
 def _design(g: FingerGeometry, Ta: float, mu: float, r_obj: float, rule: Theta1Rule, n_k: int, K_wide: float,
             ranges: Mapping[str, Any] | None, progress: Progress | None,
-            planes: Mapping[str, GraspPlane | None] | None = None) -> Design:
+            planes: Mapping[str, GraspPlane | None] | None = None, metric: str = "paper") -> Design:
     """Kernel of :func:`design` (trusted input)."""
     if ranges is None:
         ranges = _k_ranges(g, mu, r_obj, Ta)
@@ -391,12 +444,12 @@ def _design(g: FingerGeometry, Ta: float, mu: float, r_obj: float, rule: Theta1R
     total = len(DESIGN_GRASP_TYPES)
     for n, gt in enumerate(DESIGN_GRASP_TYPES):
         plane = planes.get(gt) if planes is not None else None
-        out[gt] = _design_grasp_type(gt, ranges.get(gt), Ta, mu, r_obj, g, rule, n_k, K_wide, plane)
+        out[gt] = _design_grasp_type(gt, ranges.get(gt), Ta, mu, r_obj, g, rule, n_k, K_wide, plane, metric)
         if progress is not None:
             progress(n + 1, total)
     feas = [m for m in DESIGN_GRASP_TYPES if out[m].feasible]
     best = max(feas, key=lambda m: out[m].S_max) if feas else None
-    return Design(Ta, mu, r_obj, g, out, best)
+    return Design(Ta, mu, r_obj, g, out, best, metric)
 
 
 def _plane_or_reason(grasp_type, g, mu, r_obj, theta1_rule) -> tuple[GraspPlane | None, str]:
@@ -408,7 +461,8 @@ def _plane_or_reason(grasp_type, g, mu, r_obj, theta1_rule) -> tuple[GraspPlane 
         return None, exc.condition
 
 
-def _design_grasp_type(grasp_type, entry, Ta, mu, r_obj, g, theta1_rule, n_k, K_wide, plane=None) -> GraspTypeDesign:
+def _design_grasp_type(grasp_type, entry, Ta, mu, r_obj, g, theta1_rule, n_k, K_wide, plane=None,
+                       metric="paper") -> GraspTypeDesign:
     nan = math.nan
     if plane is None:
         plane, why = _plane_or_reason(grasp_type, g, mu, r_obj, theta1_rule)
@@ -418,9 +472,9 @@ def _design_grasp_type(grasp_type, entry, Ta, mu, r_obj, g, theta1_rule, n_k, K_
     feas, kmin, kmax, reason = _range_of(entry) if entry is not None else (False, nan, nan, "")
     lo, hi = (max(kmin, 0.0), kmax) if feas else (nan, nan)
     # one vectorised evaluation for the wide sweep and the sweep over the range
-    Kw = np.linspace(0.0, K_wide, 201) if grasp_type != "5-point" else np.empty(0)
+    Kw = np.linspace(0.0, K_wide, 201 if metric == "paper" else 41) if grasp_type != "5-point" else np.empty(0)
     Ks = np.linspace(lo, hi, n_k) if feas else np.empty(0)
-    S_all = _area(plane, np.concatenate([Kw, Ks]), Ta) if (Kw.size + Ks.size) else np.empty(0)
+    S_all = _area(plane, np.concatenate([Kw, Ks]), Ta, metric) if (Kw.size + Ks.size) else np.empty(0)
     Sw, S = S_all[:Kw.size], S_all[Kw.size:]
     if grasp_type == "5-point":
         K_peak, S_peak = nan, nan
@@ -439,7 +493,7 @@ def _design_grasp_type(grasp_type, entry, Ta, mu, r_obj, g, theta1_rule, n_k, K_
         S_max = float(_area(plane, np.array(K_opt), Ta))
         note = (note + "; " if note else "") + "S does not depend on K (Eq. 15): K_opt is the midpoint of the range"
         return GraspTypeDesign(grasp_type, True, "", kmin, kmax, (lo, hi), K_opt, S_max, Ks, S, res, K_peak, S_peak, note)
-    K_opt, S_max, Ks, S = _optimal(plane, lo, hi, Ta, n_k, None, S)
+    K_opt, S_max, Ks, S = _optimal(plane, lo, hi, Ta, n_k, None, S, metric)
     return GraspTypeDesign(grasp_type, True, "", kmin, kmax, (lo, hi), K_opt, S_max, Ks, S, res, K_peak, S_peak, note)
 
 
@@ -529,9 +583,10 @@ def robust_design(
     theta1_rule: Theta1Rule = None,
     n_mu: int = 5,
     n_r: int = 5,
-    n_k: int = 201,
+    n_k: int | None = None,
     ranges_fn: Callable[[FingerGeometry, NDArray, NDArray, float], Mapping[str, Any]] | None = None,
     progress: Progress | None = None,
+    metric: str = "paper",
 ) -> RobustDesign:
     """Robust stiffness over ranges of ``mu`` and ``r_obj`` (see the module docstring).
 
@@ -547,13 +602,15 @@ def robust_design(
     theta1_rule : see :func:`springgrasp.equilibrium.grasp_theta1`
     n_mu, n_r : int
         Samples of the ranges.
-    n_k : int
-        Candidate stiffnesses.
+    n_k : int, optional
+        Candidate stiffnesses; default 201 (``metric="paper"``) or 41 (``"coulomb"``).
     ranges_fn : callable, optional
         ``ranges_fn(geometry, mu_array, r_array, Ta)`` returning K ranges like
         :func:`springgrasp.stiffness.k_ranges` (the default).
     progress : callable, optional
         ``progress(done, total)``.
+    metric : {"paper", "coulomb"}
+        The area of every sample and of the nominal design (see :func:`design`).
     """
     g = load_geometry(geometry)
     Ta = real_scalar("Ta", Ta, positive=True)
@@ -562,7 +619,8 @@ def robust_design(
     rule = _theta1_rule(theta1_rule)
     n_mu = int_arg("n_mu", n_mu, 1)
     n_r = int_arg("n_r", n_r, 1)
-    n_k = int_arg("n_k", n_k, 2)
+    metric = _metric_arg(metric)
+    n_k = (201 if metric == "paper" else COULOMB_N_K[1]) if n_k is None else int_arg("n_k", n_k, 2)
     if mu_range is None and r_obj_range is None:
         raise InvalidParameterError("mu_range", "give mu_range and/or r_obj_range for a robust design")
     mus = np.array([mu])
@@ -575,11 +633,12 @@ def robust_design(
     if r_obj_range is not None:
         lo, hi = range_arg("r_obj_range", r_obj_range, positive=True)
         rs = np.linspace(lo, hi, n_r) if hi > lo else np.array([lo])
-    return _robust_design(g, Ta, mu, r_obj, mus, rs, rule, n_k, ranges_fn, progress)
+    return _robust_design(g, Ta, mu, r_obj, mus, rs, rule, n_k, ranges_fn, progress, metric)
 
 
 def _robust_design(g: FingerGeometry, Ta: float, mu: float, r_obj: float, mus: NDArray[np.float64],
-                   rs: NDArray[np.float64], theta1_rule: Theta1Rule, n_k: int, ranges_fn, progress) -> RobustDesign:
+                   rs: NDArray[np.float64], theta1_rule: Theta1Rule, n_k: int, ranges_fn, progress,
+                   metric: str = "paper") -> RobustDesign:
     """Kernel of :func:`robust_design` (trusted input)."""
     rf = ranges_fn if ranges_fn is not None else _k_ranges
     M, Rr = np.meshgrid(mus, rs, indexing="ij")
@@ -594,8 +653,9 @@ def _robust_design(g: FingerGeometry, Ta: float, mu: float, r_obj: float, mus: N
         nominal_plane, why = _plane_or_reason(gt, g, mu, r_obj, theta1_rule)
         if nominal_plane is None:
             raise InvalidParameterError("geometry", why)
-        nominal_gts[gt] = _design_grasp_type(gt, nominal_ranges.get(gt), Ta, mu, r_obj, g, theta1_rule, 401, 10 * Ta,
-                                             plane=nominal_plane)
+        nominal_gts[gt] = _design_grasp_type(gt, nominal_ranges.get(gt), Ta, mu, r_obj, g, theta1_rule,
+                                             401 if metric == "paper" else COULOMB_N_K[0], 10 * Ta,
+                                             plane=nominal_plane, metric=metric)
         done += 1
         if progress is not None:
             progress(done, total)
@@ -649,6 +709,11 @@ def _robust_design(g: FingerGeometry, Ta: float, mu: float, r_obj: float, mus: N
             pid, kk = np.nonzero(need)
             if gt == "5-point" or all(_boundary._constant(p) for p in plane_list):
                 vals = np.full(pid.size, float(_boundary.area(plane_list[0], np.array(K[0] / Ta))))
+            elif metric == "coulomb":  # one grid evaluation per plane over the K it needs
+                vals = np.empty(pid.size)
+                for q in np.unique(pid):
+                    sel = pid == q
+                    vals[sel] = _area(plane_list[q], K[kk[sel]], Ta, metric)
             else:
                 vals = np.empty(pid.size)
                 chunk = _boundary._ROWS
@@ -671,7 +736,7 @@ def _robust_design(g: FingerGeometry, Ta: float, mu: float, r_obj: float, mus: N
             best_k, best_v = float(Kc[i]), float(curve[i])
             if best_v <= 0:
                 return math.nan, 0.0
-            if Kc.size > 2:
+            if Kc.size > 2 and metric == "paper":  # the Coulomb-aware area is a step function: no search
                 a, b = Kc[max(i - 1, 0)], Kc[min(i + 1, Kc.size - 1)]
                 res = _minimize_bounded(lambda K: -float(reduce(sample_areas(np.array([K])))[0]), float(a), float(b),
                                         1e-6 * max(abs(Khi), Ta))
@@ -692,7 +757,8 @@ def _robust_design(g: FingerGeometry, Ta: float, mu: float, r_obj: float, mus: N
         nom = nominal_gts[gt]
         K_nom = nom.K_opt
         if nom.feasible and math.isfinite(K_worst):
-            S_nom_rob = float(_area(nominal_plane, np.array(K_worst), Ta)) if nom.K_search[0] <= K_worst <= nom.K_search[1] else 0.0
+            S_nom_rob = (float(_area(nominal_plane, np.array(K_worst), Ta, metric))
+                         if nom.K_search[0] <= K_worst <= nom.K_search[1] else 0.0)
         else:
             S_nom_rob = math.nan
         S_nom_nom = nom.S_max if nom.feasible else math.nan
@@ -706,7 +772,7 @@ def _robust_design(g: FingerGeometry, Ta: float, mu: float, r_obj: float, mus: N
                                      S_nom_nom, S_nom_rob, loss, frac, worst_nom, len(feas_s) / n_samples)
     feas_nom = [m for m in DESIGN_GRASP_TYPES if nominal_gts[m].feasible]
     best_nom = max(feas_nom, key=lambda m: nominal_gts[m].S_max) if feas_nom else None
-    nominal = Design(Ta, mu, r_obj, g, nominal_gts, best_nom)
+    nominal = Design(Ta, mu, r_obj, g, nominal_gts, best_nom, metric)
     cand = [m for m in DESIGN_GRASP_TYPES if robust[m].worst > 0]
     gt_worst = max(cand, key=lambda m: robust[m].worst) if cand else None
     cand = [m for m in DESIGN_GRASP_TYPES if robust[m].mean > 0]

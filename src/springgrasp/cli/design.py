@@ -4,6 +4,7 @@ Usage::
 
     springgrasp design --ta TA --mu MU --r-obj R [--geometry FILE.json] [--json]
                        [--mu-range LO HI] [--r-obj-range LO HI] [--n-k N]
+                       [--metric paper|coulomb]
 
 With ``--json`` the output is one JSON object whose ``"grasp_types"`` maps
 ``"3-point"``, ``"4-point"``, ``"5-point"`` to ``"K_min"``, ``"K_max"`` (the K
@@ -12,7 +13,11 @@ range, Section 4.1) [N m/rad], ``"K_opt"`` (the K in the range that maximises th
 depend on K, the midpoint of the range), ``"S_max"`` [rad] and the sampled
 curve ``"S_of_K"`` (lists ``"K"`` and ``"S"``).  ``--mu-range`` and/or
 ``--r-obj-range`` add the robust design (``"robust"``).  ``"best_grasp_type"``
-names the grasp type with the largest area.  The keys ``"modes"`` and
+names the grasp type with the largest area, ``"metric"`` the area used:
+``"paper"`` (default; Eq. 63) or ``"coulomb"`` (the Coulomb-aware area of
+:mod:`springgrasp.design`, which predicts the simulated gripper; slower: a
+grid of 100 x 100 cells per K, 81 K per range, about 2 s, robust design about
+15 s).  The keys ``"modes"`` and
 ``"best_mode"`` are copies of ``"grasp_types"`` and ``"best_grasp_type"``
 kept for one release.  Bad input exits
 with status 2 and one line on stderr naming the parameter.  A progress bar
@@ -61,9 +66,12 @@ def add_parser(subparsers: Any) -> argparse.ArgumentParser:
     p.add_argument("--r-obj-range", nargs=2, metavar=("LO", "HI"), type=number("--r-obj-range"), default=None,
                    help="robust design over r_obj in [LO, HI]")
     p.add_argument("--n-k", dest="n_k", type=count("--n-k"), default=None,
-                   help="points of the K sweep (default 401; 201 in the robust design)")
+                   help="points of the K sweep (default 401, robust 201; with --metric coulomb 81, robust 41)")
     p.add_argument("--samples", type=count("--samples"), default=5,
                    help="samples per range in the robust design (default 5)")
+    p.add_argument("--metric", choices=("paper", "coulomb"), default="paper",
+                   help="area maximised: 'paper' (Eq. 63, default) or 'coulomb' (Coulomb friction, cylinder "
+                        "trajectory, release where F2 <= 0: the rule that predicts the simulation)")
     p.set_defaults(func=run)
     return p
 
@@ -129,7 +137,7 @@ def _grasp_type_entry(md) -> dict[str, Any]:
 
 
 def design_result(geometry, Ta: float, mu: float, r_obj: float, mu_range=None, r_obj_range=None,
-                  n_k: int | None = None, samples: int = 5, progress=None) -> dict[str, Any]:
+                  n_k: int | None = None, samples: int = 5, progress=None, metric: str = "paper") -> dict[str, Any]:
     """The JSON-ready result of ``springgrasp design`` (see the module docstring).
 
     Parameters
@@ -146,8 +154,12 @@ def design_result(geometry, Ta: float, mu: float, r_obj: float, mu_range=None, r
         Samples per range in the robust design.
     progress : callable, optional
         ``progress(done, total)``.
+    metric : {"paper", "coulomb"}
+        Area maximised (see :func:`springgrasp.design.design`).
     """
+    from .._validation import choice_arg
     from ..design import DESIGN_GRASP_TYPES, design, robust_design
+    from ..stability import METRICS
 
     geometry = load_geometry(geometry)
     Ta = real_scalar("Ta", Ta, positive=True)
@@ -155,6 +167,7 @@ def design_result(geometry, Ta: float, mu: float, r_obj: float, mu_range=None, r
     r_obj = real_scalar("r_obj", r_obj, positive=True)
     n_k = None if n_k is None else int_arg("n_k", n_k, 2)
     samples = int_arg("samples", samples, 1)
+    metric = choice_arg("metric", metric, METRICS)
     mu_range = None if mu_range is None else range_arg("mu_range", mu_range, nonnegative=True)
     r_obj_range = None if r_obj_range is None else range_arg("r_obj_range", r_obj_range, positive=True)
     robust = mu_range is not None or r_obj_range is not None
@@ -163,14 +176,17 @@ def design_result(geometry, Ta: float, mu: float, r_obj: float, mu_range=None, r
                    "mu_range": list(mu_range) if mu_range is not None else None,
                    "r_obj_range": list(r_obj_range) if r_obj_range is not None else None},
         "geometry": geometry.to_dict(),
-        "method": "S by the boundary integral (method a) of springgrasp.stability; K ranges from springgrasp.stiffness.k_ranges",
+        "metric": metric,
+        "method": ("S by the boundary integral (method a) of springgrasp.stability" if metric == "paper" else
+                   "S by the Coulomb-aware rule (springgrasp.stability.stability_area, method='grid', metric='coulomb', "
+                   "100 x 100 cells)") + "; K ranges from springgrasp.stiffness.k_ranges",
         "units": {"K": "N m / rad", "S": "rad (area in the plane theta2 [rad] x p2 / L2)"},
     }
     if not robust:
-        d = design(Ta=Ta, mu=mu, r_obj=r_obj, geometry=geometry, n_k=401 if n_k is None else n_k, progress=progress)
+        d = design(Ta=Ta, mu=mu, r_obj=r_obj, geometry=geometry, n_k=n_k, progress=progress, metric=metric)
     else:
         rd = robust_design(Ta=Ta, mu=mu, r_obj=r_obj, mu_range=mu_range, r_obj_range=r_obj_range, geometry=geometry,
-                           n_mu=samples, n_r=samples, n_k=201 if n_k is None else n_k, progress=progress)
+                           n_mu=samples, n_r=samples, n_k=n_k, progress=progress, metric=metric)
         d = rd.nominal
     out["grasp_types"] = {gt: _grasp_type_entry(d.grasp_types[gt]) for gt in DESIGN_GRASP_TYPES}
     out["modes"] = out["grasp_types"]  # copy kept for one release
@@ -212,7 +228,7 @@ def run(args: argparse.Namespace) -> int:
     ----------
     args : argparse.Namespace
         Parsed arguments (``ta, mu, r_obj, geometry, json, mu_range,
-        r_obj_range, n_k, samples``).
+        r_obj_range, n_k, samples, metric``).
 
     Returns
     -------
@@ -224,18 +240,20 @@ def run(args: argparse.Namespace) -> int:
         check_common(Ta, mu, r_obj)
         geometry = load_geometry(args.geometry)
         res = design_result(geometry, Ta, mu, r_obj, getattr(args, "mu_range", None), getattr(args, "r_obj_range", None),
-                            getattr(args, "n_k", None), getattr(args, "samples", 5), progress=_progress_for(args))
+                            getattr(args, "n_k", None), getattr(args, "samples", 5), progress=_progress_for(args),
+                            metric=getattr(args, "metric", "paper"))
     except InvalidParameterError as exc:
         return error(flag_of(exc))
     if args.json:
         print(json.dumps(res, indent=2, allow_nan=False))
         return 0
-    print(f"Stiffness design (Section 5) for Ta = {Ta:g} N m, mu = {mu:g}, r_obj = {r_obj:g}")
+    print(f"Stiffness design (Section 5) for Ta = {Ta:g} N m, mu = {mu:g}, r_obj = {r_obj:g} (metric: {res['metric']})")
     print(f"{'grasp':8s} {'K_min':>9s} {'K_max':>9s} {'K_opt':>9s} {'S_max':>8s}  note")
     for gt, e in res["grasp_types"].items():
         note = e.get("reason", e.get("note", ""))
         print(f"{gt:8s} {_fmt(e['K_min']):>9s} {_fmt(e['K_max']):>9s} {_fmt(e['K_opt']):>9s} {_fmt(e['S_max']):>8s}  {note}")
-    print("K in N m / rad; S in rad (area in the plane theta2 x p2/L2, boundary integral)")
+    print("K in N m / rad; S in rad (area in the plane theta2 x p2/L2, "
+          + ("boundary integral of Eq. 63)" if res["metric"] == "paper" else "Coulomb-aware rule, 100 x 100 cells)"))
     if "robust" in res:
         rb = res["robust"]
         print(f"\nRobust design over mu in {res['inputs']['mu_range'] or [mu]} and r_obj in {res['inputs']['r_obj_range'] or [r_obj]}"
