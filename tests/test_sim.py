@@ -93,8 +93,8 @@ def test_infeasible_states_are_reported():
         (lambda: simulate(1.0, 1.0, None, K=1.0, Ta=0.0), "Ta"),
         (lambda: simulate(1.0, 1.0, None, K=1.0, record_every=0), "record_every"),
         (lambda: follow(1.0, 1.0, K=1.0, friction="viscous"), "friction"),
-        (lambda: run_campaign([], modes=("free",)), "K_values"),
-        (lambda: run_campaign([1.0], modes=("floating",)), "modes"),
+        (lambda: run_campaign([], object_modes=("free",)), "K_values"),
+        (lambda: run_campaign([1.0], object_modes=("floating",)), "object_modes"),
     ],
 )
 def test_invalid_input_names_the_parameter(call, name):
@@ -160,7 +160,7 @@ def test_tiny_campaign_roundtrip_and_figures(tmp_path):
     matplotlib.use("Agg")
     from springgrasp.sim.plotting import plot_agreement, plot_history, plot_outcome_maps
 
-    doc = run_campaign([K3], theta2_deg=[math.degrees(T3), 100.0], p2_frac=[Q3], modes=("free",),
+    doc = run_campaign([K3], theta2_deg=[math.degrees(T3), 100.0], p2_frac=[Q3], object_modes=("free",),
                        halving=False, fine_shape=(7, 6))
     path, spath = save_campaign(doc, tmp_path / "c.json")
     assert spath.exists()

@@ -259,7 +259,7 @@ def run_campaign(
     r_obj: float = 1.5,
     geometry: FingerGeometry | None = None,
     params: SimParams | None = None,
-    modes: Iterable[str] = ("free", "fixed"),
+    object_modes: Iterable[str] = ("free", "fixed"),
     halving: bool = True,
     halving_stride: int = 2,
     robustness: bool = True,
@@ -282,7 +282,7 @@ def run_campaign(
         Default Table 1.
     params : SimParams, optional
         Baseline numerical settings (default ``SimParams()``).
-    modes : iterable of {"free", "fixed"}
+    object_modes : iterable of {"free", "fixed"}
         ``free``: the two-finger gripper with the object free on the symmetry
         line; ``fixed``: one finger, the object held in space.
     halving : bool
@@ -321,10 +321,10 @@ def run_campaign(
     q = np.asarray(list(p2_frac), dtype=float)
     if th2.size == 0 or q.size == 0 or np.any(~np.isfinite(th2)) or np.any((q <= 0) | (q >= 1)):
         raise InvalidParameterError("p2_frac", "the grid must be non-empty with 0 < p2/L2 < 1")
-    modes = list(modes)
-    for m_ in modes:
+    object_modes = list(object_modes)
+    for m_ in object_modes:
         if m_ not in ("free", "fixed"):
-            raise InvalidParameterError("modes", f"must contain only 'free' and 'fixed', got {m_!r}")
+            raise InvalidParameterError("object_modes", f"must contain only 'free' and 'fixed', got {m_!r}")
     p = SimParams() if params is None else params
     if grid not in ("rectangular", "feasible"):
         raise InvalidParameterError("grid", f"must be 'rectangular' or 'feasible', got {grid!r}")
@@ -346,10 +346,10 @@ def run_campaign(
     n_feas_half = sum(initial_state(th2[i], P2[i, j], g, r_obj).feasible for i, j in halving_pts)
     if isinstance(workers, bool) or not isinstance(workers, int) or workers < 1:
         raise InvalidParameterError("workers", f"must be an integer >= 1, got {workers!r}")
-    counter = [0, len(modes) * len(Ks) * th2.size * q.size + (len(variants) * len(Ks) * n_feas_half if halving else 0)]
+    counter = [0, len(object_modes) * len(Ks) * th2.size * q.size + (len(variants) * len(Ks) * n_feas_half if halving else 0)]
     doc: dict[str, Any] = {
         "config": {"K_values": Ks, "theta2_deg": np.degrees(th2), "p2_frac": q, "grid": grid, "p2_frac_grid": Q, "Ta": Ta, "mu": mu, "r_obj": r_obj,
-                   "geometry": g.to_dict(), "params": p.to_dict(), "modes": modes, "theta2_limits_deg": np.degrees(lim)},
+                   "geometry": g.to_dict(), "params": p.to_dict(), "modes": object_modes, "theta2_limits_deg": np.degrees(lim)},
         "sim": {}, "analytic": {}, "fine": {}, "curves": {},
     }
     try:  # the K ranges of the library (Section 4.1), for the record
@@ -361,14 +361,14 @@ def run_campaign(
     except Exception as exc:  # noqa: BLE001 - the library may still be in flux
         doc["k_ranges"] = {"error": f"{type(exc).__name__}: {exc}"}
     gd, pd = g.to_dict(), p.to_dict()
-    for mode in modes:
-        doc["sim"][mode] = {}
-        pm = p.replace(fixed_object=(mode == "fixed")).to_dict()
+    for object_mode in object_modes:
+        doc["sim"][object_mode] = {}
+        pm = p.replace(fixed_object=(object_mode == "fixed")).to_dict()
         for K in Ks:
             tasks = [(float(th2[i]), float(P2[i, j]), K, Ta, mu, r_obj, gd, pm)
                      for i in range(th2.size) for j in range(q.size)]
-            res = _run_tasks(tasks, workers, progress, counter, f"{mode} K={K:g}")
-            doc["sim"][mode][f"{K:g}"] = _grid_from(res, (th2.size, q.size))
+            res = _run_tasks(tasks, workers, progress, counter, f"{object_mode} K={K:g}")
+            doc["sim"][object_mode][f"{K:g}"] = _grid_from(res, (th2.size, q.size))
     T = np.broadcast_to(th2[:, None], P2.shape).copy()
     P = P2
     ft = np.linspace(0.0, math.radians(130.0), fine_shape[0])
@@ -455,7 +455,7 @@ def _arr(x, dtype=float):
 
 
 def summarize(doc: dict[str, Any]) -> dict[str, Any]:
-    """The campaign's figures: agreement per mode, K, analytic variant and
+    """The campaign's figures: agreement per object mode, K, analytic variant and
     category; equilibrium-point errors; time per simulation; halving check.
 
     Parameters
@@ -475,10 +475,10 @@ def summarize(doc: dict[str, Any]) -> dict[str, Any]:
     L2 = g.L2
     out: dict[str, Any] = {"agreement": {}, "equilibrium_error": {}, "time_per_sim": {}, "counts": {}}
     walls = []
-    for mode, byK in doc["sim"].items():
-        out["agreement"][mode] = {}
-        out["equilibrium_error"][mode] = {}
-        out["counts"][mode] = {}
+    for object_mode, byK in doc["sim"].items():
+        out["agreement"][object_mode] = {}
+        out["equilibrium_error"][object_mode] = {}
+        out["counts"][object_mode] = {}
         for Kk, s in byK.items():
             K = float(Kk)
             oc = np.array(s["outcome"], dtype=object)
@@ -490,9 +490,9 @@ def summarize(doc: dict[str, Any]) -> dict[str, Any]:
             cat_s = np.array([[sim_category(oc[i, j], th[i, j], lim) for j in range(oc.shape[1])] for i in range(oc.shape[0])], dtype=object)
             feas = cat_s != None  # noqa: E711
             vals, cnt = np.unique(oc, return_counts=True)
-            out["counts"][mode][Kk] = {str(v): int(c) for v, c in zip(vals, cnt)}
-            out["counts"][mode][Kk]["settled"] = int(np.sum(np.asarray(s["settled"], dtype=bool)))
-            out["agreement"][mode][Kk] = {}
+            out["counts"][object_mode][Kk] = {str(v): int(c) for v, c in zip(vals, cnt)}
+            out["counts"][object_mode][Kk]["settled"] = int(np.sum(np.asarray(s["settled"], dtype=bool)))
+            out["agreement"][object_mode][Kk] = {}
             for vname, byKa in doc["analytic"].items():
                 a = np.array(byKa[Kk]["outcome"], dtype=object)
                 cat_a = np.vectorize(analytic_category, otypes=[object])(a)
@@ -506,7 +506,7 @@ def summarize(doc: dict[str, Any]) -> dict[str, Any]:
                     per[c] = {"n_analytic": int(m.sum()), "n_sim": int(((cat_s == c) & feas).sum()),
                               "agree": int((agree & m).sum()),
                               "fraction": float((agree & m).sum() / m.sum()) if m.sum() else None}
-                out["agreement"][mode][Kk][vname] = {
+                out["agreement"][object_mode][Kk][vname] = {
                     "n_feasible": n, "category_agreement": float(agree.sum() / n) if n else None,
                     "stability_agreement": float(((stab_a == stab_s) & feas).sum() / n) if n else None,
                     "per_category": per,
@@ -515,7 +515,7 @@ def summarize(doc: dict[str, Any]) -> dict[str, Any]:
             if lib is not None:
                 lr = np.array(lib, dtype=bool)
                 n = int(feas.sum())
-                out["agreement"][mode][Kk]["library_3point_region"] = {
+                out["agreement"][object_mode][Kk]["library_3point_region"] = {
                     "n_feasible": n, "stability_agreement": float(((lr == (cat_s == "distal")) & feas).sum() / n) if n else None,
                     "n_in_region": int((lr & feas).sum()), "n_sim_distal": int(((cat_s == "distal") & feas).sum()),
                 }
@@ -541,7 +541,7 @@ def summarize(doc: dict[str, Any]) -> dict[str, Any]:
             e4 = np.array([abs(pp[i, j] - equilibrium_4pt(th1[i, j], th[i, j], K, Ta, mu, g)) / L2 for i, j in zip(*np.nonzero(m4))])
             stat = lambda x: {"n": int(x.size), "median": float(np.median(x)) if x.size else None,
                               "max": float(np.max(x)) if x.size else None}
-            out["equilibrium_error"][mode][Kk] = {
+            out["equilibrium_error"][object_mode][Kk] = {
                 "eq17_abs_over_L2": stat(err),
                 "in_static_friction_band": {"n": int(inband.size), "inside": int(inband.sum())},
                 "distance_to_band_over_L2": stat(dist_band),
