@@ -183,7 +183,7 @@ class GraspPlane(PlaneSetup):
 
     def classify(self, theta2: ArrayLike, p2: ArrayLike, K_over_Ta: float, n_steps: int = 2000):
         """Outcome of the motion (method b); see :func:`springgrasp.stability.motion.classify`."""
-        from . import boundary
+        from . import motion
 
         t, p = np.broadcast_arrays(real_array("theta2", theta2), real_array("p2", p2))
         return motion.classify(self, t, p, real_scalar("K_over_Ta", K_over_Ta), int_arg("n_steps", n_steps, 4))
