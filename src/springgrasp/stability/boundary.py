@@ -83,6 +83,44 @@ def _rows(planes: list[PlaneSetup], pid: NDArray[np.intp], k: NDArray[np.float64
                  np.array([p.theta_top for p in planes]), np.array([p.C_max for p in planes]), p0.L1, p0.L2, pid, A, B)
 
 
+def _candidates(R: _Rows) -> NDArray[np.bool_]:
+    """``(R, n - 1)`` mask of the table intervals where the residual ``Q = A p2 - B``
+    can vanish for some ``0 <= p2 <= L2`` (``Q`` is linear in ``p2``: it keeps
+    one sign over ``[0, L2]`` at a table point when ``Q(0) = -B`` and ``Q(L2)``
+    have that sign; NaN counts as a possible zero)."""
+    q0 = -R.B
+    q1 = R.L2 * R.A - R.B
+    pos = (q0 > 0) & (q1 > 0)
+    neg = (q0 < 0) & (q1 < 0)
+    return ~((pos[:, :-1] & pos[:, 1:]) | (neg[:, :-1] & neg[:, 1:]))
+
+
+def _window(R: _Rows) -> tuple[_Rows, int]:
+    """The tables of ``R`` restricted to the columns ``j0 .. j1`` that hold every
+    candidate interval (:func:`_candidates`) of every row, and ``j0``.
+
+    Outside the candidates the residual keeps one sign for all ``0 <= p2 <= L2``
+    at both ends of an interval, so the interval holds neither a piece of the
+    equilibrium curve in D (:func:`_curve` finds ``B < 0`` or ``L2 A - B < 0``
+    times ``sign A`` at both ends) nor a crossing (:func:`_crossings`): both
+    give the same pieces and crossings on the window as on the whole table.
+    Why: for a block of neighbouring ``K`` the curve in D spans a few hundred
+    of the 1025 table points, and the work per table point is most of the
+    cost of the area.
+    """
+    n = R.A.shape[1]
+    cols = np.flatnonzero(_candidates(R).any(axis=0))
+    if cols.size == 0:
+        j0, j1 = 0, 1
+    else:
+        j0, j1 = int(cols[0]), int(cols[-1]) + 1
+    if j0 == 0 and j1 == n - 1:
+        return R, 0
+    w = slice(j0, j1 + 1)
+    cut = lambda M: np.ascontiguousarray(M[:, w])  # noqa: E731 (contiguous for _take)
+    return _Rows(cut(R.th), cut(R.cos), cut(R.ok), R.lo, R.top, R.cmax, R.L1, R.L2, R.pid, cut(R.A), cut(R.B)), j0
+
+
 def _take(M: NDArray, row: NDArray[np.intp], col: NDArray[np.intp]) -> NDArray:
     """``M[row, col]`` for a C-contiguous 2-D ``M``."""
     return M.ravel()[row * M.shape[1] + col]
@@ -264,7 +302,7 @@ def _critical_C(R: _Rows, cur: CurveSegments) -> tuple[NDArray[np.intp], NDArray
 
 
 # --------------------------------------------------------------------------- basins
-def _basins(R: _Rows, row: NDArray[np.intp], C: NDArray[np.float64]):
+def _basins(R: _Rows, row: NDArray[np.intp], C: NDArray[np.float64], win: tuple[_Rows, int] | None = None):
     """``(lo, hi, nonempty)`` of the basins of the trajectories ``C > 0`` (one per
     node, ``row`` its row).
 
@@ -274,7 +312,8 @@ def _basins(R: _Rows, row: NDArray[np.intp], C: NDArray[np.float64]):
     table points).  Working with ``h`` rather than ``e = B / A`` also catches
     the near-vertical branches where ``A`` and ``B`` vanish close together
     (at a K where ``T1 = T2`` where ``G = 0``, every ``p2`` is an equilibrium
-    at that ``theta2``)."""
+    at that ``theta2``).  ``win`` is :func:`_window` of ``R`` where the caller
+    has it already."""
     A, B, L1, L2 = R.A, R.B, R.L1, R.L2
     nr, n = A.shape
     pid = R.pid[row]
@@ -297,7 +336,9 @@ def _basins(R: _Rows, row: NDArray[np.intp], C: NDArray[np.float64]):
     thk = _take(th, pid, kR)
     pk = _traj(L1 * _take(R.cos, pid, kR), C)
     hk = np.nan_to_num(_take(A, row, kR) * pk - _take(B, row, kR))
-    first, last, any_full = _crossings(R, row, C, kR)
+    Rw, j0 = _window(R) if win is None else win
+    first, last, any_full = _crossings(Rw, row, C, kR - j0)
+    first, last = first + j0, last + j0
 
     def root(j):
         jc = np.clip(j, 0, n - 2)
@@ -499,7 +540,8 @@ def area_rows(planes: list[PlaneSetup], pid: NDArray[np.intp], k: NDArray[np.flo
     if k.size == 0:
         return np.empty(0)
     R = _rows(planes, pid, k)
-    cur = _curve(R)
+    win = _window(R)
+    cur = _curve(win[0])
     cr, cc = _critical_C(R, cur)
     u_ = np.sqrt(cc)
     same = cr[1:] == cr[:-1]
@@ -510,7 +552,7 @@ def area_rows(planes: list[PlaneSetup], pid: NDArray[np.intp], k: NDArray[np.flo
     w = (half[:, None] * wg[None, :]).ravel()
     nrow = np.repeat(ir, n_gauss)
     C = u * u
-    lo, hi, ne = _basins(R, nrow, C)
+    lo, hi, ne = _basins(R, nrow, C, win)
     # Green: S L2 = int dC [Phi(hi) - Phi(lo)]
     contrib = np.zeros(C.size)
     i = np.flatnonzero(ne)
