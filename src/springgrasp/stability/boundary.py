@@ -328,7 +328,10 @@ def _basins(R: _Rows, row: NDArray[np.intp], C: NDArray[np.float64], win: tuple[
     thR = np.where(tip, thR_tip, top)
     pR = np.where(tip, L2, _traj(L1 * np.cos(thR), C))
     hL = _take(A, row, np.zeros_like(row)) * pL - _take(B, row, np.zeros_like(row))
-    jR = _search_right(th, pid, thR) - 1
+    if th.shape[0] == 1:  # one plane: NumPy's search (the same indices as _search_right)
+        jR = np.searchsorted(th[0], thR, side="right") - 1
+    else:
+        jR = _search_right(th, pid, thR) - 1
     AR = _interp(th, pid, A, row, thR, jR)
     BR = _interp(th, pid, B, row, thR, jR)
     hR = AR * pR - BR
@@ -380,12 +383,7 @@ def _crossings(R: _Rows, row: NDArray[np.intp], C: NDArray[np.float64], kR: NDAr
     """
     A, B, L1, L2 = R.A, R.B, R.L1, R.L2
     nr, n = A.shape
-    # intervals that can hold a crossing for some 0 <= p2 <= L2 (Q is linear in p2)
-    q0 = -B
-    q1 = L2 * A - B
-    pos = (q0 > 0) & (q1 > 0)
-    neg = (q0 < 0) & (q1 < 0)
-    cand = ~((pos[:, :-1] & pos[:, 1:]) | (neg[:, :-1] & neg[:, 1:]))
+    cand = _candidates(R)
     cr, cj = np.nonzero(cand)
     cp = R.pid[cr]
 
@@ -409,20 +407,22 @@ def _crossings(R: _Rows, row: NDArray[np.intp], C: NDArray[np.float64], kR: NDAr
     opp = ~same & ~always
     inf = np.inf
     cmax = R.cmax[cp]
-    # entries (row, j, lo, hi): C in [lo, hi] changes the sign of h in interval j
+    # entries (row, j, lo, hi): C in [lo, hi] changes the sign of h in interval j;
+    # up to two per interval (e1: in a range, e2: above a pole's range), kept in
+    # (row, j, e1 before e2) order by stacking them as two columns
     e1 = always | (same & (vmax >= 0) & (vmin <= cmax)) | (opp & (vmin >= 0))
     e2 = opp & (vmax <= cmax)
     lo1 = np.where(always, -inf, np.where(same, vmin, -inf))
     hi1 = np.where(always, inf, np.where(same, vmax, vmin))
-    er = np.concatenate([cr[e1], cr[e2]])
-    ej = np.concatenate([cj[e1], cj[e2]])
-    elo = np.concatenate([lo1[e1], vmax[e2]])
-    ehi = np.concatenate([hi1[e1], np.full(int(e2.sum()), inf)])
-    isr = np.concatenate([same[e1], np.zeros(int(e2.sum()), bool)])
-    va_e = np.concatenate([va[e1], vmax[e2]])
-    vb_e = np.concatenate([vb[e1], vmax[e2]])
-    o = np.lexsort((ej, er))
-    er, ej, elo, ehi, isr, va_e, vb_e = er[o], ej[o], elo[o], ehi[o], isr[o], va_e[o], vb_e[o]
+    keep = np.stack([e1, e2], axis=1)
+
+    def entries(x1, x2):
+        return np.stack([x1, x2], axis=1)[keep]
+
+    er, ej = entries(cr, cr), entries(cj, cj)
+    elo, ehi = entries(lo1, vmax), entries(hi1, np.full(cr.size, inf))
+    isr = entries(same, np.zeros(cr.size, bool))
+    va_e, vb_e = entries(va, vmax), entries(vb, vmax)
     m = C.size
     first = np.zeros(m, np.intp)
     last = np.zeros(m, np.intp)
