@@ -49,42 +49,37 @@ def _gauss(n: int) -> tuple[NDArray[np.float64], NDArray[np.float64]]:
 # --------------------------------------------------------------------------- stacked tables
 @dataclass
 class _Rows:
-    """Tables of the planes and, per row, which plane and which ``K / Ta``."""
+    """Tables of the planes and, per row, which plane and which ``K / Ta``.
 
-    th: NDArray[np.float64]      # (P, n) table of theta2 of each plane
-    cos: NDArray[np.float64]     # (P, n) cos(theta2)
-    ok: NDArray[np.bool_]        # (P, n)
+    ``th``, ``cos``, ``ok``, ``A`` and ``B`` hold only the window of table
+    columns ``j0 .. j0 + w - 1`` that can hold a zero of the residual for the
+    rows' ``K / Ta`` (:func:`_window`); the ``*_full`` tables and ``k`` give
+    any other column (the ends of the trajectories, :func:`_basins`).
+    """
+
+    th: NDArray[np.float64]      # (P, w) window of the theta2 table of each plane
+    cos: NDArray[np.float64]     # (P, w) cos(theta2)
+    ok: NDArray[np.bool_]        # (P, w)
     lo: NDArray[np.float64]      # (P,) theta_lo
     top: NDArray[np.float64]     # (P,) theta_top
     cmax: NDArray[np.float64]    # (P,) C_max
     L1: float
     L2: float
     pid: NDArray[np.intp]        # (R,) plane of each row
-    A: NDArray[np.float64]       # (R, n)
-    B: NDArray[np.float64]       # (R, n)
-
-
-def _rows(planes: list[PlaneSetup], pid: NDArray[np.intp], k: NDArray[np.float64]) -> _Rows:
-    tabs = [p.table for p in planes]
-    th = np.stack([t.theta2 for t in tabs])
-    A0 = np.stack([t.A0 for t in tabs])
-    A1 = np.stack([t.A1 for t in tabs])
-    B0 = np.stack([t.B0 for t in tabs])
-    B1 = np.stack([t.B1 for t in tabs])
-    kk = k[:, None]
-    if len(planes) == 1:
-        A = A0[0] + A1[0] * kk
-        B = B0[0] + B1[0] * kk
-    else:
-        A = A0[pid] + A1[pid] * kk
-        B = B0[pid] + B1[pid] * kk
-    p0 = planes[0]
-    return _Rows(th, np.cos(th), np.stack([t.ok for t in tabs]), np.array([p.theta_lo for p in planes]),
-                 np.array([p.theta_top for p in planes]), np.array([p.C_max for p in planes]), p0.L1, p0.L2, pid, A, B)
+    A: NDArray[np.float64]       # (R, w)
+    B: NDArray[np.float64]       # (R, w)
+    j0: int                      # first table column of the window
+    k: NDArray[np.float64]       # (R,) K / Ta of each row [1/rad]
+    th_full: NDArray[np.float64]   # (P, n)
+    cos_full: NDArray[np.float64]  # (P, n)
+    A0: NDArray[np.float64]        # (P, n) residual coefficients, A = A0 + A1 k, B = B0 + B1 k
+    A1: NDArray[np.float64]
+    B0: NDArray[np.float64]
+    B1: NDArray[np.float64]
 
 
 def _candidates(R: _Rows) -> NDArray[np.bool_]:
-    """``(R, n - 1)`` mask of the table intervals where the residual ``Q = A p2 - B``
+    """``(R, w - 1)`` mask of the table intervals where the residual ``Q = A p2 - B``
     can vanish for some ``0 <= p2 <= L2`` (``Q`` is linear in ``p2``: it keeps
     one sign over ``[0, L2]`` at a table point when ``Q(0) = -B`` and ``Q(L2)``
     have that sign; NaN counts as a possible zero)."""
@@ -95,30 +90,79 @@ def _candidates(R: _Rows) -> NDArray[np.bool_]:
     return ~((pos[:, :-1] & pos[:, 1:]) | (neg[:, :-1] & neg[:, 1:]))
 
 
-def _window(R: _Rows) -> tuple[_Rows, int]:
-    """The tables of ``R`` restricted to the columns ``j0 .. j1`` that hold every
-    candidate interval (:func:`_candidates`) of every row, and ``j0``.
+def _window(A0, A1, B0, B1, L2: float, pid: NDArray[np.intp], k: NDArray[np.float64]) -> tuple[int, int]:
+    """Table columns ``j0 .. j1`` that hold every candidate interval
+    (:func:`_candidates`) of every row ``(plane pid[i], k[i])``.
 
     Outside the candidates the residual keeps one sign for all ``0 <= p2 <= L2``
     at both ends of an interval, so the interval holds neither a piece of the
     equilibrium curve in D (:func:`_curve` finds ``B < 0`` or ``L2 A - B < 0``
-    times ``sign A`` at both ends) nor a crossing (:func:`_crossings`): both
-    give the same pieces and crossings on the window as on the whole table.
-    Why: for a block of neighbouring ``K`` the curve in D spans a few hundred
-    of the 1025 table points, and the work per table point is most of the
-    cost of the area.
+    times ``sign A`` at both ends) nor a crossing (:func:`_crossings`): the
+    window gives the same pieces and crossings as the whole table.  Why: for a
+    block of neighbouring ``K`` the curve in D spans a few hundred of the 1025
+    table points, and the work per table point is most of the cost of the area.
+
+    The window is found from the smallest and largest ``k`` of each plane only:
+    ``B = B0 + B1 k`` and ``L2 A`` are monotone in ``k`` also in floating point
+    (each rounding is monotone), so a point where ``B < 0`` and ``L2 A > B`` at
+    both extreme ``k``, with the ranges not overlapping, has ``-B > 0`` and
+    ``L2 A - B > 0`` at every ``k`` between (likewise for the other sign).
     """
-    n = R.A.shape[1]
-    cols = np.flatnonzero(_candidates(R).any(axis=0))
+    P, n = A0.shape
+    kmin = np.full(P, np.inf)
+    kmax = np.full(P, -np.inf)
+    np.minimum.at(kmin, pid, k)
+    np.maximum.at(kmax, pid, k)
+    used = kmin <= kmax
+    kk = np.stack([kmin, kmax], axis=1)[used][:, :, None]     # (P', 2, 1)
+    with np.errstate(invalid="ignore", over="ignore"):
+        A = A0[used][:, None, :] + A1[used][:, None, :] * kk  # the same arithmetic as _rows
+        B = B0[used][:, None, :] + B1[used][:, None, :] * kk
+        LA = L2 * A
+    Bmin, Bmax = B.min(axis=1), B.max(axis=1)
+    LAmin, LAmax = LA.min(axis=1), LA.max(axis=1)
+    pos = (Bmax < 0) & (LAmin > Bmax)   # -B > 0 and L2 A - B > 0 for every k of the plane's rows
+    neg = (Bmin > 0) & (LAmax < Bmin)
+    cand = ~((pos[:, :-1] & pos[:, 1:]) | (neg[:, :-1] & neg[:, 1:]))
+    cols = np.flatnonzero(cand.any(axis=0))
     if cols.size == 0:
-        j0, j1 = 0, 1
-    else:
-        j0, j1 = int(cols[0]), int(cols[-1]) + 1
-    if j0 == 0 and j1 == n - 1:
-        return R, 0
+        return 0, 1
+    return int(cols[0]), int(cols[-1]) + 1
+
+
+def _rows(planes: list[PlaneSetup], pid: NDArray[np.intp], k: NDArray[np.float64]) -> _Rows:
+    tabs = [p.table for p in planes]
+    th = np.stack([t.theta2 for t in tabs])
+    A0 = np.stack([t.A0 for t in tabs])
+    A1 = np.stack([t.A1 for t in tabs])
+    B0 = np.stack([t.B0 for t in tabs])
+    B1 = np.stack([t.B1 for t in tabs])
+    cs = np.cos(th)
+    p0 = planes[0]
+    j0, j1 = _window(A0, A1, B0, B1, p0.L2, pid, k)
     w = slice(j0, j1 + 1)
-    cut = lambda M: np.ascontiguousarray(M[:, w])  # noqa: E731 (contiguous for _take)
-    return _Rows(cut(R.th), cut(R.cos), cut(R.ok), R.lo, R.top, R.cmax, R.L1, R.L2, R.pid, cut(R.A), cut(R.B)), j0
+    kk = k[:, None]
+    if len(planes) == 1:
+        A = A0[0, w] + A1[0, w] * kk
+        B = B0[0, w] + B1[0, w] * kk
+    else:
+        A = A0[pid, w] + A1[pid, w] * kk
+        B = B0[pid, w] + B1[pid, w] * kk
+
+    def cut(M):
+        return np.ascontiguousarray(M[:, w])  # contiguous for _take
+
+    ok = np.stack([t.ok for t in tabs])
+    return _Rows(cut(th), cut(cs), cut(ok), np.array([p.theta_lo for p in planes]),
+                 np.array([p.theta_top for p in planes]), np.array([p.C_max for p in planes]), p0.L1, p0.L2, pid, A, B,
+                 j0, k, th, cs, A0, A1, B0, B1)
+
+
+def _ab(R: _Rows, row: NDArray[np.intp], j: NDArray[np.intp]) -> tuple[NDArray[np.float64], NDArray[np.float64]]:
+    """``(A, B)`` of rows ``row`` at table columns ``j`` of the whole table (the
+    same arithmetic as :func:`_rows`)."""
+    p, kr = R.pid[row], R.k[row]
+    return _take(R.A0, p, j) + _take(R.A1, p, j) * kr, _take(R.B0, p, j) + _take(R.B1, p, j) * kr
 
 
 def _take(M: NDArray, row: NDArray[np.intp], col: NDArray[np.intp]) -> NDArray:
@@ -143,16 +187,17 @@ def _search_right(th: NDArray[np.float64], pid: NDArray[np.intp], x: NDArray[np.
         hi = np.where(act & ~go, mid, hi)
 
 
-def _interp(th: NDArray[np.float64], pid: NDArray[np.intp], F: NDArray[np.float64], row: NDArray[np.intp],
-            x: NDArray[np.float64], j: NDArray[np.intp]) -> NDArray[np.float64]:
-    """``np.interp(x, th[pid], F[row])`` with ``j = searchsorted(..., "right") - 1`` given
-    (``x`` inside the table), the same arithmetic as NumPy's."""
+def _interp(th: NDArray[np.float64], pid: NDArray[np.intp], F, x: NDArray[np.float64],
+            j: NDArray[np.intp]) -> NDArray[np.float64]:
+    """``np.interp(x, th[pid], F)`` with ``j = searchsorted(..., "right") - 1`` given
+    (``x`` inside the table), the same arithmetic as NumPy's; ``F(j)`` gives the
+    values at the table columns ``j`` (one per element)."""
     n = th.shape[1]
     jc = np.clip(j, 0, n - 2)
     x0 = _take(th, pid, jc)
     x1 = _take(th, pid, jc + 1)
-    f0 = _take(F, row, jc)
-    f1 = _take(F, row, jc + 1)
+    f0 = F(jc)
+    f1 = F(jc + 1)
     with np.errstate(invalid="ignore", divide="ignore"):
         slope = (f1 - f0) / (x1 - x0)
         out = slope * (x - x0) + f0
@@ -160,8 +205,8 @@ def _interp(th: NDArray[np.float64], pid: NDArray[np.intp], F: NDArray[np.float6
     out = np.where(np.isnan(out), alt, out)
     out = np.where(x == x0, f0, out)
     last = j >= n - 1
-    out = np.where(last, _take(F, row, np.full_like(j, n - 1)), out)
-    return np.where(j < 0, _take(F, row, np.zeros_like(j)), out)
+    out = np.where(last, F(np.full_like(j, n - 1)), out)
+    return np.where(j < 0, F(np.zeros_like(j)), out)
 
 
 # --------------------------------------------------------------------------- the curve in D
@@ -302,7 +347,7 @@ def _critical_C(R: _Rows, cur: CurveSegments) -> tuple[NDArray[np.intp], NDArray
 
 
 # --------------------------------------------------------------------------- basins
-def _basins(R: _Rows, row: NDArray[np.intp], C: NDArray[np.float64], win: tuple[_Rows, int] | None = None):
+def _basins(R: _Rows, row: NDArray[np.intp], C: NDArray[np.float64]):
     """``(lo, hi, nonempty)`` of the basins of the trajectories ``C > 0`` (one per
     node, ``row`` its row).
 
@@ -312,12 +357,11 @@ def _basins(R: _Rows, row: NDArray[np.intp], C: NDArray[np.float64], win: tuple[
     table points).  Working with ``h`` rather than ``e = B / A`` also catches
     the near-vertical branches where ``A`` and ``B`` vanish close together
     (at a K where ``T1 = T2`` where ``G = 0``, every ``p2`` is an equilibrium
-    at that ``theta2``).  ``win`` is :func:`_window` of ``R`` where the caller
-    has it already."""
-    A, B, L1, L2 = R.A, R.B, R.L1, R.L2
-    nr, n = A.shape
+    at that ``theta2``)."""
+    L1, L2 = R.L1, R.L2
+    th, cs = R.th_full, R.cos_full  # table columns of the whole table below
+    n = th.shape[1]
     pid = R.pid[row]
-    th = R.th
     lo_th, top = R.lo[pid], R.top[pid]
     # ends of the trajectories in D
     thL = lo_th
@@ -327,28 +371,31 @@ def _basins(R: _Rows, row: NDArray[np.intp], C: NDArray[np.float64], win: tuple[
     tip = thR_tip <= top
     thR = np.where(tip, thR_tip, top)
     pR = np.where(tip, L2, _traj(L1 * np.cos(thR), C))
-    hL = _take(A, row, np.zeros_like(row)) * pL - _take(B, row, np.zeros_like(row))
+    A_0, B_0 = _ab(R, row, np.zeros_like(row))
+    hL = A_0 * pL - B_0
     if th.shape[0] == 1:  # one plane: NumPy's search (the same indices as _search_right)
         jR = np.searchsorted(th[0], thR, side="right") - 1
     else:
         jR = _search_right(th, pid, thR) - 1
-    AR = _interp(th, pid, A, row, thR, jR)
-    BR = _interp(th, pid, B, row, thR, jR)
+    AR = _interp(th, pid, lambda j: _ab(R, row, j)[0], thR, jR)
+    BR = _interp(th, pid, lambda j: _ab(R, row, j)[1], thR, jR)
     hR = AR * pR - BR
     kR = np.clip(jR, 0, n - 1)
     thk = _take(th, pid, kR)
-    pk = _traj(L1 * _take(R.cos, pid, kR), C)
-    hk = np.nan_to_num(_take(A, row, kR) * pk - _take(B, row, kR))
-    Rw, j0 = _window(R) if win is None else win
-    first, last, any_full = _crossings(Rw, row, C, kR - j0)
-    first, last = first + j0, last + j0
+    pk = _traj(L1 * _take(cs, pid, kR), C)
+    A_k, B_k = _ab(R, row, kR)
+    hk = np.nan_to_num(A_k * pk - B_k)
+    first, last, any_full = _crossings(R, row, C, kR - R.j0)  # on the window of R
+    first, last = first + R.j0, last + R.j0
 
     def root(j):
         jc = np.clip(j, 0, n - 2)
-        pa = _traj(L1 * _take(R.cos, pid, jc), C)
-        pb = _traj(L1 * _take(R.cos, pid, jc + 1), C)
-        a0 = np.nan_to_num(pa * _take(A, row, jc) - _take(B, row, jc))
-        a1 = np.nan_to_num(pb * _take(A, row, jc + 1) - _take(B, row, jc + 1))
+        pa = _traj(L1 * _take(cs, pid, jc), C)
+        pb = _traj(L1 * _take(cs, pid, jc + 1), C)
+        Aa, Ba = _ab(R, row, jc)
+        Ab, Bb = _ab(R, row, jc + 1)
+        a0 = np.nan_to_num(pa * Aa - Ba)
+        a1 = np.nan_to_num(pb * Ab - Bb)
         den = a0 - a1
         with np.errstate(divide="ignore", invalid="ignore"):
             frac = np.where(den != 0, a0 / np.where(den != 0, den, 1.0), 0.5)
@@ -540,8 +587,7 @@ def area_rows(planes: list[PlaneSetup], pid: NDArray[np.intp], k: NDArray[np.flo
     if k.size == 0:
         return np.empty(0)
     R = _rows(planes, pid, k)
-    win = _window(R)
-    cur = _curve(win[0])
+    cur = _curve(R)
     cr, cc = _critical_C(R, cur)
     u_ = np.sqrt(cc)
     same = cr[1:] == cr[:-1]
@@ -552,7 +598,7 @@ def area_rows(planes: list[PlaneSetup], pid: NDArray[np.intp], k: NDArray[np.flo
     w = (half[:, None] * wg[None, :]).ravel()
     nrow = np.repeat(ir, n_gauss)
     C = u * u
-    lo, hi, ne = _basins(R, nrow, C, win)
+    lo, hi, ne = _basins(R, nrow, C)
     # Green: S L2 = int dC [Phi(hi) - Phi(lo)]
     contrib = np.zeros(C.size)
     i = np.flatnonzero(ne)
@@ -647,7 +693,7 @@ def region(plane: PlaneSetup, K: float, Ta: float = 1.0) -> StabilityRegion:
     area_ = float(area(plane, np.array(k))[()])
     R = _rows([plane], np.zeros(1, np.intp), np.array([k]))
     cur = _curve(R)
-    A, B = R.A[0], R.B[0]
+    A, B = R.A0[0] + R.A1[0] * k, R.B0[0] + R.B1[0] * k  # the whole table (R holds a window)
     th = plane.table.theta2
     with np.errstate(divide="ignore", invalid="ignore"):
         e = B / A
