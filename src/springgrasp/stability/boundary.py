@@ -455,16 +455,18 @@ def _crossings(R: _Rows, row: NDArray[np.intp], C: NDArray[np.float64], kR: NDAr
     inf = np.inf
     cmax = R.cmax[cp]
     # entries (row, j, lo, hi): C in [lo, hi] changes the sign of h in interval j;
-    # up to two per interval (e1: in a range, e2: above a pole's range), kept in
-    # (row, j, e1 before e2) order by stacking them as two columns
+    # up to two per interval (e1: in a range, e2: beyond a pole's range), in
+    # (row, j, e1 before e2) order: the few e2 entries are inserted after the e1
+    # entry of their interval (the candidates are in (row, j) order already)
     e1 = always | (same & (vmax >= 0) & (vmin <= cmax)) | (opp & (vmin >= 0))
     e2 = opp & (vmax <= cmax)
     lo1 = np.where(always, -inf, np.where(same, vmin, -inf))
     hi1 = np.where(always, inf, np.where(same, vmax, vmin))
-    keep = np.stack([e1, e2], axis=1)
+    flat = cr * n + cj
+    ins = np.searchsorted(flat[e1], flat[e2], side="right")
 
     def entries(x1, x2):
-        return np.stack([x1, x2], axis=1)[keep]
+        return np.insert(x1[e1], ins, x2[e2]) if ins.size else x1[e1]
 
     er, ej = entries(cr, cr), entries(cj, cj)
     elo, ehi = entries(lo1, vmax), entries(hi1, np.full(cr.size, inf))
