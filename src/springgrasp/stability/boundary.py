@@ -191,7 +191,8 @@ def _interp(th: NDArray[np.float64], pid: NDArray[np.intp], F, x: NDArray[np.flo
             j: NDArray[np.intp]) -> NDArray[np.float64]:
     """``np.interp(x, th[pid], F)`` with ``j = searchsorted(..., "right") - 1`` given
     (``x`` inside the table), the same arithmetic as NumPy's; ``F(j)`` gives the
-    values at the table columns ``j`` (one per element)."""
+    values at the table columns ``j`` (one per element; or ``(q, m)`` for ``q``
+    functions at once)."""
     n = th.shape[1]
     jc = np.clip(j, 0, n - 2)
     x0 = _take(th, pid, jc)
@@ -377,8 +378,7 @@ def _basins(R: _Rows, row: NDArray[np.intp], C: NDArray[np.float64]):
         jR = np.searchsorted(th[0], thR, side="right") - 1
     else:
         jR = _search_right(th, pid, thR) - 1
-    AR = _interp(th, pid, lambda j: _ab(R, row, j)[0], thR, jR)
-    BR = _interp(th, pid, lambda j: _ab(R, row, j)[1], thR, jR)
+    AR, BR = _interp(th, pid, lambda j: np.stack(_ab(R, row, j)), thR, jR)  # both at once, (2, m)
     hR = AR * pR - BR
     kR = np.clip(jR, 0, n - 1)
     thk = _take(th, pid, kR)
@@ -519,16 +519,18 @@ def _crossings(R: _Rows, row: NDArray[np.intp], C: NDArray[np.float64], kR: NDAr
         b = np.where(act & ~go, mid, b)
     jstar = ej[a - 1]
     ok = jstar < kR[hn]
-    big = np.iinfo(np.intp).max
-    F = np.full(hit.shape, big, np.intp)
-    L = np.full(hit.shape, -1, np.intp)
-    F[hn[ok], hr[ok]] = jstar[ok]
-    L[hn[ok], hr[ok]] = jstar[ok]
-    fmin = F.min(axis=1)
-    lmax = L.max(axis=1)
-    anyh = lmax >= 0
-    first = np.where(anyh, fmin, 0)
-    last = np.where(anyh, lmax, 0)
+    # the hits of a node are in run order (nonzero is row-major) and the runs of
+    # a row in table order, so jstar increases along a node's hits: its first
+    # and last crossing are the first and last hit kept
+    hk, jk = hn[ok], jstar[ok]
+    if hk.size:
+        new_node = np.ones(hk.size, bool)
+        new_node[1:] = hk[1:] != hk[:-1]
+        end_node = np.ones(hk.size, bool)
+        end_node[:-1] = new_node[1:]
+        first[hk[new_node]] = jk[new_node]
+        last[hk[end_node]] = jk[end_node]
+        anyh[hk] = True
     return first, last, anyh
 
 
