@@ -161,13 +161,19 @@ def _rows(planes: list[PlaneSetup], pid: NDArray[np.intp], k: NDArray[np.float64
 def _ab(R: _Rows, row: NDArray[np.intp], j: NDArray[np.intp]) -> tuple[NDArray[np.float64], NDArray[np.float64]]:
     """``(A, B)`` of rows ``row`` at table columns ``j`` of the whole table (the
     same arithmetic as :func:`_rows`)."""
-    p, kr = R.pid[row], R.k[row]
-    return _take(R.A0, p, j) + _take(R.A1, p, j) * kr, _take(R.B0, p, j) + _take(R.B1, p, j) * kr
+    f, kr = _flat(R.A0, R.pid[row], j), R.k[row]
+    return R.A0.ravel()[f] + R.A1.ravel()[f] * kr, R.B0.ravel()[f] + R.B1.ravel()[f] * kr
+
+
+def _flat(M: NDArray, row: NDArray[np.intp], col: NDArray[np.intp]) -> NDArray[np.intp]:
+    """Index of ``M[row, col]`` in ``M.ravel()`` for a C-contiguous 2-D ``M``
+    (``col`` itself when ``M`` has one row, the table of a single plane)."""
+    return col if M.shape[0] == 1 else row * M.shape[1] + col
 
 
 def _take(M: NDArray, row: NDArray[np.intp], col: NDArray[np.intp]) -> NDArray:
     """``M[row, col]`` for a C-contiguous 2-D ``M``."""
-    return M.ravel()[row * M.shape[1] + col]
+    return M.ravel()[_flat(M, row, col)]
 
 
 def _search_right(th: NDArray[np.float64], pid: NDArray[np.intp], x: NDArray[np.float64]) -> NDArray[np.intp]:
@@ -243,8 +249,9 @@ def _curve(R: _Rows) -> CurveSegments:
     full = both & same & inside[:, :-1] & inside[:, 1:]
     fr, fi = np.nonzero(full)
     row, i = np.nonzero(both & ~never & ~full)
-    a0, a1 = _take(A, row, i), _take(A, row, i + 1)
-    b0, b1 = _take(B, row, i), _take(B, row, i + 1)
+    f = _flat(A, row, i)
+    a0, a1 = A.ravel()[f], A.ravel()[f + 1]
+    b0, b1 = B.ravel()[f], B.ravel()[f + 1]
     prow = R.pid[row]
     c0, c1 = _take(R.cos, prow, i), _take(R.cos, prow, i + 1)
     flip = a0 * a1 < 0
@@ -279,8 +286,9 @@ def _curve(R: _Rows) -> CurveSegments:
     i = (idx // 2) % (n - 1)
     s0, s1 = S0.ravel()[idx], S1.ravel()[idx]
     prow = R.pid[row]
-    A0, A1 = _take(A, row, i), _take(A, row, i + 1)
-    B0, B1 = _take(B, row, i), _take(B, row, i + 1)
+    f = _flat(A, row, i)
+    A0, A1 = A.ravel()[f], A.ravel()[f + 1]
+    B0, B1 = B.ravel()[f], B.ravel()[f + 1]
     t0 = _take(R.th, prow, i)
     dt = _take(R.th, prow, i + 1) - t0
     ta, tb = t0 + s0 * dt, t0 + s1 * dt
@@ -435,7 +443,8 @@ def _crossings(R: _Rows, row: NDArray[np.intp], C: NDArray[np.float64], kR: NDAr
     cp = R.pid[cr]
 
     def point(j):
-        a, b = _take(A, cr, j), _take(B, cr, j)
+        f = _flat(A, cr, j)
+        a, b = A.ravel()[f], B.ravel()[f]
         c = _take(R.cos, cp, j)
         with np.errstate(divide="ignore", invalid="ignore", over="ignore"):
             e = b / a
