@@ -398,6 +398,30 @@ def test_area_boundary_equals_baseline(grasp_type, mu):
     np.testing.assert_allclose(b, a, rtol=0, atol=1e-12)
 
 
+@pytest.mark.parametrize("grasp_type", ["3-point", "4-point"])
+@pytest.mark.parametrize("mu,r_obj", [(0.3, 1.2), (0.5, 1.5), (0.7, 1.8)])
+def test_area_boundary_equals_baseline_on_a_dense_K_grid(grasp_type, mu, r_obj):
+    """Dense in K (steps of 0.03 [1/rad], through the K where the curve leaves
+    D or a pole of e appears) and off the nominal friction and object."""
+    K = np.concatenate([np.linspace(0.0, 12.0, 401), [2.5, 2.76, 5.575, 5.6]])
+    a = old.GraspPlane(grasp_type, mu=mu, r_obj=r_obj).area_boundary(K)
+    b = GraspPlane(None, grasp_type, mu, r_obj).area_boundary(K)
+    np.testing.assert_allclose(b, a, rtol=0, atol=1e-12)
+
+
+@pytest.mark.parametrize("grasp_type", ["3-point", "4-point"])
+def test_area_boundary_of_one_K_equals_its_value_among_many(grasp_type):
+    """The K values are evaluated in blocks that share a window of the table:
+    the area of a K alone (its own window) is the area of that K in a block."""
+    plane = GraspPlane(None, grasp_type)
+    K = np.linspace(0.05, 10.0, 300)
+    S = plane.area_boundary(K)
+    for i in [0, 1, 63, 64, 150, 201, 299]:
+        assert float(plane.area_boundary(K[i])) == pytest.approx(float(S[i]), abs=1e-12)
+    # the reverse order gives other blocks
+    np.testing.assert_allclose(plane.area_boundary(K[::-1])[::-1], S, rtol=0, atol=1e-12)
+
+
 @pytest.mark.parametrize("grasp_type,mu,K", [("3-point", 0.5, 2.5), ("4-point", 0.5, 2.76), ("3-point", -0.2, 5.6),
                                              ("4-point", 0.2, 4.0), ("3-point", 0.0, 10.0)])
 def test_motion_equals_baseline(grasp_type, mu, K):
