@@ -171,6 +171,16 @@ def _flat(M: NDArray, row: NDArray[np.intp], col: NDArray[np.intp]) -> NDArray[n
     return col if M.shape[0] == 1 else row * M.shape[1] + col
 
 
+_FMAX = np.finfo(float).max
+
+
+def _nan_to_num(x: NDArray[np.float64]) -> NDArray[np.float64]:
+    """``np.nan_to_num(x)`` of a float array (NaN to 0, infinities to the largest
+    finite floats) with two ufuncs: the NumPy function's own checks cost more
+    than the work on the few thousand nodes of a block."""
+    return np.minimum(np.maximum(np.where(np.isnan(x), 0.0, x), -_FMAX), _FMAX)
+
+
 def _take(M: NDArray, row: NDArray[np.intp], col: NDArray[np.intp]) -> NDArray:
     """``M[row, col]`` for a C-contiguous 2-D ``M``."""
     return M.ravel()[_flat(M, row, col)]
@@ -295,8 +305,9 @@ def _curve(R: _Rows) -> CurveSegments:
     Aa, Ab = A0 + s0 * (A1 - A0), A0 + s1 * (A1 - A0)
     Ba, Bb = B0 + s0 * (B1 - B0), B0 + s1 * (B1 - B0)
     with np.errstate(divide="ignore", invalid="ignore"):
-        ea = np.clip(np.nan_to_num(Ba / Aa, nan=0.0), 0.0, L2)
-        eb = np.clip(np.nan_to_num(Bb / Ab, nan=0.0), 0.0, L2)
+        # e clipped to [0, L2], NaN taken as 0 (fmax/fmin drop a NaN operand)
+        ea = np.fmin(np.fmax(Ba / Aa, 0.0), L2)
+        eb = np.fmin(np.fmax(Bb / Ab, 0.0), L2)
     Ca = np.maximum(ea * ea + 2 * L1 * ea * np.cos(ta), 0.0)
     Cb = np.maximum(eb * eb + 2 * L1 * eb * np.cos(tb), 0.0)
     open_a = s0 > 0
@@ -392,7 +403,7 @@ def _basins(R: _Rows, row: NDArray[np.intp], C: NDArray[np.float64]):
     thk = _take(th, pid, kR)
     pk = _traj(L1 * _take(cs, pid, kR), C)
     A_k, B_k = _ab(R, row, kR)
-    hk = np.nan_to_num(A_k * pk - B_k)
+    hk = _nan_to_num(A_k * pk - B_k)
     first, last, any_full = _crossings(R, row, C, kR - R.j0)  # on the window of R
     first, last = first + R.j0, last + R.j0
 
@@ -402,8 +413,8 @@ def _basins(R: _Rows, row: NDArray[np.intp], C: NDArray[np.float64]):
         pb = _traj(L1 * _take(cs, pid, jc + 1), C)
         Aa, Ba = _ab(R, row, jc)
         Ab, Bb = _ab(R, row, jc + 1)
-        a0 = np.nan_to_num(pa * Aa - Ba)
-        a1 = np.nan_to_num(pb * Ab - Bb)
+        a0 = _nan_to_num(pa * Aa - Ba)
+        a1 = _nan_to_num(pb * Ab - Bb)
         den = a0 - a1
         with np.errstate(divide="ignore", invalid="ignore"):
             frac = np.where(den != 0, a0 / np.where(den != 0, den, 1.0), 0.5)
@@ -452,7 +463,7 @@ def _crossings(R: _Rows, row: NDArray[np.intp], C: NDArray[np.float64], kR: NDAr
             below = ~(e >= -L1 * c)
         v = np.where(below | (a == 0), -np.inf, v)
         sv = np.where(a != 0, np.sign(a), -np.sign(b))
-        sv = np.nan_to_num(np.where(np.isfinite(a) & np.isfinite(b), sv, 0.0))
+        sv = np.where(np.isfinite(a) & np.isfinite(b), sv, 0.0)  # finite a, b: sv is -1, 0 or 1
         return v, sv
 
     va, sa = point(cj)
