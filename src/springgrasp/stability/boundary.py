@@ -283,18 +283,18 @@ def _curve(R: _Rows) -> CurveSegments:
             nev = ((g0 < 0) & (g1 < 0)) | (sg == 0)
             s0 = np.where(nev, 2.0, np.where((dg > 0) & (g0 < 0), np.maximum(s0, root), s0))
             s1 = np.where(nev, -1.0, np.where((dg < 0) & (g1 < 0), np.minimum(s1, root), s1))
-    # merge the whole pieces and the clipped ones in (row, interval, slot) order
-    S0 = np.zeros((nr, n - 1, 2))
-    S1 = np.ones((nr, n - 1, 2))
-    KEEP = np.zeros((nr, n - 1, 2), bool)
-    KEEP[fr, fi, 0] = True
-    KEEP[row, i] = s1 > s0
-    S0[row, i] = s0
-    S1[row, i] = s1
-    idx = np.flatnonzero(KEEP)
+    # merge the whole pieces and the clipped ones in (row, interval, slot) order:
+    # the key (row (n - 1) + interval) 2 + slot is unique; each list is sorted by
+    # it, so the stable sort merges two runs
+    keep = s1 > s0
+    kc = (2 * (row * (n - 1) + i))[:, None] + np.arange(2)
+    key = np.concatenate([2 * (fr * (n - 1) + fi), kc[keep]])
+    o = np.argsort(key, kind="stable")
+    idx = key[o]
+    s0 = np.concatenate([np.zeros(fr.size), s0[keep]])[o]
+    s1 = np.concatenate([np.ones(fr.size), s1[keep]])[o]
     row = idx // (2 * (n - 1))
     i = (idx // 2) % (n - 1)
-    s0, s1 = S0.ravel()[idx], S1.ravel()[idx]
     prow = R.pid[row]
     f = _flat(A, row, i)
     A0, A1 = A.ravel()[f], A.ravel()[f + 1]
