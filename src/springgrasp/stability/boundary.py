@@ -18,7 +18,10 @@ points); the ``C`` integral is Gauss-Legendre in ``sqrt(C)`` between the
 critical values of ``C`` (tangencies, ends of the curve inside D, corners of D).
 
 Everything is vectorised over ``K / Ta`` (and over planes of the same finger,
-:func:`area_rows`): the equilibrium curve of every ``K`` is clipped to D at
+:func:`area_rows`), in blocks of neighbouring ``K``: the residual of a block
+is evaluated only on the window of table columns where it can vanish inside
+``0 <= p2 <= L2`` (:func:`_window`; elsewhere there is neither curve nor
+crossing), the equilibrium curve of every ``K`` is clipped to D at
 once, the crossings of all Gauss nodes with the curve are found from the
 values ``v_j = C(theta2_j, e_j)`` of the curve at the table points (``h`` at
 table point ``j`` has the sign of ``sign(A_j) (C - v_j)``), and ``h`` is
