@@ -18,7 +18,10 @@ points); the ``C`` integral is Gauss-Legendre in ``sqrt(C)`` between the
 critical values of ``C`` (tangencies, ends of the curve inside D, corners of D).
 
 Everything is vectorised over ``K / Ta`` (and over planes of the same finger,
-:func:`area_rows`): the equilibrium curve of every ``K`` is clipped to D at
+:func:`area_rows`), in blocks of neighbouring ``K``: the residual of a block
+is evaluated only on the window of table columns where it can vanish inside
+``0 <= p2 <= L2`` (:func:`_window`; elsewhere there is neither curve nor
+crossing), the equilibrium curve of every ``K`` is clipped to D at
 once, the crossings of all Gauss nodes with the curve are found from the
 values ``v_j = C(theta2_j, e_j)`` of the curve at the table points (``h`` at
 table point ``j`` has the sign of ``sign(A_j) (C - v_j)``), and ``h`` is
@@ -49,19 +52,85 @@ def _gauss(n: int) -> tuple[NDArray[np.float64], NDArray[np.float64]]:
 # --------------------------------------------------------------------------- stacked tables
 @dataclass
 class _Rows:
-    """Tables of the planes and, per row, which plane and which ``K / Ta``."""
+    """Tables of the planes and, per row, which plane and which ``K / Ta``.
 
-    th: NDArray[np.float64]      # (P, n) table of theta2 of each plane
-    cos: NDArray[np.float64]     # (P, n) cos(theta2)
-    ok: NDArray[np.bool_]        # (P, n)
+    ``th``, ``cos``, ``ok``, ``A`` and ``B`` hold only the window of table
+    columns ``j0 .. j0 + w - 1`` that can hold a zero of the residual for the
+    rows' ``K / Ta`` (:func:`_window`); the ``*_full`` tables and ``k`` give
+    any other column (the ends of the trajectories, :func:`_basins`).
+    """
+
+    th: NDArray[np.float64]      # (P, w) window of the theta2 table of each plane
+    cos: NDArray[np.float64]     # (P, w) cos(theta2)
+    ok: NDArray[np.bool_]        # (P, w)
     lo: NDArray[np.float64]      # (P,) theta_lo
     top: NDArray[np.float64]     # (P,) theta_top
     cmax: NDArray[np.float64]    # (P,) C_max
     L1: float
     L2: float
     pid: NDArray[np.intp]        # (R,) plane of each row
-    A: NDArray[np.float64]       # (R, n)
-    B: NDArray[np.float64]       # (R, n)
+    A: NDArray[np.float64]       # (R, w)
+    B: NDArray[np.float64]       # (R, w)
+    j0: int                      # first table column of the window
+    k: NDArray[np.float64]       # (R,) K / Ta of each row [1/rad]
+    th_full: NDArray[np.float64]   # (P, n)
+    cos_full: NDArray[np.float64]  # (P, n)
+    A0: NDArray[np.float64]        # (P, n) residual coefficients, A = A0 + A1 k, B = B0 + B1 k
+    A1: NDArray[np.float64]
+    B0: NDArray[np.float64]
+    B1: NDArray[np.float64]
+
+
+def _candidates(R: _Rows) -> NDArray[np.bool_]:
+    """``(R, w - 1)`` mask of the table intervals where the residual ``Q = A p2 - B``
+    can vanish for some ``0 <= p2 <= L2`` (``Q`` is linear in ``p2``: it keeps
+    one sign over ``[0, L2]`` at a table point when ``Q(0) = -B`` and ``Q(L2)``
+    have that sign; NaN counts as a possible zero)."""
+    q0 = -R.B
+    q1 = R.L2 * R.A - R.B
+    pos = (q0 > 0) & (q1 > 0)
+    neg = (q0 < 0) & (q1 < 0)
+    return ~((pos[:, :-1] & pos[:, 1:]) | (neg[:, :-1] & neg[:, 1:]))
+
+
+def _window(A0, A1, B0, B1, L2: float, pid: NDArray[np.intp], k: NDArray[np.float64]) -> tuple[int, int]:
+    """Table columns ``j0 .. j1`` that hold every candidate interval
+    (:func:`_candidates`) of every row ``(plane pid[i], k[i])``.
+
+    Outside the candidates the residual keeps one sign for all ``0 <= p2 <= L2``
+    at both ends of an interval, so the interval holds neither a piece of the
+    equilibrium curve in D (:func:`_curve` finds ``B < 0`` or ``L2 A - B < 0``
+    times ``sign A`` at both ends) nor a crossing (:func:`_crossings`): the
+    window gives the same pieces and crossings as the whole table.  Why: for a
+    block of neighbouring ``K`` the curve in D spans a few hundred of the 1025
+    table points, and the work per table point is most of the cost of the area.
+
+    The window is found from the smallest and largest ``k`` of each plane only:
+    ``B = B0 + B1 k`` and ``L2 A`` are monotone in ``k`` also in floating point
+    (each rounding is monotone), so a point where ``B < 0`` and ``L2 A > B`` at
+    both extreme ``k``, with the ranges not overlapping, has ``-B > 0`` and
+    ``L2 A - B > 0`` at every ``k`` between (likewise for the other sign).
+    """
+    P, n = A0.shape
+    kmin = np.full(P, np.inf)
+    kmax = np.full(P, -np.inf)
+    np.minimum.at(kmin, pid, k)
+    np.maximum.at(kmax, pid, k)
+    used = kmin <= kmax
+    kk = np.stack([kmin, kmax], axis=1)[used][:, :, None]     # (P', 2, 1)
+    with np.errstate(invalid="ignore", over="ignore"):
+        A = A0[used][:, None, :] + A1[used][:, None, :] * kk  # the same arithmetic as _rows
+        B = B0[used][:, None, :] + B1[used][:, None, :] * kk
+        LA = L2 * A
+    Bmin, Bmax = B.min(axis=1), B.max(axis=1)
+    LAmin, LAmax = LA.min(axis=1), LA.max(axis=1)
+    pos = (Bmax < 0) & (LAmin > Bmax)   # -B > 0 and L2 A - B > 0 for every k of the plane's rows
+    neg = (Bmin > 0) & (LAmax < Bmin)
+    cand = ~((pos[:, :-1] & pos[:, 1:]) | (neg[:, :-1] & neg[:, 1:]))
+    cols = np.flatnonzero(cand.any(axis=0))
+    if cols.size == 0:
+        return 0, 1
+    return int(cols[0]), int(cols[-1]) + 1
 
 
 def _rows(planes: list[PlaneSetup], pid: NDArray[np.intp], k: NDArray[np.float64]) -> _Rows:
@@ -71,21 +140,53 @@ def _rows(planes: list[PlaneSetup], pid: NDArray[np.intp], k: NDArray[np.float64
     A1 = np.stack([t.A1 for t in tabs])
     B0 = np.stack([t.B0 for t in tabs])
     B1 = np.stack([t.B1 for t in tabs])
+    cs = np.cos(th)
+    p0 = planes[0]
+    j0, j1 = _window(A0, A1, B0, B1, p0.L2, pid, k)
+    w = slice(j0, j1 + 1)
     kk = k[:, None]
     if len(planes) == 1:
-        A = A0[0] + A1[0] * kk
-        B = B0[0] + B1[0] * kk
+        A = A0[0, w] + A1[0, w] * kk
+        B = B0[0, w] + B1[0, w] * kk
     else:
-        A = A0[pid] + A1[pid] * kk
-        B = B0[pid] + B1[pid] * kk
-    p0 = planes[0]
-    return _Rows(th, np.cos(th), np.stack([t.ok for t in tabs]), np.array([p.theta_lo for p in planes]),
-                 np.array([p.theta_top for p in planes]), np.array([p.C_max for p in planes]), p0.L1, p0.L2, pid, A, B)
+        A = A0[pid, w] + A1[pid, w] * kk
+        B = B0[pid, w] + B1[pid, w] * kk
+
+    def cut(M):
+        return np.ascontiguousarray(M[:, w])  # contiguous for _take
+
+    ok = np.stack([t.ok for t in tabs])
+    return _Rows(cut(th), cut(cs), cut(ok), np.array([p.theta_lo for p in planes]),
+                 np.array([p.theta_top for p in planes]), np.array([p.C_max for p in planes]), p0.L1, p0.L2, pid, A, B,
+                 j0, k, th, cs, A0, A1, B0, B1)
+
+
+def _ab(R: _Rows, row: NDArray[np.intp], j: NDArray[np.intp]) -> tuple[NDArray[np.float64], NDArray[np.float64]]:
+    """``(A, B)`` of rows ``row`` at table columns ``j`` of the whole table (the
+    same arithmetic as :func:`_rows`)."""
+    f, kr = _flat(R.A0, R.pid[row], j), R.k[row]
+    return R.A0.ravel()[f] + R.A1.ravel()[f] * kr, R.B0.ravel()[f] + R.B1.ravel()[f] * kr
+
+
+def _flat(M: NDArray, row: NDArray[np.intp], col: NDArray[np.intp]) -> NDArray[np.intp]:
+    """Index of ``M[row, col]`` in ``M.ravel()`` for a C-contiguous 2-D ``M``
+    (``col`` itself when ``M`` has one row, the table of a single plane)."""
+    return col if M.shape[0] == 1 else row * M.shape[1] + col
+
+
+_FMAX = np.finfo(float).max
+
+
+def _nan_to_num(x: NDArray[np.float64]) -> NDArray[np.float64]:
+    """``np.nan_to_num(x)`` of a float array (NaN to 0, infinities to the largest
+    finite floats) with two ufuncs: the NumPy function's own checks cost more
+    than the work on the few thousand nodes of a block."""
+    return np.minimum(np.maximum(np.where(np.isnan(x), 0.0, x), -_FMAX), _FMAX)
 
 
 def _take(M: NDArray, row: NDArray[np.intp], col: NDArray[np.intp]) -> NDArray:
     """``M[row, col]`` for a C-contiguous 2-D ``M``."""
-    return M.ravel()[row * M.shape[1] + col]
+    return M.ravel()[_flat(M, row, col)]
 
 
 def _search_right(th: NDArray[np.float64], pid: NDArray[np.intp], x: NDArray[np.float64]) -> NDArray[np.intp]:
@@ -105,16 +206,18 @@ def _search_right(th: NDArray[np.float64], pid: NDArray[np.intp], x: NDArray[np.
         hi = np.where(act & ~go, mid, hi)
 
 
-def _interp(th: NDArray[np.float64], pid: NDArray[np.intp], F: NDArray[np.float64], row: NDArray[np.intp],
-            x: NDArray[np.float64], j: NDArray[np.intp]) -> NDArray[np.float64]:
-    """``np.interp(x, th[pid], F[row])`` with ``j = searchsorted(..., "right") - 1`` given
-    (``x`` inside the table), the same arithmetic as NumPy's."""
+def _interp(th: NDArray[np.float64], pid: NDArray[np.intp], F, x: NDArray[np.float64],
+            j: NDArray[np.intp]) -> NDArray[np.float64]:
+    """``np.interp(x, th[pid], F)`` with ``j = searchsorted(..., "right") - 1`` given
+    (``x`` inside the table), the same arithmetic as NumPy's; ``F(j)`` gives the
+    values at the table columns ``j`` (one per element; or ``(q, m)`` for ``q``
+    functions at once)."""
     n = th.shape[1]
     jc = np.clip(j, 0, n - 2)
     x0 = _take(th, pid, jc)
     x1 = _take(th, pid, jc + 1)
-    f0 = _take(F, row, jc)
-    f1 = _take(F, row, jc + 1)
+    f0 = F(jc)
+    f1 = F(jc + 1)
     with np.errstate(invalid="ignore", divide="ignore"):
         slope = (f1 - f0) / (x1 - x0)
         out = slope * (x - x0) + f0
@@ -122,8 +225,8 @@ def _interp(th: NDArray[np.float64], pid: NDArray[np.intp], F: NDArray[np.float6
     out = np.where(np.isnan(out), alt, out)
     out = np.where(x == x0, f0, out)
     last = j >= n - 1
-    out = np.where(last, _take(F, row, np.full_like(j, n - 1)), out)
-    return np.where(j < 0, _take(F, row, np.zeros_like(j)), out)
+    out = np.where(last, F(np.full_like(j, n - 1)), out)
+    return np.where(j < 0, F(np.zeros_like(j)), out)
 
 
 # --------------------------------------------------------------------------- the curve in D
@@ -159,8 +262,9 @@ def _curve(R: _Rows) -> CurveSegments:
     full = both & same & inside[:, :-1] & inside[:, 1:]
     fr, fi = np.nonzero(full)
     row, i = np.nonzero(both & ~never & ~full)
-    a0, a1 = _take(A, row, i), _take(A, row, i + 1)
-    b0, b1 = _take(B, row, i), _take(B, row, i + 1)
+    f = _flat(A, row, i)
+    a0, a1 = A.ravel()[f], A.ravel()[f + 1]
+    b0, b1 = B.ravel()[f], B.ravel()[f + 1]
     prow = R.pid[row]
     c0, c1 = _take(R.cos, prow, i), _take(R.cos, prow, i + 1)
     flip = a0 * a1 < 0
@@ -182,29 +286,31 @@ def _curve(R: _Rows) -> CurveSegments:
             nev = ((g0 < 0) & (g1 < 0)) | (sg == 0)
             s0 = np.where(nev, 2.0, np.where((dg > 0) & (g0 < 0), np.maximum(s0, root), s0))
             s1 = np.where(nev, -1.0, np.where((dg < 0) & (g1 < 0), np.minimum(s1, root), s1))
-    # merge the whole pieces and the clipped ones in (row, interval, slot) order
-    S0 = np.zeros((nr, n - 1, 2))
-    S1 = np.ones((nr, n - 1, 2))
-    KEEP = np.zeros((nr, n - 1, 2), bool)
-    KEEP[fr, fi, 0] = True
-    KEEP[row, i] = s1 > s0
-    S0[row, i] = s0
-    S1[row, i] = s1
-    idx = np.flatnonzero(KEEP)
+    # merge the whole pieces and the clipped ones in (row, interval, slot) order:
+    # the key (row (n - 1) + interval) 2 + slot is unique; each list is sorted by
+    # it, so the stable sort merges two runs
+    keep = s1 > s0
+    kc = (2 * (row * (n - 1) + i))[:, None] + np.arange(2)
+    key = np.concatenate([2 * (fr * (n - 1) + fi), kc[keep]])
+    o = np.argsort(key, kind="stable")
+    idx = key[o]
+    s0 = np.concatenate([np.zeros(fr.size), s0[keep]])[o]
+    s1 = np.concatenate([np.ones(fr.size), s1[keep]])[o]
     row = idx // (2 * (n - 1))
     i = (idx // 2) % (n - 1)
-    s0, s1 = S0.ravel()[idx], S1.ravel()[idx]
     prow = R.pid[row]
-    A0, A1 = _take(A, row, i), _take(A, row, i + 1)
-    B0, B1 = _take(B, row, i), _take(B, row, i + 1)
+    f = _flat(A, row, i)
+    A0, A1 = A.ravel()[f], A.ravel()[f + 1]
+    B0, B1 = B.ravel()[f], B.ravel()[f + 1]
     t0 = _take(R.th, prow, i)
     dt = _take(R.th, prow, i + 1) - t0
     ta, tb = t0 + s0 * dt, t0 + s1 * dt
     Aa, Ab = A0 + s0 * (A1 - A0), A0 + s1 * (A1 - A0)
     Ba, Bb = B0 + s0 * (B1 - B0), B0 + s1 * (B1 - B0)
     with np.errstate(divide="ignore", invalid="ignore"):
-        ea = np.clip(np.nan_to_num(Ba / Aa, nan=0.0), 0.0, L2)
-        eb = np.clip(np.nan_to_num(Bb / Ab, nan=0.0), 0.0, L2)
+        # e clipped to [0, L2], NaN taken as 0 (fmax/fmin drop a NaN operand)
+        ea = np.fmin(np.fmax(Ba / Aa, 0.0), L2)
+        eb = np.fmin(np.fmax(Bb / Ab, 0.0), L2)
     Ca = np.maximum(ea * ea + 2 * L1 * ea * np.cos(ta), 0.0)
     Cb = np.maximum(eb * eb + 2 * L1 * eb * np.cos(tb), 0.0)
     open_a = s0 > 0
@@ -275,10 +381,10 @@ def _basins(R: _Rows, row: NDArray[np.intp], C: NDArray[np.float64]):
     the near-vertical branches where ``A`` and ``B`` vanish close together
     (at a K where ``T1 = T2`` where ``G = 0``, every ``p2`` is an equilibrium
     at that ``theta2``)."""
-    A, B, L1, L2 = R.A, R.B, R.L1, R.L2
-    nr, n = A.shape
+    L1, L2 = R.L1, R.L2
+    th, cs = R.th_full, R.cos_full  # table columns of the whole table below
+    n = th.shape[1]
     pid = R.pid[row]
-    th = R.th
     lo_th, top = R.lo[pid], R.top[pid]
     # ends of the trajectories in D
     thL = lo_th
@@ -288,23 +394,30 @@ def _basins(R: _Rows, row: NDArray[np.intp], C: NDArray[np.float64]):
     tip = thR_tip <= top
     thR = np.where(tip, thR_tip, top)
     pR = np.where(tip, L2, _traj(L1 * np.cos(thR), C))
-    hL = _take(A, row, np.zeros_like(row)) * pL - _take(B, row, np.zeros_like(row))
-    jR = _search_right(th, pid, thR) - 1
-    AR = _interp(th, pid, A, row, thR, jR)
-    BR = _interp(th, pid, B, row, thR, jR)
+    A_0, B_0 = _ab(R, row, np.zeros_like(row))
+    hL = A_0 * pL - B_0
+    if th.shape[0] == 1:  # one plane: NumPy's search (the same indices as _search_right)
+        jR = np.searchsorted(th[0], thR, side="right") - 1
+    else:
+        jR = _search_right(th, pid, thR) - 1
+    AR, BR = _interp(th, pid, lambda j: np.stack(_ab(R, row, j)), thR, jR)  # both at once, (2, m)
     hR = AR * pR - BR
     kR = np.clip(jR, 0, n - 1)
     thk = _take(th, pid, kR)
-    pk = _traj(L1 * _take(R.cos, pid, kR), C)
-    hk = np.nan_to_num(_take(A, row, kR) * pk - _take(B, row, kR))
-    first, last, any_full = _crossings(R, row, C, kR)
+    pk = _traj(L1 * _take(cs, pid, kR), C)
+    A_k, B_k = _ab(R, row, kR)
+    hk = _nan_to_num(A_k * pk - B_k)
+    first, last, any_full = _crossings(R, row, C, kR - R.j0)  # on the window of R
+    first, last = first + R.j0, last + R.j0
 
     def root(j):
         jc = np.clip(j, 0, n - 2)
-        pa = _traj(L1 * _take(R.cos, pid, jc), C)
-        pb = _traj(L1 * _take(R.cos, pid, jc + 1), C)
-        a0 = np.nan_to_num(pa * _take(A, row, jc) - _take(B, row, jc))
-        a1 = np.nan_to_num(pb * _take(A, row, jc + 1) - _take(B, row, jc + 1))
+        pa = _traj(L1 * _take(cs, pid, jc), C)
+        pb = _traj(L1 * _take(cs, pid, jc + 1), C)
+        Aa, Ba = _ab(R, row, jc)
+        Ab, Bb = _ab(R, row, jc + 1)
+        a0 = _nan_to_num(pa * Aa - Ba)
+        a1 = _nan_to_num(pb * Ab - Bb)
         den = a0 - a1
         with np.errstate(divide="ignore", invalid="ignore"):
             frac = np.where(den != 0, a0 / np.where(den != 0, den, 1.0), 0.5)
@@ -339,17 +452,13 @@ def _crossings(R: _Rows, row: NDArray[np.intp], C: NDArray[np.float64], kR: NDAr
     """
     A, B, L1, L2 = R.A, R.B, R.L1, R.L2
     nr, n = A.shape
-    # intervals that can hold a crossing for some 0 <= p2 <= L2 (Q is linear in p2)
-    q0 = -B
-    q1 = L2 * A - B
-    pos = (q0 > 0) & (q1 > 0)
-    neg = (q0 < 0) & (q1 < 0)
-    cand = ~((pos[:, :-1] & pos[:, 1:]) | (neg[:, :-1] & neg[:, 1:]))
+    cand = _candidates(R)
     cr, cj = np.nonzero(cand)
     cp = R.pid[cr]
 
     def point(j):
-        a, b = _take(A, cr, j), _take(B, cr, j)
+        f = _flat(A, cr, j)
+        a, b = A.ravel()[f], B.ravel()[f]
         c = _take(R.cos, cp, j)
         with np.errstate(divide="ignore", invalid="ignore", over="ignore"):
             e = b / a
@@ -357,7 +466,7 @@ def _crossings(R: _Rows, row: NDArray[np.intp], C: NDArray[np.float64], kR: NDAr
             below = ~(e >= -L1 * c)
         v = np.where(below | (a == 0), -np.inf, v)
         sv = np.where(a != 0, np.sign(a), -np.sign(b))
-        sv = np.nan_to_num(np.where(np.isfinite(a) & np.isfinite(b), sv, 0.0))
+        sv = np.where(np.isfinite(a) & np.isfinite(b), sv, 0.0)  # finite a, b: sv is -1, 0 or 1
         return v, sv
 
     va, sa = point(cj)
@@ -368,20 +477,24 @@ def _crossings(R: _Rows, row: NDArray[np.intp], C: NDArray[np.float64], kR: NDAr
     opp = ~same & ~always
     inf = np.inf
     cmax = R.cmax[cp]
-    # entries (row, j, lo, hi): C in [lo, hi] changes the sign of h in interval j
+    # entries (row, j, lo, hi): C in [lo, hi] changes the sign of h in interval j;
+    # up to two per interval (e1: in a range, e2: beyond a pole's range), in
+    # (row, j, e1 before e2) order: the few e2 entries are inserted after the e1
+    # entry of their interval (the candidates are in (row, j) order already)
     e1 = always | (same & (vmax >= 0) & (vmin <= cmax)) | (opp & (vmin >= 0))
     e2 = opp & (vmax <= cmax)
     lo1 = np.where(always, -inf, np.where(same, vmin, -inf))
     hi1 = np.where(always, inf, np.where(same, vmax, vmin))
-    er = np.concatenate([cr[e1], cr[e2]])
-    ej = np.concatenate([cj[e1], cj[e2]])
-    elo = np.concatenate([lo1[e1], vmax[e2]])
-    ehi = np.concatenate([hi1[e1], np.full(int(e2.sum()), inf)])
-    isr = np.concatenate([same[e1], np.zeros(int(e2.sum()), bool)])
-    va_e = np.concatenate([va[e1], vmax[e2]])
-    vb_e = np.concatenate([vb[e1], vmax[e2]])
-    o = np.lexsort((ej, er))
-    er, ej, elo, ehi, isr, va_e, vb_e = er[o], ej[o], elo[o], ehi[o], isr[o], va_e[o], vb_e[o]
+    flat = cr * n + cj
+    ins = np.searchsorted(flat[e1], flat[e2], side="right")
+
+    def entries(x1, x2):
+        return np.insert(x1[e1], ins, x2[e2]) if ins.size else x1[e1]
+
+    er, ej = entries(cr, cr), entries(cj, cj)
+    elo, ehi = entries(lo1, vmax), entries(hi1, np.full(cr.size, inf))
+    isr = entries(same, np.zeros(cr.size, bool))
+    va_e, vb_e = entries(va, vmax), entries(vb, vmax)
     m = C.size
     first = np.zeros(m, np.intp)
     last = np.zeros(m, np.intp)
@@ -429,16 +542,18 @@ def _crossings(R: _Rows, row: NDArray[np.intp], C: NDArray[np.float64], kR: NDAr
         b = np.where(act & ~go, mid, b)
     jstar = ej[a - 1]
     ok = jstar < kR[hn]
-    big = np.iinfo(np.intp).max
-    F = np.full(hit.shape, big, np.intp)
-    L = np.full(hit.shape, -1, np.intp)
-    F[hn[ok], hr[ok]] = jstar[ok]
-    L[hn[ok], hr[ok]] = jstar[ok]
-    fmin = F.min(axis=1)
-    lmax = L.max(axis=1)
-    anyh = lmax >= 0
-    first = np.where(anyh, fmin, 0)
-    last = np.where(anyh, lmax, 0)
+    # the hits of a node are in run order (nonzero is row-major) and the runs of
+    # a row in table order, so jstar increases along a node's hits: its first
+    # and last crossing are the first and last hit kept
+    hk, jk = hn[ok], jstar[ok]
+    if hk.size:
+        new_node = np.ones(hk.size, bool)
+        new_node[1:] = hk[1:] != hk[:-1]
+        end_node = np.ones(hk.size, bool)
+        end_node[:-1] = new_node[1:]
+        first[hk[new_node]] = jk[new_node]
+        last[hk[end_node]] = jk[end_node]
+        anyh[hk] = True
     return first, last, anyh
 
 
@@ -605,7 +720,7 @@ def region(plane: PlaneSetup, K: float, Ta: float = 1.0) -> StabilityRegion:
     area_ = float(area(plane, np.array(k))[()])
     R = _rows([plane], np.zeros(1, np.intp), np.array([k]))
     cur = _curve(R)
-    A, B = R.A[0], R.B[0]
+    A, B = R.A0[0] + R.A1[0] * k, R.B0[0] + R.B1[0] * k  # the whole table (R holds a window)
     th = plane.table.theta2
     with np.errstate(divide="ignore", invalid="ignore"):
         e = B / A
