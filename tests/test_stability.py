@@ -382,6 +382,18 @@ def test_method_b_imports_nothing_from_method_a():
     assert res.stdout.strip() == "False"
 
 
+@pytest.mark.parametrize("method,loads,not_loaded", [
+    ("p.classify(1.0, 1.0, 2.0); p.area_grid(2.0, n_theta=20)", "motion", "boundary"),
+    ("p.area_boundary(2.0); p.in_region(1.0, 1.0, 2.0); p.region(2.0)", "boundary", "motion"),
+])
+def test_each_grasp_plane_method_loads_only_its_own_method(method, loads, not_loaded):
+    """In a fresh interpreter the methods of GraspPlane work and load only their own module."""
+    code = (f"import sys; from springgrasp.stability import GraspPlane; p = GraspPlane(None, '3-point'); {method}; "
+            f"print('springgrasp.stability.{loads}' in sys.modules, 'springgrasp.stability.{not_loaded}' in sys.modules)")
+    res = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True)
+    assert res.stdout.strip() == "True False"
+
+
 def test_method_a_does_not_follow_the_motion():
     assert "springgrasp.stability.motion" not in _imports(PKG / "boundary.py", top_level_only=False)
 
