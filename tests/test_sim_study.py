@@ -226,3 +226,22 @@ def test_area_figure_and_offline_animation():
     assert "<img" in html and "http" not in html.replace("http://www.w3.org", "")
     with pytest.raises(InvalidParameterError):
         animate_closing({"title": "no history"})
+
+
+def test_stored_study_areas_follow_from_the_stored_records():
+    """The areas of the stored study (sim_area.json) are those the stored
+    records give (no simulation: every cell needed is in the file)."""
+    from springgrasp.sim.study import campaign_areas, default_study_path, load_study
+
+    if not default_study_path().exists() or not default_records_path().exists():
+        pytest.skip("no stored area campaign")
+    study = load_study()
+    sw = study["sweeps"]["main"]
+    cfg = study["config"]["sweeps"]["main"]
+    Ks = sw["K"][::4]
+    cases = [Case(sw["mu"], sw["Ta"], K, cfg["variant"], cfg["levels"]) for K in Ks]
+    areas = campaign_areas(default_records_path(), cases)
+    for c, K in zip(cases, Ks):
+        i = sw["K"].index(K)
+        for gt in ("3-point", "4-point", "3-point+tip"):
+            assert areas[c.tag()].area[gt] == pytest.approx(sw["sim"][gt][i], abs=1e-12), (K, gt)
