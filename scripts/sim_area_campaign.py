@@ -55,7 +55,7 @@ def cases_for(names):
     return out
 
 
-def analyse(records, runs, out_path, bench=()):
+def analyse(records, runs, out_path, bench=(), rerun=None):
     """Areas, analytic curves, comparison, K/Ta test and halving checks -> one JSON document."""
     import math
 
@@ -72,7 +72,7 @@ def analyse(records, runs, out_path, bench=()):
                                  for k, v in SWEEPS.items()},
                       "halving_K": list(HALVING_K), "variants": {k: v for k, v in VARIANTS.items() if k not in ("base", "fixed_object")},
                       "metrics": list(METRICS)},
-           "sweeps": {}, "runs": runs, "throughput": list(bench)}
+           "sweeps": {}, "runs": runs, "throughput": list(bench), "rerun": rerun}
     tot = {"n_records": len(recs), "sim_cpu_s": float(sum(r["w"] for r in recs.values()))}
     doc["records"] = tot
     for name, (mu, Ta, Ks, lev, var) in SWEEPS.items():
@@ -203,6 +203,7 @@ def main(argv=None) -> int:
                     help="do not simulate: write the areas, analytic curves and comparison of the records to OUT")
     ap.add_argument("--runs", nargs="*", default=[], help="with --analyse: run summaries (--summary files) to store")
     ap.add_argument("--bench", nargs="*", default=[], help="with --analyse: throughput measurements (JSON) to store")
+    ap.add_argument("--rerun", default=None, help="with --analyse: summary (JSON) of a from-scratch rerun to store")
     ap.add_argument("--throughput", metavar="OUT", default=None,
                     help="measure simulations per second: the level-0 cells at K = 3 and 6 (mu 0.5, Ta 1) "
                          "with --workers workers into a scratch records file; write the result to OUT")
@@ -236,7 +237,11 @@ def main(argv=None) -> int:
         for f in a.bench:
             with open(f, encoding="utf-8") as fh:
                 bench.append(json.load(fh))
-        analyse(a.records or _drp(), runs, a.analyse, bench)
+        rerun = None
+        if a.rerun:
+            with open(a.rerun, encoding="utf-8") as fh:
+                rerun = json.load(fh)
+        analyse(a.records or _drp(), runs, a.analyse, bench, rerun)
         return 0
     try:
         from springgrasp.errors import InvalidParameterError
