@@ -317,9 +317,10 @@ class Design:
 
 
 def _k_ranges(geometry: FingerGeometry, mu: Any, r_obj: Any, Ta: float) -> Mapping[str, Any]:
-    from .stiffness import k_ranges  # Section 4.1, Eq. 11
+    from .stiffness import _k_ranges as _stiffness_k_ranges  # Section 4.1, Eq. 11 (kernel: input validated here)
 
-    return k_ranges(geometry, mu=mu, r_obj=r_obj, Ta=Ta)
+    return _stiffness_k_ranges(geometry, np.asarray(Ta, dtype=float), np.asarray(mu, dtype=float),
+                               np.asarray(r_obj, dtype=float), "derived")
 
 
 def _range_of(entry: Any, idx: tuple = ()) -> tuple[bool, float, float, str]:

@@ -65,7 +65,7 @@ from .errors import InvalidParameterError, LinkageError
 from .statics import _c_f1, _c_f2, _friction_lever
 from .geometry import FingerGeometry, load_geometry
 from .grasptypes import GRASP_TYPES
-from .kinematics import j2_entries, solve_linkage, wrap_angle
+from .kinematics import _j2_entries, _solve_linkage, wrap_angle
 
 __all__ = [
     "EQUILIBRIUM_GRASP_TYPES",
@@ -310,7 +310,7 @@ def transmission_torques(
 def _transmission_torques(t1: NDArray[np.float64], t2: NDArray[np.float64], g: FingerGeometry):
     """Kernel of :func:`transmission_torques` (trusts its input)."""
     t1, t2 = np.broadcast_arrays(t1, t2)
-    pose = solve_linkage(t1, t2, g, strict=False)
+    pose = _solve_linkage(t1, t2, g, strict=False)
     closes = np.asarray(pose.closes)
     z = lambda ang: np.exp(1j * np.where(closes, ang, 0.0))  # noqa: E731
     P = g.a * z(pose.phi1)
@@ -583,8 +583,8 @@ def eq15_5point(geometry: FingerGeometry | None = None) -> float:
 
 
 def _xy_tk(theta1, theta2, K, Ta, g):
-    pose = solve_linkage(theta1, theta2, g, strict=False)
-    X1, Y1, X2, Y2 = j2_entries(pose, g)
+    pose = _solve_linkage(theta1, theta2, g, strict=False)
+    X1, Y1, X2, Y2 = _j2_entries(pose, g)
     Tk = K * wrap_angle(pose.gamma - g.gamma0)  # Eq. 6
     return X1, Y1, X2, Y2, Tk
 
