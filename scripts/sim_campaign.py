@@ -1,5 +1,5 @@
 #!/usr/bin/env python
-"""Run the MuJoCo simulation campaign of issue 5 and save its results.
+"""Run the MuJoCo outcome campaign (outcome maps over the analytic regions, Table 1, mu 0.5, r_obj 1.5, Ta 1) and save its results.
 
 Usage::
 
