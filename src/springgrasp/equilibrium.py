@@ -615,9 +615,9 @@ def eq16_4point(theta1: ArrayLike, theta2: ArrayLike, geometry: FingerGeometry |
     t1, t2 = _arr("theta1", theta1), _arr("theta2", theta2)
     K, Ta, mu = _arr("K", K, nonnegative=True), _arr("Ta", Ta, positive=True), _arr("mu", mu)
     X1, Y1, X2, Y2, Tk = _xy_tk(t1, t2, K, Ta, g)
-    G = np.cos(t2) + mu * np.sin(t2)
-    C1 = np.cos(t1) + mu * np.sin(t1)  # Eq. 13
-    C2 = np.cos(t1 + t2) - mu * np.sin(t1 + t2)  # Eq. 14
+    G = _friction_lever(t2, mu)  # below Eq. 5
+    C1 = _c_f1(t1, mu)  # Eq. 13
+    C2 = _c_f2(t1, t2, mu)  # Eq. 14
     with np.errstate(divide="ignore", invalid="ignore"):
         return (g.L1 * (C2 - C1 * G) * (Y1 * Ta + (X1 + Y1) * Tk)
                 / ((Y2 * C1 + Y1 * C2) * Ta + ((X2 + Y2) * C1 + (X1 + Y1) * C2) * Tk))  # Eq. 16
@@ -645,7 +645,7 @@ def eq17_3point(theta1: ArrayLike, theta2: ArrayLike, geometry: FingerGeometry |
     t1, t2 = _arr("theta1", theta1), _arr("theta2", theta2)
     K, Ta, mu = _arr("K", K, nonnegative=True), _arr("Ta", Ta, positive=True), _arr("mu", mu)
     X1, Y1, X2, Y2, Tk = _xy_tk(t1, t2, K, Ta, g)
-    G = np.cos(t2) + mu * np.sin(t2)
+    G = _friction_lever(t2, mu)  # below Eq. 5
     with np.errstate(divide="ignore", invalid="ignore"):
         return -(g.L1 * Y1 * Ta + g.L1 * (X1 + Y1) * Tk) / (Y2 * Ta + (X2 + Y2) * Tk) * G  # Eq. 17
 

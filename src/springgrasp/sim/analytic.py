@@ -66,7 +66,7 @@ from .._validation import real_array, real_scalar
 from ..errors import InvalidParameterError
 from ..geometry import FingerGeometry, load_geometry
 from ..kinematics import j2_entries, solve_linkage
-from ..statics import spring_torque
+from ..statics import _friction_lever, spring_torque
 
 __all__ = ["equilibrium_3pt", "proximal_force_sign", "distal_force_sign", "follow", "ANALYTIC_OUTCOMES"]
 
@@ -119,7 +119,7 @@ def equilibrium_3pt(theta2: ArrayLike, K: float, Ta: float = 1.0, mu: float = 0.
 def _equilibrium_3pt(th: NDArray, K: float, Ta: float, mu: float, g: FingerGeometry) -> NDArray[np.float64]:
     """Kernel of :func:`equilibrium_3pt` (trusts its input)."""
     num1, num2, _ = _terms(th, K, Ta, g)
-    G = np.cos(th) + mu * np.sin(th)
+    G = _friction_lever(th, mu)  # below Eq. 5
     with np.errstate(divide="ignore", invalid="ignore"):
         return -g.L1 * G * num1 / num2  # Eq. 17
 
@@ -155,7 +155,7 @@ def _proximal_force_sign(th: NDArray, p2: NDArray, K: float, Ta: float, mu: Arra
                          g: FingerGeometry) -> NDArray[np.float64]:
     """Kernel of :func:`proximal_force_sign` (trusts its input)."""
     num1, num2, det = _terms(th, K, Ta, g)
-    G = np.cos(th) + np.asarray(mu, dtype=float) * np.sin(th)
+    G = _friction_lever(th, np.asarray(mu, dtype=float))  # below Eq. 5
     with np.errstate(invalid="ignore", divide="ignore"):
         return np.sign((p2 * num2 + g.L1 * G * num1) / (p2 * det))  # numerator of F1, Eq. 5 (F1 p1)
 
