@@ -17,4 +17,5 @@ parts:
       - file: book/simulation
   - caption: Back matter
     chapters:
+      - file: book/nomenclature
       - file: book/bibliography
