@@ -355,3 +355,160 @@ def plot_k_ranges(
     if ax.get_legend_handles_labels()[0]:
         ax.legend(fontsize=8, loc="lower right")
     return ax
+
+
+def plot_mechanism(
+    geometry: FingerGeometry | None = None,
+    theta1: float | None = None,
+    theta2: float | None = None,
+    r_obj: float = 1.5,
+    *,
+    ax=None,
+):
+    """The mechanism of Fig. 1, drawn from the library's kinematics: palm,
+    phalanges ``L1``, ``L2``, links ``a``, ``b``, ``c``, ``d`` with their joints,
+    the angles ``theta1``, ``theta2``, ``psi``, ``gamma`` and the torques ``Ta``
+    (motor, on link a) and ``Tk = K (gamma - gamma0)`` (spring, between a and b;
+    Eq. 6).
+
+    Only the right finger is drawn in full; the left one is its mirror image
+    (drawn faintly).  Every label is placed at the point it names, computed by
+    :func:`springgrasp.kinematics.solve_linkage`: the drawn ``psi`` and ``gamma``
+    arcs are measured from the drawn links, not typed in.
+
+    Parameters
+    ----------
+    geometry : FingerGeometry, optional
+        Finger geometry; default :data:`springgrasp.TABLE1`.
+    theta1, theta2 : float, optional
+        Pose [rad]; default the 5-point pose for ``r_obj`` (Eqs. 22-23).
+    r_obj : float, default 1.5
+        Radius of the object drawn on the symmetry line [L], > 0.
+    ax : matplotlib.axes.Axes, optional
+        Axes to draw on; a new figure if None.
+
+    Returns
+    -------
+    matplotlib.axes.Axes
+        Lines carry the labels ``"palm"``, ``"L1"``, ``"L2"``, ``"link a"``,
+        ``"link b"``, ``"link c"``, ``"link d"``; angle arcs the gids ``"theta1"``,
+        ``"theta2"``, ``"psi"``, ``"gamma"``.  Where the linkage cannot close at
+        the pose, only the phalanges are drawn and the title says so.
+    """
+    import math
+
+    from matplotlib.patches import Arc, Circle, FancyArrowPatch
+
+    from ._validation import real_scalar
+
+    g = load_geometry(geometry)
+    r = real_scalar("r_obj", r_obj, positive=True)
+    if theta1 is None:
+        theta1 = math.acos((r * r - g.L0**2) / (r * r + g.L0**2))  # Eq. 22
+    if theta2 is None:
+        q = (g.L1 - g.L0) ** 2
+        theta2 = math.acos((r * r - q) / (q + r * r))  # Eq. 23
+    t1 = real_scalar("theta1", theta1)
+    t2 = real_scalar("theta2", theta2)
+    ax = _axes(ax, figsize=(7, 6.5))
+
+    def ang(v):
+        return math.degrees(math.atan2(v[1], v[0]))
+
+    def unit(deg):
+        return np.array([math.cos(math.radians(deg)), math.sin(math.radians(deg))])
+
+    o1 = np.array([g.L0, 0.0])
+    o2 = o1 + g.L1 * unit(math.degrees(t1))
+    tip = o2 + g.L2 * unit(math.degrees(t1 + t2))
+    pose = solve_linkage(t1, t2, g, strict=False)
+    closes = bool(pose.closes)
+    scale = g.L1 + g.L2
+    fs = 11
+
+    # object, palm, symmetry line, faint left finger
+    ax.add_patch(Circle((0.0, r), r, facecolor="0.92", edgecolor="0.6", lw=1, zorder=0))
+    ax.text(0.0, r, "object\n$r_{obj}$", ha="center", va="center", fontsize=fs - 1, color="0.4")
+    ax.plot([-g.L0, g.L0], [0, 0], color="k", lw=5, solid_capstyle="butt", label="palm")
+    ax.axvline(0.0, color="0.6", lw=0.8, ls="--", zorder=0)
+    ax.plot(*np.array([o1, o2, tip]).T * np.array([[-1.0], [1.0]]), color="0.75", lw=2.5)
+    ax.annotate("", xy=(g.L0, -0.2 * scale), xytext=(0, -0.2 * scale),
+                arrowprops=dict(arrowstyle="<->", color="k", lw=0.8))
+    ax.text(g.L0 / 2, -0.22 * scale, "$L_0$", ha="center", va="top", fontsize=fs)
+
+    # phalanges
+    ax.plot(*np.array([o1, o2]).T, color="k", lw=3.5, label="L1")
+    ax.plot(*np.array([o2, tip]).T, color="k", lw=3.5, label="L2")
+    n1 = unit(math.degrees(t1) - 90.0)
+    n2 = unit(math.degrees(t1 + t2) - 90.0)
+    ax.text(*((o1 + o2) / 2 - 0.05 * scale * n1), "$L_1$", fontsize=fs + 1, ha="center", va="center")
+    ax.text(*((o2 + tip) / 2 + 0.06 * scale * n2), "$L_2$", fontsize=fs + 1, ha="center", va="center")
+
+    def arc(center, start, stop, radius, gid, label, color="tab:blue"):
+        lo, hi = (start, stop) if stop >= start else (stop, start)
+        patch = Arc(center, 2 * radius, 2 * radius, theta1=lo, theta2=hi, color=color, lw=1.2, gid=gid)
+        ax.add_patch(patch)
+        mid = 0.5 * (lo + hi)
+        ax.text(*(np.asarray(center) + 1.45 * radius * unit(mid)), label, color=color, fontsize=fs,
+                ha="center", va="center")
+        return patch
+
+    rad = 0.09 * scale
+    ax.plot(*np.array([o1, o1 + 1.6 * rad * unit(0.0)]).T, color="tab:blue", lw=0.8, ls=":")
+    arc(o1, 0.0, math.degrees(t1), rad, "theta1", r"$\theta_1$")
+    ax.plot(*np.array([o2, o2 + 1.6 * rad * unit(math.degrees(t1))]).T, color="tab:blue", lw=0.8, ls=":")
+    arc(o2, math.degrees(t1), math.degrees(t1 + t2), rad, "theta2", r"$\theta_2$")
+
+    if closes:
+        m = o1 + g.d * unit(math.degrees(g.alpha))
+        a_pt = m + g.a * unit(math.degrees(float(pose.phi1)))
+        b_pt = a_pt + g.b * unit(math.degrees(float(pose.phi2)))
+        lk = dict(color="tab:gray", lw=2.2)
+        ax.plot(*np.array([o1, m]).T, **lk, ls="--", label="link d")
+        ax.plot(*np.array([m, a_pt]).T, **lk, label="link a")
+        ax.plot(*np.array([a_pt, b_pt]).T, **lk, label="link b")
+        ax.plot(*np.array([b_pt, o2]).T, **lk, label="link c")
+        for name, p, v in (("a", (m + a_pt) / 2, a_pt - m), ("b", (a_pt + b_pt) / 2, b_pt - a_pt),
+                           ("c", (b_pt + o2) / 2, o2 - b_pt)):
+            nrm = unit(ang(v) + (-90.0 if name == "b" else 90.0))
+            ax.text(*(p + 0.05 * scale * nrm), f"${name}$", color="tab:gray", fontsize=fs + 1, ha="center", va="center")
+        if g.d > 0:
+            ax.text(*((o1 + m) / 2 + np.array([0.0, -0.05]) * scale), "$d$", color="tab:gray", fontsize=fs + 1)
+        else:
+            ax.text(0.02, 0.02, "$d = 0$: link $a$ pivots at $O_1$", transform=ax.transAxes, color="tab:gray",
+                    fontsize=fs - 1, ha="left", va="bottom")
+        ax.plot(*np.array([a_pt, b_pt]).T, "o", color="tab:gray", ms=6, mfc="w")
+        ax.text(*(a_pt + np.array([-0.07, -0.06]) * scale), "$A$", fontsize=fs)
+        ax.text(*(b_pt + np.array([0.03, -0.05]) * scale), "$B$", fontsize=fs)
+        # psi: from the distal phalanx to link c (O2 -> B), both measured at O2
+        dir_l2 = math.degrees(t1 + t2)
+        dir_c = ang(b_pt - o2)
+        psi_span = (dir_c - dir_l2 + 180.0) % 360.0 - 180.0
+        arc(o2, dir_l2, dir_l2 + psi_span, 0.6 * rad, "psi", r"$\psi$", color="tab:green")
+        # gamma: from link a (its direction M -> A, extended) to link b, at A
+        dir_a = float(np.degrees(pose.phi1))
+        gam_span = (float(np.degrees(pose.phi2)) - dir_a + 180.0) % 360.0 - 180.0
+        ax.plot(*np.array([a_pt, a_pt + 1.6 * rad * unit(dir_a)]).T, color="tab:red", lw=0.8, ls=":")
+        arc(a_pt, dir_a, dir_a + gam_span, 0.8 * rad, "gamma", r"$\gamma$", color="tab:red")
+        # torques: Ta on link a at its pivot M, Tk of the spring at A
+        for centre, label, color, rr, (u0, u1) in ((m, "$T_a$", "tab:purple", 0.8 * rad, (190.0, 290.0)),
+                                                   (a_pt, "$T_k$", "tab:red", 0.5 * rad, (110.0, 220.0))):
+            p0 = centre + rr * unit(u0)
+            p1 = centre + rr * unit(u1)
+            ax.add_patch(FancyArrowPatch(p0, p1, connectionstyle="arc3,rad=0.5", arrowstyle="-|>",
+                                         mutation_scale=12, color=color, lw=1.3))
+            ax.text(*(centre + 2.2 * rr * unit(0.5 * (u0 + u1))), label, color=color, fontsize=fs + 1,
+                    ha="center", va="center")
+        title = "Fig. 1 re-derived: the finger and its linkage"
+    else:
+        title = "Fig. 1 re-derived: the linkage cannot close at this pose (phalanges only)"
+
+    ax.plot(*np.array([o1, o2]).T, "o", color="k", ms=7, mfc="w", zorder=5)
+    ax.text(*(o1 + np.array([-0.02, 0.04]) * scale), "$O_1$", fontsize=fs, ha="right")
+    ax.text(*(o2 + np.array([0.05, -0.03]) * scale), "$O_2$", fontsize=fs)
+    ax.set_aspect("equal")
+    ax.set_xlim(-g.L0 - 0.35 * scale, max(tip[0], o2[0], g.L0) + 0.35 * scale)
+    ax.set_xlabel("x [L]")
+    ax.set_ylabel("y [L]")
+    ax.set_title(title, fontsize=10)
+    return ax
