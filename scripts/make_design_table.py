@@ -3,8 +3,8 @@
 ``src/springgrasp/data/reproduction_design.json``.
 
 Every number in the output is computed here, except the paper's ranges, which
-are read from ``paper_values.json`` (expected values typed from the paper by
-the lead, with their source).  Usage::
+are read from ``paper_values.json`` (expected values typed from the paper,
+with their source).  Usage::
 
     python scripts/make_design_table.py [--out PATH] [--n-k N]
 
@@ -16,7 +16,6 @@ import argparse
 import json
 import math
 import sys
-from importlib import resources
 from pathlib import Path
 
 import numpy as np
@@ -25,6 +24,8 @@ from scipy.optimize import brentq
 from springgrasp import TABLE1
 from springgrasp.design import design, optimal_stiffness
 from springgrasp.equilibrium import residual_coefficients
+from springgrasp.grasptypes import five_point_pose
+from springgrasp.replication import paper_values, range_deviation
 from springgrasp.stability import GraspPlane
 
 DATA = Path(__file__).resolve().parents[1] / "src" / "springgrasp" / "data"
@@ -46,27 +47,27 @@ def clean(x):
     return x
 
 
-def k_touch(mode: str, geometry=TABLE1, theta1_rule=None) -> float:
+def k_touch(grasp_type: str, geometry=TABLE1, theta1_rule=None) -> float:
     """K / Ta at which the top of the equilibrium hump first reaches p2 = L2."""
-    plane = GraspPlane(mode, geometry, MU, R_OBJ, theta1_rule)
+    plane = GraspPlane(geometry, grasp_type, MU, R_OBJ, theta1_rule=theta1_rule)
     th = np.linspace(plane.theta_lo, plane.theta_top, 20001)
-    co = residual_coefficients(th, mode, geometry, MU, R_OBJ, theta1_rule)
+    co = residual_coefficients(th, geometry, grasp_type, mu=MU, r_obj=R_OBJ, theta1_rule=theta1_rule)
 
-    def peak(k):
+    def peak(K_over_Ta):
         with np.errstate(divide="ignore", invalid="ignore"):
-            e = (co.B0 + co.B1 * k) / (co.A0 + co.A1 * k)
+            e = (co.B0 + co.B1 * K_over_Ta) / (co.A0 + co.A1 * K_over_Ta)
         return float(np.max(np.where(np.isfinite(e) & (e > 0), np.minimum(e, 10 * geometry.L2), 0.0)))
 
     ks = np.linspace(0.01, 20, 400)
-    vals = np.array([peak(k) for k in ks]) - geometry.L2
+    vals = np.array([peak(K_over_Ta) for K_over_Ta in ks]) - geometry.L2
     j = np.flatnonzero(vals >= 0)
     if j.size == 0 or j[0] == 0:
         return math.nan
-    return brentq(lambda k: peak(k) - geometry.L2, ks[j[0] - 1], ks[j[0]], xtol=1e-9)
+    return brentq(lambda K_over_Ta: peak(K_over_Ta) - geometry.L2, ks[j[0] - 1], ks[j[0]], xtol=1e-9)
 
 
 def unconstrained_peak(plane: GraspPlane, k_hi: float = 15.0) -> tuple[float, float]:
-    K, S, _, _ = optimal_stiffness(1e-6, k_hi, 1.0, plane=plane, n_k=1500)
+    K, S, _, _ = optimal_stiffness(plane.geometry, plane.grasp_type, 1e-6, k_hi, 1.0, plane=plane, n_k=1500)
     return K, S
 
 
@@ -76,11 +77,10 @@ def near_optimal(Ks, S, S_max, frac=0.99):
 
 
 def verdict(model: float, lo: float, hi: float) -> tuple[str, float]:
-    if lo <= model <= hi:
+    dev = range_deviation(model, lo, hi)
+    if dev == 0:
         # inside the printed range, but not evidence of a reproduction (see most_likely_cause)
         return "inside the paper's range", 0.0
-    end = lo if model < lo else hi
-    dev = (model - end) / end
     return ("close" if abs(dev) <= 0.10 else "not reproduced"), dev
 
 
@@ -90,22 +90,21 @@ def main(argv=None) -> int:
     ap.add_argument("--n-k", type=int, default=801)
     args = ap.parse_args(argv)
 
-    paper = json.loads((resources.files("springgrasp") / "data" / "paper_values.json").read_text())
-    targets = paper["k_optimum"]
+    targets = paper_values()["k_optimum"]
 
-    planes = {m: GraspPlane(m, TABLE1, MU, R_OBJ) for m in ("3-point", "4-point", "5-point")}
+    planes = {m: GraspPlane(TABLE1, m, MU, R_OBJ) for m in ("3-point", "4-point", "5-point")}
     touch = {m: k_touch(m) for m in ("3-point", "4-point")}
     peak = {m: unconstrained_peak(planes[m]) for m in ("3-point", "4-point")}
     designs = {Ta: design(Ta=Ta, mu=MU, r_obj=R_OBJ, n_k=args.n_k) for Ta in sorted({t["Ta"] for t in targets})}
 
-    # sensitivity of the optimum (K / Ta) to the theta1 rule and to the lead's best fits of d, alpha, phi3 offset
-    t5 = float(np.arccos((R_OBJ**2 - TABLE1.L0**2) / (R_OBJ**2 + TABLE1.L0**2)))  # 5-point pose, Eq. 22
+    # sensitivity of the optimum (K / Ta) to the theta1 rule and to the best fits of d, alpha, phi3 offset
+    t5 = float(five_point_pose(TABLE1, R_OBJ).theta1)  # 5-point pose, Eq. 22
     rules = {"tangent (default 4-point)": "tangent", "palm (default 3-point)": "palm",
              "constant theta1 of the 5-point pose (Eq. 22)": t5}
-    sens = {"theta1_rule_d0": {}, "lead_best_fits": []}
-    for mode in ("3-point", "4-point"):
-        sens["theta1_rule_d0"][mode] = {
-            name: unconstrained_peak(GraspPlane(mode, TABLE1, MU, R_OBJ, rule))[0] for name, rule in rules.items()}
+    sens = {"theta1_rule_d0": {}, "best_fits": []}
+    for grasp_type in ("3-point", "4-point"):
+        sens["theta1_rule_d0"][grasp_type] = {
+            name: unconstrained_peak(GraspPlane(TABLE1, grasp_type, MU, R_OBJ, theta1_rule=rule))[0] for name, rule in rules.items()}
     try:
         cs = json.loads((DATA / "convention_search.json").read_text())
         fits = cs["part4_fits"]["best_distinct"][:2]
@@ -119,17 +118,17 @@ def main(argv=None) -> int:
                            alpha_deg=f["alpha_deg"], gamma_sign=sp["gamma_sign"], gamma_offset_deg=sp["gamma_offset_deg"])
         entry = {"d": f["d"], "alpha_deg": f["alpha_deg"], "phi3_offset_deg": f["phi3_offset_deg"], "spec": sp,
                  "fit_max_abs_rel_error_of_K_bounds": f.get("max_abs_rel_error"), "K_opt_over_Ta": {}}
-        for mode in ("3-point", "4-point"):
-            entry["K_opt_over_Ta"][mode] = {}
+        for grasp_type in ("3-point", "4-point"):
+            entry["K_opt_over_Ta"][grasp_type] = {}
             for name, rule in rules.items():
-                K, _ = unconstrained_peak(GraspPlane(mode, g, MU, R_OBJ, rule))
-                entry["K_opt_over_Ta"][mode][name] = K if K < 14.9 else None  # None: no maximum below 15
-        sens["lead_best_fits"].append(entry)
+                K, _ = unconstrained_peak(GraspPlane(g, grasp_type, MU, R_OBJ, theta1_rule=rule))
+                entry["K_opt_over_Ta"][grasp_type][name] = K if K < 14.9 else None  # None: no maximum below 15
+        sens["best_fits"].append(entry)
 
     rows = []
     for t in targets:
         Ta, gt = t["Ta"], t["grasp_type"]
-        md = designs[Ta].modes[gt]
+        md = designs[Ta].grasp_types[gt]
         model = md.K_opt
         v, dev = verdict(model, t["low"], t["high"])
         kt = touch[gt] * Ta
@@ -191,12 +190,12 @@ def main(argv=None) -> int:
     qual.append({
         "claim": "the optimal stiffness grows with the motor torque Ta",
         "source": "Section 5 (comparison of Ta = 0.5, 1, 1.5)",
-        "K_opt_over_Ta": {f"{gt} Ta={Ta:g}": designs[Ta].modes[gt].K_opt / Ta for Ta in designs for gt in ("3-point", "4-point")},
+        "K_opt_over_Ta": {f"{gt} Ta={Ta:g}": designs[Ta].grasp_types[gt].K_opt / Ta for Ta in designs for gt in ("3-point", "4-point")},
         "holds": "yes, and exactly proportionally: the equilibria depend on K only through K / Ta and Eq. (11) is "
                  "proportional to Ta (the paper says the relation is 'difficult to find')",
     })
     for gt in ("3-point", "4-point"):
-        md = designs[1.0].modes[gt]
+        md = designs[1.0].grasp_types[gt]
         qual.append({
             "claim": f"{gt}: the area-maximising K lies inside the grasp type's K range (Fig. 18)",
             "source": "Section 5",
@@ -208,11 +207,11 @@ def main(argv=None) -> int:
     agree = []
     for gt in ("3-point", "4-point", "5-point"):
         plane = planes[gt]
-        for k in ((peak[gt][0], 1.0, 4.0) if gt != "5-point" else (1.0,)):
-            Sa = float(plane.area_boundary(k))
-            Sb = float(plane.area_grid(k, n_theta=200))
+        for K_over_Ta in ((peak[gt][0], 1.0, 4.0) if gt != "5-point" else (1.0,)):
+            Sa = float(plane.area_boundary(K_over_Ta))
+            Sb = float(plane.area_grid(K_over_Ta, n_theta=200))
             cell = plane.grid(200)[2]
-            agree.append({"grasp_type": gt, "K_over_Ta": k, "S_boundary": Sa, "S_grid_200": Sb,
+            agree.append({"grasp_type": gt, "K_over_Ta": K_over_Ta, "S_boundary": Sa, "S_grid_200": Sb,
                           "difference": Sa - Sb, "difference_in_cells": (Sa - Sb) / cell})
 
     out = {

@@ -9,13 +9,18 @@ Measured agreement of the two methods (Table 1, modes 3/4/5-point, mu in
 """
 from __future__ import annotations
 
+import ast
 import math
+import subprocess
+import sys
+from pathlib import Path
 
 import numpy as np
 import pytest
 from hypothesis import given
 from hypothesis import strategies as st
 
+import _baseline_stability as old
 from springgrasp import TABLE1, InvalidParameterError
 from springgrasp.equilibrium import equilibrium_curve, equilibrium_residual, trajectory
 from springgrasp.kinematics import j2_entries, solve_linkage
@@ -39,12 +44,12 @@ N_GRID = 120
 
 @pytest.fixture(scope="module")
 def planes():
-    return {m: GraspPlane(m) for m in ("3-point", "4-point", "5-point")}
+    return {m: GraspPlane(None, m) for m in ("3-point", "4-point", "5-point")}
 
 
 # --------------------------------------------------------------------------- (a) vs (b)
 @pytest.mark.parametrize(
-    "mode,mu,K",
+    "grasp_type,mu,K",
     [
         ("3-point", 0.5, 1.0),
         ("3-point", 0.5, 2.5),  # truncated hump
@@ -57,8 +62,8 @@ def planes():
         ("5-point", 0.5, 1.0),
     ],
 )
-def test_boundary_integral_agrees_with_grid_classification(mode, mu, K):
-    plane = GraspPlane(mode, mu=mu)
+def test_boundary_integral_agrees_with_grid_classification(grasp_type, mu, K):
+    plane = GraspPlane(None, grasp_type, mu)
     Sa = float(plane.area_boundary(K))
     Sb = float(plane.area_grid(K, n_theta=N_GRID))
     _, _, cell = plane.grid(N_GRID)
@@ -70,7 +75,7 @@ def test_degenerate_vertical_equilibrium_line_is_no_outlier():
     """mu = -0.2, K = 5.575: T1 = T2 where G = 0, so A = B = 0 there and every p2
     is an equilibrium at that theta2 (e = B / A is 0/0).  Method (a) works with
     the residual, not with e, and gives no outlier there."""
-    plane = GraspPlane("3-point", mu=-0.2)
+    plane = GraspPlane(None, "3-point", -0.2)
     S = plane.area_boundary(np.array([5.57, 5.575, 5.58]))
     assert S[0] - 1e-6 <= S[1] <= S[2] + 1e-6
 
@@ -84,10 +89,10 @@ def test_agreement_improves_with_resolution(planes):
 
 
 def test_boundary_integral_converged(planes):
-    for mode in ("3-point", "4-point"):
-        fine = GraspPlane(mode, n_table=8193)
+    for grasp_type in ("3-point", "4-point"):
+        fine = GraspPlane(None, grasp_type, n_table=8193)
         for K in (1.0, 2.5, 4.0):
-            assert float(planes[mode].area_boundary(K)) == pytest.approx(float(fine.area_boundary(K, n_gauss=48)), abs=2e-5)
+            assert float(planes[grasp_type].area_boundary(K)) == pytest.approx(float(fine.area_boundary(K, n_gauss=48)), abs=2e-5)
 
 
 # --------------------------------------------------------------------------- closed forms
@@ -114,28 +119,28 @@ def test_5point_area_closed_form(planes):
         assert float(planes["5-point"].area_boundary(K)) == pytest.approx(exact, abs=2e-6)
 
 
-@pytest.mark.parametrize("mode,K,kind", [("3-point", 1.0, "tangent"), ("3-point", 2.0, "tangent"),
+@pytest.mark.parametrize("grasp_type,K,kind", [("3-point", 1.0, "tangent"), ("3-point", 2.0, "tangent"),
                                          ("3-point", 2.5, "truncated"), ("3-point", 4.0, "truncated"),
                                          ("4-point", 2.0, "tangent"), ("4-point", 3.5, "truncated")])
-def test_eq63_terms_sum_to_area_for_single_hump(planes, mode, K, kind):
-    reg = planes[mode].region(K)
+def test_eq63_terms_sum_to_area_for_single_hump(planes, grasp_type, K, kind):
+    reg = planes[grasp_type].region(K)
     assert reg.kind == kind
     assert reg.area_eq63 == pytest.approx(reg.area, abs=2e-4)
     # p_i of Eq. (64) is the equilibrium value at theta_i2, and the bounding
     # trajectory passes through (theta_i2, p_i)
-    assert reg.p_i == pytest.approx(float(equilibrium_curve(reg.theta_i2, K, mode=mode)), rel=1e-3)
+    assert reg.p_i == pytest.approx(float(equilibrium_curve(reg.theta_i2, grasp_type=grasp_type, K=K)), rel=1e-3)
     assert float(trajectory(reg.theta_i2, reg.C_star)) == pytest.approx(reg.p_i, rel=2e-3)
     assert reg.theta_i1 < reg.theta_i2 < reg.theta_i3
     if kind == "tangent":
         # tangency: C(theta2, e(theta2)) is stationary along e at theta_i2
         h = 1e-4
         t = reg.theta_i2 + np.array([-h, 0.0, h])
-        ee = equilibrium_curve(t, K, mode=mode)
+        ee = equilibrium_curve(t, grasp_type=grasp_type, K=K)
         C = ee * ee + 2 * TABLE1.L1 * ee * np.cos(t)
         assert abs(C[2] - C[0]) / (2 * h) < 2e-2 * abs(C[1])
     else:
         # truncation: the bounding trajectory reaches L2 where the curve comes back below L2
-        assert float(equilibrium_curve(reg.theta_i3, K, mode=mode)) == pytest.approx(TABLE1.L2, rel=2e-3)
+        assert float(equilibrium_curve(reg.theta_i3, grasp_type=grasp_type, K=K)) == pytest.approx(TABLE1.L2, rel=2e-3)
 
 
 def test_pocket_case_is_not_eq63(planes):
@@ -181,7 +186,7 @@ def test_direction_from_virtual_work(theta2, p2, theta1, K):
     F1, _ = contact_forces(1.0, Tk, p1, p2, theta2, 0.0, X1, Y1, X2, Y2, g)
     work = T1 * 1.0 + T2 * dth2  # per unit d(theta1)
     assert work == pytest.approx(p1 * F1, rel=1e-5, abs=1e-7)
-    Q = equilibrium_residual(theta2, p2, K, 1.0, 0.0, "3-point")
+    Q = equilibrium_residual(theta2, p2, None, "3-point", K=K, Ta=1.0, mu=0.0)
     assert np.sign(Q) == np.sign(F1) or abs(F1) < 1e-9
 
 
@@ -191,7 +196,7 @@ def test_classify_outcomes(planes):
     reg = plane.region(K)
     # a state on the equilibrium curve stays there
     t = 1.8
-    e = float(equilibrium_curve(t, K))
+    e = float(equilibrium_curve(t, K=K))
     out, fin = plane.classify(t, e, K)
     assert out == STABLE and fin == pytest.approx(t)
     # states just above / below the curve converge onto it
@@ -199,7 +204,7 @@ def test_classify_outcomes(planes):
         out, fin = plane.classify(t, e + dp, K)
         assert out == STABLE
         pe = float(trajectory(fin, float(e + dp) ** 2 + 2 * TABLE1.L1 * (e + dp) * math.cos(t)))
-        assert abs(float(equilibrium_residual(fin, pe, K))) < 1e-2
+        assert abs(float(equilibrium_residual(fin, pe, K=K))) < 1e-2
     # high on the left: F1 > 0, the finger straightens to the joint limit
     out, fin = plane.classify(0.5, 1.5, K)
     assert out == LIMIT_LOW and fin == pytest.approx(0.0)
@@ -214,7 +219,7 @@ def test_classify_outcomes(planes):
 
 def test_base_outcome_on_c_zero():
     """On the C = 0 trajectory above the curve the contact runs into the joint O2."""
-    plane = GraspPlane("3-point", mu=0.0)
+    plane = GraspPlane(None, "3-point", 0.0)
     t = 1.9
     p = -2 * TABLE1.L1 * math.cos(t)
     out, fin = plane.classify(t, p, 10.0)
@@ -223,8 +228,8 @@ def test_base_outcome_on_c_zero():
 
 def test_in_region_matches_classification(planes):
     rng = np.random.default_rng(3)
-    for mode, K in (("3-point", 2.0), ("4-point", 3.0)):
-        plane = planes[mode]
+    for grasp_type, K in (("3-point", 2.0), ("4-point", 3.0)):
+        plane = planes[grasp_type]
         t = rng.uniform(0, plane.theta_top, 3000)
         p = rng.uniform(0, TABLE1.L2, 3000)
         a = plane.in_region(t, p, K)
@@ -232,29 +237,29 @@ def test_in_region_matches_classification(planes):
         b = out == STABLE
         assert np.mean(a == b) > 0.995
         assert a.any() and (~a).any()
-    assert in_stability_region(1.8, 0.9, 2.0).dtype == bool
+    assert in_stability_region(1.8, 0.9, None, "3-point", 2.0).dtype == bool
 
 
 # --------------------------------------------------------------------------- scaling, claims
 def test_area_depends_on_K_over_Ta_only():
     K = np.array([0.5, 1.3, 2.6, 4.0])
     for Ta in (0.5, 1.5):
-        for mode in ("3-point", "4-point"):
-            a = stability_area(K * Ta, Ta=Ta, mode=mode)
-            b = stability_area(K, Ta=1.0, mode=mode)
+        for grasp_type in ("3-point", "4-point"):
+            a = stability_area(None, grasp_type, K * Ta, Ta=Ta)
+            b = stability_area(None, grasp_type, K, Ta=1.0)
             np.testing.assert_allclose(a, b, rtol=1e-12, atol=1e-14)
 
 
 def test_4point_maximum_where_hump_touches_L2_and_3point_not(planes):
-    """The issue's statement holds for the 4-point grasp of Table 1; for the
+    """The maximum of S sits where the hump touches L2 for the 4-point grasp of Table 1; for the
     3-point grasp S keeps growing for a while after the hump is truncated."""
     from scipy.optimize import brentq, minimize_scalar
 
     from springgrasp.equilibrium import residual_coefficients
 
     th = np.linspace(0.01, 2.29, 40001)
-    for mode in ("3-point", "4-point"):
-        co = residual_coefficients(th, mode)
+    for grasp_type in ("3-point", "4-point"):
+        co = residual_coefficients(th, None, grasp_type)
 
         def peak(K):
             with np.errstate(divide="ignore", invalid="ignore"):
@@ -263,20 +268,20 @@ def test_4point_maximum_where_hump_touches_L2_and_3point_not(planes):
 
         k_touch = brentq(lambda K: peak(K) - TABLE1.L2, 1.0, 3.5, xtol=1e-7)
         ks = np.linspace(1.5, 4.0, 126)
-        S = planes[mode].area_boundary(ks)
+        S = planes[grasp_type].area_boundary(ks)
         i = int(np.argmax(S))
-        res = minimize_scalar(lambda K: -float(planes[mode].area_boundary(K)), bounds=(ks[i - 1], ks[i + 1]),
+        res = minimize_scalar(lambda K: -float(planes[grasp_type].area_boundary(K)), bounds=(ks[i - 1], ks[i + 1]),
                               method="bounded", options={"xatol": 1e-6})
-        if mode == "4-point":
+        if grasp_type == "4-point":
             assert abs(res.x - k_touch) <= 1e-3
         else:
             assert res.x > k_touch + 0.2
 
 
 def test_soft_interval_small_and_maximum_in_between(planes):
-    for mode in ("3-point", "4-point"):
+    for grasp_type in ("3-point", "4-point"):
         ks = np.linspace(0.05, 10, 400)
-        S = planes[mode].area_boundary(ks)
+        S = planes[grasp_type].area_boundary(ks)
         i = int(np.argmax(S))
         assert 0 < i < ks.size - 1
         assert S[0] < 0.05 * S[i]
@@ -287,18 +292,18 @@ def test_soft_interval_small_and_maximum_in_between(planes):
 @pytest.mark.parametrize(
     "call,param",
     [
-        (lambda: GraspPlane("2-point"), "mode"),
-        (lambda: GraspPlane("3-point", n_table=3), "n_table"),
-        (lambda: GraspPlane("3-point", mu=np.nan), "mu"),
-        (lambda: GraspPlane("3-point", r_obj=0.0), "r_obj"),
-        (lambda: GraspPlane("3-point", theta2_limits=(1.0, 0.5)), "theta2_limits"),
-        (lambda: stability_area(1.0, method="monte-carlo"), "method"),
-        (lambda: stability_area([1.0, np.inf]), "K"),
-        (lambda: stability_area(1.0, Ta=-1.0), "Ta"),
-        (lambda: classify_states(1.0, np.nan, 1.0), "p2"),
-        (lambda: stability_region(np.nan), "K"),
-        (lambda: GraspPlane("3-point").area_grid(1.0, n_theta=1.5), "n_theta"),
-        (lambda: GraspPlane("3-point").classify(1.0, 1.0, 1.0, n_steps=0), "n_steps"),
+        (lambda: GraspPlane(None, "2-point"), "grasp_type"),
+        (lambda: GraspPlane(None, "3-point", n_table=3), "n_table"),
+        (lambda: GraspPlane(None, "3-point", np.nan), "mu"),
+        (lambda: GraspPlane(None, "3-point", r_obj=0.0), "r_obj"),
+        (lambda: GraspPlane(None, "3-point", theta2_limits=(1.0, 0.5)), "theta2_limits"),
+        (lambda: stability_area(None, "3-point", 1.0, method="monte-carlo"), "method"),
+        (lambda: stability_area(None, "3-point", [1.0, np.inf]), "K"),
+        (lambda: stability_area(None, "3-point", 1.0, Ta=-1.0), "Ta"),
+        (lambda: classify_states(1.0, np.nan, None, "3-point", 1.0), "p2"),
+        (lambda: stability_region(None, "3-point", np.nan), "K"),
+        (lambda: GraspPlane(None, "3-point").area_grid(1.0, n_theta=1.5), "n_theta"),
+        (lambda: GraspPlane(None, "3-point").classify(1.0, 1.0, 1.0, n_steps=0), "n_steps"),
     ],
 )
 def test_invalid_input_names_parameter(call, param):
@@ -308,22 +313,239 @@ def test_invalid_input_names_parameter(call, param):
 
 
 @given(K=st.floats(-50, 50), mu=st.floats(-1.0, 1.5), r=st.floats(0.3, 4.0),
-       mode=st.sampled_from(["3-point", "4-point", "5-point"]))
-def test_fuzz_area_finite_and_bounded(K, mu, r, mode):
-    plane = GraspPlane(mode, mu=mu, r_obj=r, n_table=257)
+       grasp_type=st.sampled_from(["3-point", "4-point", "5-point"]))
+def test_fuzz_area_finite_and_bounded(K, mu, r, grasp_type):
+    plane = GraspPlane(None, grasp_type, mu, r, n_table=257)
     S = float(plane.area_boundary(K, n_gauss=8))
     assert math.isfinite(S)
     assert -1e-9 <= S <= plane.domain_area() * (1 + 2e-3)
 
 
 @given(L1=st.floats(0.5, 3.0), L2=st.floats(0.5, 3.0), d=st.floats(0.0, 0.5), K=st.floats(0.0, 10.0),
-       mode=st.sampled_from(["3-point", "4-point"]))
-def test_fuzz_other_geometries(L1, L2, d, K, mode):
+       grasp_type=st.sampled_from(["3-point", "4-point"]))
+def test_fuzz_other_geometries(L1, L2, d, K, grasp_type):
     try:
         g = TABLE1.replace(L1=L1, L2=L2, d=d)
-        plane = GraspPlane(mode, g, n_table=257)
+        plane = GraspPlane(g, grasp_type, n_table=257)
     except InvalidParameterError:
         return
     S = float(plane.area_boundary(K, n_gauss=8))
     assert math.isfinite(S)
     assert -1e-9 <= S <= plane.domain_area() * (1 + 2e-3)
+
+
+# --------------------------------------------------------------------------- layout and same answers as the frozen baseline
+# (``_baseline_stability`` / ``_baseline_design``: the implementations before the vectorisation over K)
+PKG = Path(__file__).resolve().parents[1] / "src" / "springgrasp" / "stability"
+
+
+def _imports(path: Path, top_level_only: bool) -> set[str]:
+    tree = ast.parse(path.read_text())
+    nodes = tree.body if top_level_only else list(ast.walk(tree))
+    out: set[str] = set()
+    for node in nodes:
+        if isinstance(node, ast.ImportFrom):
+            mod = node.module or ""
+            if node.level:  # relative: resolve inside springgrasp.stability
+                base = ["springgrasp", "stability"][: 3 - node.level] if node.level <= 2 else []
+                mod = ".".join(base + ([mod] if mod else []))
+                if not node.module:
+                    out.update(f"{mod}.{a.name}" for a in node.names)
+                    continue
+            out.add(mod)
+        elif isinstance(node, ast.Import):
+            out.update(a.name for a in node.names)
+    return out
+
+
+def test_method_b_imports_nothing_from_method_a():
+    """motion.py (anywhere in the file) and everything it imports at module level
+    inside the package (transitively) never reach boundary.py."""
+    seen: set[str] = set()
+    todo = ["springgrasp.stability.motion"]
+    while todo:
+        mod = todo.pop()
+        if mod in seen:
+            continue
+        seen.add(mod)
+        name = mod.rsplit(".", 1)[-1]
+        path = PKG / f"{name}.py" if mod != "springgrasp.stability" else PKG / "__init__.py"
+        imps = _imports(path, top_level_only=(mod != "springgrasp.stability.motion"))
+        assert "springgrasp.stability.boundary" not in imps, (mod, imps)
+        todo += [m for m in imps if m.startswith("springgrasp.stability")]
+    assert "springgrasp.stability.plane" in seen
+    code = ("import sys, numpy as np; import springgrasp.stability.motion as m; "
+            "from springgrasp.stability import GraspPlane; p = GraspPlane(None, '3-point'); "
+            "m.area_grid(p, np.array([2.0]), 20, 20, 80); "
+            "print('springgrasp.stability.boundary' in sys.modules)")
+    res = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True)
+    assert res.stdout.strip() == "False"
+
+
+def test_method_a_does_not_follow_the_motion():
+    assert "springgrasp.stability.motion" not in _imports(PKG / "boundary.py", top_level_only=False)
+
+
+# --------------------------------------------------------------------------- same answers as before
+CASES = [("3-point", 0.5), ("3-point", -0.2), ("4-point", 0.5), ("4-point", 0.2), ("5-point", 0.5)]
+
+
+@pytest.mark.parametrize("grasp_type,mu", CASES)
+def test_area_boundary_equals_baseline(grasp_type, mu):
+    K = np.concatenate([np.linspace(0.05, 10.0, 120), [2.5, 2.76, 5.575, 5.6]])
+    a = old.GraspPlane(grasp_type, mu=mu).area_boundary(K)
+    b = GraspPlane(None, grasp_type, mu).area_boundary(K)
+    np.testing.assert_allclose(b, a, rtol=0, atol=1e-12)
+
+
+@pytest.mark.parametrize("grasp_type,mu,K", [("3-point", 0.5, 2.5), ("4-point", 0.5, 2.76), ("3-point", -0.2, 5.6),
+                                             ("4-point", 0.2, 4.0), ("3-point", 0.0, 10.0)])
+def test_motion_equals_baseline(grasp_type, mu, K):
+    po, pn = old.GraspPlane(grasp_type, mu=mu), GraspPlane(None, grasp_type, mu)
+    rng = np.random.default_rng(7)
+    t = np.concatenate([rng.uniform(-0.1, 3.2, 6000), np.linspace(1.6, 2.2, 30)])
+    p = np.concatenate([rng.uniform(-0.1, 2.1, 6000), -3.0 * np.cos(np.linspace(1.6, 2.2, 30))])  # + C = 0 states
+    oa, fa = po.classify(t, p, K)
+    ob, fb = pn.classify(t, p, K)
+    np.testing.assert_array_equal(ob, oa)
+    np.testing.assert_allclose(fb, fa, rtol=0, atol=1e-12)
+    assert float(pn.area_grid(K, n_theta=60)) == pytest.approx(float(po.area_grid(K, n_theta=60)), abs=1e-12)
+
+
+@pytest.mark.parametrize("grasp_type,K", [("3-point", 2.5), ("4-point", 2.76), ("4-point", 2.0), ("3-point", 1.0)])
+def test_region_and_membership_equal_baseline(grasp_type, K):
+    po, pn = old.GraspPlane(grasp_type), GraspPlane(None, grasp_type)
+    T, P, _ = pn.grid(90)
+    np.testing.assert_array_equal(pn.in_region(T, P, K), po.in_region(T, P, K))
+    ra, rb = po.region(K), pn.region(K)
+    assert rb.kind == ra.kind and rb.grasp_type == ra.mode  # the baseline names it mode
+    for f in ("area", "C_star", "theta_i1", "theta_i2", "theta_i3", "p_i", "area_eq63"):
+        x, y = getattr(ra, f), getattr(rb, f)
+        assert (np.isnan(x) and np.isnan(y)) or abs(x - y) <= 1e-9 * max(1.0, abs(x)), (f, x, y)
+
+
+def test_design_equals_baseline_to_printed_digits():
+    import _baseline_design as old_design
+
+    from springgrasp.design import design
+
+    a = old_design.design(Ta=1.0, mu=0.5, r_obj=1.5, n_k=201)
+    b = design(None, 1.0, 0.5, 1.5, n_k=201)
+    assert a.best_mode == b.best_grasp_type
+    for gt, ma in a.modes.items():
+        mb = b.grasp_types[gt]
+        assert f"{ma.K_opt:.6g} {ma.S_max:.6g}" == f"{mb.K_opt:.6g} {mb.S_max:.6g}"
+        np.testing.assert_allclose(mb.S, ma.S, rtol=0, atol=1e-12)
+
+
+def test_robust_design_equals_baseline_to_printed_digits():
+    import _baseline_design as old_design
+
+    from springgrasp.design import robust_design
+
+    kw = dict(mu_range=(0.3, 0.7), r_obj_range=(1.2, 1.6), n_mu=3, n_r=3, n_k=61)
+    a = old_design.robust_design(Ta=1.0, mu=0.5, r_obj=1.5, **kw)
+    b = robust_design(None, 1.0, 0.5, 1.5, **kw)
+    assert a.grasp_type == b.grasp_type and a.grasp_type_mean == b.grasp_type_mean
+    for gt, ra in a.modes.items():
+        rb = b.grasp_types[gt]
+        for f in ("K_worst", "worst", "K_mean", "mean", "area_loss"):
+            assert f"{getattr(ra, f):.4g}" == f"{getattr(rb, f):.4g}", (gt, f)
+        np.testing.assert_allclose(rb.S_worst, ra.S_worst, rtol=0, atol=1e-12)
+
+
+def test_bounded_search_matches_scipy():
+    from scipy.optimize import minimize_scalar
+
+    from springgrasp.design import _minimize_bounded
+
+    for f, (a, b) in ((lambda x: (x - 0.3) ** 2, (0.0, 1.0)), (lambda x: -np.sin(3 * x) * np.exp(-x), (0.1, 2.0)),
+                      (lambda x: abs(x - 1.7), (1.0, 3.0))):
+        r = minimize_scalar(f, bounds=(a, b), method="bounded", options={"xatol": 1e-7})
+        m = _minimize_bounded(lambda x: float(f(x)), a, b, 1e-7)
+        assert m.x == r.x and m.fun == r.fun and m.success == r.success
+
+
+def test_elliptic_integral_matches_scipy():
+    from scipy.special import ellipkinc
+
+    from springgrasp.stability.boundary import _ellip_f
+
+    rng = np.random.default_rng(2)
+    phi = rng.uniform(0.0, np.pi, 20000)
+    m = rng.uniform(0.0, 0.999, 20000)
+    np.testing.assert_allclose(_ellip_f(phi, m), ellipkinc(phi, m), rtol=2e-14, atol=0)
+
+
+def test_validation_once_per_design_call(monkeypatch):
+    """One design() call validates mu and loads the geometry once in the design
+    and stability code (the K ranges of springgrasp.stiffness are a separate
+    public call)."""
+    import springgrasp._validation as V
+    import springgrasp.design as D
+    import springgrasp.equilibrium as E
+    import springgrasp.stability.plane as PL
+
+    calls = {"mu": 0, "geometry": 0}
+    orig_scalar, orig_array, orig_load = V.real_scalar, V.real_array, D.load_geometry
+
+    def count_mu(fn):
+        def f(name, *a, **k):
+            calls["mu"] += name == "mu"
+            return fn(name, *a, **k)
+        return f
+
+    def load(g):
+        calls["geometry"] += 1
+        return orig_load(g)
+
+    for mod in (D, E, PL):
+        for name, fn in (("real_scalar", orig_scalar), ("real_array", orig_array)):
+            if getattr(mod, name, None) is fn:
+                monkeypatch.setattr(mod, name, count_mu(fn))
+        if getattr(mod, "load_geometry", None) is orig_load:
+            monkeypatch.setattr(mod, "load_geometry", load)
+    ranges = D._k_ranges(orig_load(None), 0.5, 1.5, 1.0)
+    D.design(None, 1.0, 0.5, 1.5, n_k=41, ranges=ranges)
+    assert calls == {"mu": 1, "geometry": 1}
+
+
+def test_range_search_walk_equals_stepping_walk():
+    """The paper's walk by sparse-table search gives the outcomes of stepping
+    through the lattice point by point (the general walker)."""
+    from springgrasp.stability import motion
+
+    for grasp_type, mu, K in (("3-point", 0.5, 2.5), ("4-point", 0.5, 2.76), ("3-point", -0.2, 5.6)):
+        plane = GraspPlane(None, grasp_type, mu)
+        rng = np.random.default_rng(11)
+        t, p = rng.uniform(0.0, plane.theta_top, 5000), rng.uniform(0.0, 2.0, 5000)
+        idx, C, Q0 = motion._start(plane, t, p, np.array([K]))
+        act = np.isfinite(Q0[0]) & (Q0[0] != 0)
+        st = idx[act]
+        lat = motion._lattice(plane, np.array([K]), 800)
+        row = np.zeros(st.size, np.intp)
+        a = motion.walk(lat, plane.L1, plane.L2, row, t[st], C[st], np.sign(Q0[0, act]))
+        b = motion._walk_paper(lat, plane.L1, plane.L2, row, t[st], C[st], np.sign(Q0[0, act]))
+        np.testing.assert_array_equal(a[0], b[0])
+        np.testing.assert_allclose(a[1], b[1], rtol=0, atol=1e-12)
+
+
+def test_coulomb_metric_without_friction_on_a_thin_cylinder_is_the_paper_metric():
+    from springgrasp.stability import stability_area
+
+    for K in (1.0, 2.5):
+        paper = stability_area(None, "3-point", K, mu=0.0, method="grid", n_theta=80)
+        coulomb = stability_area(None, "3-point", K, mu=0.0, r_obj=1e-9, method="grid", metric="coulomb", n_theta=80)
+        assert float(coulomb) == pytest.approx(float(paper), abs=2 * (2.3 / 80) * (1 / 80))
+    # with friction the static-friction band holds states at rest: a different, larger region near the optimum
+    a = stability_area(None, "3-point", 3.0, method="grid", metric="coulomb", n_theta=80)
+    b = stability_area(None, "3-point", 3.0, method="grid", n_theta=80)
+    assert float(a) > float(b)
+    from springgrasp import InvalidParameterError
+
+    with pytest.raises(InvalidParameterError) as ei:
+        stability_area(None, "3-point", 1.0, metric="coulomb")
+    assert ei.value.parameter == "metric"
+    with pytest.raises(InvalidParameterError) as ei:
+        stability_area(None, "4-point", 1.0, method="grid", metric="coulomb")
+    assert ei.value.parameter == "grasp_type"

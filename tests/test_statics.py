@@ -13,7 +13,7 @@ from hypothesis import strategies as st
 from springgrasp import TABLE1, InvalidParameterError
 from springgrasp.kinematics import j2_entries, j2_matrix, solve_linkage
 from springgrasp.statics import (
-    contact_forces, contact_forces_chain, distal_lever, finger_statics, j0_matrix,
+    contact_forces, contact_forces_chain, friction_lever, finger_statics, j0_matrix,
     joint_torques, spring_torque, stiffness_for_ratio, torque_ratio,
 )
 from independent import forward_phi34
@@ -145,8 +145,8 @@ def test_eq11_realises_R_and_is_proportional_to_Ta(case, R, Ta):
 def test_eq8_form_of_the_forces():
     """Eq. 8: F1 = T1/p1 (1 - R (p2 + L1 G)/p2), F2 = T1 R / p2."""
     th1, th2, p1, p2, mu = 0.7, 0.9, 0.6, 1.1, 0.3
-    s = finger_statics(th1, th2, 1.0, 0.8, p1, p2, mu, TABLE1)
-    G = distal_lever(th2, mu)
+    s = finger_statics(th1, th2, p1, p2, TABLE1, K=0.8, Ta=1.0, mu=mu)
+    G = friction_lever(th2, mu)
     assert math.isclose(s["F1"], s["T1"] / p1 * (1 - s["R"] * (p2 + TABLE1.L1 * G) / p2), rel_tol=1e-12)
     assert math.isclose(s["F2"], s["T1"] * s["R"] / p2, rel_tol=1e-12)
 
@@ -177,3 +177,15 @@ def test_bad_input(name, kwargs):
         j0_matrix(args["p1"], args["p2"], args["theta2"], args["mu"])
     with pytest.raises(InvalidParameterError, match="K"):
         spring_torque(float("nan"), 1.0)
+
+
+@given(st.floats(-3.0, 3.0), st.floats(-3.0, 3.0), st.floats(0.0, 2.0))
+def test_friction_factors_are_one_family(t1, t2, mu):
+    # G (below Eq. 5), C_F1 (Eq. 13) and C_F2 (Eq. 14) are cos x + m sin x at x = theta2,
+    # theta1 and theta1 + theta2 with m = mu, mu, -mu; the private kernels take either sign of mu
+    from springgrasp.statics import _c_f1, _friction_lever, c_f1, c_f2
+
+    assert float(friction_lever(t2, mu)) == pytest.approx(float(c_f1(t2, mu)), abs=1e-12)
+    assert float(c_f2(t1, t2, mu)) == pytest.approx(float(_c_f1(np.float64(t1 + t2), -mu)), abs=1e-12)
+    assert float(_friction_lever(np.float64(t2), -mu)) == pytest.approx(math.cos(t2) - mu * math.sin(t2), abs=1e-12)
+    assert float(friction_lever(t2, mu)) == pytest.approx(math.hypot(1.0, mu) * math.cos(t2 - math.atan(mu)), abs=1e-12)

@@ -40,6 +40,7 @@ def real_array(
     *,
     positive: bool = False,
     nonnegative: bool = False,
+    finite: bool = True,
     **_ignored: Any,
 ) -> NDArray[np.float64]:
     """``value`` as a finite float array, or an error naming ``name``.
@@ -53,6 +54,11 @@ def real_array(
         or (nested) sequences of them.
     positive, nonnegative : bool
         Require every element ``> 0`` / ``>= 0``.
+    finite : bool, default True
+        Reject NaN and infinities.  Only quantities computed by the library
+        that are NaN or infinite by definition at some poses (the spring angle
+        where the linkage does not close, the entries of J2 at its pole, the
+        joint torques there) pass ``finite=False``; the type rule is the same.
 
     Returns
     -------
@@ -70,6 +76,9 @@ def real_array(
     except Exception:  # ragged sequences and exotic array-likes
         raise _not_real(name, value) from None
     kind = raw.dtype.kind
+    if isinstance(value, (list, tuple)) and kind in "iuf" and any(
+            isinstance(v, (bool, np.bool_)) for v in np.asarray(value, dtype=object).flat):
+        raise _not_real(name, value)  # NumPy would read True as 1.0
     if kind == "O":
         if not all(isinstance(v, (int, float, np.integer, np.floating)) and not isinstance(v, (bool, np.bool_))
                    for v in raw.flat):
@@ -78,12 +87,12 @@ def real_array(
     elif kind not in "iuf":
         raise _not_real(name, value)
     arr = raw.astype(np.float64, copy=False)
-    if not np.all(np.isfinite(arr)):
+    if finite and not np.all(np.isfinite(arr)):
         raise InvalidParameterError(name, "must be finite (got NaN or infinity)")
     if positive and not np.all(arr > 0):
-        raise InvalidParameterError(name, f"must be > 0, got {arr[arr <= 0].flat[0]!r}")
+        raise InvalidParameterError(name, f"must be > 0, got {float(arr[arr <= 0].flat[0])!r}")
     if nonnegative and not np.all(arr >= 0):
-        raise InvalidParameterError(name, f"must be >= 0, got {arr[arr < 0].flat[0]!r}")
+        raise InvalidParameterError(name, f"must be >= 0, got {float(arr[arr < 0].flat[0])!r}")
     return arr
 
 

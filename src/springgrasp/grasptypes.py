@@ -17,7 +17,7 @@ Frame and conventions (those of Eqs. 19-20):
   distal phalanx points along ``theta1 + theta2`` [rad];
 * the object's centre is at ``(0, Y_obj)``; ``p1`` (``p2``) is the distance
   from O1 (the distal joint O2) to the contact point on the proximal (distal)
-  phalanx [length unit, the unit of ``L0``].
+  phalanx [L, the unit of ``L0``].
 
 An impossible configuration is a *result*, not an error: every function
 returns a ``feasible`` mask and a ``reason`` string per element; only invalid
@@ -35,6 +35,9 @@ Misprints in the paper handled here
   ``sin th2 = (-k' r +- L2 H3) / (2 L1 (L2^2 + r^2))`` (same sign,
   ``k' = L0^2 - L1^2 - L2^2``).  Eq. (46) takes ``+``; Eq. (47) takes ``-``,
   so ``cos^2 + sin^2 != 1`` in general.  The derived variant uses ``+ L2 H3``.
+
+Units: ``r_obj, p1, p2, Y_obj`` and the geometry [L]; angles [rad].
+A ``geometry`` argument of None means :data:`springgrasp.TABLE1`.
 """
 from __future__ import annotations
 
@@ -74,7 +77,7 @@ GRASP_TYPES = ("5-point", "4-point", "3-point", "2-point")
 VARIANTS = ("derived", "printed")
 
 #: Absolute tolerance of the pose checks [rad] and, times the largest
-#: phalanx/palm length, [length unit].
+#: phalanx/palm length, [L].
 TOL = 1e-9
 
 
@@ -82,10 +85,10 @@ TOL = 1e-9
 def _geometry(geometry: Any) -> FingerGeometry:
     if isinstance(geometry, FingerGeometry):
         return geometry
-    if isinstance(geometry, (Mapping, str, PathLike)):
+    if geometry is None or isinstance(geometry, (Mapping, str, PathLike)):
         return load_geometry(geometry)
     raise InvalidParameterError(
-        "geometry", f"must be a FingerGeometry or a mapping of its fields, got {type(geometry).__name__}"
+        "geometry", f"must be None, a FingerGeometry or a mapping of its fields, got {type(geometry).__name__}"
     )
 
 
@@ -111,7 +114,7 @@ def _memoized(key: Any, compute):
 
 
 def _r_array(r_obj: ArrayLike) -> NDArray[np.float64]:
-    return real_array("r_obj", r_obj, positive=True, strict=True)
+    return real_array("r_obj", r_obj, positive=True)
 
 
 class _Checks:
@@ -238,7 +241,7 @@ def _wrap(angle: NDArray[np.float64]) -> NDArray[np.float64]:
 
 # --------------------------------------------------------------------------- size limits
 def r_obj5_max(geometry: FingerGeometry) -> float:
-    """Largest object of the 5-point grasp, Eq. (24) [length unit].
+    """Largest object of the 5-point grasp, Eq. (24) [L].
 
     ``r_obj,5 = (L1 + sqrt(L1^2 - 4 L0^2 + 4 L0 L1)) / 2``: the 5-point pose
     (Eqs. 22-23) with ``theta1 + theta2 = pi/2``.  Returns NaN if the 5-point
@@ -246,13 +249,13 @@ def r_obj5_max(geometry: FingerGeometry) -> float:
 
     Parameters
     ----------
-    geometry : FingerGeometry
-        Finger geometry; only ``L0``, ``L1``, ``L2`` [length unit] are used.
+    geometry : FingerGeometry or None
+        Finger geometry; only ``L0``, ``L1``, ``L2`` [L] are used.
 
     Returns
     -------
     float
-        ``r_obj,5`` (Eq. 24) [length unit], or NaN.
+        ``r_obj,5`` (Eq. 24) [L], or NaN.
     """
     g = _geometry(geometry)
     L0, L1, L2 = g.L0, g.L1, g.L2
@@ -275,7 +278,7 @@ def _cardano_r4(L0: float, L1: float, L2: float) -> float:
 
 
 def r_obj4_max(geometry: FingerGeometry, variant: str = "derived") -> float:
-    """Largest object of the 4-point grasp, Eqs. (26)-(28) [length unit].
+    """Largest object of the 4-point grasp, Eqs. (26)-(28) [L].
 
     * ``L0 <= L1 <= L0 + L2``: ``r_obj,4 = r_obj,5`` of Eq. (24) - the
       enveloping pose (Eqs. 39-41) reaches the palm (``Y_obj = r_obj``).  The
@@ -293,15 +296,15 @@ def r_obj4_max(geometry: FingerGeometry, variant: str = "derived") -> float:
 
     Parameters
     ----------
-    geometry : FingerGeometry
-        Finger geometry; only ``L0``, ``L1``, ``L2`` [length unit] are used.
+    geometry : FingerGeometry or None
+        Finger geometry; only ``L0``, ``L1``, ``L2`` [L] are used.
     variant : {"derived", "printed"}, default "derived"
         Re-derived factor ``1/2`` (default) or the ``2/2`` printed in Eq. (26).
 
     Returns
     -------
     float
-        ``r_obj,4`` (Eqs. 26-28) [length unit], or NaN.
+        ``r_obj,4`` (Eqs. 26-28) [L], or NaN.
     """
     g = _geometry(geometry)
     variant = _variant(variant)
@@ -315,7 +318,7 @@ def r_obj4_max(geometry: FingerGeometry, variant: str = "derived") -> float:
 
 
 def r_obj3_max(geometry: FingerGeometry) -> float:
-    """Largest object of the 3-point grasp, Eq. (30) [length unit].
+    """Largest object of the 3-point grasp, Eq. (30) [L].
 
     ``theta1 + theta2 = pi/2`` and ``Y_obj = r_obj`` in Eq. (20), limited by
     ``theta1 >= 0`` (``r = L0 + L1`` if ``L1 <= L2 - L0``) or by the tip
@@ -327,13 +330,13 @@ def r_obj3_max(geometry: FingerGeometry) -> float:
 
     Parameters
     ----------
-    geometry : FingerGeometry
-        Finger geometry; only ``L0``, ``L1``, ``L2`` [length unit] are used.
+    geometry : FingerGeometry or None
+        Finger geometry; only ``L0``, ``L1``, ``L2`` [L] are used.
 
     Returns
     -------
     float
-        ``r_obj,3`` (Eq. 30) [length unit], or NaN.
+        ``r_obj,3`` (Eq. 30) [L], or NaN.
     """
     g = _geometry(geometry)
     L0, L1, L2 = g.L0, g.L1, g.L2
@@ -348,7 +351,7 @@ def r_obj3_max(geometry: FingerGeometry) -> float:
 
 
 def r_obj2_limits(geometry: FingerGeometry, variant: str = "derived") -> tuple[float, float]:
-    """Open interval ``(lower, upper)`` of 2-point object sizes, Eqs. (31)-(32) [length unit].
+    """Open interval ``(lower, upper)`` of 2-point object sizes, Eqs. (31)-(32) [L].
 
     ``upper = r_obj,3`` if ``L1 <= L0 + L2`` else ``r_obj,4`` (Eq. 31);
     ``lower = max(L0 - L1, 0)`` if ``L1 <= L0 + L2`` else 0 (Eq. 32).
@@ -356,15 +359,15 @@ def r_obj2_limits(geometry: FingerGeometry, variant: str = "derived") -> tuple[f
 
     Parameters
     ----------
-    geometry : FingerGeometry
-        Finger geometry; only ``L0``, ``L1``, ``L2`` [length unit] are used.
+    geometry : FingerGeometry or None
+        Finger geometry; only ``L0``, ``L1``, ``L2`` [L] are used.
     variant : {"derived", "printed"}, default "derived"
         Re-derived factor ``1/2`` (default) or the ``2/2`` printed in Eq. (26).
 
     Returns
     -------
     lower, upper : float
-        Exclusive limits of ``r_obj`` (Eqs. 31-32) [length unit].
+        Exclusive limits of ``r_obj`` (Eqs. 31-32) [L].
     """
     g = _geometry(geometry)
     variant = _variant(variant)
@@ -388,7 +391,7 @@ class SizeRange:
     condition : str
         That condition, with its equation number.
     r_min, r_max : float
-        Size limits [length unit]; NaN when ``exists`` is False.
+        Size limits [L]; NaN when ``exists`` is False.
     min_inclusive, max_inclusive : bool
         Whether ``r_min`` / ``r_max`` themselves are admissible.
     equations : str
@@ -419,8 +422,8 @@ def object_size_limits(geometry: FingerGeometry, variant: str = "derived") -> di
 
     Parameters
     ----------
-    geometry : FingerGeometry
-        Only ``L0``, ``L1``, ``L2`` [length unit] are used.
+    geometry : FingerGeometry or None
+        Only ``L0``, ``L1``, ``L2`` [L] are used.
     variant : {"derived", "printed"}
         ``"printed"`` keeps the ``2/2`` factor of Eq. (26).
 
@@ -462,12 +465,12 @@ class Pose:
     theta1, theta2 : ndarray
         Joint angles [rad].
     p1 : ndarray
-        Proximal contact distance from O1 [length unit]; NaN for grasp types
+        Proximal contact distance from O1 [L]; NaN for grasp types
         without a proximal contact (3-point).
     p2 : ndarray
-        Distal contact distance from O2 [length unit].
+        Distal contact distance from O2 [L].
     y_obj : ndarray
-        Height of the object's centre above the palm [length unit].
+        Height of the object's centre above the palm [L].
     feasible : ndarray of bool
         The pose exists and is admissible (see :func:`_check_pose`).
     reason : ndarray of object (str)
@@ -593,10 +596,10 @@ def five_point_pose(geometry: FingerGeometry, r_obj: ArrayLike) -> Pose:
 
     Parameters
     ----------
-    geometry : FingerGeometry
-        ``L0``, ``L1``, ``L2`` [length unit].
+    geometry : FingerGeometry or None
+        ``L0``, ``L1``, ``L2`` [L].
     r_obj : array_like
-        Object radius [length unit], ``> 0``.
+        Object radius [L], ``> 0``.
 
     Returns
     -------
@@ -642,10 +645,10 @@ def enveloping_pose(geometry: FingerGeometry, r_obj: ArrayLike) -> Pose:
 
     Parameters
     ----------
-    geometry : FingerGeometry
-        ``L0``, ``L1``, ``L2`` [length unit].
+    geometry : FingerGeometry or None
+        ``L0``, ``L1``, ``L2`` [L].
     r_obj : array_like
-        Object radius [length unit], ``> 0``.
+        Object radius [L], ``> 0``.
 
     Returns
     -------
@@ -658,6 +661,23 @@ def enveloping_pose(geometry: FingerGeometry, r_obj: ArrayLike) -> Pose:
     r = _r_array(r_obj)
     pose, checks = _enveloping(g, r)
     return Pose(**pose, feasible=checks.feasible, reason=checks.reason)
+
+
+def _eq48_square(L0: float, L1: float, L2: float, r):
+    """``H3^2`` of Eq. (48), ``4 L1^2 (L2^2 + r^2) - (L0^2 - L1^2 - L2^2)^2`` [L^4]; trusts its input."""
+    k = L0**2 - L1**2 - L2**2
+    return -(k**2) + 4 * L1**2 * (L2**2 + r**2)
+
+
+def _eqs46_47(L0: float, L1: float, L2: float, r, H3):
+    """``cos th2`` (Eq. 46), ``sin th2`` (its derived partner) and ``sin th2`` as Eq. (47)
+    prints it, at the 3-point pose with ``p2 = L2`` touching the palm; trusts its input."""
+    k = L0**2 - L1**2 - L2**2
+    den = 2 * L1 * (L2**2 + r**2)
+    c2 = (L2 * k + r * H3) / den  # Eq. 46
+    s2_derived = (-k * r + L2 * H3) / den  # derived partner of Eq. 46
+    s2_printed = (r * (-(L0**2) + L1**2 + L2**2) - L2 * H3) / den  # Eq. 47 as printed
+    return c2, s2_derived, s2_printed
 
 
 def _three_point_max(
@@ -682,12 +702,8 @@ def _three_point_max(
             p2 = np.full(r.shape, q)
         else:
             # p2 = L2, Y_obj = r_obj
-            k = L0**2 - L1**2 - L2**2
-            H3 = np.sqrt(-(k**2) + 4 * L1**2 * (L2**2 + r**2))  # Eq. 48
-            den = 2 * L1 * (L2**2 + r**2)
-            c2 = (L2 * k + r * H3) / den  # Eq. 46
-            s2_derived = (-k * r + L2 * H3) / den  # derived partner of Eq. 46
-            s2_printed = (r * (-(L0**2) + L1**2 + L2**2) - L2 * H3) / den  # Eq. 47 as printed
+            H3 = np.sqrt(_eq48_square(L0, L1, L2, r))  # Eq. 48
+            c2, s2_derived, s2_printed = _eqs46_47(L0, L1, L2, r, H3)
             th2 = np.arctan2(s2_derived, c2)
             # O1 -> centre is (-L0, r) in the world and (L1 c2 + L2, r - L1 s2) in the
             # frame of the distal phalanx: the difference of the two angles is th1 + th2
@@ -723,10 +739,10 @@ def three_point_max_pose(geometry: FingerGeometry, r_obj: ArrayLike) -> Pose:
 
     Parameters
     ----------
-    geometry : FingerGeometry
-        ``L0``, ``L1``, ``L2`` [length unit].
+    geometry : FingerGeometry or None
+        ``L0``, ``L1``, ``L2`` [L].
     r_obj : array_like
-        Object radius [length unit], ``> 0``.
+        Object radius [L], ``> 0``.
 
     Returns
     -------
@@ -770,10 +786,10 @@ def grasp_feasibility(geometry: FingerGeometry, r_obj: ArrayLike, variant: str =
 
     Parameters
     ----------
-    geometry : FingerGeometry
-        ``L0``, ``L1``, ``L2`` [length unit].
+    geometry : FingerGeometry or None
+        ``L0``, ``L1``, ``L2`` [L].
     r_obj : array_like
-        Object radius [length unit], ``> 0``; any shape.
+        Object radius [L], ``> 0``; any shape.
     variant : {"derived", "printed"}
         ``"printed"`` uses the ``2/2`` of Eq. (26).
 

@@ -16,6 +16,9 @@ Given the finger pose ``(theta1, theta2)``, B is known; A is the
 intersection of the circle of radius ``a`` about M with the circle of radius
 ``b`` about B, on the branch selected by ``FingerGeometry.branch`` (the sign of
 ``(A - M) x (B - A)``).
+
+Units: angles ``theta1, theta2, phi1..phi4, gamma`` [rad]; lengths [L]; the entries of J2 [1];
+``f3``, ``f4`` [L^2].
 """
 from __future__ import annotations
 
@@ -46,14 +49,14 @@ def wrap_angle(x: ArrayLike) -> NDArray[np.float64]:
     Parameters
     ----------
     x : array_like
-        Angles [rad], any shape.
+        Angles [rad], any shape; NaN (e.g. where a linkage does not close) stays NaN.
 
     Returns
     -------
     ndarray
         ``x`` wrapped to ``(-pi, pi]`` [rad], same shape.
     """
-    x = np.asarray(x, dtype=float)
+    x = real_array("x", x, finite=False)
     y = np.pi - x
     # np.mod(y, 2 pi) is y itself for 0 <= y < 2 pi: reduce only the others
     outside = ~((y >= 0.0) & (y < 2.0 * np.pi))
@@ -131,8 +134,11 @@ def solve_linkage(
     a-b dyad.  ``gamma = gamma_sign (phi2 - phi1) + gamma_offset`` (Eq. 6).
     """
     g = load_geometry(geometry)
-    t1 = real_array("theta1", theta1)
-    t2 = real_array("theta2", theta2)
+    return _solve_linkage(real_array("theta1", theta1), real_array("theta2", theta2), g, strict=bool(strict))
+
+
+def _solve_linkage(t1: NDArray[np.float64], t2: NDArray[np.float64], g: FingerGeometry, *, strict: bool = True) -> LinkagePose:
+    """Kernel of :func:`solve_linkage`: trusts its input."""
     t1, t2 = np.broadcast_arrays(t1, t2)
     phi4 = t1.astype(float, copy=True)
     phi3 = t1 + t2 + g.phi3_offset
@@ -172,7 +178,7 @@ def solve_linkage(
 
 def loop_closure_residual(pose: LinkagePose, geometry: FingerGeometry | None = None) -> NDArray[np.complex128]:
     """Residual of the loop closure ``d e^{i alpha} + a e^{i phi1} + b e^{i phi2}
-    + c e^{i phi3} - L1 e^{i phi4}`` (Eq. 4 before squaring) [length unit].
+    + c e^{i phi3} - L1 e^{i phi4}`` (Eq. 4 before squaring) [L].
 
     Parameters
     ----------
@@ -184,7 +190,7 @@ def loop_closure_residual(pose: LinkagePose, geometry: FingerGeometry | None = N
     Returns
     -------
     ndarray of complex
-        Residual [length unit]; zero (to rounding) where the loop closes.
+        Residual [L]; zero (to rounding) where the loop closes.
     """
     g = load_geometry(geometry)
     return (
@@ -197,7 +203,7 @@ def loop_closure_residual(pose: LinkagePose, geometry: FingerGeometry | None = N
 
 
 def f3(phi1: ArrayLike, phi2: ArrayLike, phi3: ArrayLike, geometry: FingerGeometry | None = None) -> NDArray[np.float64]:
-    """Constraint ``f3`` of Eq. (4a) (``phi4`` eliminated) [length^2]; zero on the closed loop.
+    """Constraint ``f3`` of Eq. (4a) (``phi4`` eliminated) [L^2]; zero on the closed loop.
 
     Parameters
     ----------
@@ -209,10 +215,10 @@ def f3(phi1: ArrayLike, phi2: ArrayLike, phi3: ArrayLike, geometry: FingerGeomet
     Returns
     -------
     ndarray
-        ``f3`` (Eq. 4a) [length unit^2].
+        ``f3`` (Eq. 4a) [L^2].
     """
     g = load_geometry(geometry)
-    p1, p2, p3 = (np.asarray(v, dtype=float) for v in (phi1, phi2, phi3))
+    p1, p2, p3 = (real_array(n, v) for n, v in (("phi1", phi1), ("phi2", phi2), ("phi3", phi3)))
     d, a, b, c, L1, al = g.d, g.a, g.b, g.c, g.L1, g.alpha
     return (
         d**2 + a**2 + b**2 + c**2 - L1**2
@@ -222,7 +228,7 @@ def f3(phi1: ArrayLike, phi2: ArrayLike, phi3: ArrayLike, geometry: FingerGeomet
 
 
 def f4(phi1: ArrayLike, phi2: ArrayLike, phi4: ArrayLike, geometry: FingerGeometry | None = None) -> NDArray[np.float64]:
-    """Constraint ``f4`` of Eq. (4b) (``phi3`` eliminated) [length^2]; zero on the closed loop.
+    """Constraint ``f4`` of Eq. (4b) (``phi3`` eliminated) [L^2]; zero on the closed loop.
 
     Parameters
     ----------
@@ -236,10 +242,10 @@ def f4(phi1: ArrayLike, phi2: ArrayLike, phi4: ArrayLike, geometry: FingerGeomet
     Returns
     -------
     ndarray
-        ``f4`` (Eq. 4b) [length unit^2].
+        ``f4`` (Eq. 4b) [L^2].
     """
     g = load_geometry(geometry)
-    p1, p2, p4 = (np.asarray(v, dtype=float) for v in (phi1, phi2, phi4))
+    p1, p2, p4 = (real_array(n, v) for n, v in (("phi1", phi1), ("phi2", phi2), ("phi4", phi4)))
     d, a, b, c, L1, al = g.d, g.a, g.b, g.c, g.L1, g.alpha
     return (
         d**2 + a**2 + b**2 + L1**2 - c**2
@@ -276,9 +282,19 @@ def j2_entries(
     X1, Y1, X2, Y2 : ndarray
         Entries of J2 (Eq. 3b) [dimensionless], shape of the pose.
     """
-    g = load_geometry(geometry)
-    d, a, b, c, L1, al = g.d, g.a, g.b, g.c, g.L1, g.alpha
-    p1, p2, p3, p4 = pose.phi1, pose.phi2, pose.phi3, pose.phi4
+    return _j2_entries(pose, load_geometry(geometry))
+
+
+def _j2_entries(
+    pose: LinkagePose, g: FingerGeometry
+) -> tuple[NDArray[np.float64], NDArray[np.float64], NDArray[np.float64], NDArray[np.float64]]:
+    """Kernel of :func:`j2_entries`: trusts its input."""
+    return _j2_of_angles(pose.phi1, pose.phi2, pose.phi3, pose.phi4, g.d, g.a, g.b, g.c, g.L1, g.alpha)
+
+
+def _j2_of_angles(p1, p2, p3, p4, d: float, a: float, b: float, c: float, L1: float, al: float):
+    """``X1, Y1, X2, Y2`` of Eq. (3b) from the link directions ``phi1..phi4`` [rad] and the
+    linkage lengths [L] and ``alpha`` [rad]; trusts its input."""
     # the nine distinct sines of the partial derivatives (each used twice)
     s_a1, s_a2, s_a3, s_a4 = np.sin(al - p1), np.sin(al - p2), np.sin(al - p3), np.sin(al - p4)
     s12, s13, s23, s14, s24 = np.sin(p1 - p2), np.sin(p1 - p3), np.sin(p2 - p3), np.sin(p1 - p4), np.sin(p2 - p4)

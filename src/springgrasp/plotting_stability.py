@@ -6,6 +6,9 @@ Every function takes an optional ``ax`` (or ``fig``) and returns what it drew
 on, so that the book only calls library code.  ``theta2`` is drawn in degrees;
 areas ``S`` are in [rad] (the plane ``theta2 [rad] x p2 / L2``).
 :func:`paper_figure` maps the paper's figure numbers to these functions.
+
+Units: ``K`` [N m/rad], ``Ta`` [N m], ``K / Ta`` [1/rad], ``r_obj`` [L]; areas ``S`` [rad]
+(``theta2`` [rad] times ``p2 / L2`` [1]); ``theta2`` in degrees on the axes.
 """
 from __future__ import annotations
 
@@ -15,6 +18,7 @@ import numpy as np
 from numpy.typing import ArrayLike
 
 from .equilibrium import Theta1Rule, c_zero_trajectory, residual_coefficients, trajectory
+from ._validation import real_array, real_scalar
 from .errors import InvalidParameterError
 from .geometry import FingerGeometry, load_geometry
 from .stability import STABLE, GraspPlane
@@ -35,6 +39,11 @@ __all__ = [
 _COLORS = {"5-point": "tab:blue", "4-point": "tab:orange", "3-point": "tab:green"}
 
 
+def _conditions(Ta: Any, mu: Any, r_obj: Any) -> tuple[float, float, float]:
+    """``Ta`` [N m] > 0, ``mu`` [1] of either sign (Section 4.2), ``r_obj`` [L] > 0, validated."""
+    return real_scalar("Ta", Ta, positive=True), real_scalar("mu", mu), real_scalar("r_obj", r_obj, positive=True)
+
+
 def _axes(ax=None, **kw):
     import matplotlib.pyplot as plt
 
@@ -44,14 +53,14 @@ def _axes(ax=None, **kw):
 
 
 def plot_equilibrium_curves(
-    mode: str = "3-point",
+    geometry: FingerGeometry | None = None,
+    grasp_type: str = "3-point",
     K: Sequence[float] = (0.5, 1.0, 1.5, 2.0, 2.5, 3.0),
     Ta: float = 1.0,
     mu: float = 0.5,
     r_obj: float = 1.5,
-    geometry: FingerGeometry | None = None,
-    theta1_rule: Theta1Rule = None,
     *,
+    theta1_rule: Theta1Rule = None,
     ax=None,
     n: int = 801,
     ylim: tuple[float, float] = (0.0, 1.2),
@@ -61,7 +70,7 @@ def plot_equilibrium_curves(
 
     Parameters
     ----------
-    mode : {"3-point", "4-point", "5-point"}
+    grasp_type : {"3-point", "4-point", "5-point"}
     K : sequence of float
         Stiffnesses [N m / rad].
     Ta : float
@@ -69,7 +78,7 @@ def plot_equilibrium_curves(
     mu : float
         Friction coefficient (any sign).
     r_obj : float
-        Object radius [length unit].
+        Object radius [L].
     geometry : FingerGeometry, optional
     theta1_rule : see :func:`springgrasp.equilibrium.grasp_theta1`
     ax : matplotlib.axes.Axes, optional
@@ -82,40 +91,42 @@ def plot_equilibrium_curves(
     -------
     matplotlib.axes.Axes
     """
+    K = np.atleast_1d(real_array("K", K, positive=True))
+    Ta, mu, r_obj = _conditions(Ta, mu, r_obj)
     g = load_geometry(geometry)
     ax = _axes(ax, figsize=(6, 4))
     th = np.linspace(0.0, np.pi, n)
-    co = residual_coefficients(th, mode, g, mu, r_obj, theta1_rule)
+    co = residual_coefficients(th, g, grasp_type, mu=mu, r_obj=r_obj, theta1_rule=theta1_rule)
     cmap = __import__("matplotlib").colormaps["viridis"]
     Ks = list(K)
-    for i, k in enumerate(Ks):
-        A, B = co.at(float(k) / Ta)
+    for i, K_i in enumerate(Ks):
+        A, B = co.at(float(K_i) / Ta)
         with np.errstate(divide="ignore", invalid="ignore"):
             e = B / A / g.L2
         e = np.where(co.ok & (e > ylim[0] - 0.5) & (e < ylim[1] + 0.5), e, np.nan)
         # break the line at poles
         jump = np.abs(np.diff(e, prepend=e[0])) > 0.5
         e[jump] = np.nan
-        ax.plot(np.degrees(th), e, color=cmap(i / max(len(Ks) - 1, 1)), label=f"K = {k:g}")
+        ax.plot(np.degrees(th), e, color=cmap(i / max(len(Ks) - 1, 1)), label=f"K = {K_i:g}")
     ax.axhline(1.0, color="k", lw=0.8, ls="--", label="$p_2 = L_2$")
     ax.set_xlim(0, 180)
     ax.set_ylim(*ylim)
     ax.set_xlabel(r"$\theta_2$ [deg]")
     ax.set_ylabel(r"$e / L_2$")
-    ax.set_title(f"Equilibrium curves, {mode} grasp (Ta = {Ta:g} N m, mu = {mu:g})")
+    ax.set_title(f"Equilibrium curves, {grasp_type} grasp (Ta = {Ta:g} N m, mu = {mu:g})")
     ax.legend(fontsize="small", ncol=2)
     return ax
 
 
 def plot_stability_region(
-    K: float,
+    geometry: FingerGeometry | None = None,
+    grasp_type: str = "3-point",
+    K: float = 2.5,
     Ta: float = 1.0,
     mu: float = 0.5,
-    mode: str = "3-point",
-    geometry: FingerGeometry | None = None,
     r_obj: float = 1.5,
-    theta1_rule: Theta1Rule = None,
     *,
+    theta1_rule: Theta1Rule = None,
     ax=None,
     n_grid: int = 300,
     trajectories: int = 8,
@@ -130,7 +141,7 @@ def plot_stability_region(
     ----------
     K : float
         Stiffness [N m / rad].
-    Ta, mu, mode, geometry, r_obj, theta1_rule :
+    Ta, mu, grasp_type, geometry, r_obj, theta1_rule :
         See :class:`springgrasp.stability.GraspPlane`.
     ax : matplotlib.axes.Axes, optional
     n_grid : int
@@ -138,25 +149,27 @@ def plot_stability_region(
     trajectories : int
         Number of thin contact trajectories drawn.
     plane : GraspPlane, optional
-        Reuse a prepared plane (then ``mu, mode, geometry, r_obj, theta1_rule``
+        Reuse a prepared plane (then ``mu, grasp_type, geometry, r_obj, theta1_rule``
         are ignored).
 
     Returns
     -------
     matplotlib.axes.Axes
     """
+    K = real_scalar("K", K, positive=True)
+    Ta, mu, r_obj = _conditions(Ta, mu, r_obj)
     ax = _axes(ax, figsize=(6, 4))
     if plane is None:
-        plane = GraspPlane(mode, geometry, mu, r_obj, theta1_rule)
+        plane = GraspPlane(geometry, grasp_type, mu, r_obj, theta1_rule=theta1_rule)
     g = plane.geometry
-    k = float(K) / float(Ta)
+    K_over_Ta = float(K) / float(Ta)
     T, P, _ = plane.grid(n_grid)
-    inside = plane.in_region(T, P, k)
+    inside = plane.in_region(T, P, K_over_Ta)
     deg = np.degrees
     ax.contourf(deg(T), P / g.L2, inside.astype(float), levels=[0.5, 1.5], colors=["#cfe8ff"])
     th = np.linspace(plane.theta_lo, plane.theta_top, 800)
-    co = residual_coefficients(th, plane.mode, g, plane.mu, plane.r_obj, plane.theta1_rule)
-    A, B = co.at(k)
+    co = plane.coefficients(th)
+    A, B = co.at(K_over_Ta)
     with np.errstate(divide="ignore", invalid="ignore"):
         e = B / A / g.L2
     e = np.where((e > -0.2) & (e < 1.5), e, np.nan)
@@ -175,19 +188,19 @@ def plot_stability_region(
     ax.set_ylim(0, 1.05)
     ax.set_xlabel(r"$\theta_2$ [deg]")
     ax.set_ylabel(r"$p_2 / L_2$")
-    ax.set_title(f"{plane.mode}, K = {K:g}, mu = {plane.mu:g}: S = {reg.area:.3f} rad ({reg.kind})", fontsize="medium")
+    ax.set_title(f"{plane.grasp_type}, K = {K:g}, mu = {plane.mu:g}: S = {reg.area:.3f} rad ({reg.kind})", fontsize="medium")
     ax.legend(fontsize="x-small", loc="upper left")
     return ax
 
 
 def plot_stability_regions(
-    mode: str = "3-point",
-    panels: Sequence[tuple[float, float]] = ((1.5, 0.2), (2.5, 0.2), (1.5, 0.5), (2.5, 0.5)),
+    geometry: FingerGeometry | None = None,
+    grasp_type: str = "3-point",
     Ta: float = 1.0,
     r_obj: float = 1.5,
-    geometry: FingerGeometry | None = None,
-    theta1_rule: Theta1Rule = None,
     *,
+    panels: Sequence[tuple[float, float]] = ((1.5, 0.2), (2.5, 0.2), (1.5, 0.5), (2.5, 0.5)),
+    theta1_rule: Theta1Rule = None,
     fig=None,
     n_grid: int = 200,
 ):
@@ -195,7 +208,7 @@ def plot_stability_regions(
 
     Parameters
     ----------
-    mode : str
+    grasp_type : str
     panels : sequence of (float, float)
         ``(K [N m / rad], mu)`` per panel.
     Ta, r_obj, geometry, theta1_rule :
@@ -218,8 +231,8 @@ def plot_stability_regions(
     planes: dict[float, GraspPlane] = {}
     for ax, (K, mu) in zip(axes, panels):
         if mu not in planes:
-            planes[mu] = GraspPlane(mode, geometry, mu, r_obj, theta1_rule)
-        plot_stability_region(K, Ta, ax=ax, n_grid=n_grid, plane=planes[mu])
+            planes[mu] = GraspPlane(geometry, grasp_type, mu, r_obj, theta1_rule=theta1_rule)
+        plot_stability_region(geometry, grasp_type, K, Ta, ax=ax, n_grid=n_grid, plane=planes[mu])
     for ax in axes[n:]:
         ax.set_visible(False)
     fig.tight_layout()
@@ -227,14 +240,14 @@ def plot_stability_regions(
 
 
 def plot_area_vs_k(
-    mode: str = "3-point",
-    mus: Sequence[float] = (0.2, 0.5, -0.2, -0.5),
+    geometry: FingerGeometry | None = None,
+    grasp_type: str = "3-point",
     K: ArrayLike | None = None,
     Ta: float = 1.0,
     r_obj: float = 1.5,
-    geometry: FingerGeometry | None = None,
-    theta1_rule: Theta1Rule = None,
     *,
+    mus: Sequence[float] = (0.2, 0.5, -0.2, -0.5),
+    theta1_rule: Theta1Rule = None,
     ax=None,
 ):
     """Area ``S`` of the stability region against K for several frictions
@@ -242,7 +255,7 @@ def plot_area_vs_k(
 
     Parameters
     ----------
-    mode : str
+    grasp_type : str
     mus : sequence of float
         Friction coefficients (any sign, as in the paper's +-0.2, +-0.5).
     K : array_like, optional
@@ -255,29 +268,32 @@ def plot_area_vs_k(
     -------
     matplotlib.axes.Axes
     """
+    mus = np.atleast_1d(real_array("mus", mus))
+    K = None if K is None else real_array("K", K, positive=True)
+    Ta, _, r_obj = _conditions(Ta, 0.0, r_obj)
     ax = _axes(ax, figsize=(6, 4))
-    Ks = np.linspace(0.02, 8.0, 400) * Ta if K is None else np.asarray(K, dtype=float)
+    Ks = np.linspace(0.02, 8.0, 400) * Ta if K is None else K
     for mu in mus:
-        plane = GraspPlane(mode, geometry, mu, r_obj, theta1_rule)
+        plane = GraspPlane(geometry, grasp_type, mu, r_obj, theta1_rule=theta1_rule)
         S = plane.area_boundary(Ks / Ta)
         (line,) = ax.plot(Ks, S, label=f"mu = {mu:g}")
         i = int(np.argmax(S))
         ax.plot([Ks[i]], [S[i]], "o", color=line.get_color(), ms=4)
     ax.set_xlabel("K [N m / rad]")
     ax.set_ylabel("S [rad]")
-    ax.set_title(f"Area of the stability region, {mode} grasp (Ta = {Ta:g} N m)")
+    ax.set_title(f"Area of the stability region, {grasp_type} grasp (Ta = {Ta:g} N m)")
     ax.legend(fontsize="small")
     return ax
 
 
 def plot_area_curves(
+    geometry: FingerGeometry | None = None,
+    K: ArrayLike | None = None,
     Ta: float = 1.0,
     mu: float = 0.5,
     r_obj: float = 1.5,
-    geometry: FingerGeometry | None = None,
-    K: ArrayLike | None = None,
     *,
-    modes: Sequence[str] = ("3-point", "4-point", "5-point"),
+    grasp_types: Sequence[str] = ("3-point", "4-point", "5-point"),
     ax=None,
 ):
     """``S(K)`` of the 3-, 4- and 5-point grasps for one set of conditions
@@ -291,17 +307,19 @@ def plot_area_curves(
     geometry : FingerGeometry, optional
     K : array_like, optional
         Default ``linspace(0.02, 10, 400) * Ta`` [N m / rad].
-    modes : sequence of str
+    grasp_types : sequence of str
     ax : matplotlib.axes.Axes, optional
 
     Returns
     -------
     matplotlib.axes.Axes
     """
+    K = None if K is None else real_array("K", K, positive=True)
+    Ta, mu, r_obj = _conditions(Ta, mu, r_obj)
     ax = _axes(ax, figsize=(6, 4))
     Ks = np.linspace(0.02, 10.0, 400) * Ta if K is None else np.asarray(K, dtype=float)
-    for m in modes:
-        S = GraspPlane(m, geometry, mu, r_obj).area_boundary(Ks / Ta)
+    for m in grasp_types:
+        S = GraspPlane(geometry, m, mu, r_obj).area_boundary(Ks / Ta)
         ax.plot(Ks, S, color=_COLORS.get(m), label=m)
     ax.set_xlabel("K [N m / rad]")
     ax.set_ylabel("S [rad]")
@@ -315,7 +333,7 @@ def plot_design(
     *,
     ax=None,
     paper: dict[str, tuple[float, float]] | None = None,
-    modes: Sequence[str] = ("3-point", "4-point", "5-point"),
+    grasp_types: Sequence[str] = ("3-point", "4-point", "5-point"),
 ):
     """Result of the design procedure (Figs. 18, 21, 23): ``S(K)`` of each grasp
     type inside its K range, the optimum marked; optionally the paper's optimal
@@ -327,15 +345,15 @@ def plot_design(
     ax : matplotlib.axes.Axes, optional
     paper : dict of str to (float, float), optional
         The paper's optimal K ranges [N m / rad] by grasp type (expected values).
-    modes : sequence of str
+    grasp_types : sequence of str
 
     Returns
     -------
     matplotlib.axes.Axes
     """
     ax = _axes(ax, figsize=(7, 4))
-    for m in modes:
-        md = design_result.modes.get(m)
+    for m in grasp_types:
+        md = design_result.grasp_types.get(m)
         if md is None or not md.feasible:
             continue
         c = _COLORS.get(m)
@@ -352,7 +370,7 @@ def plot_design(
     return ax
 
 
-def plot_design_ranges(design_result: Any, *, ax=None, modes: Sequence[str] = ("5-point", "4-point", "3-point")):
+def plot_design_ranges(design_result: Any, *, ax=None, grasp_types: Sequence[str] = ("5-point", "4-point", "3-point")):
     """K range of each grasp type with the design optimum marked (Figs. 20, 22
     with the design overlaid; the bare ranges are
     :func:`springgrasp.plotting.plot_k_ranges`).
@@ -361,7 +379,7 @@ def plot_design_ranges(design_result: Any, *, ax=None, modes: Sequence[str] = ("
     ----------
     design_result : springgrasp.design.Design
     ax : matplotlib.axes.Axes, optional
-    modes : sequence of str
+    grasp_types : sequence of str
 
     Returns
     -------
@@ -369,8 +387,8 @@ def plot_design_ranges(design_result: Any, *, ax=None, modes: Sequence[str] = ("
     """
     ax = _axes(ax, figsize=(6, 3))
     labels = []
-    for i, m in enumerate(modes):
-        md = design_result.modes.get(m)
+    for i, m in enumerate(grasp_types):
+        md = design_result.grasp_types.get(m)
         labels.append(m)
         if md is None or not md.feasible:
             ax.text(0.0, i, "  not feasible", va="center", fontsize="small")
@@ -386,12 +404,12 @@ def plot_design_ranges(design_result: Any, *, ax=None, modes: Sequence[str] = ("
 
 
 def plot_methods_agreement(
-    K: float,
-    mode: str = "3-point",
+    geometry: FingerGeometry | None = None,
+    grasp_type: str = "3-point",
+    K: float = 2.5,
     Ta: float = 1.0,
     mu: float = 0.5,
     r_obj: float = 1.5,
-    geometry: FingerGeometry | None = None,
     *,
     n_grid: int = 150,
     ax=None,
@@ -402,7 +420,7 @@ def plot_methods_agreement(
     Parameters
     ----------
     K : float
-    mode, Ta, mu, r_obj, geometry :
+    grasp_type, Ta, mu, r_obj, geometry :
         See :class:`springgrasp.stability.GraspPlane`.
     n_grid : int
     ax : matplotlib.axes.Axes, optional
@@ -411,20 +429,22 @@ def plot_methods_agreement(
     -------
     matplotlib.axes.Axes
     """
+    K = real_scalar("K", K, positive=True)
+    Ta, mu, r_obj = _conditions(Ta, mu, r_obj)
     ax = _axes(ax, figsize=(6, 4))
-    plane = GraspPlane(mode, geometry, mu, r_obj)
-    k = K / Ta
+    plane = GraspPlane(geometry, grasp_type, mu, r_obj)
+    K_over_Ta = K / Ta
     T, P, cell = plane.grid(n_grid)
-    a = plane.in_region(T, P, k)
-    out, _ = plane.classify(T, P, k)
+    a = plane.in_region(T, P, K_over_Ta)
+    out, _ = plane.classify(T, P, K_over_Ta)
     b = out == STABLE
     g = plane.geometry
     ax.contourf(np.degrees(T), P / g.L2, b.astype(float), levels=[0.5, 1.5], colors=["#cfe8ff"])
     dis = a != b
     ax.plot(np.degrees(T[dis]), P[dis] / g.L2, "r.", ms=2, label=f"cells that disagree: {int(dis.sum())}")
-    Sa = float(plane.area_boundary(k))
+    Sa = float(plane.area_boundary(K_over_Ta))
     Sb = float(np.count_nonzero(b) * cell)
-    ax.set_title(f"{mode}, K = {K:g}: S_a = {Sa:.4f}, S_b = {Sb:.4f} rad ({n_grid}^2 grid)", fontsize="medium")
+    ax.set_title(f"{grasp_type}, K = {K:g}: S_a = {Sa:.4f}, S_b = {Sb:.4f} rad ({n_grid}^2 grid)", fontsize="medium")
     ax.set_xlabel(r"$\theta_2$ [deg]")
     ax.set_ylabel(r"$p_2 / L_2$")
     ax.legend(fontsize="small")
@@ -440,11 +460,9 @@ def _fig_design(Ta: float, **kw):
 
 
 def _paper_opt(Ta: float) -> dict[str, tuple[float, float]]:
-    import json
-    from importlib import resources
+    from .replication.paper import paper_optimum_ranges
 
-    pv = json.loads((resources.files("springgrasp") / "data" / "paper_values.json").read_text())
-    return {r["grasp_type"]: (r["low"], r["high"]) for r in pv["k_optimum"] if r["Ta"] == Ta}
+    return paper_optimum_ranges(Ta)
 
 
 FIGURES: dict[int, str] = {
@@ -484,12 +502,12 @@ def paper_figure(number: int, *, ax=None, paper: bool = True, **kw: Any):
     matplotlib.axes.Axes or matplotlib.figure.Figure
     """
     if number in (9, 12, 15):
-        mode = {9: "3-point", 12: "4-point", 15: "5-point"}[number]
-        return plot_equilibrium_curves(mode, ax=ax, **kw)
+        grasp_type = {9: "3-point", 12: "4-point", 15: "5-point"}[number]
+        return plot_equilibrium_curves(None, grasp_type, ax=ax, **kw)
     if number in (10, 13):
-        return plot_stability_regions({10: "3-point", 13: "4-point"}[number], **kw)
+        return plot_stability_regions(None, {10: "3-point", 13: "4-point"}[number], **kw)
     if number in (11, 14):
-        return plot_area_vs_k({11: "3-point", 14: "4-point"}[number], ax=ax, **kw)
+        return plot_area_vs_k(None, {11: "3-point", 14: "4-point"}[number], ax=ax, **kw)
     if number in (16, 19):
         return plot_area_curves(Ta={16: 1.0, 19: 0.5}[number], ax=ax, **kw)
     if number in (18, 21, 23):

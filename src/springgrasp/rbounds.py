@@ -50,6 +50,9 @@ comparison table.  Where they differ from the derivation:
   solution with O2 *below* the palm (``theta1 < 0``), and Eq. (56) lacks the
   factor ``(1 + mu^2)`` of the ``L0 L1 mu H7`` term that Eq. (57) has.  The
   printed variant evaluates them literally (infeasible: undefined).
+
+Units: ``R`` [1]; ``r_obj, p1, p2`` [L]; angles [rad]; ``mu`` [1].
+A ``geometry`` argument of None means :data:`springgrasp.TABLE1`.
 """
 from __future__ import annotations
 
@@ -64,6 +67,7 @@ from numpy.typing import ArrayLike, NDArray
 from ._validation import real_array
 from .errors import InvalidParameterError
 from .geometry import FingerGeometry
+from .statics import _c_f1, _c_f2, _friction_lever, _friction_lever_cs
 from .grasptypes import (
     GRASP_TYPES,
     TOL,
@@ -73,11 +77,12 @@ from .grasptypes import (
     _enveloping,
     _five_point,
     _geometry,
+    _grasp_feasibility,
+    _memoized,
     _three_point_max,
     _variant,
     _with_checks,
     _ew,
-    grasp_feasibility,
     r_obj5_max,
 )
 
@@ -109,14 +114,14 @@ class BoundPose:
     theta1, theta2 : ndarray
         Joint angles of the pose [rad].
     p1 : ndarray
-        Proximal contact distance [length unit]; NaN where the pose has no
+        Proximal contact distance [L]; NaN where the pose has no
         proximal contact (``R3max``, ``R2max``, ``R3min`` for ``r_obj >
         r_obj,5``; ``R3min`` for ``r_obj <= r_obj,5`` is the 5-point pose,
         where the proximal contact carries ``F1 = 0``).
     p2 : ndarray
-        Distal contact distance [length unit].
+        Distal contact distance [L].
     y_obj : ndarray
-        Height of the object's centre above the palm [length unit].
+        Height of the object's centre above the palm [L].
     feasible : ndarray of bool
         The grasp type can hold this object and the bound's pose exists, is
         admissible (joint ranges, contacts on the phalanges, no overlap of the
@@ -150,7 +155,7 @@ class BoundPose:
     equations: str = ""
 
 
-# --------------------------------------------------------------------------- helpers
+# --------------------------------------------------------------------------- shared pieces
 def _quiet(fn):
     """Run a bound in ``np.errstate(all="ignore")``: undefined values become NaN and are
     reported through ``feasible``/``reason``, never as warnings (e.g. for huge ``mu``)."""
@@ -183,13 +188,36 @@ def _shared(fn):
 def _inputs(geometry: Any, mu: ArrayLike, r_obj: ArrayLike, variant: Any):
     g = _geometry(geometry)
     variant = _variant(variant)
-    mu_a = real_array("mu", mu, nonnegative=True, strict=True)
-    r_a = real_array("r_obj", r_obj, positive=True, strict=True)
+    mu_a = real_array("mu", mu, nonnegative=True)
+    r_a = real_array("r_obj", r_obj, positive=True)
+    return (g, variant, *_broadcast(mu_a, r_a))
+
+
+def _broadcast(mu_a: NDArray, r_a: NDArray) -> tuple[NDArray, NDArray]:
     try:
         shape = np.broadcast_shapes(mu_a.shape, r_a.shape)
     except ValueError:
         raise InvalidParameterError("r_obj", f"shape {r_a.shape} does not broadcast with the shape {mu_a.shape} of mu") from None
-    return g, variant, np.array(np.broadcast_to(mu_a, shape)), np.array(np.broadcast_to(r_a, shape))
+    return np.array(np.broadcast_to(mu_a, shape)), np.array(np.broadcast_to(r_a, shape))
+
+
+def _eq35(L1: float, p2, G):
+    """Numerator and denominator of ``R = p2 / (p2 + L1 G)``: ``F1 = 0`` in Eq. (8)
+    (Eq. 35), the form of Eqs. 36, 43, 55 and 61; trusts its input (any sign of ``mu`` in ``G``)."""
+    return p2, p2 + L1 * G
+
+
+def _eq37(L1: float, p1, p2, G, cf1, cf2):
+    """Numerator and denominator of Eq. (37), ``R = p2 C_F1 / ((p2 + L1 G) C_F1 - p1 C_F2)``
+    (``F_palm = 0`` in Eq. 12 with Eq. 8); trusts its input."""
+    return p2 * cf1, (p2 + L1 * G) * cf1 - p1 * cf2
+
+
+def _eq42(L1: float, p2, lever, cf1, mu):
+    """Numerator and denominator of Eq. (42), ``R = p2 C_F1 / ((p2 + L1 lever) C_F1 + mu (L1 - p2))``
+    (Eq. 37 with ``C_F2 = -mu`` and ``p1 = L1 - p2``); ``lever`` is ``G`` (re-derived) or
+    ``C_F1`` (as printed); trusts its input."""
+    return p2 * cf1, (p2 + L1 * lever) * cf1 + mu * (L1 - p2)
 
 
 def _force_terms(g: FingerGeometry, mu, th1, th2, p1, p2, R):
@@ -198,10 +226,9 @@ def _force_terms(g: FingerGeometry, mu, th1, th2, p1, p2, R):
     Returns ``(p1 p2 F1, p2 F2, p1 p2 F_palm) / T1`` from Eqs. (8), (12)-(14);
     with ``p1 = 1`` where there is no proximal contact.
     """
-    G = _ew(np.cos, th2) + mu * _ew(np.sin, th2)
-    cf1 = _ew(np.cos, th1) + mu * _ew(np.sin, th1)  # Eq. 13
-    th12 = th1 + th2
-    cf2 = _ew(np.cos, th12) - mu * _ew(np.sin, th12)  # Eq. 14
+    G = _ew(_friction_lever, th2, mu)
+    cf1 = _ew(_c_f1, th1, mu)  # Eq. 13
+    cf2 = _ew(_c_f2, th1, th2, mu)  # Eq. 14
     f1 = p2 - R * (p2 + g.L1 * G)  # Eq. 8, first row times p1 p2 / T1
     f2 = R  # Eq. 8, second row times p2 / T1
     fpalm = -2.0 * (f1 * cf1 + p1 * f2 * cf2)  # Eq. 12 with F_obj,y = 0, times p1 p2 / T1
@@ -241,7 +268,7 @@ def _bound(pose, R, checks: _Checks, gt: str, which: str, variant: str, eqs: str
 
 
 def _type_checks(g: FingerGeometry, r, gt: str, variant: str) -> _Checks:
-    gf = grasp_feasibility(g, r, variant)[gt]
+    gf = _memoized(("grasp_feasibility", variant), lambda: _grasp_feasibility(g, r, variant))[gt]
     ch = _Checks.of(gf)
     ch.code[ch.feasible] = 0  # failures only, no notes
     return ch
@@ -270,8 +297,6 @@ def _r_split(g: FingerGeometry) -> float:
 
 
 # --------------------------------------------------------------------------- 5-point
-@_shared
-@_quiet
 def r5_max(geometry: FingerGeometry, mu: ArrayLike, r_obj: ArrayLike, variant: str = "derived") -> BoundPose:
     """Upper bound of R in the 5-point grasp, Eqs. (35)-(36).
 
@@ -286,12 +311,12 @@ def r5_max(geometry: FingerGeometry, mu: ArrayLike, r_obj: ArrayLike, variant: s
 
     Parameters
     ----------
-    geometry : FingerGeometry
-        ``L0``, ``L1``, ``L2`` [length unit].
+    geometry : FingerGeometry or None
+        ``L0``, ``L1``, ``L2`` [L].
     mu : array_like
         Static friction coefficient [dimensionless], ``>= 0``.
     r_obj : array_like
-        Object radius [length unit], ``> 0``; broadcasts with ``mu``.
+        Object radius [L], ``> 0``; broadcasts with ``mu``.
     variant : {"derived", "printed"}, default "derived"
         R bounds re-derived (default) or as printed in the paper.
 
@@ -299,21 +324,25 @@ def r5_max(geometry: FingerGeometry, mu: ArrayLike, r_obj: ArrayLike, variant: s
     -------
     BoundPose
         The bound ``R`` [dimensionless] with its pose (angles [rad], contact
-        locations [length unit]), ``feasible`` and ``reason``.
+        locations [L]), ``feasible`` and ``reason``.
     """
-    g, variant, mu, r = _inputs(geometry, mu, r_obj, variant)
+    return _r5_max(*_inputs(geometry, mu, r_obj, variant))
+
+
+@_shared
+@_quiet
+def _r5_max(g: FingerGeometry, variant: str, mu, r) -> BoundPose:
+    """Kernel of :func:`r5_max`: trusts its input."""
     pose, checks = _five_point(g, r)
     with np.errstate(invalid="ignore", divide="ignore"):
-        G = _ew(np.cos, pose["theta2"]) + mu * _ew(np.sin, pose["theta2"])
-        den = pose["p2"] + g.L1 * G  # Eq. 35: F1 = 0  <=>  R (p2 + L1 G) = p2
-        R = np.where(den > 0, pose["p2"] / np.where(den > 0, den, 1.0), np.inf)  # Eq. 36
+        G = _ew(_friction_lever, pose["theta2"], mu)
+        num, den = _eq35(g.L1, pose["p2"], G)  # F1 = 0  <=>  R (p2 + L1 G) = p2
+        R = np.where(den > 0, num / np.where(den > 0, den, 1.0), np.inf)  # Eq. 36
     checks.note(den <= 0, "p2 + L1 G <= 0: F1 > 0 for every R, no upper limit (R5max = inf)")
     _force_checks(checks, g, mu, pose, R, f1_zero=False, palm=True)
     return _bound(pose, R, checks, "5-point", "max", variant, "Eqs. 15, 22-23, 33-36")
 
 
-@_shared
-@_quiet
 def r5_min(geometry: FingerGeometry, mu: ArrayLike, r_obj: ArrayLike, variant: str = "derived") -> BoundPose:
     """Lower bound of R in the 5-point grasp, Eq. (37).
 
@@ -332,12 +361,12 @@ def r5_min(geometry: FingerGeometry, mu: ArrayLike, r_obj: ArrayLike, variant: s
 
     Parameters
     ----------
-    geometry : FingerGeometry
-        Finger geometry; only ``L0``, ``L1``, ``L2`` [length unit] are used.
+    geometry : FingerGeometry or None
+        Finger geometry; only ``L0``, ``L1``, ``L2`` [L] are used.
     mu : array_like
         Static friction coefficient [dimensionless], >= 0.
     r_obj : array_like
-        Object radius [length unit], > 0; broadcasts against mu.
+        Object radius [L], > 0; broadcasts against mu.
     variant : {"derived", "printed"}, default "derived"
         R bounds re-derived (default) or as printed in the paper.
 
@@ -347,15 +376,21 @@ def r5_min(geometry: FingerGeometry, mu: ArrayLike, r_obj: ArrayLike, variant: s
         As :func:`r5_max`: the bound ``R`` [dimensionless] with its pose,
         ``feasible`` and ``reason``.
     """
-    g, variant, mu, r = _inputs(geometry, mu, r_obj, variant)
+    return _r5_min(*_inputs(geometry, mu, r_obj, variant))
+
+
+@_shared
+@_quiet
+def _r5_min(g: FingerGeometry, variant: str, mu, r) -> BoundPose:
+    """Kernel of :func:`r5_min`: trusts its input."""
     pose, checks = _five_point(g, r)
     th1, th2, p1, p2 = pose["theta1"], pose["theta2"], pose["p1"], pose["p2"]
     with np.errstate(invalid="ignore", divide="ignore"):
-        G = _ew(np.cos, th2) + mu * _ew(np.sin, th2)
-        cf1 = _ew(np.cos, th1) + mu * _ew(np.sin, th1)  # Eq. 13
-        cf2 = _ew(np.cos, th1 + th2) - mu * _ew(np.sin, th1 + th2)  # Eq. 14
-        den = (p2 + g.L1 * G) * cf1 - p1 * cf2
-        formula = p2 * cf1 / den  # Eq. 37, second case
+        G = _ew(_friction_lever, th2, mu)
+        cf1 = _ew(_c_f1, th1, mu)  # Eq. 13
+        cf2 = _ew(_c_f2, th1, th2, mu)  # Eq. 14
+        num, den = _eq37(g.L1, p1, p2, G, cf1, cf2)
+        formula = num / den  # Eq. 37, second case
         if variant == "derived":
             inactive = cf1 <= 0
             checks.fail(~inactive & ~(den > 0), "C_F1 > 0 and (p2 + L1 G) C_F1 - p1 C_F2 <= 0: F_palm < 0 for every R > 0")
@@ -369,8 +404,6 @@ def r5_min(geometry: FingerGeometry, mu: ArrayLike, r_obj: ArrayLike, variant: s
 
 
 # --------------------------------------------------------------------------- 4-point
-@_shared
-@_quiet
 def r4_max(geometry: FingerGeometry, mu: ArrayLike, r_obj: ArrayLike, variant: str = "derived") -> BoundPose:
     """Upper bound of R in the 4-point grasp, Eq. (38): ``R4max = R5min`` if ``L1 <= L0 + L2``.
 
@@ -381,12 +414,12 @@ def r4_max(geometry: FingerGeometry, mu: ArrayLike, r_obj: ArrayLike, variant: s
 
     Parameters
     ----------
-    geometry : FingerGeometry
-        Finger geometry; only ``L0``, ``L1``, ``L2`` [length unit] are used.
+    geometry : FingerGeometry or None
+        Finger geometry; only ``L0``, ``L1``, ``L2`` [L] are used.
     mu : array_like
         Static friction coefficient [dimensionless], >= 0.
     r_obj : array_like
-        Object radius [length unit], > 0; broadcasts against mu.
+        Object radius [L], > 0; broadcasts against mu.
     variant : {"derived", "printed"}, default "derived"
         R bounds re-derived (default) or as printed in the paper.
 
@@ -396,8 +429,14 @@ def r4_max(geometry: FingerGeometry, mu: ArrayLike, r_obj: ArrayLike, variant: s
         As :func:`r5_max`: the bound ``R`` [dimensionless] with its pose,
         ``feasible`` and ``reason``.
     """
-    g, variant, mu, r = _inputs(geometry, mu, r_obj, variant)
-    b = r5_min(g, mu, r, variant)
+    return _r4_max(*_inputs(geometry, mu, r_obj, variant))
+
+
+@_shared
+@_quiet
+def _r4_max(g: FingerGeometry, variant: str, mu, r) -> BoundPose:
+    """Kernel of :func:`r4_max`: trusts its input."""
+    b = _r5_min(g, variant, mu, r)
     checks = _type_checks(g, r, "4-point", variant)
     checks.fail(np.full(r.shape, g.L1 > g.L0 + g.L2),
                 "Eq. 38 gives R4max only for L1 <= L0 + L2 (otherwise closing ejection, no formula in the paper)")
@@ -407,8 +446,6 @@ def r4_max(geometry: FingerGeometry, mu: ArrayLike, r_obj: ArrayLike, variant: s
     return _bound(pose, b.R, checks, "4-point", "max", variant, "Eq. 38 (= Eq. 37)")
 
 
-@_shared
-@_quiet
 def r4_min(geometry: FingerGeometry, mu: ArrayLike, r_obj: ArrayLike, variant: str = "derived") -> BoundPose:
     """Lower bound of R in the 4-point grasp, Eqs. (39)-(42).
 
@@ -425,12 +462,12 @@ def r4_min(geometry: FingerGeometry, mu: ArrayLike, r_obj: ArrayLike, variant: s
 
     Parameters
     ----------
-    geometry : FingerGeometry
-        Finger geometry; only ``L0``, ``L1``, ``L2`` [length unit] are used.
+    geometry : FingerGeometry or None
+        Finger geometry; only ``L0``, ``L1``, ``L2`` [L] are used.
     mu : array_like
         Static friction coefficient [dimensionless], >= 0.
     r_obj : array_like
-        Object radius [length unit], > 0; broadcasts against mu.
+        Object radius [L], > 0; broadcasts against mu.
     variant : {"derived", "printed"}, default "derived"
         R bounds re-derived (default) or as printed in the paper.
 
@@ -440,15 +477,21 @@ def r4_min(geometry: FingerGeometry, mu: ArrayLike, r_obj: ArrayLike, variant: s
         As :func:`r5_max`: the bound ``R`` [dimensionless] with its pose,
         ``feasible`` and ``reason``.
     """
-    g, variant, mu, r = _inputs(geometry, mu, r_obj, variant)
+    return _r4_min(*_inputs(geometry, mu, r_obj, variant))
+
+
+@_shared
+@_quiet
+def _r4_min(g: FingerGeometry, variant: str, mu, r) -> BoundPose:
+    """Kernel of :func:`r4_min`: trusts its input."""
     pose, checks = _enveloping(g, r)
     th1, th2, p2 = pose["theta1"], pose["theta2"], pose["p2"]
     with np.errstate(invalid="ignore", divide="ignore"):
-        cf1 = _ew(np.cos, th1) + mu * _ew(np.sin, th1)  # Eq. 13
-        G = _ew(np.cos, th2) + mu * _ew(np.sin, th2)  # lever of F2 about O1 (Eq. 2)
+        cf1 = _ew(_c_f1, th1, mu)  # Eq. 13
+        G = _ew(_friction_lever, th2, mu)  # lever of F2 about O1 (Eq. 2)
         lever = G if variant == "derived" else cf1  # Eq. 42 printed: L1 (c1 + mu s1)
-        den = (p2 + g.L1 * lever) * cf1 + mu * (g.L1 - p2)
-        R = p2 * cf1 / den  # Eq. 42
+        num, den = _eq42(g.L1, p2, lever, cf1, mu)
+        R = num / den  # Eq. 42
     checks.fail(~(den > 0), "denominator of Eq. 42 <= 0")
     _force_checks(checks, g, mu, pose, R, f1_zero=False, palm=False)
     eq = "Eqs. 12-14, 39-42 (Eq. 42 re-derived)" if variant == "derived" else "Eqs. 39-42 (Eq. 42 as printed)"
@@ -456,8 +499,6 @@ def r4_min(geometry: FingerGeometry, mu: ArrayLike, r_obj: ArrayLike, variant: s
 
 
 # --------------------------------------------------------------------------- 3-point
-@_shared
-@_quiet
 def r3_max(geometry: FingerGeometry, mu: ArrayLike, r_obj: ArrayLike, variant: str = "derived") -> BoundPose:
     """Upper bound of R in the 3-point grasp, Eq. (43): ``R3max = p2 / (p2 + L1 G)``.
 
@@ -471,12 +512,12 @@ def r3_max(geometry: FingerGeometry, mu: ArrayLike, r_obj: ArrayLike, variant: s
 
     Parameters
     ----------
-    geometry : FingerGeometry
-        Finger geometry; only ``L0``, ``L1``, ``L2`` [length unit] are used.
+    geometry : FingerGeometry or None
+        Finger geometry; only ``L0``, ``L1``, ``L2`` [L] are used.
     mu : array_like
         Static friction coefficient [dimensionless], >= 0.
     r_obj : array_like
-        Object radius [length unit], > 0; broadcasts against mu.
+        Object radius [L], > 0; broadcasts against mu.
     variant : {"derived", "printed"}, default "derived"
         R bounds re-derived (default) or as printed in the paper.
 
@@ -486,12 +527,17 @@ def r3_max(geometry: FingerGeometry, mu: ArrayLike, r_obj: ArrayLike, variant: s
         As :func:`r5_max`: the bound ``R`` [dimensionless] with its pose,
         ``feasible`` and ``reason``.
     """
-    g, variant, mu, r = _inputs(geometry, mu, r_obj, variant)
+    return _r3_max(*_inputs(geometry, mu, r_obj, variant))
+
+
+@_shared
+@_quiet
+def _r3_max(g: FingerGeometry, variant: str, mu, r) -> BoundPose:
+    """Kernel of :func:`r3_max`: trusts its input."""
     pose, c2, s2, checks = _three_point_max(g, r, variant)
     with np.errstate(invalid="ignore", divide="ignore"):
-        G = c2 + mu * s2
-        den = pose["p2"] + g.L1 * G
-        R = pose["p2"] / den  # Eq. 43
+        num, den = _eq35(g.L1, pose["p2"], _friction_lever_cs(c2, s2, mu))
+        R = num / den  # Eq. 43
     checks.fail(~(den > 0), "p2 + L1 G <= 0: F1 = 0 (Eq. 35) would need R <= 0")
     _force_checks(checks, g, mu, pose, R, f1_zero=True, palm=True)
     if g.L1 <= g.L2 - g.L0:
@@ -528,8 +574,6 @@ def _palm_loss_three_point(g: FingerGeometry, mu, r, variant: str):
     return pose, c2, s2
 
 
-@_shared
-@_quiet
 def r3_min(geometry: FingerGeometry, mu: ArrayLike, r_obj: ArrayLike, variant: str = "derived") -> BoundPose:
     """Lower bound of R in the 3-point grasp, Eq. (55).
 
@@ -557,12 +601,12 @@ def r3_min(geometry: FingerGeometry, mu: ArrayLike, r_obj: ArrayLike, variant: s
 
     Parameters
     ----------
-    geometry : FingerGeometry
-        Finger geometry; only ``L0``, ``L1``, ``L2`` [length unit] are used.
+    geometry : FingerGeometry or None
+        Finger geometry; only ``L0``, ``L1``, ``L2`` [L] are used.
     mu : array_like
         Static friction coefficient [dimensionless], >= 0.
     r_obj : array_like
-        Object radius [length unit], > 0; broadcasts against mu.
+        Object radius [L], > 0; broadcasts against mu.
     variant : {"derived", "printed"}, default "derived"
         R bounds re-derived (default) or as printed in the paper.
 
@@ -572,11 +616,17 @@ def r3_min(geometry: FingerGeometry, mu: ArrayLike, r_obj: ArrayLike, variant: s
         As :func:`r5_max`: the bound ``R`` [dimensionless] with its pose,
         ``feasible`` and ``reason``.
     """
-    g, variant, mu, r = _inputs(geometry, mu, r_obj, variant)
+    return _r3_min(*_inputs(geometry, mu, r_obj, variant))
+
+
+@_shared
+@_quiet
+def _r3_min(g: FingerGeometry, variant: str, mu, r) -> BoundPose:
+    """Kernel of :func:`r3_min`: trusts its input."""
     checks = _type_checks(g, r, "3-point", variant)
     small = r <= _r_split(g) * (1 + TOL)
 
-    a = r5_max(g, mu, r, variant)
+    a = _r5_max(g, variant, mu, r)
     ca = _Checks.of(a)
     ca.fail(~np.isfinite(a.R), "R5max is infinite here: no 3- to 5-point transition")
     a = _with_checks(BoundPose(a.R, a.theta1, a.theta2, a.p1, a.p2, a.y_obj, ca.feasible, ca.reason), ca)
@@ -584,9 +634,8 @@ def r3_min(geometry: FingerGeometry, mu: ArrayLike, r_obj: ArrayLike, variant: s
     pose, c2, s2 = _palm_loss_three_point(g, mu, r, variant)
     cb = _Checks(r.shape)
     with np.errstate(invalid="ignore", divide="ignore"):
-        G = c2 + mu * s2
-        den = pose["p2"] + g.L1 * G
-        R = pose["p2"] / den  # Eq. 55, second case
+        num, den = _eq35(g.L1, pose["p2"], _friction_lever_cs(c2, s2, mu))
+        R = num / den  # Eq. 55, second case
     if variant == "derived":
         cb.fail(~np.isfinite(c2), "no 3-point pose with C_F2 = 0 touching the palm (|sin th2| > 1)")
     else:
@@ -601,8 +650,6 @@ def r3_min(geometry: FingerGeometry, mu: ArrayLike, r_obj: ArrayLike, variant: s
 
 
 # --------------------------------------------------------------------------- 2-point
-@_shared
-@_quiet
 def r2_max(geometry: FingerGeometry, mu: ArrayLike, r_obj: ArrayLike, variant: str = "derived") -> BoundPose:
     """Upper bound of R in the 2-point grasp, Eqs. (56)-(61).
 
@@ -625,12 +672,12 @@ def r2_max(geometry: FingerGeometry, mu: ArrayLike, r_obj: ArrayLike, variant: s
 
     Parameters
     ----------
-    geometry : FingerGeometry
-        Finger geometry; only ``L0``, ``L1``, ``L2`` [length unit] are used.
+    geometry : FingerGeometry or None
+        Finger geometry; only ``L0``, ``L1``, ``L2`` [L] are used.
     mu : array_like
         Static friction coefficient [dimensionless], >= 0.
     r_obj : array_like
-        Object radius [length unit], > 0; broadcasts against mu.
+        Object radius [L], > 0; broadcasts against mu.
     variant : {"derived", "printed"}, default "derived"
         R bounds re-derived (default) or as printed in the paper.
 
@@ -640,7 +687,13 @@ def r2_max(geometry: FingerGeometry, mu: ArrayLike, r_obj: ArrayLike, variant: s
         As :func:`r5_max`: the bound ``R`` [dimensionless] with its pose,
         ``feasible`` and ``reason``.
     """
-    g, variant, mu, r = _inputs(geometry, mu, r_obj, variant)
+    return _r2_max(*_inputs(geometry, mu, r_obj, variant))
+
+
+@_shared
+@_quiet
+def _r2_max(g: FingerGeometry, variant: str, mu, r) -> BoundPose:
+    """Kernel of :func:`r2_max`: trusts its input."""
     L0, L1, L2 = g.L0, g.L1, g.L2
     checks = _type_checks(g, r, "2-point", variant)
     th12 = _ew(np.arctan2, 1.0, mu)
@@ -667,9 +720,8 @@ def r2_max(geometry: FingerGeometry, mu: ArrayLike, r_obj: ArrayLike, variant: s
         th1 = th12 - th2
         # Y from Eq. (20), y component, with p2 = L2
         y = L1 * _ew(np.sin, th1) + L2 * _ew(np.sin, th12) + r * _ew(np.cos, th12)
-        G = c2 + mu * s2
-        den = L2 + L1 * G
-        R = L2 / den  # Eq. 61
+        num, den = _eq35(L1, L2, _friction_lever_cs(c2, s2, mu))
+        R = num / den  # Eq. 61
     pose = {"theta1": th1, "theta2": th2, "p1": np.full(r.shape, np.nan), "p2": np.full(r.shape, float(L2)), "y_obj": y}
     _check_pose(checks, g, r, th1, th2, None, pose["p2"], y, palm=False)
     checks.fail(~(den > 0), "L2 + L1 G <= 0: F1 = 0 (Eq. 35) would need R <= 0")
@@ -678,8 +730,6 @@ def r2_max(geometry: FingerGeometry, mu: ArrayLike, r_obj: ArrayLike, variant: s
     return _bound(pose, R, checks, "2-point", "max", variant, eq)
 
 
-@_shared
-@_quiet
 def r2_min(geometry: FingerGeometry, mu: ArrayLike, r_obj: ArrayLike, variant: str = "derived") -> BoundPose:
     """Lower bound of R in the 2-point grasp, Eq. (62).
 
@@ -700,12 +750,12 @@ def r2_min(geometry: FingerGeometry, mu: ArrayLike, r_obj: ArrayLike, variant: s
 
     Parameters
     ----------
-    geometry : FingerGeometry
-        Finger geometry; only ``L0``, ``L1``, ``L2`` [length unit] are used.
+    geometry : FingerGeometry or None
+        Finger geometry; only ``L0``, ``L1``, ``L2`` [L] are used.
     mu : array_like
         Static friction coefficient [dimensionless], >= 0.
     r_obj : array_like
-        Object radius [length unit], > 0; broadcasts against mu.
+        Object radius [L], > 0; broadcasts against mu.
     variant : {"derived", "printed"}, default "derived"
         R bounds re-derived (default) or as printed in the paper.
 
@@ -715,7 +765,13 @@ def r2_min(geometry: FingerGeometry, mu: ArrayLike, r_obj: ArrayLike, variant: s
         As :func:`r5_max`: the bound ``R`` [dimensionless] with its pose,
         ``feasible`` and ``reason``.
     """
-    g, variant, mu, r = _inputs(geometry, mu, r_obj, variant)
+    return _r2_min(*_inputs(geometry, mu, r_obj, variant))
+
+
+@_shared
+@_quiet
+def _r2_min(g: FingerGeometry, variant: str, mu, r) -> BoundPose:
+    """Kernel of :func:`r2_min`: trusts its input."""
     L0, L1 = g.L0, g.L1
     checks = _type_checks(g, r, "2-point", variant)
     split = _r_split(g)
@@ -737,8 +793,8 @@ def r2_min(geometry: FingerGeometry, mu: ArrayLike, r_obj: ArrayLike, variant: s
     c0.note(np.ones(r.shape, dtype=bool), "Eq. 62: R2min > 0 for r_obj <= L0 (taken as 0)")
     b0 = _bound(p0, np.zeros(r.shape), c0, "2-point", "min", variant, "")
 
-    b4 = r4_min(g, mu, r, variant)
-    b3 = r3_min(g, mu, r, variant)
+    b4 = _r4_min(g, variant, mu, r)
+    b3 = _r3_min(g, variant, mu, r)
     inner = _Checks(r.shape)
     b43 = _select(mid, b4, b3, "2-point", "min", variant, "", inner)
     out = _select(tiny, b0, b43, "2-point", "min", variant, "Eq. 62 (with Eqs. 42, 55)", checks)
@@ -752,12 +808,12 @@ def r_bounds(geometry: FingerGeometry, mu: ArrayLike, r_obj: ArrayLike, variant:
 
     Parameters
     ----------
-    geometry : FingerGeometry
-        ``L0``, ``L1``, ``L2`` [length unit] (the linkage is not used).
+    geometry : FingerGeometry or None
+        ``L0``, ``L1``, ``L2`` [L] (the linkage is not used).
     mu : array_like
         Static friction coefficient [dimensionless], ``>= 0``.
     r_obj : array_like
-        Object radius [length unit], ``> 0``; broadcasts with ``mu``.
+        Object radius [L], ``> 0``; broadcasts with ``mu``.
     variant : {"derived", "printed"}, default "derived"
         R bounds re-derived (default) or as printed in the paper.
 
@@ -774,6 +830,13 @@ def r_bounds(geometry: FingerGeometry, mu: ArrayLike, r_obj: ArrayLike, variant:
         that do not broadcast, unknown ``variant``, invalid geometry.
     """
     g, variant, mu_a, r_a = _inputs(geometry, mu, r_obj, variant)
+    return _r_bounds(g, mu_a, r_a, variant)
+
+
+@_quiet
+def _r_bounds(g: FingerGeometry, mu_a, r_a, variant: str) -> dict[str, dict[str, BoundPose]]:
+    """Kernel of :func:`r_bounds`: trusts its input (``mu_a``, ``r_a`` finite arrays)."""
+    mu_a, r_a = _broadcast(mu_a, r_a)
     token = _MEMO.set({})
     try:
         return _all_bounds(g, mu_a, r_a, variant)
@@ -783,9 +846,9 @@ def r_bounds(geometry: FingerGeometry, mu: ArrayLike, r_obj: ArrayLike, variant:
 
 def _all_bounds(g: FingerGeometry, mu_a, r_a, variant: str) -> dict[str, dict[str, BoundPose]]:
     fns = {
-        "5-point": (r5_min, r5_max),
-        "4-point": (r4_min, r4_max),
-        "3-point": (r3_min, r3_max),
-        "2-point": (r2_min, r2_max),
+        "5-point": (_r5_min, _r5_max),
+        "4-point": (_r4_min, _r4_max),
+        "3-point": (_r3_min, _r3_max),
+        "2-point": (_r2_min, _r2_max),
     }
-    return {gt: {"min": fns[gt][0](g, mu_a, r_a, variant), "max": fns[gt][1](g, mu_a, r_a, variant)} for gt in GRASP_TYPES}
+    return {gt: {"min": fns[gt][0](g, variant, mu_a, r_a), "max": fns[gt][1](g, variant, mu_a, r_a)} for gt in GRASP_TYPES}
