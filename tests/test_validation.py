@@ -162,6 +162,9 @@ SPECS: list[Spec] = [
          {"mu": "nonneg", "r_obj": "positive", "Ta": "positive"}),
     Spec("springgrasp.widgets.k_ranges_animation", {"Ta_values": [1.0], "mu": 0.5, "r_obj": 1.5},
          {"Ta_values": "positive", "mu": "nonneg", "r_obj": "positive"}),
+    Spec("springgrasp.widgets.stability_animation", {"grasp_type": "3-point", "K_values": [1.0], "Ta": 1.0, "mu": 0.5,
+                                                     "r_obj": 1.5},
+         {"K_values": "positive", "Ta": "positive", "mu": "real", "r_obj": "positive"}),
     # figures of the stability analysis
     Spec("springgrasp.plotting_stability.plot_equilibrium_curves",
          {"grasp_type": "3-point", "K": [1.0], "Ta": 1.0, "mu": 0.5, "r_obj": 1.5},
@@ -241,7 +244,8 @@ NOT_NUMERIC = {
     "stored_design_table": "no parameters", "build_table": "results of the search and the fits",
     "main": "command-line words (str)", "build_parser": "no parameters",
     "add_parser": "an argparse subparsers object", "run": "parsed command-line arguments (validated by the parser)",
-    "ranges_explorer": "geometry only", "stability_explorer": "geometry only",
+    "ranges_explorer": "geometry only", "stability_explorer": "geometry only", "statics_explorer": "geometry only",
+    "bounds_explorer": "geometry only", "design_explorer": "geometry only",
     "safe_render": "a callable and its keyword arguments", "offline_jshtml": "an HTML string",
     "plot_design": "a design result", "plot_design_ranges": "a design result",
     "plot_stability_regions": "(K, mu) panels of a figure of the paper", "paper_figure": "a figure number of the paper",
@@ -338,7 +342,7 @@ def test_specs_name_real_parameters():
 def test_valid_arguments_are_accepted():
     """The base arguments of the specs are valid (so each rejection is caused by the bad value alone)."""
     cheap = [s for s in SPECS if s.module not in ENGINE and s.module != "springgrasp.plotting_stability"
-             and not s.qualname.endswith(("fit_hidden_parameters", "k_ranges_animation", "solve_ratio_offsets",
+             and not s.qualname.endswith(("fit_hidden_parameters", "k_ranges_animation", "stability_animation", "solve_ratio_offsets",
                                           "design_result", "input_scan"))]
     import matplotlib.pyplot as plt
 

@@ -1,23 +1,51 @@
 """Interactive explorers for the notebooks (ipywidgets), and kernel-free
-animations for the static HTML book (matplotlib ``to_jshtml``).
+players for the static HTML book (matplotlib ``to_jshtml``).
 
-The widgets only wire sliders to library functions: an impossible combination
-(an invalid geometry, a linkage that cannot close, an object too large) shows a
-one-line message in the output area, never a traceback.
+One explorer per section of the paper, each one figure that is updated in
+place (``set_data``) and sent to the browser as a PNG (an ``ipywidgets.Image``):
+
+* :func:`statics_explorer` - the finger at the pose of an R bound and its
+  contact forces (Section 2, Eqs. 5, 11);
+* :func:`bounds_explorer` - the R bounds and object-size limits against
+  ``r_obj`` and ``mu`` (Section 3, Eqs. 21-62);
+* :func:`stability_explorer` - the stability region against ``K`` and its
+  area ``S(K)`` (Section 4, Eqs. 15-18, 63);
+* :func:`design_explorer` - ``S(K)``, the ``K`` ranges and the optimum against
+  ``Ta`` and ``mu`` (Section 5);
+* :func:`ranges_explorer` - the ``K`` ranges of one's own finger (designer's guide).
+
+A control change recomputes only what it affects: every stage is cached on
+the values it depends on (the grasp-state plane on ``(grasp_type, mu, r_obj)``,
+``S`` on ``K / Ta``, the K ranges at ``Ta = 1`` since Eq. (11) is exactly
+proportional to ``Ta``), and the figure's artists are updated in place.  An
+impossible combination (an object too large for the grasp type, a linkage that
+cannot close, an invalid geometry) hides the figure and shows a one-line
+message instead, never a traceback.
 
 Units: the sliders set ``Ta`` [N m], ``K`` [N m/rad], ``mu`` [1] and ``r_obj`` [L].
 """
 from __future__ import annotations
 
+import html as _html
+import io
+from collections import OrderedDict
 from typing import Any, Callable
 
 import numpy as np
 
-from ._validation import real_array, real_scalar
+from ._validation import choice_arg, real_array, real_scalar
 from .errors import InvalidParameterError
-from .geometry import TABLE1, FingerGeometry
+from .geometry import TABLE1, FingerGeometry, load_geometry
 
-__all__ = ["safe_render", "ranges_explorer", "stability_explorer", "k_ranges_animation", "offline_jshtml"]
+__all__ = [
+    "safe_render", "statics_explorer", "bounds_explorer", "stability_explorer", "design_explorer",
+    "ranges_explorer", "k_ranges_animation", "stability_animation", "offline_jshtml",
+]
+
+_COLORS = {"5-point": "tab:blue", "4-point": "tab:orange", "3-point": "tab:green", "2-point": "tab:red"}
+_GRASP_TYPES = ("5-point", "4-point", "3-point", "2-point")
+#: Resolution of the PNG sent to the browser [dots per inch].
+DPI = 72
 
 
 def safe_render(render: Callable[..., Any], **kwargs: Any) -> str | None:
@@ -33,37 +61,758 @@ def safe_render(render: Callable[..., Any], **kwargs: Any) -> str | None:
     Returns
     -------
     str or None
-        ``None`` when ``render`` succeeded, else a short message naming the
-        offending parameter.
+        ``None`` when ``render`` succeeded (or returned None), the string
+        ``render`` returned when it reports an impossible combination, else a
+        short message naming the offending parameter.
     """
     try:
-        render(**kwargs)
+        problem = render(**kwargs)
     except InvalidParameterError as exc:
         return f"Cannot draw this combination: {exc}"
-    return None
+    return problem if isinstance(problem, str) else None
 
 
-def _wire(controls: dict, render: Callable[..., Any], out: Any, msg: Any) -> None:
-    """Redraw ``render(**values)`` into ``out`` whenever a control changes (and
-    once now); an invalid combination puts its message into ``msg`` instead."""
+class _Cache:
+    """A small least-recently-used cache of one computation stage."""
 
-    def update(*_: Any) -> None:
-        out.clear_output(wait=True)
-        with out:
-            problem = safe_render(render, **{k: c.value for k, c in controls.items()})
-        msg.value = "" if problem is None else f"<b>{problem}</b>"
+    def __init__(self, size: int = 8):
+        self.size = size
+        self.data: OrderedDict = OrderedDict()
 
-    for c in controls.values():
-        c.observe(update, names="value")
-    update()
+    def get(self, key, compute: Callable[[], Any]):
+        if key in self.data:
+            self.data.move_to_end(key)
+            return self.data[key]
+        value = compute()
+        self.data[key] = value
+        if len(self.data) > self.size:
+            self.data.popitem(last=False)
+        return value
+
+    def clear(self) -> None:
+        self.data.clear()
 
 
-def _geometry_from(base: FingerGeometry, **changes: Any) -> FingerGeometry:
-    return base.replace(**changes)
+class _Explorer:
+    """Controls, one figure updated in place, a PNG image and a message line.
+
+    Subclasses build their artists in ``_build`` and update them in
+    ``_update(changed, **values)``, which returns ``None`` or the one-line
+    message of an impossible combination.
+    """
+
+    figsize = (10.0, 4.0)
+    ncols = 2
+
+    def __init__(self, geometry: FingerGeometry | None):
+        import ipywidgets as w
+        from matplotlib.backends.backend_agg import FigureCanvasAgg
+        from matplotlib.figure import Figure
+
+        self.base = load_geometry(geometry)
+        self.fig = Figure(figsize=self.figsize, dpi=DPI)
+        FigureCanvasAgg(self.fig)
+        axes = self.fig.subplots(1, self.ncols)
+        self.axes = list(np.atleast_1d(axes))
+        self.controls = self._controls(w)
+        self.caches: dict[str, _Cache] = {}
+        self.dynamic: list = []  # artists redrawn on every update (blitted over a cached background)
+        self.epoch = 0  # bumped when a static artist changes, so the background is redrawn
+        self._bg_key = None
+        self._bg = None
+        self._build()
+        for a in self.dynamic:
+            a.set_animated(True)
+        self.image = w.Image(format="png", layout=w.Layout(width=f"{self.figsize[0] * DPI:.0f}px"))
+        self.msg = w.HTML()
+        for name, c in self.controls.items():
+            c.observe(lambda change, name=name: self.refresh(name), names="value")
+        self.refresh(None)
+
+    # -- stages -----------------------------------------------------------
+    def cache(self, name: str, size: int = 8) -> _Cache:
+        return self.caches.setdefault(name, _Cache(size))
+
+    def clear_cache(self) -> None:
+        """Forget every cached stage (the next update computes everything)."""
+        for c in self.caches.values():
+            c.clear()
+
+    def values(self) -> dict[str, Any]:
+        return {k: c.value for k, c in self.controls.items()}
+
+    def png(self) -> bytes:
+        """Render the figure to PNG bytes (what the browser receives).
+
+        The static part (axes, ticks, labels, legends) is drawn only when the
+        axis limits or a static artist changed, and cached; the artists in
+        ``dynamic`` are drawn over it on every call (blitting)."""
+        from PIL import Image
+
+        canvas = self.fig.canvas
+        key = (self.epoch,) + tuple((ax.get_xlim(), ax.get_ylim()) for ax in self.axes)
+        if key != self._bg_key:
+            canvas.draw()  # animated (dynamic) artists are skipped
+            self._bg = canvas.copy_from_bbox(self.fig.bbox)
+            self._bg_key = key
+        else:
+            canvas.restore_region(self._bg)
+        for a in self.dynamic:
+            self.fig.draw_artist(a)
+        w, h = canvas.get_width_height()
+        buf = io.BytesIO()
+        Image.frombuffer("RGBA", (w, h), canvas.buffer_rgba(), "raw", "RGBA", 0, 1).save(
+            buf, format="PNG", compress_level=1)
+        return buf.getvalue()
+
+    def refresh(self, changed: str | None) -> str | None:
+        """Update the figure for the current control values after ``changed``
+        moved (None: everything); returns the message shown, or None."""
+        try:
+            problem = self._update(changed, **self.values())
+        except InvalidParameterError as exc:
+            problem = f"Cannot draw this combination: {exc}"
+        if problem is not None:
+            self.msg.value = f"<b>{_html.escape(problem)}</b>"
+            self.image.layout.display = "none"
+            return problem
+        self.msg.value = ""
+        self.image.value = self.png()
+        self.image.layout.display = None
+        return None
+
+    def widget(self, rows: list):
+        import ipywidgets as w
+
+        box = w.VBox([w.HBox(rows), self.msg, self.image])
+        box.explorer = self
+        return box
+
+    # -- to implement ---------------------------------------------------------
+    def _controls(self, w) -> dict:
+        raise NotImplementedError
+
+    def _build(self) -> None:
+        raise NotImplementedError
+
+    def _update(self, changed: str | None, **values) -> str | None:
+        raise NotImplementedError
+
+
+def _nice_limits(lo: float, hi: float) -> tuple[float, float]:
+    """Round axis limits outwards to a coarse step, so that small changes of the
+    data keep the limits (and the cached background) unchanged."""
+    span = max(hi - lo, 1e-9)
+    q = 10.0 ** np.floor(np.log10(span)) / 2.0
+    return float(np.floor(lo / q) * q), float(np.ceil(hi / q) * q)
+
+
+def _slider(w, value, lo, hi, step, description):
+    return w.FloatSlider(value=value, min=lo, max=hi, step=step, description=description,
+                         continuous_update=False, readout_format=".2f")
+
+
+def _toggle(w, options, value, description):
+    return w.ToggleButtons(options=list(options), value=value, description=description,
+                           style={"button_width": "70px"})
+
+
+# ----------------------------------------------------------------------------- the gripper
+class _Gripper:
+    """Artists of the symmetric gripper, its linkage, the object and the contact
+    forces (as :func:`springgrasp.plotting.draw_grasp` draws them), updated in place."""
+
+    def __init__(self, ax):
+        from matplotlib.patches import Circle
+
+        self.ax = ax
+        self.palm, = ax.plot([], [], color="k", lw=4, solid_capstyle="butt")
+        self.fingers = [ax.plot([], [], color="k", lw=3, marker="o", ms=4)[0] for _ in range(2)]
+        self.links = [ax.plot([], [], color="tab:gray", lw=1.5, marker="o", ms=3)[0] for _ in range(2)]
+        self.obj = Circle((0, 0), 1.0, fill=False, ec="tab:purple", lw=1.5)
+        ax.add_patch(self.obj)
+        self.forces = [ax.annotate("", xy=(0, 0), xytext=(0, 0), arrowprops=dict(arrowstyle="->", color="tab:red", lw=1.5))
+                       for _ in range(4)]
+        ax.set_aspect("equal", adjustable="box")
+        ax.set_xlabel("x [L]")
+        ax.set_ylabel("y [L]")
+        self.artists = [self.palm, *self.fingers, *self.links, self.obj, *self.forces]
+
+    def update(self, g: FingerGeometry, theta1: float, theta2: float, y_obj: float, r_obj: float,
+               arrows: list, force_scale: float = 0.5) -> None:
+        from .kinematics import _solve_linkage
+
+        o1 = np.array([g.L0, 0.0])
+        u1 = np.array([np.cos(theta1), np.sin(theta1)])
+        o2 = o1 + g.L1 * u1
+        tip = o2 + g.L2 * np.array([np.cos(theta1 + theta2), np.sin(theta1 + theta2)])
+        pose = _solve_linkage(np.asarray(theta1, float), np.asarray(theta2, float), g, strict=False)
+        pts = [o1, o2, tip]
+        link = None
+        if bool(pose.closes):
+            m = o1 + g.d * np.array([np.cos(g.alpha), np.sin(g.alpha)])
+            a = m + g.a * np.array([np.cos(float(pose.phi1)), np.sin(float(pose.phi1))])
+            b = a + g.b * np.array([np.cos(float(pose.phi2)), np.sin(float(pose.phi2))])
+            link = [o1, m, a, b, o2]
+        self.palm.set_data([-g.L0, g.L0], [0.0, 0.0])
+        for line, s in zip(self.fingers, (1.0, -1.0)):
+            P = np.array(pts) * np.array([s, 1.0])
+            line.set_data(P[:, 0], P[:, 1])
+        for line, s in zip(self.links, (1.0, -1.0)):
+            if link is None:
+                line.set_data([], [])
+            else:
+                P = np.array(link) * np.array([s, 1.0])
+                line.set_data(P[:, 0], P[:, 1])
+        self.obj.set_center((0.0, y_obj))
+        self.obj.set_radius(r_obj)
+        k = 0
+        for s in (1.0, -1.0):
+            for base, vec in arrows:
+                mb = np.asarray(base) * np.array([s, 1.0])
+                mv = np.asarray(vec) * np.array([s, 1.0]) * force_scale
+                self.forces[k].xy = tuple(mb + mv)
+                self.forces[k].set_position(tuple(mb))
+                self.forces[k].set_visible(True)
+                k += 1
+        for j in range(k, 4):
+            self.forces[j].set_visible(False)
+        span = g.L0 + g.L1 + g.L2
+        self.ax.set_xlim(*_nice_limits(-span, span))
+        self.ax.set_ylim(*_nice_limits(-0.35 * span, max(1.1 * span, y_obj + r_obj + 0.1)))
+
+
+def _grasp_state(g: FingerGeometry, grasp_type: str, bound: str, K: float | None, Ta: float, mu: float, r_obj: float):
+    """Pose, K and contact forces at one R bound (as ``draw_grasp``), or the reason it cannot occur."""
+    from .rbounds import _r_bounds
+    from .statics import finger_statics
+    from .stiffness import _k_ranges
+
+    b = _r_bounds(g, np.asarray(mu), np.asarray(r_obj), "derived")[grasp_type][bound]
+    if not bool(b.feasible):
+        return None, f"The {grasp_type} grasp cannot hold this object (r_obj = {r_obj:g}, mu = {mu:g}): {b.reason}"
+    th1, th2 = float(b.theta1), float(b.theta2)
+    if K is None:
+        kr = _k_ranges(g, np.asarray(1.0), np.asarray(mu), np.asarray(r_obj), "derived")[grasp_type]
+        K = Ta * float(kr.K_at_R_max if bound == "max" else kr.K_at_R_min)  # Eq. 11 is proportional to Ta
+        if not np.isfinite(K):
+            return None, (f"Cannot draw this combination: no K of Eq. (11) at the {grasp_type} pose of R_{bound} "
+                          f"(theta1 = {np.degrees(th1):.4g} deg, theta2 = {np.degrees(th2):.4g} deg): {kr.reason}")
+    has_p1 = bool(np.isfinite(b.p1))
+    p1 = float(b.p1) if has_p1 else 0.0
+    p2 = float(b.p2)
+    s = finger_statics(th1, th2, max(p1, 1e-9), p2, g, K=K, Ta=Ta, mu=mu)
+    F1 = float(s["F1"]) if has_p1 else 0.0
+    F2 = float(s["F2"])
+    u1 = np.array([np.cos(th1), np.sin(th1)])
+    u2 = np.array([np.cos(th1 + th2), np.sin(th1 + th2)])
+    rot = np.array([[0.0, -1.0], [1.0, 0.0]])
+    o1 = np.array([g.L0, 0.0])
+    o2 = o1 + g.L1 * u1
+    arrows = []
+    if has_p1:
+        arrows.append((o1 + p1 * u1, F1 * (rot @ u1)))
+    arrows.append((o2 + p2 * u2, F2 * (rot @ u2 + mu * u2)))
+    return dict(theta1=th1, theta2=th2, y_obj=float(b.y_obj), K=K, F1=F1, F2=F2, arrows=arrows), None
+
+
+class _KBars:
+    """Horizontal bars of the K range of each grasp type (Figs. 17, 20, 22), updated in place."""
+
+    def __init__(self, ax):
+        from matplotlib.patches import Rectangle
+
+        self.ax = ax
+        self.types = ("5-point", "4-point", "3-point")
+        self.bars = []
+        self.labels = []
+        for i, gt in enumerate(self.types):
+            r = Rectangle((0, i - 0.2), 0, 0.4, color=_COLORS[gt])
+            ax.add_patch(r)
+            self.bars.append(r)
+            self.labels.append(ax.text(0, i, "", va="center", fontsize=8))
+        self.artists = self.bars + self.labels
+        ax.set_yticks(range(len(self.types)), self.types)
+        ax.set_ylim(-0.6, len(self.types) - 0.4)
+        ax.axvline(0, color="k", lw=0.5)
+        ax.set_xlabel("spring stiffness K [N m/rad]")
+
+    def update(self, ranges: dict, scale: float) -> None:
+        lo_all, hi_all = [0.0], [1.0]
+        for r, t, gt, i in zip(self.bars, self.labels, self.types, range(3)):
+            kr = ranges[gt]
+            if bool(kr.feasible):
+                lo, hi = scale * float(kr.K_min), scale * float(kr.K_max)
+                r.set_x(lo)
+                r.set_width(hi - lo)
+                r.set_visible(True)
+                t.set_position((hi, i))
+                t.set_text(f" [{lo:.4g}, {hi:.4g}]")
+                lo_all.append(lo)
+                hi_all.append(hi)
+            else:
+                r.set_visible(False)
+                t.set_position((0, i))
+                t.set_text(f" cannot occur: {kr.reason}")
+        lo, hi = min(lo_all), max(hi_all)
+        pad = 0.1 * (hi - lo)
+        self.ax.set_xlim(*_nice_limits(lo - pad, hi + 3 * pad))
+
+
+def _k_ranges_at_1(cache: _Cache, g: FingerGeometry, mu: float, r_obj: float):
+    """K ranges at Ta = 1 N m (every K of Eq. 11 is proportional to Ta)."""
+    from .stiffness import _k_ranges
+
+    return cache.get((g, mu, r_obj), lambda: _k_ranges(g, np.asarray(1.0), np.asarray(mu), np.asarray(r_obj), "derived"))
+
+
+# ----------------------------------------------------------------------------- Section 2
+class _StaticsExplorer(_Explorer):
+    figsize = (5.6, 5.6)
+    ncols = 1
+
+    def _controls(self, w):
+        return dict(
+            grasp_type=_toggle(w, ("5-point", "4-point", "3-point", "2-point"), "5-point", "grasp"),
+            bound=_toggle(w, ("max", "min"), "max", "R bound"),
+            Ta=_slider(w, 1.0, 0.1, 2.0, 0.1, "Ta [N m]"),
+            mu=_slider(w, 0.5, 0.0, 1.0, 0.05, "mu"),
+            r_obj=_slider(w, 1.5, 0.5, 2.5, 0.05, "r_obj [L]"),
+        )
+
+    def _build(self):
+        self.gripper = _Gripper(self.axes[0])
+        self.title = self.axes[0].set_title("", fontsize=9)
+        self.dynamic = [*self.gripper.artists, self.title]
+        self.fig.subplots_adjust(left=0.12, right=0.97, top=0.88, bottom=0.1)
+
+    def _update(self, changed, grasp_type, bound, Ta, mu, r_obj):
+        g = self.base
+        state, problem = self.cache("state").get(
+            (grasp_type, bound, Ta, mu, r_obj), lambda: _grasp_state(g, grasp_type, bound, None, Ta, mu, r_obj))
+        if problem:
+            return problem
+        s = state
+        self.gripper.update(g, s["theta1"], s["theta2"], s["y_obj"], r_obj, s["arrows"])
+        self.title.set_text(
+            f"{grasp_type} at R_{bound}: theta1 = {np.degrees(s['theta1']):.1f} deg, theta2 = {np.degrees(s['theta2']):.1f} deg\n"
+            f"K = {s['K']:.3g} N m/rad (Eq. 11), F1 = {s['F1']:.3g}, F2 = {s['F2']:.3g} N m/L (Eq. 5)")
+        return None
+
+
+def statics_explorer(geometry: FingerGeometry | None = None):
+    """The gripper at the pose of an R bound with its contact forces (Section 2,
+    Figs. 3-5): controls for the grasp type, the bound, ``Ta``, ``mu`` and ``r_obj``.
+
+    The spring stiffness is the ``K`` of Eq. (11) at that bound; the arrows are
+    the forces of Eq. (5) on the object.  A grasp type that cannot hold the
+    object shows the reason instead of the figure.
+
+    Parameters
+    ----------
+    geometry : FingerGeometry, optional
+        Finger geometry; default :data:`springgrasp.TABLE1`.
+
+    Returns
+    -------
+    ipywidgets.Widget
+        The explorer; its ``explorer`` attribute gives the controls and the update path.
+    """
+    ex = _StaticsExplorer(geometry)
+    c = ex.controls
+    import ipywidgets as w
+
+    return ex.widget([w.VBox([c["grasp_type"], c["bound"]]), w.VBox([c["Ta"], c["mu"], c["r_obj"]])])
+
+
+# ----------------------------------------------------------------------------- Section 3
+class _BoundsExplorer(_Explorer):
+    figsize = (11.0, 4.2)
+
+    def _controls(self, w):
+        return dict(mu=_slider(w, 0.5, 0.0, 1.0, 0.05, "mu"), r_obj=_slider(w, 1.5, 0.3, 3.0, 0.05, "r_obj [L]"))
+
+    def _build(self):
+        from .grasptypes import object_size_limits
+
+        self.r_grid = np.linspace(0.05, 3.5, 300)
+        self.mu_grid = np.linspace(0.0, 1.0, 101)
+        self.lines = {}
+        for ax, x in zip(self.axes, (self.r_grid, self.mu_grid)):
+            for gt in _GRASP_TYPES:
+                lo, = ax.plot(x, np.full_like(x, np.nan), color=_COLORS[gt], lw=1.2, label=gt)
+                hi, = ax.plot(x, np.full_like(x, np.nan), color=_COLORS[gt], lw=1.2, ls="--")
+                self.lines[(id(ax), gt)] = (lo, hi)
+            ax.set_ylim(0.0, 1.6)
+            ax.set_ylabel("torque ratio R = T2/T1")
+        limits = object_size_limits(self.base)
+        for gt, s in limits.items():
+            if s.exists and np.isfinite(s.r_max):
+                self.axes[0].axvline(float(s.r_max), color=_COLORS[gt], lw=0.8, ls=":")
+        self.axes[0].set_xlim(self.r_grid[0], self.r_grid[-1])
+        self.axes[1].set_xlim(0.0, 1.0)
+        self.axes[0].set_xlabel("object radius r_obj [L]  (dotted: size limit of each grasp type, Eqs. 24-32)")
+        self.axes[1].set_xlabel("friction coefficient mu")
+        self.axes[0].legend(fontsize=8, loc="upper right")
+        self.mark_r = self.axes[0].axvline(1.5, color="k", lw=0.8)
+        self.mark_mu = self.axes[1].axvline(0.5, color="k", lw=0.8)
+        self.titles = [ax.set_title("", fontsize=9) for ax in self.axes]
+        self.here = self.fig.text(0.5, 0.975, "", ha="center", va="top", fontsize=9)
+        self.dynamic = [a for pair in self.lines.values() for a in pair] + [self.mark_r, self.mark_mu, *self.titles,
+                                                                             self.here]
+        self.fig.subplots_adjust(left=0.06, right=0.98, top=0.84, bottom=0.14, wspace=0.18)
+
+    @staticmethod
+    def _set(lines, bounds):
+        from .plotting import R_CLIP
+
+        for gt, (lo_line, hi_line) in lines.items():
+            pair = bounds[gt]
+            ok = pair["min"].feasible & pair["max"].feasible
+            ok = ok & np.isfinite(pair["min"].R) & np.isfinite(pair["max"].R) & (pair["max"].R < R_CLIP)
+            lo_line.set_ydata(np.where(ok, pair["min"].R, np.nan))
+            hi_line.set_ydata(np.where(ok, pair["max"].R, np.nan))
+
+    def _update(self, changed, mu, r_obj):
+        from .rbounds import _r_bounds
+
+        g = self.base
+        if changed in (None, "mu"):
+            b = self.cache("vs_r").get(mu, lambda: _r_bounds(g, np.asarray(mu), self.r_grid, "derived"))
+            self._set({gt: self.lines[(id(self.axes[0]), gt)] for gt in _GRASP_TYPES}, b)
+            self.titles[0].set_text(f"R bounds against r_obj at mu = {mu:g} (solid: R_min, dashed: R_max)")
+            self.mark_mu.set_xdata([mu, mu])
+        if changed in (None, "r_obj"):
+            b = self.cache("vs_mu").get(r_obj, lambda: _r_bounds(g, self.mu_grid, np.asarray(r_obj), "derived"))
+            self._set({gt: self.lines[(id(self.axes[1]), gt)] for gt in _GRASP_TYPES}, b)
+            self.mark_r.set_xdata([r_obj, r_obj])
+            self.titles[1].set_text(f"R bounds against mu at r_obj = {r_obj:g}")
+        here = self.cache("here").get((mu, r_obj), lambda: _r_bounds(g, np.asarray(mu), np.asarray(r_obj), "derived"))
+        parts = []
+        for gt in _GRASP_TYPES:
+            lo, hi = here[gt]["min"], here[gt]["max"]
+            if bool(lo.feasible) and bool(hi.feasible):
+                parts.append(f"{gt[0]}-pt [{float(lo.R):.3f}, {float(hi.R):.3f}]")
+            else:
+                parts.append(f"{gt[0]}-pt none")
+        self.here.set_text(f"[R_min, R_max] at mu = {mu:g}, r_obj = {r_obj:g}: " + ", ".join(parts))
+        return None
+
+
+def bounds_explorer(geometry: FingerGeometry | None = None):
+    """The R bounds of every grasp type against the object size and the
+    friction (Section 3, Eqs. 33-62, Fig. 7), with the object-size limits of
+    Eqs. (21)-(32): sliders for ``mu`` and ``r_obj``.
+
+    Parameters
+    ----------
+    geometry : FingerGeometry, optional
+        Finger geometry; default :data:`springgrasp.TABLE1`.
+
+    Returns
+    -------
+    ipywidgets.Widget
+        The explorer; its ``explorer`` attribute gives the controls and the update path.
+    """
+    ex = _BoundsExplorer(geometry)
+    return ex.widget([ex.controls["mu"], ex.controls["r_obj"]])
+
+
+# ----------------------------------------------------------------------------- Section 4
+class _RegionArtists:
+    """The stability region in the grasp-state plane (as ``plot_stability_region``)."""
+
+    def __init__(self, ax, n_traj: int = 8):
+        from matplotlib.colors import ListedColormap
+
+        self.ax = ax
+        self.mask = ax.imshow(np.zeros((2, 2)), origin="lower", aspect="auto", interpolation="nearest",
+                              cmap=ListedColormap([(1.0, 1.0, 1.0, 0.0), "#cfe8ff"]), vmin=0, vmax=1, extent=(0, 1, 0, 1), zorder=0)
+        self.trajs = [ax.plot([], [], color="0.75", lw=0.6)[0] for _ in range(n_traj)]
+        self.curve, = ax.plot([], [], color="k", lw=1.5, label="equilibrium curve $e/L_2$")
+        self.bounding, = ax.plot([], [], color="tab:blue", ls="--", lw=1.2, label="bounding trajectory (Eq. 64)")
+        self.tangency, = ax.plot([], [], "o", color="tab:blue", ms=4)
+        self.czero, = ax.plot([], [], color="tab:green", lw=1.2, label="$C = 0$ trajectory")
+        ax.axhline(1.0, color="k", lw=0.8, ls=":")
+        ax.set_ylim(0, 1.05)
+        ax.set_xlabel(r"$\theta_2$ [deg]")
+        ax.set_ylabel(r"$p_2 / L_2$")
+        self.legend = ax.legend(fontsize="x-small", loc="upper left")
+        self.title = ax.set_title("", fontsize=9)
+        self.artists = [self.mask, *self.trajs, self.czero, self.curve, self.bounding, self.tangency, self.legend,
+                        self.title]
+
+    @staticmethod
+    def setup(plane, n_grid: int, n_traj: int):
+        """Everything that depends on the plane only: grid, curves' abscissa, trajectories."""
+        from .equilibrium import c_zero_trajectory, trajectory
+
+        g = plane.geometry
+        T, P, _ = plane.grid(n_grid)
+        th = np.linspace(plane.theta_lo, plane.theta_top, 400)
+        trajs = [np.minimum(trajectory(th, Cv, g), 1e9) / g.L2 for Cv in np.linspace(0.0, plane.C_max, n_traj + 2)[1:-1]]
+        return dict(T=T, P=P, th=th, co=plane.coefficients(th), trajs=trajs, czero=c_zero_trajectory(th, g) / g.L2,
+                    extent=(np.degrees(T.min()), np.degrees(T.max()), P.min() / g.L2, P.max() / g.L2))
+
+    def set_plane(self, plane, setup) -> None:
+        deg = np.degrees(setup["th"])
+        for line, y in zip(self.trajs, setup["trajs"]):
+            line.set_data(deg, y)
+        self.czero.set_data(deg, setup["czero"])
+        self.mask.set_extent(setup["extent"])
+        g = plane.geometry
+        # the largest theta2 of the plane for any grasp type (Eq. 63): the limits stay put
+        top = np.degrees(np.arccos(np.clip(-g.L2 / (2.0 * g.L1), -1.0, 1.0)))
+        self.ax.set_xlim(*_nice_limits(min(0.0, np.degrees(plane.theta_lo)), max(top, np.degrees(plane.theta_top))))
+
+    @staticmethod
+    def state(plane, setup, K: float, Ta: float):
+        """Everything that depends on K / Ta: region mask, equilibrium curve, bounding trajectory."""
+        from .equilibrium import trajectory
+
+        g = plane.geometry
+        k = K / Ta
+        inside = plane.in_region(setup["T"], setup["P"], k)
+        A, B = setup["co"].at(k)
+        with np.errstate(divide="ignore", invalid="ignore"):
+            e = B / A / g.L2
+        e = np.where((e > -0.2) & (e < 1.5), e, np.nan)
+        e[np.abs(np.diff(e, prepend=e[0])) > 0.5] = np.nan
+        reg = plane.region(K, Ta)
+        bounding = trajectory(setup["th"], reg.C_star, g) / g.L2 if np.isfinite(reg.C_star) else None
+        tang = (np.degrees(reg.theta_i2), reg.p_i / g.L2) if np.isfinite(reg.C_star) else None
+        return dict(inside=inside, e=e, bounding=bounding, tangency=tang, area=float(reg.area), kind=reg.kind)
+
+    def set_state(self, setup, st, title: str) -> None:
+        deg = np.degrees(setup["th"])
+        self.mask.set_data(st["inside"].T.astype(float) if st["inside"].shape[0] == setup["T"].shape[0]
+                           and setup["T"][0, 0] != setup["T"][-1, 0] else st["inside"].astype(float))
+        self.curve.set_data(deg, st["e"])
+        if st["bounding"] is None:
+            self.bounding.set_data([], [])
+            self.tangency.set_data([], [])
+        else:
+            self.bounding.set_data(deg, st["bounding"])
+            self.tangency.set_data([st["tangency"][0]], [st["tangency"][1]])
+        self.title.set_text(title)
+
+
+class _StabilityExplorer(_Explorer):
+    figsize = (11.0, 4.2)
+    n_grid = 150
+    n_traj = 8
+
+    def _controls(self, w):
+        return dict(
+            K=_slider(w, 2.5, 0.1, 8.0, 0.1, "K [N m/rad]"),
+            Ta=_slider(w, 1.0, 0.1, 2.0, 0.1, "Ta [N m]"),
+            mu=_slider(w, 0.5, 0.0, 1.0, 0.05, "mu"),
+            r_obj=_slider(w, 1.5, 0.8, 2.0, 0.05, "r_obj [L]"),
+            grasp_type=_toggle(w, ("3-point", "4-point", "5-point"), "3-point", "grasp"),
+        )
+
+    def _build(self):
+        self.region = _RegionArtists(self.axes[0], self.n_traj)
+        ax = self.axes[1]
+        self.K_grid = np.linspace(0.05, 8.0, 60)
+        self.S_line, = ax.plot([], [], color="tab:blue", lw=1.5)
+        self.K_mark = ax.axvline(2.5, color="k", lw=0.8, ls=":")
+        self.S_point, = ax.plot([], [], "o", color="tab:blue", ms=5)
+        ax.set_xlim(0, 8.0)
+        ax.set_xlabel("K [N m/rad]")
+        ax.set_ylabel("S [rad]")
+        self.S_title = ax.set_title("", fontsize=9)
+        self.dynamic = [*self.region.artists, self.S_line, self.K_mark, self.S_point, self.S_title]
+        self.fig.subplots_adjust(left=0.06, right=0.98, top=0.9, bottom=0.13, wspace=0.2)
+        self._plane_key = None
+
+    def _plane(self, grasp_type, mu, r_obj):
+        from .stability import GraspPlane
+
+        key = (grasp_type, mu, r_obj)
+        return key, self.cache("plane", 6).get(key, lambda: (
+            lambda pl: (pl, _RegionArtists.setup(pl, self.n_grid, self.n_traj)))(GraspPlane(self.base, grasp_type, mu, r_obj)))
+
+    def _update(self, changed, K, Ta, mu, r_obj, grasp_type):
+        key, (plane, setup) = self._plane(grasp_type, mu, r_obj)
+        if key != self._plane_key:
+            self.region.set_plane(plane, setup)
+            self._plane_key = key
+        st = self.cache("state", 16).get(key + (K / Ta,), lambda: _RegionArtists.state(plane, setup, K, Ta))
+        self.region.set_state(setup, st, f"{grasp_type}, K = {K:g}, Ta = {Ta:g}, mu = {mu:g}, r_obj = {r_obj:g}: "
+                                         f"S = {st['area']:.3f} rad ({st['kind']})")
+        S = self.cache("S", 8).get(key + (Ta,), lambda: plane.area_boundary(self.K_grid / Ta))
+        self.S_line.set_data(self.K_grid, S)
+        self.K_mark.set_xdata([K, K])
+        self.S_point.set_data([K], [st["area"]])
+        top = float(np.nanmax(np.append(S, st["area"]))) if np.any(np.isfinite(S)) else 1.0
+        self.axes[1].set_ylim(0.0, max(0.75, float(np.ceil(1.1 * top / 0.25)) * 0.25))
+        self.S_title.set_text(f"Area of the stability region (Eq. 63), {grasp_type} (Ta = {Ta:g} N m)")
+        return None
+
+
+def stability_explorer(geometry: FingerGeometry | None = None):
+    """Sliders for K, Ta, mu, r_obj and the grasp type: the equilibrium curve and
+    the stability region in the grasp-state plane (Section 4, Figs. 9-10,
+    12-13) and the curve S(K) with the current K marked (Figs. 11, 14).
+
+    Parameters
+    ----------
+    geometry : FingerGeometry, optional
+        Finger geometry; default :data:`springgrasp.TABLE1`.
+
+    Returns
+    -------
+    ipywidgets.Widget
+        The explorer; its ``explorer`` attribute gives the controls and the update path.
+    """
+    import ipywidgets as w
+
+    ex = _StabilityExplorer(geometry)
+    c = ex.controls
+    return ex.widget([w.VBox([c["K"], c["Ta"], c["mu"], c["r_obj"]]),
+                      w.VBox([c["grasp_type"]], layout=w.Layout(margin="0 0 0 40px"))])
+
+
+# ----------------------------------------------------------------------------- Section 5
+class _DesignExplorer(_Explorer):
+    figsize = (9.0, 4.2)
+    ncols = 1
+    types = ("4-point", "3-point")
+
+    def _controls(self, w):
+        return dict(Ta=_slider(w, 1.0, 0.5, 1.5, 0.05, "Ta [N m]"), mu=_slider(w, 0.5, 0.05, 1.0, 0.05, "mu"),
+                    r_obj=_slider(w, 1.5, 1.0, 1.75, 0.05, "r_obj [L]"))
+
+    def _build(self):
+        from matplotlib.patches import Rectangle
+        from matplotlib.transforms import blended_transform_factory
+
+        ax = self.axes[0]
+        self.k_grid = np.linspace(0.02, 16.0, 160)  # K / Ta [1/rad]
+        tr = blended_transform_factory(ax.transData, ax.transAxes)
+        self.curves, self.spans, self.opts = {}, {}, {}
+        for i, gt in enumerate(self.types):
+            self.spans[gt] = Rectangle((0, 0.02 + 0.04 * i), 0, 0.035, transform=tr, color=_COLORS[gt], alpha=0.6)
+            ax.add_patch(self.spans[gt])
+            self.curves[gt], = ax.plot([], [], color=_COLORS[gt], lw=1.5, label=f"{gt}: S(K)")
+            self.opts[gt], = ax.plot([], [], "o", color=_COLORS[gt], ms=7, mec="k")
+        ax.set_xlim(0.0, 8.0)
+        ax.set_xlabel("K [N m/rad]  (bars: K range of Eq. 11; dots: optimum within it)")
+        ax.set_ylabel("S [rad]")
+        ax.legend(fontsize=8, loc="upper right")
+        self.title = ax.set_title("", fontsize=9)
+        self.dynamic = [*self.curves.values(), *self.spans.values(), *self.opts.values(), self.title]
+        self.fig.subplots_adjust(left=0.08, right=0.98, top=0.86, bottom=0.14)
+
+    def _update(self, changed, Ta, mu, r_obj):
+        from .stability import GraspPlane
+
+        g = self.base
+        ranges = _k_ranges_at_1(self.cache("ranges"), g, mu, r_obj)
+        parts, top = [], 0.05
+        for gt in self.types:
+            S1 = self.cache("S" + gt).get((mu, r_obj), lambda: GraspPlane(g, gt, mu, r_obj).area_boundary(self.k_grid))
+            self.curves[gt].set_data(self.k_grid * Ta, S1)  # S depends on K only through K / Ta
+            top = max(top, float(np.nanmax(S1)) if np.any(np.isfinite(S1)) else 0.0)
+            kr = ranges[gt]
+            if bool(kr.feasible):
+                lo, hi = max(float(kr.K_min), 0.0), float(kr.K_max)
+                self.spans[gt].set_x(Ta * lo)
+                self.spans[gt].set_width(Ta * max(hi - lo, 0.0))
+                inside = (self.k_grid >= lo) & (self.k_grid <= hi) & np.isfinite(S1)
+                if np.any(inside):
+                    j = np.flatnonzero(inside)[np.argmax(S1[inside])]
+                    self.opts[gt].set_data([Ta * self.k_grid[j]], [S1[j]])
+                    parts.append(f"{gt}: K in [{Ta * lo:.3g}, {Ta * hi:.3g}], K_opt ~ {Ta * self.k_grid[j]:.3g} N m/rad")
+                else:
+                    self.opts[gt].set_data([], [])
+                    parts.append(f"{gt}: no S inside its K range")
+            else:
+                self.spans[gt].set_width(0.0)
+                self.opts[gt].set_data([], [])
+                parts.append(f"{gt}: cannot occur")
+        self.axes[0].set_ylim(*_nice_limits(0.0, 1.15 * top))
+        self.title.set_text(f"Ta = {Ta:g} N m, mu = {mu:g}, r_obj = {r_obj:g} (grid optimum)\n" + "; ".join(parts))
+        return None
+
+
+def design_explorer(geometry: FingerGeometry | None = None):
+    """The paper's design procedure live (Section 5, Figs. 16-23): S(K) of the
+    3- and 4-point grasps (Eq. 63), their K ranges (Eq. 11) and the K within
+    each range that maximises S (on a grid of 160 values of ``K / Ta``), against
+    ``Ta``, ``mu`` and ``r_obj``.
+
+    Moving ``Ta`` only rescales the K axis: the equilibria depend on ``K`` only
+    through ``K / Ta`` and Eq. (11) is proportional to ``Ta``.
+
+    Parameters
+    ----------
+    geometry : FingerGeometry, optional
+        Finger geometry; default :data:`springgrasp.TABLE1`.
+
+    Returns
+    -------
+    ipywidgets.Widget
+        The explorer; its ``explorer`` attribute gives the controls and the update path.
+    """
+    ex = _DesignExplorer(geometry)
+    c = ex.controls
+    return ex.widget([c["Ta"], c["mu"], c["r_obj"]])
+
+
+# ----------------------------------------------------------------------------- designer's guide
+class _RangesExplorer(_Explorer):
+    figsize = (11.0, 4.5)
+
+    def _controls(self, w):
+        b = self.base_for_controls
+        return dict(
+            Ta=_slider(w, 1.0, 0.1, 2.0, 0.1, "Ta [N m]"),
+            mu=_slider(w, 0.5, 0.0, 1.0, 0.05, "mu"),
+            r_obj=_slider(w, 1.5, 0.5, 2.5, 0.05, "r_obj [L]"),
+            L1=_slider(w, b.L1, 0.8, 2.5, 0.05, "L1 [L]"),
+            L2=_slider(w, b.L2, 0.8, 3.0, 0.05, "L2 [L]"),
+            a=_slider(w, b.a, 0.3, 1.5, 0.05, "a [L]"),
+            b=_slider(w, b.b, 0.3, 2.0, 0.05, "b [L]"),
+            c=_slider(w, b.c, 0.2, 1.5, 0.05, "c [L]"),
+        )
+
+    def __init__(self, geometry):
+        self.base_for_controls = load_geometry(geometry)
+        super().__init__(geometry)
+
+    def _build(self):
+        self.gripper = _Gripper(self.axes[0])
+        self.title0 = self.axes[0].set_title("", fontsize=9)
+        self.bars = _KBars(self.axes[1])
+        self.title1 = self.axes[1].set_title("", fontsize=9)
+        self.dynamic = [*self.gripper.artists, self.title0, *self.bars.artists, self.title1]
+        self.fig.subplots_adjust(left=0.07, right=0.97, top=0.88, bottom=0.12, wspace=0.3)
+
+    def _update(self, changed, Ta, mu, r_obj, L1, L2, a, b, c):
+        g = self.cache("geometry").get((L1, L2, a, b, c), lambda: self.base.replace(L1=L1, L2=L2, a=a, b=b, c=c))
+        state, problem = self.cache("state").get(
+            (g, Ta, mu, r_obj), lambda: _grasp_state(g, "5-point", "max", None, Ta, mu, r_obj))
+        if problem:
+            return problem
+        from .kinematics import _solve_linkage
+
+        pose = _solve_linkage(np.asarray(state["theta1"]), np.asarray(state["theta2"]), g, strict=False)
+        if not bool(pose.closes):
+            return (f"Cannot draw this combination: the a-b-c linkage cannot close at the 5-point pose "
+                    f"(theta1 = {np.degrees(state['theta1']):.4g} deg, theta2 = {np.degrees(state['theta2']):.4g} deg)")
+        self.gripper.update(g, state["theta1"], state["theta2"], state["y_obj"], r_obj, state["arrows"])
+        self.title0.set_text(f"5-point at R_max: theta1 = {np.degrees(state['theta1']):.1f} deg, "
+                             f"theta2 = {np.degrees(state['theta2']):.1f} deg\nK = {state['K']:.3g} N m/rad, "
+                             f"F1 = {state['F1']:.3g}, F2 = {state['F2']:.3g} N m/L")
+        self.bars.update(_k_ranges_at_1(self.cache("ranges"), g, mu, r_obj), Ta)
+        self.title1.set_text(f"K ranges: Ta = {Ta:g} N m, mu = {mu:g}, r_obj = {r_obj:g}")
+        return None
 
 
 def ranges_explorer(geometry: FingerGeometry | None = None):
-    """Sliders for Ta, mu, r_obj and the link lengths: redraw the gripper at the
+    """Sliders for Ta, mu, r_obj and the link lengths: the gripper at the
     5-point pose and the K range of every grasp type (Figs. 5, 17).
 
     Parameters
@@ -74,85 +823,87 @@ def ranges_explorer(geometry: FingerGeometry | None = None):
     Returns
     -------
     ipywidgets.Widget
+        The explorer; its ``explorer`` attribute gives the controls and the update path.
     """
     import ipywidgets as w
-    import matplotlib.pyplot as plt
 
-    from . import plotting
-
-    base = TABLE1 if geometry is None else geometry
-    sliders = dict(
-        Ta=w.FloatSlider(value=1.0, min=0.1, max=2.0, step=0.1, description="Ta [N m]"),
-        mu=w.FloatSlider(value=0.5, min=0.0, max=1.0, step=0.05, description="mu"),
-        r_obj=w.FloatSlider(value=1.5, min=0.5, max=2.5, step=0.05, description="r_obj"),
-        L1=w.FloatSlider(value=base.L1, min=0.8, max=2.5, step=0.05, description="L1"),
-        L2=w.FloatSlider(value=base.L2, min=0.8, max=3.0, step=0.05, description="L2"),
-        a=w.FloatSlider(value=base.a, min=0.3, max=1.5, step=0.05, description="a"),
-        b=w.FloatSlider(value=base.b, min=0.3, max=2.0, step=0.05, description="b"),
-        c=w.FloatSlider(value=base.c, min=0.2, max=1.5, step=0.05, description="c"),
-    )
-    out = w.Output()
-    msg = w.HTML()
-
-    def render(Ta, mu, r_obj, L1, L2, a, b, c):
-        g = _geometry_from(base, L1=L1, L2=L2, a=a, b=b, c=c)
-        fig, axes = plt.subplots(1, 2, figsize=(11, 4.5))
-        try:
-            plotting.draw_grasp(g, "5-point", mu=mu, r_obj=r_obj, Ta=Ta, bound="max", ax=axes[0])
-            plotting.plot_k_ranges(g, mu=mu, r_obj=r_obj, Ta=Ta, ax=axes[1])
-            fig.tight_layout()
-            plt.show()
-        finally:
-            plt.close(fig)
-
-    _wire(sliders, render, out, msg)
-    return w.VBox([w.HBox([w.VBox(list(sliders.values())[:4]), w.VBox(list(sliders.values())[4:])]), msg, out])
+    ex = _RangesExplorer(geometry)
+    s = list(ex.controls.values())
+    return ex.widget([w.VBox(s[:4]), w.VBox(s[4:])])
 
 
-def stability_explorer(geometry: FingerGeometry | None = None):
-    """Sliders for K, Ta, mu, r_obj and the grasp type: redraw the equilibrium
-    curve, the stability region in the grasp-state plane (Figs. 9-10, 12-13)
-    and the curve S(K) with the current K marked (Figs. 11, 14).
+# ----------------------------------------------------------------------------- kernel-free players
+def stability_animation(
+    geometry: FingerGeometry | None = None,
+    grasp_type: str = "3-point",
+    K_values=tuple(np.round(np.arange(0.5, 6.01, 0.25), 2)),
+    Ta: float = 1.0,
+    mu: float = 0.5,
+    r_obj: float = 1.5,
+) -> str:
+    """Precomputed frames of the stability region and its area as K moves
+    (Figs. 10-11, 13-14) as an HTML/JavaScript player that needs no kernel.
 
     Parameters
     ----------
     geometry : FingerGeometry, optional
         Finger geometry; default :data:`springgrasp.TABLE1`.
+    grasp_type : {"3-point", "4-point", "5-point"}, default "3-point"
+        Grasp type whose region is drawn.
+    K_values : sequence of float
+        Spring stiffnesses [N m/rad], > 0; one frame each.
+    Ta : float, default 1.0
+        Motor torque [N m], > 0.
+    mu : float, default 0.5
+        Static friction coefficient [1].
+    r_obj : float, default 1.5
+        Object radius [L], > 0.
 
     Returns
     -------
-    ipywidgets.Widget
+    str
+        HTML to display with ``IPython.display.HTML`` (no network reference).
     """
-    import ipywidgets as w
-    import matplotlib.pyplot as plt
+    from matplotlib import animation
+    from matplotlib.backends.backend_agg import FigureCanvasAgg
+    from matplotlib.figure import Figure
 
-    from . import plotting_stability as ps
+    from .stability import GraspPlane
 
-    base = TABLE1 if geometry is None else geometry
-    sliders = dict(
-        K=w.FloatSlider(value=2.5, min=0.1, max=8.0, step=0.1, description="K [N m/rad]"),
-        Ta=w.FloatSlider(value=1.0, min=0.1, max=2.0, step=0.1, description="Ta [N m]"),
-        mu=w.FloatSlider(value=0.5, min=0.0, max=1.0, step=0.05, description="mu"),
-        r_obj=w.FloatSlider(value=1.5, min=0.8, max=2.0, step=0.05, description="r_obj"),
-    )
-    grasp_type = w.ToggleButtons(options=["3-point", "4-point", "5-point"], value="3-point", description="grasp",
-                           style={"button_width": "80px"}, layout=w.Layout(margin="0 0 0 40px"))
-    out = w.Output()
-    msg = w.HTML()
+    g = load_geometry(geometry)
+    grasp_type = choice_arg("grasp_type", grasp_type, ("3-point", "4-point", "5-point"))
+    Ks = real_array("K_values", K_values, positive=True).ravel()
+    Ta = real_scalar("Ta", Ta, positive=True)
+    mu = real_scalar("mu", mu)
+    r_obj = real_scalar("r_obj", r_obj, positive=True)
+    plane = GraspPlane(g, grasp_type, mu, r_obj)
+    setup = _RegionArtists.setup(plane, 120, 8)
+    fig = Figure(figsize=(10.0, 3.8), dpi=DPI)
+    FigureCanvasAgg(fig)
+    ax0, ax1 = fig.subplots(1, 2)
+    region = _RegionArtists(ax0)
+    region.set_plane(plane, setup)
+    K_line = np.linspace(max(0.05, Ks.min() * 0.5), Ks.max() * 1.2, 80)
+    S = plane.area_boundary(K_line / Ta)
+    ax1.plot(K_line, S, color="tab:blue", lw=1.5)
+    mark = ax1.axvline(Ks[0], color="k", lw=0.8, ls=":")
+    point, = ax1.plot([], [], "o", color="tab:blue", ms=5)
+    ax1.set_xlabel("K [N m/rad]")
+    ax1.set_ylabel("S [rad]")
+    ax1.set_title(f"Area of the stability region (Eq. 63), {grasp_type}", fontsize=9)
+    fig.subplots_adjust(left=0.07, right=0.98, top=0.9, bottom=0.14, wspace=0.2)
+    states = [_RegionArtists.state(plane, setup, float(K), Ta) for K in Ks]
 
-    def render(K, Ta, mu, r_obj, grasp_type):
-        fig, axes = plt.subplots(1, 2, figsize=(11, 4.2))
-        try:
-            ps.plot_stability_region(base, grasp_type, K, Ta, mu, r_obj, ax=axes[0], n_grid=150)
-            ps.plot_area_vs_k(base, grasp_type, np.linspace(0.05, 8.0, 60), Ta, r_obj, mus=(mu,), ax=axes[1])
-            axes[1].axvline(K, color="k", lw=0.8, ls=":")
-            fig.tight_layout()
-            plt.show()
-        finally:
-            plt.close(fig)
+    def frame(i):
+        st = states[i]
+        region.set_state(setup, st, f"{grasp_type}, K = {Ks[i]:g} N m/rad, mu = {mu:g}: S = {st['area']:.3f} rad")
+        mark.set_xdata([Ks[i], Ks[i]])
+        point.set_data([Ks[i]], [st["area"]])
+        return []
 
-    _wire({**sliders, "grasp_type": grasp_type}, render, out, msg)
-    return w.VBox([w.HBox([w.VBox(list(sliders.values())), w.VBox([grasp_type])]), msg, out])
+    anim = animation.FuncAnimation(fig, frame, frames=len(Ks), interval=400, blit=False)
+    html = anim.to_jshtml(default_mode="once")
+    return offline_jshtml(html)
 
 
 def k_ranges_animation(
