@@ -39,14 +39,20 @@ from urllib.parse import urlparse
 
 ROOT = Path(__file__).resolve().parent.parent
 
-#: One entry per checked explorer. ``explorer``: index of the explorer among
-#: the widget cells of the notebook (cells with a slider); ``slider``: index of
-#: the slider moved by one step; ``impossible``: (slider index, key, count):
-#: the key presses that make the combination impossible; ``message``: text
-#: the explorer then shows instead of its figure.
+#: One entry per checked explorer (one per chapter with an explorer).
+#: ``explorer``: index of the explorer among the widget cells of the notebook
+#: (cells with a slider); ``slider``: index of the slider moved by one step;
+#: ``impossible``: (slider index, key, count): the key presses that make the
+#: combination impossible (an object too large for the grasp type), or None;
+#: ``message``: text the explorer then shows instead of its figure.
 CHECKS = [
+    {"name": "statics", "notebook": "book/statics.ipynb", "explorer": 0, "slider": 0,
+     "impossible": (2, "End", 1), "message": "cannot hold this object"},
+    {"name": "bifurcations", "notebook": "book/bifurcations.ipynb", "explorer": 0, "slider": 0, "impossible": None},
+    {"name": "metric", "notebook": "book/metric.ipynb", "explorer": 0, "slider": 0, "impossible": None},
+    {"name": "example", "notebook": "book/example.ipynb", "explorer": 0, "slider": 0, "impossible": None},
     {"name": "designer-ranges", "notebook": "book/designer.ipynb", "explorer": 0, "slider": 0,
-     "impossible": (6, "End", 1), "message": "Cannot draw"},
+     "impossible": (2, "End", 1), "message": "cannot hold this object"},
 ]
 
 CHANGE_TIMEOUT_S = 2.0
@@ -132,11 +138,13 @@ class Lab:
         shutil.rmtree(self.tmp, ignore_errors=True)
 
 
+#: JavaScript: the first visible figure image inside the element ``el`` (or null).
+VISIBLE_IMG = ("([...el.querySelectorAll('.jp-OutputArea-output img')]"
+               ".find(i => i.offsetParent !== null && i.getAttribute('src')) || null)")
+
+
 def _image_src(cell) -> str | None:
-    img = cell.locator(".widget-output img, .jp-OutputArea-output img")
-    if img.count() == 0:
-        return None
-    return img.first.get_attribute("src")
+    return cell.evaluate(f"(el) => {{ const i = {VISIBLE_IMG}; return i ? i.getAttribute('src') : null; }}")
 
 
 def _say(msg: str) -> None:
@@ -185,8 +193,7 @@ def run_check(page, lab: Lab, check: dict, shots: Path, report: list) -> bool:
         return False
     cell = cells.nth(check["explorer"])
     cell.scroll_into_view_if_needed(timeout=10_000)
-    page.wait_for_function("(el) => el.querySelector('.widget-output img, .jp-OutputArea-output img') !== null",
-                           arg=cell.element_handle(), timeout=60_000)
+    page.wait_for_function(f"(el) => {VISIBLE_IMG} !== null", arg=cell.element_handle(), timeout=60_000)
     before = _image_src(cell)
     cell.screenshot(path=str(shots / f"live-{name}-before.png"), timeout=20_000)
 
@@ -214,6 +221,8 @@ def run_check(page, lab: Lab, check: dict, shots: Path, report: list) -> bool:
     page.wait_for_timeout(300)
     cell.screenshot(path=str(shots / f"live-{name}-after.png"), timeout=20_000)
 
+    if check["impossible"] is None:
+        return ok
     idx, key, count = check["impossible"]
     handle = cell.locator(".noUi-handle").nth(idx)
     handle.focus(timeout=5_000)
@@ -222,9 +231,7 @@ def run_check(page, lab: Lab, check: dict, shots: Path, report: list) -> bool:
     msg = cell.locator(f".widget-html:has-text('{check['message']}')")
     try:
         msg.first.wait_for(state="visible", timeout=20_000)
-        page.wait_for_function(
-            "(el) => el.querySelector('.widget-output img, .jp-OutputArea-output img') === null",
-            arg=cell.element_handle(), timeout=10_000)
+        page.wait_for_function(f"(el) => {VISIBLE_IMG} === null", arg=cell.element_handle(), timeout=10_000)
         text = msg.first.inner_text().strip().splitlines()
         report.append(f"{name}: impossible combination (slider {idx}, {key} x{count}, "
                       f"{cell.locator('.widget-readout').nth(idx).inner_text()}): message shown, no figure: "
