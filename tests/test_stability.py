@@ -382,6 +382,18 @@ def test_method_b_imports_nothing_from_method_a():
     assert res.stdout.strip() == "False"
 
 
+@pytest.mark.parametrize("method,loads,not_loaded", [
+    ("p.classify(1.0, 1.0, 2.0); p.area_grid(2.0, n_theta=20)", "motion", "boundary"),
+    ("p.area_boundary(2.0); p.in_region(1.0, 1.0, 2.0); p.region(2.0)", "boundary", "motion"),
+])
+def test_each_grasp_plane_method_loads_only_its_own_method(method, loads, not_loaded):
+    """In a fresh interpreter the methods of GraspPlane work and load only their own module."""
+    code = (f"import sys; from springgrasp.stability import GraspPlane; p = GraspPlane(None, '3-point'); {method}; "
+            f"print('springgrasp.stability.{loads}' in sys.modules, 'springgrasp.stability.{not_loaded}' in sys.modules)")
+    res = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True)
+    assert res.stdout.strip() == "True False"
+
+
 def test_method_a_does_not_follow_the_motion():
     assert "springgrasp.stability.motion" not in _imports(PKG / "boundary.py", top_level_only=False)
 
@@ -396,6 +408,30 @@ def test_area_boundary_equals_baseline(grasp_type, mu):
     a = old.GraspPlane(grasp_type, mu=mu).area_boundary(K)
     b = GraspPlane(None, grasp_type, mu).area_boundary(K)
     np.testing.assert_allclose(b, a, rtol=0, atol=1e-12)
+
+
+@pytest.mark.parametrize("grasp_type", ["3-point", "4-point"])
+@pytest.mark.parametrize("mu,r_obj", [(0.3, 1.2), (0.5, 1.5), (0.7, 1.8)])
+def test_area_boundary_equals_baseline_on_a_dense_K_grid(grasp_type, mu, r_obj):
+    """Dense in K (steps of 0.03 [1/rad], through the K where the curve leaves
+    D or a pole of e appears) and off the nominal friction and object."""
+    K = np.concatenate([np.linspace(0.0, 12.0, 401), [2.5, 2.76, 5.575, 5.6]])
+    a = old.GraspPlane(grasp_type, mu=mu, r_obj=r_obj).area_boundary(K)
+    b = GraspPlane(None, grasp_type, mu, r_obj).area_boundary(K)
+    np.testing.assert_allclose(b, a, rtol=0, atol=1e-12)
+
+
+@pytest.mark.parametrize("grasp_type", ["3-point", "4-point"])
+def test_area_boundary_of_one_K_equals_its_value_among_many(grasp_type):
+    """The K values are evaluated in blocks that share a window of the table:
+    the area of a K alone (its own window) is the area of that K in a block."""
+    plane = GraspPlane(None, grasp_type)
+    K = np.linspace(0.05, 10.0, 300)
+    S = plane.area_boundary(K)
+    for i in [0, 1, 63, 64, 150, 201, 299]:
+        assert float(plane.area_boundary(K[i])) == pytest.approx(float(S[i]), abs=1e-12)
+    # the reverse order gives other blocks
+    np.testing.assert_allclose(plane.area_boundary(K[::-1])[::-1], S, rtol=0, atol=1e-12)
 
 
 @pytest.mark.parametrize("grasp_type,mu,K", [("3-point", 0.5, 2.5), ("4-point", 0.5, 2.76), ("3-point", -0.2, 5.6),
