@@ -33,13 +33,14 @@ import numpy as np
 
 from ..errors import InvalidParameterError
 from ..geometry import FingerGeometry, load_geometry
-from .analytic import equilibrium_3pt, follow
+from .analytic import _equilibrium_3pt, equilibrium_3pt, follow
 from .model import SimParams, theta2_limits
 from .run import initial_state, simulate
 
 __all__ = [
     "CATEGORIES", "ANALYTIC_VARIANTS", "setup_bound", "sim_category", "analytic_category", "equilibrium_4pt",
-    "run_campaign", "save_campaign", "load_campaign", "default_data_path", "summarize",
+    "run_campaign", "save_campaign", "load_campaign", "default_data_path", "summarize", "read_document",
+    "terminal_progress",
 ]
 
 CATEGORIES = ("distal", "enveloping", "ejection", "limit")
@@ -168,14 +169,14 @@ def setup_bound(theta2: float, r_obj: float, geometry: FingerGeometry | None = N
     float
     """
     g = load_geometry(geometry)
-    if not initial_state(theta2, g.L2 * (1 - tol), r_obj, g).feasible:
+    if not initial_state(theta2, g.L2 * (1 - tol), g, r_obj).feasible:
         return 1.0
     lo, hi = tol, 1 - tol
-    if initial_state(theta2, g.L2 * lo, r_obj, g).feasible:
+    if initial_state(theta2, g.L2 * lo, g, r_obj).feasible:
         return lo
     for _ in range(30):
         mid = 0.5 * (lo + hi)
-        if initial_state(theta2, g.L2 * mid, r_obj, g).feasible:
+        if initial_state(theta2, g.L2 * mid, g, r_obj).feasible:
             hi = mid
         else:
             lo = mid
@@ -185,7 +186,7 @@ def setup_bound(theta2: float, r_obj: float, geometry: FingerGeometry | None = N
 def _one(args):
     """Worker: one simulation -> the numbers the campaign keeps."""
     t, q, K, Ta, mu, r_obj, gdict, pdict = args
-    r = simulate(t, q, K=K, Ta=Ta, mu=mu, r_obj=r_obj, geometry=FingerGeometry.from_dict(gdict),
+    r = simulate(t, q, FingerGeometry.from_dict(gdict), K=K, Ta=Ta, mu=mu, r_obj=r_obj,
                  params=SimParams(**pdict), record_every=10)
     return {"outcome": r.outcome, "settled": bool(r.settled), "theta1": r.theta1, "theta2": r.theta2, "p1": r.p1,
             "p2": r.p2, "y_obj": r.y_obj, "F_palm": r.contacts["palm"], "F_prox": r.contacts["proximal"],
@@ -258,7 +259,7 @@ def run_campaign(
     r_obj: float = 1.5,
     geometry: FingerGeometry | None = None,
     params: SimParams | None = None,
-    modes: Iterable[str] = ("free", "fixed"),
+    object_modes: Iterable[str] = ("free", "fixed"),
     halving: bool = True,
     halving_stride: int = 2,
     robustness: bool = True,
@@ -281,7 +282,7 @@ def run_campaign(
         Default Table 1.
     params : SimParams, optional
         Baseline numerical settings (default ``SimParams()``).
-    modes : iterable of {"free", "fixed"}
+    object_modes : iterable of {"free", "fixed"}
         ``free``: the two-finger gripper with the object free on the symmetry
         line; ``fixed``: one finger, the object held in space.
     halving : bool
@@ -320,10 +321,10 @@ def run_campaign(
     q = np.asarray(list(p2_frac), dtype=float)
     if th2.size == 0 or q.size == 0 or np.any(~np.isfinite(th2)) or np.any((q <= 0) | (q >= 1)):
         raise InvalidParameterError("p2_frac", "the grid must be non-empty with 0 < p2/L2 < 1")
-    modes = list(modes)
-    for m_ in modes:
+    object_modes = list(object_modes)
+    for m_ in object_modes:
         if m_ not in ("free", "fixed"):
-            raise InvalidParameterError("modes", f"must contain only 'free' and 'fixed', got {m_!r}")
+            raise InvalidParameterError("object_modes", f"must contain only 'free' and 'fixed', got {m_!r}")
     p = SimParams() if params is None else params
     if grid not in ("rectangular", "feasible"):
         raise InvalidParameterError("grid", f"must be 'rectangular' or 'feasible', got {grid!r}")
@@ -342,13 +343,13 @@ def run_campaign(
     if robustness:  # model checks, not halvings: the object's primitive and the enforced symmetry
         variants["sphere_object"] = {"object_shape": "sphere"}
         variants["object_free_x"] = {"object_free_x": True}
-    n_feas_half = sum(initial_state(th2[i], P2[i, j], r_obj, g).feasible for i, j in halving_pts)
+    n_feas_half = sum(initial_state(th2[i], P2[i, j], g, r_obj).feasible for i, j in halving_pts)
     if isinstance(workers, bool) or not isinstance(workers, int) or workers < 1:
         raise InvalidParameterError("workers", f"must be an integer >= 1, got {workers!r}")
-    counter = [0, len(modes) * len(Ks) * th2.size * q.size + (len(variants) * len(Ks) * n_feas_half if halving else 0)]
+    counter = [0, len(object_modes) * len(Ks) * th2.size * q.size + (len(variants) * len(Ks) * n_feas_half if halving else 0)]
     doc: dict[str, Any] = {
         "config": {"K_values": Ks, "theta2_deg": np.degrees(th2), "p2_frac": q, "grid": grid, "p2_frac_grid": Q, "Ta": Ta, "mu": mu, "r_obj": r_obj,
-                   "geometry": g.to_dict(), "params": p.to_dict(), "modes": modes, "theta2_limits_deg": np.degrees(lim)},
+                   "geometry": g.to_dict(), "params": p.to_dict(), "modes": object_modes, "theta2_limits_deg": np.degrees(lim)},
         "sim": {}, "analytic": {}, "fine": {}, "curves": {},
     }
     try:  # the K ranges of the library (Section 4.1), for the record
@@ -360,21 +361,21 @@ def run_campaign(
     except Exception as exc:  # noqa: BLE001 - the library may still be in flux
         doc["k_ranges"] = {"error": f"{type(exc).__name__}: {exc}"}
     gd, pd = g.to_dict(), p.to_dict()
-    for mode in modes:
-        doc["sim"][mode] = {}
-        pm = p.replace(fixed_object=(mode == "fixed")).to_dict()
+    for object_mode in object_modes:
+        doc["sim"][object_mode] = {}
+        pm = p.replace(fixed_object=(object_mode == "fixed")).to_dict()
         for K in Ks:
             tasks = [(float(th2[i]), float(P2[i, j]), K, Ta, mu, r_obj, gd, pm)
                      for i in range(th2.size) for j in range(q.size)]
-            res = _run_tasks(tasks, workers, progress, counter, f"{mode} K={K:g}")
-            doc["sim"][mode][f"{K:g}"] = _grid_from(res, (th2.size, q.size))
+            res = _run_tasks(tasks, workers, progress, counter, f"{object_mode} K={K:g}")
+            doc["sim"][object_mode][f"{K:g}"] = _grid_from(res, (th2.size, q.size))
     T = np.broadcast_to(th2[:, None], P2.shape).copy()
     P = P2
     ft = np.linspace(0.0, math.radians(130.0), fine_shape[0])
     fq = np.linspace(0.5 / fine_shape[1], 1 - 0.5 / fine_shape[1], fine_shape[1])
     FT, FP = np.meshgrid(ft, fq * g.L2, indexing="ij")
     codes = {"stable": 0, "stuck": 1, "joint": 2, "tip": 3, "limit": 4, "release": 5, "singular": 6, "stall": 7}
-    feas_fine = np.array([[initial_state(a, b, r_obj, g).feasible for b in fq * g.L2] for a in ft])
+    feas_fine = np.array([[initial_state(a, b, g, r_obj).feasible for b in fq * g.L2] for a in ft])
     doc["fine"] = {"theta2_deg": np.degrees(ft), "p2_frac": fq, "codes": codes, "feasible_free": feas_fine}
     for name, (rm, fr) in ANALYTIC_VARIANTS.items():
         doc["analytic"][name] = {}
@@ -401,7 +402,7 @@ def run_campaign(
         doc["curves"][f"{K:g}"] = {"e_plus": equilibrium_3pt(ct, K, Ta, mu, g), "e_minus": equilibrium_3pt(ct, K, Ta, -mu, g)}
     if halving:
         base = doc["sim"].get("free")
-        feas_pts = [(i, j) for i, j in halving_pts if initial_state(th2[i], P2[i, j], r_obj, g).feasible]
+        feas_pts = [(i, j) for i, j in halving_pts if initial_state(th2[i], P2[i, j], g, r_obj).feasible]
         half: dict[str, Any] = {"points": [[float(np.degrees(th2[i])), float(Q[i, j])] for i, j in feas_pts],
                                 "variants": {k: v for k, v in variants.items()}, "runs": {}}
         pfree = p.replace(fixed_object=False)
@@ -436,7 +437,7 @@ def run_campaign(
                     if c is None or c in seen:
                         continue
                     seen.add(c)
-                    r = simulate(th2[i], P2[i, j], K=K, Ta=Ta, mu=mu, r_obj=r_obj, geometry=g, params=pfree, record_every=10)
+                    r = simulate(th2[i], P2[i, j], g, K=K, Ta=Ta, mu=mu, r_obj=r_obj, params=pfree, record_every=10)
                     doc["examples"].append({
                         "K": K, "theta2_deg": float(np.degrees(th2[i])), "p2_frac": float(Q[i, j]), "category": c,
                         "outcome": r.outcome, "L2": g.L2, "history": {k: v for k, v in r.history.items()},
@@ -454,7 +455,7 @@ def _arr(x, dtype=float):
 
 
 def summarize(doc: dict[str, Any]) -> dict[str, Any]:
-    """The campaign's figures: agreement per mode, K, analytic variant and
+    """The campaign's figures: agreement per object mode, K, analytic variant and
     category; equilibrium-point errors; time per simulation; halving check.
 
     Parameters
@@ -474,10 +475,10 @@ def summarize(doc: dict[str, Any]) -> dict[str, Any]:
     L2 = g.L2
     out: dict[str, Any] = {"agreement": {}, "equilibrium_error": {}, "time_per_sim": {}, "counts": {}}
     walls = []
-    for mode, byK in doc["sim"].items():
-        out["agreement"][mode] = {}
-        out["equilibrium_error"][mode] = {}
-        out["counts"][mode] = {}
+    for object_mode, byK in doc["sim"].items():
+        out["agreement"][object_mode] = {}
+        out["equilibrium_error"][object_mode] = {}
+        out["counts"][object_mode] = {}
         for Kk, s in byK.items():
             K = float(Kk)
             oc = np.array(s["outcome"], dtype=object)
@@ -489,9 +490,9 @@ def summarize(doc: dict[str, Any]) -> dict[str, Any]:
             cat_s = np.array([[sim_category(oc[i, j], th[i, j], lim) for j in range(oc.shape[1])] for i in range(oc.shape[0])], dtype=object)
             feas = cat_s != None  # noqa: E711
             vals, cnt = np.unique(oc, return_counts=True)
-            out["counts"][mode][Kk] = {str(v): int(c) for v, c in zip(vals, cnt)}
-            out["counts"][mode][Kk]["settled"] = int(np.sum(np.asarray(s["settled"], dtype=bool)))
-            out["agreement"][mode][Kk] = {}
+            out["counts"][object_mode][Kk] = {str(v): int(c) for v, c in zip(vals, cnt)}
+            out["counts"][object_mode][Kk]["settled"] = int(np.sum(np.asarray(s["settled"], dtype=bool)))
+            out["agreement"][object_mode][Kk] = {}
             for vname, byKa in doc["analytic"].items():
                 a = np.array(byKa[Kk]["outcome"], dtype=object)
                 cat_a = np.vectorize(analytic_category, otypes=[object])(a)
@@ -505,7 +506,7 @@ def summarize(doc: dict[str, Any]) -> dict[str, Any]:
                     per[c] = {"n_analytic": int(m.sum()), "n_sim": int(((cat_s == c) & feas).sum()),
                               "agree": int((agree & m).sum()),
                               "fraction": float((agree & m).sum() / m.sum()) if m.sum() else None}
-                out["agreement"][mode][Kk][vname] = {
+                out["agreement"][object_mode][Kk][vname] = {
                     "n_feasible": n, "category_agreement": float(agree.sum() / n) if n else None,
                     "stability_agreement": float(((stab_a == stab_s) & feas).sum() / n) if n else None,
                     "per_category": per,
@@ -514,15 +515,15 @@ def summarize(doc: dict[str, Any]) -> dict[str, Any]:
             if lib is not None:
                 lr = np.array(lib, dtype=bool)
                 n = int(feas.sum())
-                out["agreement"][mode][Kk]["library_3point_region"] = {
+                out["agreement"][object_mode][Kk]["library_3point_region"] = {
                     "n_feasible": n, "stability_agreement": float(((lr == (cat_s == "distal")) & feas).sum() / n) if n else None,
                     "n_in_region": int((lr & feas).sum()), "n_sim_distal": int(((cat_s == "distal") & feas).sum()),
                 }
             # equilibrium-point errors of the distal equilibria (settled runs only)
             settled = np.asarray(s["settled"], dtype=bool)
             dmask = np.isin(oc, ["3-point", "2-point"]) & np.isfinite(pp) & (cat_s == "distal") & settled
-            e_p = equilibrium_3pt(th, K, Ta, mu, g)
-            e_m = equilibrium_3pt(th, K, Ta, -mu, g)
+            e_p = _equilibrium_3pt(th, K, Ta, mu, g)  # final states, NaN where infeasible
+            e_m = _equilibrium_3pt(th, K, Ta, -mu, g)
             err = np.abs(pp - e_p)[dmask] / L2
             lo, hi = np.minimum(e_p, e_m), np.maximum(e_p, e_m)
             inband = ((pp >= lo - 0.01 * L2) & (pp <= hi + 0.01 * L2))[dmask]
@@ -540,7 +541,7 @@ def summarize(doc: dict[str, Any]) -> dict[str, Any]:
             e4 = np.array([abs(pp[i, j] - equilibrium_4pt(th1[i, j], th[i, j], K, Ta, mu, g)) / L2 for i, j in zip(*np.nonzero(m4))])
             stat = lambda x: {"n": int(x.size), "median": float(np.median(x)) if x.size else None,
                               "max": float(np.max(x)) if x.size else None}
-            out["equilibrium_error"][mode][Kk] = {
+            out["equilibrium_error"][object_mode][Kk] = {
                 "eq17_abs_over_L2": stat(err),
                 "in_static_friction_band": {"n": int(inband.size), "inside": int(inband.sum())},
                 "distance_to_band_over_L2": stat(dist_band),
@@ -618,7 +619,32 @@ def load_campaign(path: str | PathLike[str] | None = None) -> dict[str, Any]:
     InvalidParameterError
         If the file cannot be read or is not a campaign document.
     """
-    path = default_data_path() if path is None else Path(path)
+    return read_document(default_data_path() if path is None else path, ("sim", "config"),
+                         "a simulation campaign document")
+
+
+def read_document(path: str | PathLike[str], keys: tuple[str, ...], what: str) -> dict[str, Any]:
+    """Read a JSON document that must be an object with ``keys``.
+
+    Parameters
+    ----------
+    path : path-like
+        The file.
+    keys : tuple of str
+        Keys the document must have.
+    what : str
+        What it is, for the error message.
+
+    Returns
+    -------
+    dict
+
+    Raises
+    ------
+    InvalidParameterError
+        (``path``) if the file cannot be read, is not JSON or lacks a key.
+    """
+    path = Path(path)
     try:
         with open(path, encoding="utf-8") as fh:
             doc = json.load(fh)
@@ -626,6 +652,41 @@ def load_campaign(path: str | PathLike[str] | None = None) -> dict[str, Any]:
         raise InvalidParameterError("path", f"cannot read {str(path)!r}: {exc.strerror}") from None
     except json.JSONDecodeError as exc:
         raise InvalidParameterError("path", f"{str(path)!r} is not valid JSON: {exc.msg}") from None
-    if not isinstance(doc, dict) or "sim" not in doc or "config" not in doc:
-        raise InvalidParameterError("path", f"{str(path)!r} is not a simulation campaign document")
+    if not isinstance(doc, dict) or any(k not in doc for k in keys):
+        raise InvalidParameterError("path", f"{str(path)!r} is not {what}")
     return doc
+
+
+def terminal_progress(stream=None) -> Callable[[int, int, str], None]:
+    """A ``progress(done, total, label)`` callback that draws a bar on
+    ``stream`` (default ``sys.stderr``) when it is a terminal, and does
+    nothing otherwise.
+
+    Parameters
+    ----------
+    stream : file-like, optional
+        Where to draw.
+
+    Returns
+    -------
+    callable
+    """
+    import sys
+
+    out = sys.stderr if stream is None else stream
+    tty = hasattr(out, "isatty") and out.isatty()
+    t0 = time.perf_counter()
+
+    def progress(done: int, total: int, label: str) -> None:
+        if not tty:
+            return
+        frac = done / total if total else 1.0
+        n = int(30 * frac)
+        el = time.perf_counter() - t0
+        eta = el / frac - el if frac > 0 else 0.0
+        out.write(f"\r[{'#' * n}{'.' * (30 - n)}] {done}/{total} {label:<28s} {el:6.0f} s, ETA {eta:5.0f} s")
+        out.flush()
+        if done >= total:
+            out.write("\n")
+
+    return progress

@@ -10,7 +10,7 @@ import numpy as np
 from ..errors import InvalidParameterError
 from .campaign import CATEGORIES, analytic_category, sim_category
 
-__all__ = ["plot_outcome_maps", "plot_agreement", "plot_history", "CATEGORY_COLORS"]
+__all__ = ["plot_outcome_maps", "plot_agreement", "plot_history", "plot_area_curves", "draw_gripper", "animate_closing", "CATEGORY_COLORS"]
 
 CATEGORY_COLORS = {"distal": "#2ca02c", "enveloping": "#1f77b4", "ejection": "#d62728", "limit": "#7f7f7f"}
 _FILL = {"distal": "#d9f2d9", "enveloping": "#d6e6f5", "ejection": "#f7d4d4", "limit": "#ececec"}
@@ -21,16 +21,16 @@ def _nan(x):
     return np.array([[np.nan if v is None else v for v in row] for row in x], dtype=float)
 
 
-def _check(doc: dict[str, Any], mode: str, variant: str) -> None:
+def _check(doc: dict[str, Any], object_mode: str, variant: str) -> None:
     if not isinstance(doc, dict) or "sim" not in doc:
         raise InvalidParameterError("doc", "must be a campaign document (load_campaign)")
-    if mode not in doc["sim"]:
-        raise InvalidParameterError("mode", f"must be one of {sorted(doc['sim'])}, got {mode!r}")
+    if object_mode not in doc["sim"]:
+        raise InvalidParameterError("object_mode", f"must be one of {sorted(doc['sim'])}, got {object_mode!r}")
     if variant not in doc["analytic"]:
         raise InvalidParameterError("variant", f"must be one of {sorted(doc['analytic'])}, got {variant!r}")
 
 
-def plot_outcome_maps(doc: dict[str, Any], mode: str = "free", variant: str = "paper", *, axes=None):
+def plot_outcome_maps(doc: dict[str, Any], object_mode: str = "free", variant: str = "paper", *, axes=None):
     """Outcome maps of the grasp-state plane, one panel per K.
 
     Background: the analytic category of every state of a fine grid
@@ -47,7 +47,7 @@ def plot_outcome_maps(doc: dict[str, Any], mode: str = "free", variant: str = "p
     ----------
     doc : dict
         Campaign document (:func:`springgrasp.sim.campaign.load_campaign`).
-    mode : {"free", "fixed"}
+    object_mode : {"free", "fixed"}
         Which simulations to draw.
     variant : str
         Analytic variant for the background.
@@ -62,9 +62,9 @@ def plot_outcome_maps(doc: dict[str, Any], mode: str = "free", variant: str = "p
     from matplotlib.colors import ListedColormap
     from matplotlib.lines import Line2D
 
-    _check(doc, mode, variant)
+    _check(doc, object_mode, variant)
     cfg = doc["config"]
-    Ks = list(doc["sim"][mode])
+    Ks = list(doc["sim"][object_mode])
     if axes is None:
         fig, axes = plt.subplots(1, len(Ks), figsize=(4.2 * len(Ks), 3.9), sharey=True, squeeze=False)
         axes = axes[0]
@@ -95,7 +95,7 @@ def plot_outcome_maps(doc: dict[str, Any], mode: str = "free", variant: str = "p
             e = np.asarray([np.nan if v is None else v for v in cv[Kk][key]]) / L2
             e[(e < 0) | (e > 1)] = np.nan
             ax.plot(ct, e, "k", ls=ls, lw=1.2)
-        s = doc["sim"][mode][Kk]
+        s = doc["sim"][object_mode][Kk]
         a = doc["analytic"][variant][Kk]["outcome"]
         th_fin = _nan(s["theta2"])
         for i, t in enumerate(th_grid):
@@ -108,7 +108,7 @@ def plot_outcome_maps(doc: dict[str, Any], mode: str = "free", variant: str = "p
                 ca = analytic_category(a[i][j])
                 ax.plot(t, qq, _MARK.get(o, "o"), color=CATEGORY_COLORS[cs], ms=7,
                         mec="k" if cs != ca else CATEGORY_COLORS[cs], mew=1.3 if cs != ca else 0.5)
-        ax.set_title(f"K = {Kk} N m/rad ({mode} object)")
+        ax.set_title(f"K = {Kk} N m/rad ({object_mode} object)")
         ax.set_xlabel(r"$\theta_2$ [deg]")
         ax.set_xlim(ft[0], ft[-1])
         ax.set_ylim(0, 1)
@@ -124,7 +124,7 @@ def plot_outcome_maps(doc: dict[str, Any], mode: str = "free", variant: str = "p
 
 
 def plot_agreement(doc: dict[str, Any], *, axes=None):
-    """Agreement per object mode (one panel each) and K: bars = category
+    """Agreement per object mode (free or fixed; one panel each) and K: bars = category
     agreement of each analytic variant, black dots = stability agreement
     (distal equilibrium or not), magenta diamonds = stability agreement with
     the region of :mod:`springgrasp.stability` (when recorded).
@@ -145,30 +145,30 @@ def plot_agreement(doc: dict[str, Any], *, axes=None):
     if not isinstance(doc, dict) or "summary" not in doc:
         raise InvalidParameterError("doc", "must be a campaign document (load_campaign)")
     ag = doc["summary"]["agreement"]
-    modes = list(ag)
+    object_modes = list(ag)
     if axes is None:
-        fig, axes = plt.subplots(1, len(modes), figsize=(5.2 * len(modes), 3.4), sharey=True, squeeze=False)
+        fig, axes = plt.subplots(1, len(object_modes), figsize=(5.2 * len(object_modes), 3.4), sharey=True, squeeze=False)
         axes = axes[0]
     else:
         fig = axes[0].figure
     variants = [v for v in doc["analytic"]]
     colors = ["#4c72b0", "#55a868", "#dd8452", "#8172b2"]
     w = 0.8 / len(variants)
-    for ax, mode in zip(axes, modes):
-        Ks = list(ag[mode])
+    for ax, object_mode in zip(axes, object_modes):
+        Ks = list(ag[object_mode])
         xs = np.arange(len(Ks))
         for k, v in enumerate(variants):
-            cat = [ag[mode][K][v]["category_agreement"] or 0.0 for K in Ks]
-            stab = [ag[mode][K][v]["stability_agreement"] or 0.0 for K in Ks]
+            cat = [ag[object_mode][K][v]["category_agreement"] or 0.0 for K in Ks]
+            stab = [ag[object_mode][K][v]["stability_agreement"] or 0.0 for K in Ks]
             x = xs - 0.4 + w * (k + 0.5)
             ax.bar(x, cat, w, color=colors[k % len(colors)], label=v)
             ax.plot(x, stab, "k.", ms=8, label="stability agreement" if k == 0 else None)
-        lib = [ag[mode][K].get("library_3point_region", {}).get("stability_agreement") for K in Ks]
+        lib = [ag[object_mode][K].get("library_3point_region", {}).get("stability_agreement") for K in Ks]
         if any(v is not None for v in lib):
             ax.plot(xs, [np.nan if v is None else v for v in lib], "mD", ms=6, label="vs springgrasp.stability")
         ax.set_xticks(xs)
         ax.set_xticklabels([f"K = {K}" for K in Ks])
-        ax.set_title(f"{mode} object")
+        ax.set_title(f"{object_mode} object")
         ax.set_ylim(0, 1.05)
     axes[0].set_ylabel("fraction of grid states")
     axes[-1].legend(fontsize=7, loc="lower left")
@@ -217,3 +217,199 @@ def plot_history(example: dict[str, Any], *, axes=None):
     fig.suptitle(example.get("title", ""), fontsize=9)
     fig.tight_layout()
     return fig
+
+
+_METRIC_STYLE = {
+    "paper": ("Eq. 63, paper's rule (springgrasp.stability)", "#1f77b4", "-"),
+    "coulomb": ("Coulomb-aware rule, whole plane", "#ff7f0e", "-"),
+    "coulomb_feasible": ("Coulomb-aware rule, states that can be set up", "#ff7f0e", "--"),
+    "paper_feasible": ("paper's rule, states that can be set up", "#1f77b4", "--"),
+}
+
+
+def plot_area_curves(study: dict[str, Any], grasp_type: str = "3-point", sweep: str = "main", *, ax=None):
+    """``S(K)`` of the analytic metrics and the simulated ``S_sim(K)`` (with
+    two standard errors; dotted: counting the closings that end held by the
+    fingertip) for one plane, from the stored study
+    (``springgrasp/data/sim_area.json``); a marker at each ``K_opt``.
+
+    Parameters
+    ----------
+    study : dict
+        The study document written by ``scripts/sim_area_campaign.py --analyse``.
+    grasp_type : {"3-point", "4-point"}
+        Plane.
+    sweep : str
+        Sweep of the study (``"main"``, ``"mu"``, ``"ta"``).
+    ax : matplotlib Axes, optional
+        Default a new figure.
+
+    Returns
+    -------
+    matplotlib.figure.Figure
+    """
+    import matplotlib.pyplot as plt
+
+    if not isinstance(study, dict) or "sweeps" not in study:
+        raise InvalidParameterError("study", "must be the study document (sim_area.json)")
+    if sweep not in study["sweeps"]:
+        raise InvalidParameterError("sweep", f"must be one of {sorted(study['sweeps'])}, got {sweep!r}")
+    sw = study["sweeps"][sweep]
+    if grasp_type not in sw["sim"]:
+        raise InvalidParameterError("grasp_type", f"must be '3-point' or '4-point', got {grasp_type!r}")
+    if ax is None:
+        fig, ax = plt.subplots(figsize=(7.5, 4.2))
+    else:
+        fig = ax.figure
+    K = np.asarray(sw["K"])
+    an = sw["analytic"][grasp_type]
+    comp = sw["compare"][grasp_type]
+    for m, (lab, col, ls) in _METRIC_STYLE.items():
+        if m not in an:
+            continue
+        y = np.asarray(an[m])
+        ax.plot(K, y, ls, color=col, lw=1.6, label=lab)
+        ko = comp["metrics"][m]["K_opt"]
+        if ko is not None:
+            ax.plot([ko], [y.max()], "v", color=col, ms=8, mec="k", mew=0.6)
+    s = np.asarray(sw["sim"][grasp_type])
+    se = np.asarray(sw["sim"][grasp_type + "_se"])
+    ax.errorbar(K, s, yerr=2 * se, fmt="o-", color="#2ca02c", lw=1.8, ms=5, capsize=2,
+                label="simulation, $S_{sim}$ ($\\pm 2$ s.e.)")
+    if comp["K_opt_sim"] is not None:
+        ax.plot([comp["K_opt_sim"]], [s.max()], "*", color="#2ca02c", ms=15, mec="k", mew=0.6)
+    tip = sw["sim"].get(grasp_type + "+tip")
+    if tip is not None and np.any(np.asarray(tip) != s):
+        ax.plot(K, tip, "o:", color="#2ca02c", ms=3, lw=1.2, label="simulation, with fingertip holds ($p_2 \\geq 0.99 L_2$)")
+    ax.set_xlabel("K [N m/rad]")
+    ax.set_ylabel("area of the stability region [rad]")
+    ax.set_title(f"{grasp_type} plane, mu = {sw['mu']:g}, Ta = {sw['Ta']:g} N m, r_obj = {study['config']['r_obj']:g}"
+                 " (markers: K_opt)", fontsize=9)
+    ax.set_xlim(0, K.max() * 1.02)
+    ax.set_ylim(bottom=0)
+    ax.legend(fontsize=7.5, loc="best")
+    fig.tight_layout()
+    return fig
+
+
+def _finger_points(theta1: float, theta2: float, g) -> dict[str, np.ndarray]:
+    from ..kinematics import solve_linkage
+
+    O1 = np.array([g.L0, 0.0])
+    e = lambda a: np.array([math.cos(a), math.sin(a)])  # noqa: E731
+    O2 = O1 + g.L1 * e(theta1)
+    tip = O2 + g.L2 * e(theta1 + theta2)
+    pose = solve_linkage(theta1, theta2, g, strict=False)
+    pts = {"O1": O1, "O2": O2, "tip": tip}
+    if bool(pose.closes):
+        M = O1 + g.d * e(g.alpha)
+        A = M + g.a * e(float(pose.phi1))
+        pts.update(M=M, A=A, B=A + g.b * e(float(pose.phi2)))
+    return pts
+
+
+def draw_gripper(ax, theta1: float, theta2: float, y_obj: float, *, geometry=None, r_obj: float = 1.5):
+    """Draw the symmetric gripper and the object at one state (palm frame).
+
+    Parameters
+    ----------
+    ax : matplotlib Axes
+        Where to draw.
+    theta1, theta2 : float
+        Finger pose [rad] (both fingers, mirrored about the symmetry line).
+    y_obj : float
+        Height of the object's centre above the palm [L].
+    geometry : FingerGeometry, optional
+        Default Table 1.
+    r_obj : float
+        Object radius [L].
+
+    Returns
+    -------
+    list
+        The artists drawn.
+    """
+    from matplotlib.patches import Circle
+
+    from ..geometry import load_geometry
+
+    g = load_geometry(geometry)
+    art = [ax.add_patch(Circle((0.0, y_obj), r_obj, fc="#f4c7c3", ec="#d62728", lw=1.5))]
+    art += ax.plot([-g.L0, g.L0], [0, 0], color="0.2", lw=5, solid_capstyle="butt")
+    p = _finger_points(theta1, theta2, g)
+    for sx in (1.0, -1.0):
+        f = lambda k: p[k] * np.array([sx, 1.0])  # noqa: E731
+        art += ax.plot(*np.array([f("O1"), f("O2")]).T, color="#1f77b4", lw=4, solid_capstyle="round")
+        art += ax.plot(*np.array([f("O2"), f("tip")]).T, color="#1f77b4", lw=4, solid_capstyle="round")
+        if "A" in p:
+            art += ax.plot(*np.array([f("M"), f("A"), f("B"), f("O2")]).T, color="#ff7f0e", lw=1.5)
+        art += ax.plot(*np.array([f("O1"), f("O2")]).T, "o", color="k", ms=3)
+    return art
+
+
+def animate_closing(example: dict[str, Any], *, geometry=None, r_obj: float = 1.5, frames: int = 36,
+                    figsize: tuple[float, float] = (4.6, 4.2), dpi: int = 72) -> str:
+    """A self-contained HTML player (no kernel, no network) of one recorded closing.
+
+    Drawn by :func:`draw_gripper` from the recorded ``theta1``, ``theta2`` and
+    ``y_obj`` of ``example["history"]`` (a stored simulation), with the time,
+    the contacts carrying force and the grasp-state ``(theta2, p2 / L2)`` in the
+    title; converted with :func:`springgrasp.widgets.offline_jshtml`.
+
+    Parameters
+    ----------
+    example : dict
+        ``{"history": {"t", "theta1", "theta2", "y_obj", "p2", "F_palm", "F_prox", "F_dist"}, "title": str}``.
+    geometry : FingerGeometry, optional
+        Default Table 1.
+    r_obj : float
+        Object radius [L].
+    frames : int
+        Frames of the player (evenly spaced over the recorded samples).
+    figsize : (float, float)
+        Figure size [in].
+    dpi : int
+        Resolution of the frames.
+
+    Returns
+    -------
+    str
+        HTML.
+    """
+    import matplotlib.pyplot as plt
+    from matplotlib.animation import FuncAnimation
+
+    from ..geometry import load_geometry
+    from ..widgets import offline_jshtml
+
+    if not isinstance(example, dict) or "history" not in example:
+        raise InvalidParameterError("example", "must hold a recorded 'history'")
+    g = load_geometry(geometry)
+    h = {k: np.asarray([np.nan if v is None else v for v in vals], dtype=float) for k, vals in example["history"].items()}
+    n = len(h["t"])
+    idx = np.unique(np.linspace(0, n - 1, max(2, min(frames, n))).round().astype(int))
+    fig, ax = plt.subplots(figsize=figsize, dpi=dpi)
+    reach = g.L0 + g.L1 + g.L2
+
+    def frame(k):
+        ax.clear()
+        i = idx[k]
+        draw_gripper(ax, h["theta1"][i], h["theta2"][i], h["y_obj"][i], geometry=g, r_obj=r_obj)
+        on = [name for name, key in (("palm", "F_palm"), ("proximal", "F_prox"), ("distal", "F_dist"))
+              if h[key][i] > 1e-4]
+        q = h["p2"][i] / g.L2
+        ax.set_title(f"t = {h['t'][i]:5.2f} s, theta2 = {math.degrees(h['theta2'][i]):5.1f} deg, "
+                     f"p2/L2 = {'  -  ' if not np.isfinite(q) else f'{q:.2f}'}\ncontacts: {', '.join(on) or 'none'}",
+                     fontsize=7)
+        ax.set_xlim(-reach, reach)
+        ax.set_ylim(-1.6, reach + 0.3)
+        ax.set_aspect("equal")
+        ax.set_xticks([])
+        ax.set_yticks([])
+        return []
+
+    anim = FuncAnimation(fig, frame, frames=len(idx), interval=120, blit=False)
+    html = anim.to_jshtml(default_mode="once")
+    plt.close(fig)
+    title = example.get("title", "")
+    return offline_jshtml(f"<p style='font-size:90%'>{title}</p>" + html if title else html)

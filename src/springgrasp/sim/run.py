@@ -28,13 +28,15 @@ from ..geometry import FingerGeometry, load_geometry
 from ..kinematics import solve_linkage
 from .model import SimParams, build_mjcf, spring_reference, theta2_limits
 
-__all__ = ["InitialState", "SimResult", "initial_state", "simulate", "GRASP_TYPES"]
+__all__ = ["InitialState", "SimResult", "initial_state", "simulate", "OUTCOMES"]
 
 #: Outcome labels.  Free object: which contacts of a finger (and the palm)
 #: carry force at the end.  Fixed object: only the finger's contacts count.
-GRASP_TYPES = ("5-point", "4-point", "3-point", "2-point", "proximal-only", "ejection", "infeasible")
+OUTCOMES = ("5-point", "4-point", "3-point", "2-point", "proximal-only", "ejection", "infeasible")
 
 _FORCE_TOL = 1e-4
+_STOP_TOL = math.radians(1.0)  # within this of a joint limit counts as on the stop (as in the campaign)
+_DECIDE_SPEED = 10.0  # speed bound of a decided outcome, in units of settle_speed / tau
 
 
 @dataclass(frozen=True)
@@ -82,7 +84,7 @@ def _num(name: str, value: Any) -> float:
 
 
 def initial_state(
-    theta2: float, p2: float, r_obj: float, geometry: FingerGeometry | None = None, *, fixed_object: bool = False
+    theta2: float, p2: float, geometry: FingerGeometry | None = None, r_obj: float = 1.5, *, fixed_object: bool = False
 ) -> InitialState:
     """Finger pose and object height for the contact state ``(theta2, p2)``.
 
@@ -91,11 +93,11 @@ def initial_state(
     theta2 : float
         Distal joint angle [rad].
     p2 : float
-        Contact location on the distal phalanx, ``0 < p2 < L2`` [length].
+        Contact location on the distal phalanx, ``0 < p2 < L2`` [L].
+    geometry : FingerGeometry or None
+        ``None`` takes :data:`springgrasp.TABLE1`.
     r_obj : float
-        Object radius [length], > 0.
-    geometry : FingerGeometry, optional
-        Default :data:`springgrasp.TABLE1`.
+        Object radius [L], > 0.  Default 1.5.
     fixed_object : bool
         If True the object need not lie above the palm (it is held in space,
         the palm is not modelled).
@@ -177,7 +179,7 @@ class SimResult:
     Attributes
     ----------
     outcome : str
-        One of :data:`GRASP_TYPES`.
+        One of :data:`OUTCOMES`.
     contacts : dict
         Normal force [N] carried at the end by ``palm``, ``proximal`` and
         ``distal`` (right finger).
@@ -190,6 +192,9 @@ class SimResult:
         Final height of the object centre [length].
     settled : bool
         Whether all speeds fell below ``settle_speed`` before the end.
+    decided : bool
+        Whether the run ended early because the outcome was decided
+        (:attr:`SimParams.decide <springgrasp.sim.model.SimParams>`).
     sim_time, wall_time : float
         Simulated time [s] and wall-clock time of the run [s].
     history : dict of ndarray
@@ -209,13 +214,14 @@ class SimResult:
     wall_time: float
     history: dict[str, np.ndarray] = field(repr=False)
     initial: InitialState | None = None
+    decided: bool = False
 
     def summary(self) -> dict[str, Any]:
         """JSON-serialisable summary without the history."""
         return {
             "outcome": self.outcome, "contacts": dict(self.contacts), "p1": self.p1, "p2": self.p2,
             "theta1": self.theta1, "theta2": self.theta2, "y_obj": self.y_obj, "settled": self.settled,
-            "sim_time": self.sim_time, "wall_time": self.wall_time,
+            "decided": self.decided, "sim_time": self.sim_time, "wall_time": self.wall_time,
         }
 
 
@@ -297,12 +303,12 @@ def _classify(forces: dict[str, float], tol: float) -> str:
 def simulate(
     theta2: float,
     p2: float,
-    *,
+    geometry: FingerGeometry | None,
     K: float,
     Ta: float = 1.0,
     mu: float = 0.5,
     r_obj: float = 1.5,
-    geometry: FingerGeometry | None = None,
+    *,
     params: SimParams | None = None,
     record_every: int = 10,
 ) -> SimResult:
@@ -313,7 +319,9 @@ def simulate(
     theta2 : float
         Initial distal joint angle [rad].
     p2 : float
-        Initial contact location on the distal phalanx [length], in ``(0, L2)``.
+        Initial contact location on the distal phalanx [L], in ``(0, L2)``.
+    geometry : FingerGeometry or None
+        ``None`` takes :data:`springgrasp.TABLE1`.
     K : float
         Spring stiffness [N m / rad], >= 0.
     Ta : float
@@ -321,9 +329,7 @@ def simulate(
     mu : float
         Friction coefficient, >= 0.  Default 0.5.
     r_obj : float
-        Object radius [length], > 0.  Default 1.5.
-    geometry : FingerGeometry, optional
-        Default :data:`springgrasp.TABLE1`.
+        Object radius [L], > 0.  Default 1.5.
     params : SimParams, optional
         Numerical settings; default ``SimParams()``.
     record_every : int
@@ -356,7 +362,7 @@ def simulate(
         raise InvalidParameterError("mu", f"must be >= 0, got {mu!r}")
     if isinstance(record_every, bool) or not isinstance(record_every, (int, np.integer)) or record_every < 1:
         raise InvalidParameterError("record_every", f"must be an integer >= 1, got {record_every!r}")
-    init = initial_state(theta2, p2, r_obj, g, fixed_object=p.fixed_object)
+    init = initial_state(theta2, p2, g, r_obj, fixed_object=p.fixed_object)
     nan = math.nan
     if not init.feasible:
         return SimResult("infeasible", {"palm": 0.0, "proximal": 0.0, "distal": 0.0}, nan, nan, nan, nan, nan,
@@ -396,6 +402,8 @@ def simulate(
     ia1, ia2 = grip.qadr["R_theta1"], grip.qadr["R_theta2"]
     step = 0
     lost = 0
+    lim2 = grip.theta2_range
+    last_cls, since, decided = None, 0, False
     acc = np.zeros(5)  # F_palm, F_prox, F_dist, sum(F_dist * p2), sum(F_prox * p1) over the record window
     nacc = 0
     win: list[np.ndarray] = []  # per-window averages, the last ones give the final state
@@ -431,6 +439,15 @@ def simulate(
             lost = lost + record_every * sub if (step >= n_ramp and avg[:3].sum() <= tol) else 0
             if lost * dt > p.lost * tau:
                 break
+            if p.decide > 0 and step >= n_ramp:
+                th2 = float(d.qpos[ia2])
+                cls = (_classify({"palm": avg[0], "proximal": avg[1], "distal": avg[2]}, tol),
+                       th2 - lim2[0] < _STOP_TOL or lim2[1] - th2 < _STOP_TOL)
+                if cls != last_cls:
+                    last_cls, since = cls, step
+                elif (step - since) * dt >= p.decide * tau and np.max(np.abs(d.qvel)) < _DECIDE_SPEED * v_settle:
+                    decided = True
+                    break
         if step > n_ramp:
             if np.max(np.abs(d.qvel)) < v_settle:
                 quiet += sub
@@ -450,5 +467,5 @@ def simulate(
         outcome=outcome, contacts=forces, p1=p1_, p2=p2_, theta1=float(d.qpos[ia1]), theta2=float(d.qpos[ia2]),
         y_obj=float(d.qpos[grip.obj_y]) if grip.obj_y is not None else obj_pos[1], settled=settled,
         sim_time=float(d.time), wall_time=time.perf_counter() - wall0,
-        history={k: np.asarray(v, dtype=float) for k, v in hist.items()}, initial=init,
+        history={k: np.asarray(v, dtype=float) for k, v in hist.items()}, initial=init, decided=decided,
     )
