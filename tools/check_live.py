@@ -252,6 +252,8 @@ def main(argv=None) -> int:
     ap.add_argument("--logs", type=Path, default=ROOT / ".ci" / "logs")
     ap.add_argument("--only", nargs="*", default=None, help="names of the checks to run")
     args = ap.parse_args(argv)
+    # A SIGTERM (e.g. from `timeout`) unwinds like an exception, so JupyterLab is stopped below.
+    signal.signal(signal.SIGTERM, lambda *_: sys.exit(143))
     args.shots.mkdir(parents=True, exist_ok=True)
     args.logs.mkdir(parents=True, exist_ok=True)
     chromium = shutil.which("chromium") or shutil.which("chromium-browser")
