@@ -148,6 +148,8 @@ SPECS: list[Spec] = [
          {"Ta": "positive", "mu": "nonneg", "r_obj": "positive", "mu_range": "range>=0|None",
           "r_obj_range": "range>0|None", "n_k": "int>=2|None", "samples": "int>=1"}),
     Spec("springgrasp.plotting.draw_finger", {"theta1": 1.2, "theta2": 0.5}, {"theta1": "real", "theta2": "real"}),
+    Spec("springgrasp.plotting.plot_mechanism", {"theta1": 1.2, "theta2": 0.5, "r_obj": 1.5},
+         {"theta1": "real|None", "theta2": "real|None", "r_obj": "positive"}),
     Spec("springgrasp.plotting.draw_grasp", {"grasp_type": "4-point", "mu": 0.5, "r_obj": 1.5, "Ta": 1.0, "K": 1.0,
                                              "force_scale": 0.5},
          {"mu": "nonneg", "r_obj": "positive", "Ta": "positive", "K": "real|None", "force_scale": "positive"}),

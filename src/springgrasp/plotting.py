@@ -21,7 +21,7 @@ from .grasptypes import GRASP_TYPES
 from .kinematics import solve_linkage
 from .statics import finger_statics
 
-__all__ = ["draw_finger", "draw_grasp", "plot_r_bounds", "plot_k_vs_r_obj", "plot_k_ranges"]
+__all__ = ["draw_finger", "draw_grasp", "plot_mechanism", "plot_r_bounds", "plot_k_vs_r_obj", "plot_k_ranges"]
 
 #: R above this is drawn as absent in Fig. 7 (an upper bound that is not active, or its pole).
 R_CLIP = 3.0
