@@ -157,3 +157,22 @@ def test_stability_animation_is_offline_with_one_frame_per_K():
     html = widgets.stability_animation(K_values=(1.0, 2.5, 4.0))
     assert "<script" in html and "http://" not in html and "https://" not in html and "fa fa-" not in html
     assert html.count("data:image/png;base64") == 3
+
+
+def test_simulation_explorer_runs_a_closing_and_reports_impossible_states():
+    pytest.importorskip("mujoco")
+    ex = widgets.simulation_explorer().explorer
+    assert ex.msg.value == "" and ex.image.value[:8] == b"\x89PNG\r\n\x1a\n"
+    first = ex.image.value
+    assert "3-point" in ex.title0.get_text()  # Table 1, mu 0.5, K 6: this state ends in a 3-point grasp
+    for name, value in (("K", 2.5), ("mu", 0.2)):
+        before, v0 = ex.image.value, ex.controls[name].value
+        ex.controls[name].value = value
+        assert ex.msg.value == "" and ex.image.value != before, name
+        ex.controls[name].value = v0
+    ex.controls["p2"].value = 0.1  # the cylinder would penetrate the palm
+    assert "cannot be set up" in ex.msg.value and ex.image.layout.display == "none"
+    ex.controls["p2"].value = 0.9
+    assert ex.msg.value == "" and ex.image.layout.display is None
+    assert np.array_equal(_png_pixels(ex.image.value), _png_pixels(first))  # deterministic and cached
+    assert all(not c.continuous_update for c in ex.controls.values())

@@ -12,7 +12,8 @@ place (``set_data``) and sent to the browser as a PNG (an ``ipywidgets.Image``):
   area ``S(K)`` (Section 4, Eqs. 15-18, 63);
 * :func:`design_explorer` - ``S(K)``, the ``K`` ranges and the optimum against
   ``Ta`` and ``mu`` (Section 5);
-* :func:`ranges_explorer` - the ``K`` ranges of one's own finger (designer's guide).
+* :func:`ranges_explorer` - the ``K`` ranges of one's own finger (designer's guide);
+* :func:`simulation_explorer` - one simulated closing from a chosen initial state (simulation chapter).
 
 A control change recomputes only what it affects: every stage is cached on
 the values it depends on (the grasp-state plane on ``(grasp_type, mu, r_obj)``,
@@ -39,7 +40,7 @@ from .geometry import TABLE1, FingerGeometry, load_geometry
 
 __all__ = [
     "safe_render", "statics_explorer", "bounds_explorer", "stability_explorer", "design_explorer",
-    "ranges_explorer", "k_ranges_animation", "stability_animation", "offline_jshtml",
+    "ranges_explorer", "simulation_explorer", "k_ranges_animation", "stability_animation", "offline_jshtml",
 ]
 
 _COLORS = {"5-point": "tab:blue", "4-point": "tab:orange", "3-point": "tab:green", "2-point": "tab:red"}
@@ -830,6 +831,88 @@ def ranges_explorer(geometry: FingerGeometry | None = None):
     ex = _RangesExplorer(geometry)
     s = list(ex.controls.values())
     return ex.widget([w.VBox(s[:4]), w.VBox(s[4:])])
+
+
+# ----------------------------------------------------------------------------- simulation chapter
+class _SimulationExplorer(_Explorer):
+    figsize = (10.0, 4.0)
+
+    def _controls(self, w):
+        return dict(
+            theta2=_slider(w, 90.0, 20.0, 120.0, 5.0, "theta2_i [deg]"),
+            p2=_slider(w, 0.9, 0.05, 0.95, 0.05, "p2_i / L2"),
+            K=_slider(w, 6.0, 0.5, 12.0, 0.5, "K [N m/rad]"),
+            mu=_slider(w, 0.5, 0.0, 1.0, 0.1, "mu"),
+        )
+
+    def _build(self):
+        ax0, ax1 = self.axes
+        ax0.set_aspect("equal")
+        ax0.set_xlim(-3.2, 3.2)
+        ax0.set_ylim(-0.4, 4.2)
+        ax0.set_xlabel("x [L]")
+        ax0.set_ylabel("y [L]")
+        self.title0 = ax0.set_title("", fontsize=9)
+        (self.l_theta,) = ax1.plot([], [], color="tab:blue", label="theta2 [rad]")
+        (self.l_p2,) = ax1.plot([], [], color="tab:orange", label="p2 / L2")
+        ax1.set_xlabel("simulated time t [s]")
+        ax1.set_ylim(-0.05, 2.5)
+        ax1.legend(loc="upper right", fontsize=8)
+        self.title1 = ax1.set_title("", fontsize=9)
+        self.fig.subplots_adjust(left=0.07, right=0.97, top=0.86, bottom=0.13, wspace=0.25)
+
+    def _update(self, changed, theta2, p2, K, mu):
+        from .sim.plotting import draw_gripper
+        from .sim.run import simulate
+
+        g = self.base
+        res = self.cache("run").get((theta2, p2, K, mu), lambda: simulate(
+            np.radians(theta2), p2 * g.L2, g, K, 1.0, mu, 1.5, record_every=20))
+        if res.outcome == "infeasible":
+            why = res.initial.reason if res.initial is not None else "it cannot be set up"
+            return (f"This initial state cannot be set up with the object (r_obj = 1.5) on the symmetry line "
+                    f"touching the distal phalanx only: {why}")
+        ax0 = self.axes[0]
+        for a in list(ax0.patches) + list(ax0.lines):
+            a.remove()
+        draw_gripper(ax0, res.theta1, res.theta2, res.y_obj, geometry=g, r_obj=1.5)
+        tip = np.isfinite(res.p2) and res.p2 >= 0.99 * g.L2
+        self.title0.set_text(f"end of the closing: {res.outcome}{' (held by the fingertip)' if tip else ''}\n"
+                             f"theta2 = {np.degrees(res.theta2):.1f} deg, p2/L2 = {res.p2 / g.L2:.2f}"
+                             if np.isfinite(res.p2) else f"end of the closing: {res.outcome}")
+        h = res.history
+        self.l_theta.set_data(h["t"], h["theta2"])
+        self.l_p2.set_data(h["t"], np.asarray(h["p2"]) / g.L2)
+        self.axes[1].set_xlim(0.0, max(float(h["t"][-1]), 1e-3) if len(h["t"]) else 1.0)
+        self.title1.set_text(f"from theta2 = {theta2:g} deg, p2/L2 = {p2:g}: K = {K:g} N m/rad, Ta = 1 N m, "
+                             f"mu = {mu:g}\n{res.sim_time:.1f} s simulated in {res.wall_time:.2f} s")
+        self.epoch += 1  # the gripper is redrawn from scratch: redraw the background too
+        return None
+
+
+def simulation_explorer(geometry: FingerGeometry | None = None):
+    """One simulated closing (MuJoCo, :func:`springgrasp.sim.run.simulate`) from
+    a chosen initial contact state of the 3-point plane: the gripper at the end
+    and the history of ``theta2`` and ``p2 / L2``, against ``K`` and ``mu``
+    (``Ta = 1`` N m, ``r_obj = 1.5``).
+
+    A closing takes 0.05-0.5 s, so the sliders update on release only; a state
+    that cannot be set up (the cylinder would overlap a phalanx or the palm)
+    shows a one-line message instead of a figure.
+
+    Parameters
+    ----------
+    geometry : FingerGeometry, optional
+        Finger geometry; default :data:`springgrasp.TABLE1`.
+
+    Returns
+    -------
+    ipywidgets.Widget
+        The explorer; its ``explorer`` attribute gives the controls and the update path.
+    """
+    ex = _SimulationExplorer(geometry)
+    c = ex.controls
+    return ex.widget([c["theta2"], c["p2"], c["K"], c["mu"]])
 
 
 # ----------------------------------------------------------------------------- kernel-free players
