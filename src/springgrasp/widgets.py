@@ -847,11 +847,9 @@ class _SimulationExplorer(_Explorer):
 
     def _build(self):
         ax0, ax1 = self.axes
-        ax0.set_aspect("equal")
+        self.gripper = _Gripper(ax0)
         ax0.set_xlim(-3.2, 3.2)
         ax0.set_ylim(-0.4, 4.2)
-        ax0.set_xlabel("x [L]")
-        ax0.set_ylabel("y [L]")
         self.title0 = ax0.set_title("", fontsize=9)
         (self.l_theta,) = ax1.plot([], [], color="tab:blue", label="theta2 [rad]")
         (self.l_p2,) = ax1.plot([], [], color="tab:orange", label="p2 / L2")
@@ -859,10 +857,10 @@ class _SimulationExplorer(_Explorer):
         ax1.set_ylim(-0.05, 2.5)
         ax1.legend(loc="upper right", fontsize=8)
         self.title1 = ax1.set_title("", fontsize=9)
+        self.dynamic = [*self.gripper.artists, self.title0, self.l_theta, self.l_p2, self.title1]
         self.fig.subplots_adjust(left=0.07, right=0.97, top=0.86, bottom=0.13, wspace=0.25)
 
     def _update(self, changed, theta2, p2, K, mu):
-        from .sim.plotting import draw_gripper
         from .sim.run import simulate
 
         g = self.base
@@ -872,10 +870,7 @@ class _SimulationExplorer(_Explorer):
             why = res.initial.reason if res.initial is not None else "it cannot be set up"
             return (f"This initial state cannot be set up with the object (r_obj = 1.5) on the symmetry line "
                     f"touching the distal phalanx only: {why}")
-        ax0 = self.axes[0]
-        for a in list(ax0.patches) + list(ax0.lines):
-            a.remove()
-        draw_gripper(ax0, res.theta1, res.theta2, res.y_obj, geometry=g, r_obj=1.5)
+        self.gripper.update(g, res.theta1, res.theta2, res.y_obj, 1.5, [])
         tip = np.isfinite(res.p2) and res.p2 >= 0.99 * g.L2
         self.title0.set_text(f"end of the closing: {res.outcome}{' (held by the fingertip)' if tip else ''}\n"
                              f"theta2 = {np.degrees(res.theta2):.1f} deg, p2/L2 = {res.p2 / g.L2:.2f}"
@@ -884,9 +879,8 @@ class _SimulationExplorer(_Explorer):
         self.l_theta.set_data(h["t"], h["theta2"])
         self.l_p2.set_data(h["t"], np.asarray(h["p2"]) / g.L2)
         self.axes[1].set_xlim(0.0, max(float(h["t"][-1]), 1e-3) if len(h["t"]) else 1.0)
-        self.title1.set_text(f"from theta2 = {theta2:g} deg, p2/L2 = {p2:g}: K = {K:g} N m/rad, Ta = 1 N m, "
-                             f"mu = {mu:g}\n{res.sim_time:.1f} s simulated in {res.wall_time:.2f} s")
-        self.epoch += 1  # the gripper is redrawn from scratch: redraw the background too
+        self.title1.set_text(f"from theta2 = {theta2:g} deg, p2/L2 = {p2:g}; K = {K:g} N m/rad, mu = {mu:g}\n"
+                             f"Ta = 1 N m; {res.sim_time:.1f} s simulated in {res.wall_time:.2f} s")
         return None
 
 
