@@ -278,3 +278,47 @@ def test_lean_fit_path_matches_evaluate_readings(x):
             np.testing.assert_allclose(K, K2, rtol=1e-10)
         else:
             assert np.isnan(K2).any()
+
+
+# --------------------------------------------------------------------------- machine independence
+def test_best_reading_is_the_same_under_ulp_perturbations(full_search):
+    """Equivalent readings give the same K up to a few ulp, so a bare argmin picks
+    whichever is smaller on the machine at hand.  The stored best single reading
+    of every quantity and the stored joint ranking must be what the tie rule
+    (:data:`TIE_TOLERANCE`, then the simplest reading, then the order searched)
+    gives under 64 random perturbations of every error by up to 8 ulp."""
+    from springgrasp.replication.conventions import _best_reading_index, _logerr, _rank_readings
+
+    readings, vals = full_search["readings"], full_search["values"]
+    tgt = rp.paper_targets()
+    err = _logerr(vals, tgt[None, :])
+    rng = np.random.default_rng(0)
+    argmin_picks = {q: set() for q in rp.QUANTITIES}
+    n_bad = np.sum(~(vals > 0), axis=1)
+    with np.errstate(divide="ignore", invalid="ignore"):
+        mag = np.abs(np.log(np.abs(vals) / tgt[None, :]))
+    mag_worst = np.where(np.isfinite(mag), mag, np.inf).max(axis=1)
+    top = [j["label"] for j in full_search["joint"]]
+    for _ in range(64):
+        e = err * (1.0 + rng.integers(-8, 9, err.shape) * np.finfo(float).eps)
+        for k, q in enumerate(rp.QUANTITIES):
+            i = _best_reading_index(e[:, k], readings)
+            assert readings[i].label() == full_search["per_quantity"][q]["best_reading_label"]
+            argmin_picks[q].add(int(np.argmin(e[:, k])))
+        m = mag_worst * (1.0 + rng.integers(-8, 9, mag_worst.shape) * np.finfo(float).eps)
+        order = _rank_readings(n_bad, m, readings)[:len(top)]
+        assert [readings[i].label() for i in order] == top
+    # the rule is needed: a bare argmin is not stable under the same perturbations
+    assert any(len(v) > 1 for v in argmin_picks.values())
+
+
+def test_stored_best_readings_follow_the_tie_rule():
+    """reproduction.json's best single readings are the ones the tie rule picks here."""
+    from springgrasp.replication.conventions import _best_reading_index, _logerr
+
+    readings = list(rp.discrete_readings(True))
+    vals = rp.evaluate_readings(readings)
+    for row in TABLE["rows"]:
+        k = rp.QUANTITIES.index(row["quantity"])
+        i = _best_reading_index(_logerr(row["Ta"] * vals[:, k], row["paper"]), readings)
+        assert readings[i].label() == row["best_single_reading"], row["id"]

@@ -43,6 +43,7 @@ __all__ = [
     "quantities",
     "discrete_readings",
     "discrete_search",
+    "TIE_TOLERANCE",
     "ratio_test",
     "solve_ratio_offsets",
     "input_scan",
@@ -440,6 +441,77 @@ def _logerr(K: NDArray, target: NDArray) -> NDArray:
     return np.where(np.isfinite(e) & (K > 0), e, np.inf)
 
 
+#: Two readings whose log-errors (``|log(K / K_paper)|``) differ by less than this are tied
+#: [dimensionless].  Equivalent readings (the same K through a different but equivalent set of
+#: conventions) differ by a few ulp, and which of them wins an ``argmin`` depends on the CPU's
+#: floating point; genuinely different readings differ by more than 1e-6 in the search.
+TIE_TOLERANCE = 1e-9
+
+
+def _n_differences(reading: Reading) -> int:
+    """How many conventions of ``reading`` differ from :data:`DEFAULT_READING` (its label's parts)."""
+    label = reading.label()
+    return 0 if label == "default conventions" else label.count(", ") + 1
+
+
+def _best_reading_index(err: NDArray, readings: Sequence[Reading], tol: float = TIE_TOLERANCE) -> int:
+    """Index of the reading with the smallest error, ties broken by a stated rule.
+
+    Every reading whose error lies within ``tol`` of the smallest is tied;
+    among them the simplest wins (the fewest conventions that differ from
+    :data:`DEFAULT_READING`), then the first in the order of ``readings``.
+    The pick is therefore the same on every machine, where a bare ``argmin``
+    picks whichever of two equivalent readings is a few ulp smaller there.
+
+    Parameters
+    ----------
+    err : array, shape (n,)
+        Error of each reading [dimensionless]; ``inf`` for an undefined one.
+    readings : sequence of Reading, length n
+    tol : float
+        Tie tolerance on ``err`` [dimensionless].
+
+    Returns
+    -------
+    int
+    """
+    err = np.asarray(err, dtype=float)
+    m = float(np.min(err))
+    if not math.isfinite(m):
+        return 0
+    tied = np.flatnonzero(err <= m + tol)
+    return int(min(tied, key=lambda i: (_n_differences(readings[i]), int(i))))
+
+
+def _rank_readings(n_bad: NDArray, worst: NDArray, readings: Sequence[Reading],
+                  tol: float = TIE_TOLERANCE) -> NDArray:
+    """Order of ``readings`` by ``n_bad`` (ascending), then ``worst`` with ties within ``tol``.
+
+    Readings with the same ``n_bad`` whose ``worst`` values lie within ``tol``
+    of the first of their run (in ascending order of ``worst``) form one tied
+    group; a group is ordered by the rule of :func:`_best_reading_index`
+    (simplest first, then the order of ``readings``).
+
+    Returns
+    -------
+    array of int
+        A permutation of ``range(len(readings))``.
+    """
+    n_bad = np.asarray(n_bad)
+    worst = np.asarray(worst, dtype=float)
+    order = np.lexsort((worst, n_bad))
+    group = np.empty(len(order), dtype=np.int64)
+    g, start = -1, None
+    for j, i in enumerate(order):
+        key = (int(n_bad[i]), float(worst[i]))
+        if start is None or key[0] != start[0] or not (key[1] <= start[1] + tol or key[1] == start[1]):
+            g += 1
+            start = key
+        group[i] = g
+    simple = np.array([_n_differences(r) for r in readings], dtype=np.int64)
+    return np.lexsort((np.arange(len(readings)), simple, group))
+
+
 def discrete_search(readings: Sequence[Reading] | None = None, top: int = 10) -> dict[str, Any]:
     """Evaluate every reading and summarise.
 
@@ -465,7 +537,7 @@ def discrete_search(readings: Sequence[Reading] | None = None, top: int = 10) ->
     n_distinct = len({tuple(r) for r in rounded})
     per_q = {}
     for k, q in enumerate(QUANTITIES):
-        i = int(np.argmin(err[:, k]))
+        i = _best_reading_index(err[:, k], readings)
         rel = vals[:, k] / tgt[k] - 1
         per_q[q] = {
             "best_value": float(vals[i, k]),
@@ -485,7 +557,7 @@ def discrete_search(readings: Sequence[Reading] | None = None, top: int = 10) ->
     with np.errstate(divide="ignore", invalid="ignore"):
         mag = np.abs(np.log(np.abs(vals) / tgt[None, :]))
     mag_worst = np.where(np.isfinite(mag), mag, np.inf).max(axis=1)
-    order = np.lexsort((mag_worst, n_bad))[:top]
+    order = _rank_readings(n_bad, mag_worst, readings)[:top]
     joint = [{
         "reading": readings[i].to_dict(),
         "label": readings[i].label(),

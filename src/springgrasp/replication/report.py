@@ -18,7 +18,7 @@ from ..kinematics import wrap_angle
 from ..stiffness import k_ranges
 from .paper import (PAPER_ROW_QUANTITY, QUANTITIES, QUANTITY_BOUNDS, _paper_rows, paper_ratio, paper_values,
                     printed_decimals, read_data, section5_inputs, within_printed_precision)
-from .conventions import DEFAULT_READING, OFFSET_GEOMETRY, Reading, _gamma, _j2_reorder, _linkage, _logerr, discrete_readings, discrete_search, evaluate_readings, quantities, ratio_test, readings_searched, required_y2_over_y1, section5_bounds, solve_ratio_offsets
+from .conventions import DEFAULT_READING, _best_reading_index, OFFSET_GEOMETRY, Reading, _gamma, _j2_reorder, _linkage, _logerr, discrete_readings, discrete_search, evaluate_readings, quantities, ratio_test, readings_searched, required_y2_over_y1, section5_bounds, solve_ratio_offsets
 from .fits import fit_hidden_parameters
 
 __all__ = [
@@ -198,7 +198,7 @@ def build_table(search: dict[str, Any] | None = None, ratio: list | None = None,
         via_library = float(rng.K_at_R_min if end == "min" else rng.K_at_R_max)
         col = Ta * vals[:, k]
         err = _logerr(col, p)
-        i = int(np.argmin(err))
+        i = _best_reading_index(err, readings)
         best = float(col[i])
         joint_val = Ta * jbest["values"][q]
         ok_model = within_printed_precision(model, p)
