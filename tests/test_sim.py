@@ -6,7 +6,12 @@ import math
 import numpy as np
 import pytest
 
-mujoco = pytest.importorskip("mujoco")
+from markers import requires_mujoco  # noqa: E402
+
+try:
+    import mujoco
+except ModuleNotFoundError:  # the tests that simulate are skipped (requires_mujoco)
+    mujoco = None
 
 from springgrasp import TABLE1, InvalidParameterError  # noqa: E402
 from springgrasp.sim import SimParams, build_mjcf, initial_state, simulate, spring_reference, theta2_limits  # noqa: E402
@@ -23,6 +28,7 @@ def _model(K=2.0, **kw):
     return mujoco.MjModel.from_xml_string(build_mjcf(K=K, mu=0.5, r_obj=1.5, params=SimParams(**kw)))
 
 
+@requires_mujoco
 def test_model_structure_and_spring():
     m = _model(K=2.0)
     assert (m.nq, m.nv, m.neq, m.nu) == (10, 10, 2, 2)
@@ -32,6 +38,7 @@ def test_model_structure_and_spring():
     assert np.allclose(m.opt.gravity, 0.0)
 
 
+@requires_mujoco
 def test_spring_torque_sign_matches_eq6():
     """The hinge force on q = phi2 - phi1 = gamma is -K (gamma - gamma0): the
     generalised force conjugate to q2 = phi1 - phi2 is +K (gamma - gamma0) = Tk (Eq. 6)."""
@@ -43,6 +50,7 @@ def test_spring_torque_sign_matches_eq6():
     assert d.qfrc_spring[m.jnt_dofadr[j]] == pytest.approx(-0.3)
 
 
+@requires_mujoco
 def test_initial_state_geometry_and_loop_closure():
     s = initial_state(T3, Q3 * 2.0, None, 1.5)
     assert s.feasible
@@ -122,6 +130,7 @@ def test_analytic_equilibrium_is_the_zero_of_F1():
     assert str(follow(th[2], e[2] * 1.05, K=2.0)["outcome"]) == "release"
 
 
+@requires_mujoco
 def test_three_point_grasp_and_halving():
     """One closing that settles in a 3-point grasp (palm + distal phalanges);
     the outcome and the final contact point do not change when the time step,
@@ -144,6 +153,7 @@ def test_three_point_grasp_and_halving():
     assert len(base.history["t"]) > 5 and np.all(np.diff(base.history["t"]) > 0)
 
 
+@requires_mujoco
 def test_release_to_the_stop():
     """Where the spring opens the distal phalanx (F2 < 0) the analytic model
     predicts a release onto the joint stop; the simulated finger ends there."""
@@ -154,6 +164,7 @@ def test_release_to_the_stop():
     assert sim_category(r.outcome, r.theta2, theta2_limits()) == analytic_category("release") == "limit"
 
 
+@requires_mujoco
 def test_tiny_campaign_roundtrip_and_figures(tmp_path):
     import matplotlib
 
@@ -211,7 +222,7 @@ def test_public_functions_document_every_parameter():
         return names
 
     missing = []
-    for modname in ("model", "run", "analytic", "campaign", "plotting", "study"):
+    for modname in ("model", "run", "analytic", "campaign", "plotting", "study", "regeneration"):
         mod = importlib.import_module(f"springgrasp.sim.{modname}")
         for name in mod.__all__:
             obj = getattr(mod, name)

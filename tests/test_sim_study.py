@@ -8,14 +8,19 @@ import math
 import numpy as np
 import pytest
 
-mujoco = pytest.importorskip("mujoco")
+from markers import requires_mujoco  # noqa: E402
+
+try:
+    import mujoco
+except ModuleNotFoundError:  # the tests that simulate are skipped (requires_mujoco)
+    mujoco = None
 
 from springgrasp import InvalidParameterError  # noqa: E402
 from springgrasp.sim import SimParams, simulate, theta2_limits  # noqa: E402
 from springgrasp.sim.analytic import follow  # noqa: E402
 from springgrasp.sim.study import (  # noqa: E402
     BIT, STUDY_PARAMS, Case, adaptive_area, coulomb_labeler, coulomb_outcomes, default_records_path, plane_grid,
-    read_records, record_key, record_label, resimulate, run_area_campaign, sim_label,
+    read_records, record_key, record_label, run_area_campaign, sim_label,
 )
 
 
@@ -104,6 +109,7 @@ def test_sim_label():
     assert sim_label("4-point", 1.2, lim, "fixed") == BIT["4-point"]
 
 
+@requires_mujoco
 def test_decided_run_keeps_the_outcome():
     """Ending once the outcome is decided changes neither outcome nor label (two states)."""
     lim = theta2_limits()
@@ -115,6 +121,7 @@ def test_decided_run_keeps_the_outcome():
         assert short.sim_time <= full.sim_time
 
 
+@requires_mujoco
 def test_campaign_is_independent_of_workers_and_resumes(tmp_path):
     cases = [Case(0.5, 1.0, 6.0, "base", 1)]
     kw = {"n_theta": 4, "n_p": 4}
@@ -157,22 +164,96 @@ def _stored_sample():
     return header, pick[:12]
 
 
+@requires_mujoco
 def test_stored_records_are_regenerated_by_the_code():
-    """CI subset: a few stored simulations run again give the stored outcome and end state."""
+    """CI subset: a few stored simulations, run again, give what was stored.
+
+    What each comparison guards, with a tolerance that holds on any machine:
+
+    * the outcome of a *decided* record (settled, and away from every label
+      threshold: :func:`~springgrasp.sim.regeneration.is_decided`) is compared
+      exactly; a record that is not decided must give one of the outcomes its
+      closing gives from starts 1e-12 away (it may sit on an edge between two);
+    * the end state of a settled record must lie within ten times the spread of
+      its closing from starts 1e-12 apart, and never further than
+      the stored resolution (END_STATE_FLOOR) when that spread is 0 (three
+      starts: the stored one, theta2 + 1e-12, p2 - 1e-12): a drift of
+      the model or the code moves it by more, ulp-level differences between
+      CPUs (which act like a perturbation of the start) do not;
+    * an unsettled record's end state (still creeping) is not compared.
+    """
+    from springgrasp.sim.regeneration import END_STATE_FIELDS, END_STATE_FLOOR, end_state_spread, is_decided
+
     header, sample = _stored_sample()
-    if not sample:
-        pytest.skip("no stored area campaign (scripts/sim_area_campaign.py)")
-    assert len(sample) >= 8
+    assert sample, "no stored area campaign (scripts/sim_area_campaign.py)"
     assert {"3-point", "2-point"} <= {r["o"] for r in sample}
+    lim, L2 = theta2_limits(), header["plane"]["L2"]
+    n_exact = n_state = 0
     for rec in sample:
-        new = resimulate(rec, header)
-        assert new["o"] == rec["o"], rec["key"]
-        assert new["s"] == rec["s"], rec["key"]
-        for f in ("t1", "t2", "p2", "y"):
-            if rec[f] is None:
-                assert new[f] is None
-            else:
-                assert new[f] == pytest.approx(rec[f], abs=1e-6), (rec["key"], f)
+        sp = end_state_spread(rec, header, n=2)
+        new = sp["runs"][0]
+        if is_decided(rec, lim, L2):
+            assert new["o"] == rec["o"], rec["key"]
+            n_exact += 1
+        else:
+            assert rec["o"] in sp["outcomes"] | {new["o"]}, rec["key"]
+        if rec["s"]:
+            n_state += 1
+            for f in END_STATE_FIELDS:
+                if rec[f] is None:
+                    assert new[f] is None, (rec["key"], f)
+                else:
+                    tol = max(END_STATE_FLOOR, 10.0 * sp["spread"][f])
+                    assert abs(new[f] - rec[f]) <= tol, (rec["key"], f, new[f], rec[f], tol)
+    assert n_exact >= 3 and n_state >= 3  # which records are decided or settled follows from the stored data
+
+
+@requires_mujoco
+def test_end_state_spread_measures_a_perturbed_start():
+    """The spread is 0 for identical starts and is what the perturbed runs give."""
+    from springgrasp.sim.regeneration import end_state_spread, resimulate
+
+    header, sample = _stored_sample()
+    rec = next(r for r in sample if r["s"])
+    sp = end_state_spread(rec, header, eps=1e-12, n=2)
+    strip = lambda r: {k: v for k, v in r.items() if k != "w"}  # noqa: E731  (w: wall time)
+    assert strip(sp["runs"][0]) == strip(resimulate(rec, header))
+    a, b = resimulate(rec, header, dtheta2=1e-12), resimulate(rec, header, dp2=-1e-12)
+    assert strip(sp["runs"][1]) == strip(a) and strip(sp["runs"][2]) == strip(b)
+    assert sp["spread"]["p2"] == max(r["p2"] for r in sp["runs"]) - min(r["p2"] for r in sp["runs"])
+    with pytest.raises(InvalidParameterError, match="n"):
+        end_state_spread(rec, header, n=5)
+
+
+def test_decided_records_are_away_from_the_label_thresholds():
+    from springgrasp.sim.regeneration import DECISION_MARGIN, is_decided
+    from springgrasp.sim.study import TIP_FRACTION
+
+    lim = (0.0, 2.5)
+    base = {"key": "k", "o": "3-point", "t1": 0.5, "t2": 1.0, "p2": 1.0, "y": 2.0, "s": True}
+    assert is_decided(base, lim, 2.0)
+    assert not is_decided(base | {"s": False}, lim, 2.0)
+    assert not is_decided(base | {"p2": 2.0 * (TIP_FRACTION + 0.5 * DECISION_MARGIN)}, lim, 2.0)
+    assert not is_decided(base | {"p2": 2.0 * 0.99999}, lim, 2.0)
+    assert not is_decided(base | {"t2": math.radians(1.2)}, lim, 2.0)
+    assert not is_decided(base | {"p2": None}, lim, 2.0)
+
+
+def test_stored_regeneration_record_is_consistent():
+    """data/sim_regeneration.json (scripts/regenerate_records.py --store): counts add up,
+    the run from the stored starts regenerated every decided record on the machine that
+    stored it, and the perturbed run is the one of PERTURBATION."""
+    from springgrasp.sim.regeneration import PERTURBATION, load_regeneration
+
+    doc = load_regeneration()
+    base, pert = doc["runs"]
+    assert base["perturbation"] == 0.0 and pert["perturbation"] == PERTURBATION
+    for r in (base, pert):
+        assert r["n"] == doc["sample"] >= 500
+        assert r["n_decided_same_outcome"] <= r["n_decided"] <= r["n"]
+        assert r["n_settled_same_end_state"] <= r["n_settled"] <= r["n"]
+        assert r["n"] - r["n_same_outcome"] == len(r["differing"])
+    assert base["n_decided_same_outcome"] == base["n_decided"]
 
 
 def test_record_key_roundtrip():
@@ -211,6 +292,7 @@ def test_compare_curves_and_verdict():
     assert verdict(c4, [0.0] * 3, [1.0, 2.0, 3.0], "paper") == "untestable"
 
 
+@requires_mujoco
 def test_area_figure_and_offline_animation():
     import matplotlib
 

@@ -10,6 +10,7 @@ Measured agreement of the two methods (Table 1, modes 3/4/5-point, mu in
 from __future__ import annotations
 
 import ast
+import json
 import math
 import subprocess
 import sys
@@ -20,7 +21,6 @@ import pytest
 from hypothesis import given
 from hypothesis import strategies as st
 
-import _baseline_stability as old
 from springgrasp import TABLE1, InvalidParameterError
 from springgrasp.equilibrium import equilibrium_curve, equilibrium_residual, trajectory
 from springgrasp.kinematics import j2_entries, solve_linkage
@@ -334,8 +334,7 @@ def test_fuzz_other_geometries(L1, L2, d, K, grasp_type):
     assert -1e-9 <= S <= plane.domain_area() * (1 + 2e-3)
 
 
-# --------------------------------------------------------------------------- layout and same answers as the frozen baseline
-# (``_baseline_stability`` / ``_baseline_design``: the implementations before the vectorisation over K)
+# --------------------------------------------------------------------------- layout
 PKG = Path(__file__).resolve().parents[1] / "src" / "springgrasp" / "stability"
 
 
@@ -399,26 +398,46 @@ def test_method_a_does_not_follow_the_motion():
 
 
 # --------------------------------------------------------------------------- same answers as before
-CASES = [("3-point", 0.5), ("3-point", -0.2), ("4-point", 0.5), ("4-point", 0.2), ("5-point", 0.5)]
+# tests/data/golden_baseline.json holds what the library gave before the stability engine was
+# vectorised (benchmarks/make_golden.py, from the git revision it names).  Every comparison has a
+# tolerance measured here: the spread of the current code's own answer when its input is moved by
+# 4 ulp, times 10, on top of a floor (1e-12 rad for areas, the agreement the old and the new code
+# had on the machine that stored the values).  An answer that changes by more is a change of the
+# model or the code; a difference between CPUs at the ulp level is not.
+GOLDEN = json.loads((Path(__file__).parent / "data" / "golden_baseline.json").read_text())
+_IN = GOLDEN["inputs"]
+ULP4 = 4 * np.finfo(float).eps
+AREA_FLOOR = 1e-12
 
 
-@pytest.mark.parametrize("grasp_type,mu", CASES)
-def test_area_boundary_equals_baseline(grasp_type, mu):
-    K = np.concatenate([np.linspace(0.05, 10.0, 120), [2.5, 2.76, 5.575, 5.6]])
-    a = old.GraspPlane(grasp_type, mu=mu).area_boundary(K)
-    b = GraspPlane(None, grasp_type, mu).area_boundary(K)
-    np.testing.assert_allclose(b, a, rtol=0, atol=1e-12)
+def _golden(values):
+    return np.array([np.nan if v is None else v for v in values], dtype=float)
 
 
-@pytest.mark.parametrize("grasp_type", ["3-point", "4-point"])
-@pytest.mark.parametrize("mu,r_obj", [(0.3, 1.2), (0.5, 1.5), (0.7, 1.8)])
-def test_area_boundary_equals_baseline_on_a_dense_K_grid(grasp_type, mu, r_obj):
+def _area_tolerance(plane, K, S):
+    """1e-12 + 10 x the spread of S over K (1 +- 4 ulp)."""
+    spread = np.maximum(np.abs(plane.area_boundary(K * (1 + ULP4)) - S), np.abs(plane.area_boundary(K * (1 - ULP4)) - S))
+    return AREA_FLOOR + 10.0 * spread
+
+
+@pytest.mark.parametrize("key", list(GOLDEN["area"]))
+def test_area_boundary_equals_baseline(key):
+    grasp_type, mu = key.split("|")
+    K = np.array(_IN["area_K"])
+    plane = GraspPlane(None, grasp_type, float(mu))
+    S = plane.area_boundary(K)
+    np.testing.assert_array_less(np.abs(S - _golden(GOLDEN["area"][key])), _area_tolerance(plane, K, S))
+
+
+@pytest.mark.parametrize("key", list(GOLDEN["area_dense"]))
+def test_area_boundary_equals_baseline_on_a_dense_K_grid(key):
     """Dense in K (steps of 0.03 [1/rad], through the K where the curve leaves
     D or a pole of e appears) and off the nominal friction and object."""
-    K = np.concatenate([np.linspace(0.0, 12.0, 401), [2.5, 2.76, 5.575, 5.6]])
-    a = old.GraspPlane(grasp_type, mu=mu, r_obj=r_obj).area_boundary(K)
-    b = GraspPlane(None, grasp_type, mu, r_obj).area_boundary(K)
-    np.testing.assert_allclose(b, a, rtol=0, atol=1e-12)
+    grasp_type, mu, r_obj = key.split("|")
+    K = np.array(_IN["dense_K"])
+    plane = GraspPlane(None, grasp_type, float(mu), float(r_obj))
+    S = plane.area_boundary(K)
+    np.testing.assert_array_less(np.abs(S - _golden(GOLDEN["area_dense"][key])), _area_tolerance(plane, K, S))
 
 
 @pytest.mark.parametrize("grasp_type", ["3-point", "4-point"])
@@ -434,60 +453,83 @@ def test_area_boundary_of_one_K_equals_its_value_among_many(grasp_type):
     np.testing.assert_allclose(plane.area_boundary(K[::-1])[::-1], S, rtol=0, atol=1e-12)
 
 
-@pytest.mark.parametrize("grasp_type,mu,K", [("3-point", 0.5, 2.5), ("4-point", 0.5, 2.76), ("3-point", -0.2, 5.6),
-                                             ("4-point", 0.2, 4.0), ("3-point", 0.0, 10.0)])
-def test_motion_equals_baseline(grasp_type, mu, K):
-    po, pn = old.GraspPlane(grasp_type, mu=mu), GraspPlane(None, grasp_type, mu)
-    rng = np.random.default_rng(7)
-    t = np.concatenate([rng.uniform(-0.1, 3.2, 6000), np.linspace(1.6, 2.2, 30)])
-    p = np.concatenate([rng.uniform(-0.1, 2.1, 6000), -3.0 * np.cos(np.linspace(1.6, 2.2, 30))])  # + C = 0 states
-    oa, fa = po.classify(t, p, K)
-    ob, fb = pn.classify(t, p, K)
-    np.testing.assert_array_equal(ob, oa)
-    np.testing.assert_allclose(fb, fa, rtol=0, atol=1e-12)
-    assert float(pn.area_grid(K, n_theta=60)) == pytest.approx(float(po.area_grid(K, n_theta=60)), abs=1e-12)
+@pytest.mark.parametrize("key", list(GOLDEN["motion"]))
+def test_motion_equals_baseline(key):
+    """Outcomes of the motion equal the stored ones except at states whose outcome
+    changes when the state moves by 4 ulp (a knife edge: up to 3 % of these random states, for
+    3-point, mu = -0.2, K = 5.6; at most 5 % allowed);
+    where the motion ends, to 1e-9 rad (the lattice step is 1e-3 rad)."""
+    grasp_type, mu, K = key.split("|")
+    K = float(K)
+    pn = GraspPlane(None, grasp_type, float(mu))
+    t, p = np.array(_IN["motion_theta2"]), np.array(_IN["motion_p2"])
+    gold = GOLDEN["motion"][key]
+    o_old = np.array([int(c) for c in gold["outcome"]])
+    f_old = _golden(gold["theta2_final"])
+    o, f = pn.classify(t, p, K)
+    edge = np.zeros(t.shape, dtype=bool)
+    for s in (1 + ULP4, 1 - ULP4):
+        for tt, pp in ((t * s, p), (t, p * s)):
+            oo, ff = pn.classify(tt, pp, K)
+            edge |= (oo != o) | ~((np.isnan(ff) & np.isnan(f)) | (np.abs(ff - f) <= 1e-9))
+    assert edge.mean() < 0.05
+    np.testing.assert_array_equal(o[~edge], o_old[~edge])
+    ok = (np.isnan(f) & np.isnan(f_old)) | (np.abs(f - f_old) <= 1e-9)
+    assert np.all(ok[~edge])
+    assert float(pn.area_grid(K, n_theta=60)) == pytest.approx(gold["area_grid_60"], abs=1e-12)
 
 
-@pytest.mark.parametrize("grasp_type,K", [("3-point", 2.5), ("4-point", 2.76), ("4-point", 2.0), ("3-point", 1.0)])
-def test_region_and_membership_equal_baseline(grasp_type, K):
-    po, pn = old.GraspPlane(grasp_type), GraspPlane(None, grasp_type)
-    T, P, _ = pn.grid(90)
-    np.testing.assert_array_equal(pn.in_region(T, P, K), po.in_region(T, P, K))
-    ra, rb = po.region(K), pn.region(K)
-    assert rb.kind == ra.kind and rb.grasp_type == ra.mode  # the baseline names it mode
+@pytest.mark.parametrize("key", list(GOLDEN["region"]))
+def test_region_and_membership_equal_baseline(key):
+    """Membership of the 90 x 90 grid equals the stored one except at points whose
+    membership changes under 4-ulp moves; the region's fields to 1e-9 (relative)."""
+    grasp_type, K = key.split("|")
+    K = float(K)
+    pn = GraspPlane(None, grasp_type)
+    gold = GOLDEN["region"][key]
+    T, P, _ = pn.grid(_IN["region_grid"])
+    m = np.asarray(pn.in_region(T, P, K), dtype=bool)
+    m_old = np.unpackbits(np.frombuffer(bytes.fromhex(gold["in_region_90"]), dtype=np.uint8))[:m.size].astype(bool)
+    edge = np.zeros(m.shape, dtype=bool)
+    for s in (1 + ULP4, 1 - ULP4):
+        edge |= (np.asarray(pn.in_region(T * s, P, K), dtype=bool) != m)
+        edge |= (np.asarray(pn.in_region(T, P * s, K), dtype=bool) != m)
+    assert edge.mean() < 0.01
+    np.testing.assert_array_equal(m.ravel()[~edge.ravel()], m_old[~edge.ravel()])
+    rb = pn.region(K)
+    assert rb.kind == gold["kind"] and rb.grasp_type == gold["grasp_type"]
     for f in ("area", "C_star", "theta_i1", "theta_i2", "theta_i3", "p_i", "area_eq63"):
-        x, y = getattr(ra, f), getattr(rb, f)
-        assert (np.isnan(x) and np.isnan(y)) or abs(x - y) <= 1e-9 * max(1.0, abs(x)), (f, x, y)
+        x, y = gold[f], getattr(rb, f)
+        assert (x is None and np.isnan(y)) or abs(x - y) <= 1e-9 * max(1.0, abs(x)), (f, x, y)
 
 
 def test_design_equals_baseline_to_printed_digits():
-    import _baseline_design as old_design
-
+    """K_opt and S_max to the 6 digits the book prints; S(K) as the areas above."""
     from springgrasp.design import design
 
-    a = old_design.design(Ta=1.0, mu=0.5, r_obj=1.5, n_k=201)
+    gold = GOLDEN["design"]
     b = design(None, 1.0, 0.5, 1.5, n_k=201)
-    assert a.best_mode == b.best_grasp_type
-    for gt, ma in a.modes.items():
+    assert gold["best_grasp_type"] == b.best_grasp_type
+    for gt, ma in gold["grasp_types"].items():
         mb = b.grasp_types[gt]
-        assert f"{ma.K_opt:.6g} {ma.S_max:.6g}" == f"{mb.K_opt:.6g} {mb.S_max:.6g}"
-        np.testing.assert_allclose(mb.S, ma.S, rtol=0, atol=1e-12)
+        assert f"{ma['K_opt']:.6g} {ma['S_max']:.6g}" == f"{mb.K_opt:.6g} {mb.S_max:.6g}"
+        np.testing.assert_allclose(mb.S, _golden(ma["S"]), rtol=0, atol=1e-11)
 
 
 def test_robust_design_equals_baseline_to_printed_digits():
-    import _baseline_design as old_design
-
     from springgrasp.design import robust_design
 
-    kw = dict(mu_range=(0.3, 0.7), r_obj_range=(1.2, 1.6), n_mu=3, n_r=3, n_k=61)
-    a = old_design.robust_design(Ta=1.0, mu=0.5, r_obj=1.5, **kw)
+    gold = GOLDEN["robust_design"]
+    kw = dict(gold["inputs"])
+    kw["mu_range"], kw["r_obj_range"] = tuple(kw["mu_range"]), tuple(kw["r_obj_range"])
     b = robust_design(None, 1.0, 0.5, 1.5, **kw)
-    assert a.grasp_type == b.grasp_type and a.grasp_type_mean == b.grasp_type_mean
-    for gt, ra in a.modes.items():
+    assert gold["grasp_type"] == b.grasp_type and gold["grasp_type_mean"] == b.grasp_type_mean
+    for gt, ra in gold["grasp_types"].items():
         rb = b.grasp_types[gt]
         for f in ("K_worst", "worst", "K_mean", "mean", "area_loss"):
-            assert f"{getattr(ra, f):.4g}" == f"{getattr(rb, f):.4g}", (gt, f)
-        np.testing.assert_allclose(rb.S_worst, ra.S_worst, rtol=0, atol=1e-12)
+            x = math.nan if ra[f] is None else ra[f]  # None: stored NaN (a grasp type with no range)
+            assert f"{x:.4g}" == f"{getattr(rb, f):.4g}", (gt, f)
+        np.testing.assert_allclose(rb.S_worst, _golden(ra["S_worst"]), rtol=0, atol=1e-11)
 
 
 def test_bounded_search_matches_scipy():

@@ -12,6 +12,7 @@ matplotlib.use("Agg")
 import numpy as np  # noqa: E402
 import pytest  # noqa: E402
 
+from markers import requires_mujoco  # noqa: E402
 from springgrasp import TABLE1, widgets  # noqa: E402
 
 pytest.importorskip("ipywidgets")
@@ -159,8 +160,8 @@ def test_stability_animation_is_offline_with_one_frame_per_K():
     assert html.count("data:image/png;base64") == 3
 
 
+@requires_mujoco
 def test_simulation_explorer_runs_a_closing_and_reports_impossible_states():
-    pytest.importorskip("mujoco")
     ex = widgets.simulation_explorer().explorer
     assert ex.msg.value == "" and ex.image.value[:8] == b"\x89PNG\r\n\x1a\n"
     first = ex.image.value

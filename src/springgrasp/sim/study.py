@@ -78,7 +78,7 @@ from .run import initial_state, simulate
 __all__ = [
     "BIT", "TIP_BIT", "AREA_MASKS", "TIP_FRACTION", "record_label", "VARIANTS", "STUDY_PARAMS", "PlaneGrid", "AreaResult", "Case", "plane_grid", "sim_label", "adaptive_area",
     "coulomb_outcomes", "coulomb_labeler", "WALK_OUTCOMES", "record_key", "run_area_campaign", "read_records", "campaign_areas",
-    "default_records_path", "resimulate", "default_study_path", "load_study", "verdict",
+    "default_records_path", "default_study_path", "load_study", "verdict",
     "analytic_curves", "compare_curves", "METRICS",
 ]
 
@@ -888,32 +888,6 @@ def campaign_areas(path: str | PathLike[str], cases: Iterable[Case], **kw: Any) 
     if not out["complete"]:
         raise InvalidParameterError("path", f"{str(path)!r} lacks simulations of these cases")
     return out["areas"]
-
-
-def resimulate(record: dict[str, Any], header: dict[str, Any]) -> dict[str, Any]:
-    """Run the simulation of one stored record again (same settings) and
-    return a record of the same form.
-
-    Parameters
-    ----------
-    record : dict
-        A record of :func:`read_records`.
-    header : dict
-        The header of its file.
-
-    Returns
-    -------
-    dict
-    """
-    parts = record["key"].split("|")
-    mu, Ta, K = (float(s.split("=")[1]) for s in parts[:3])
-    variant = parts[3]
-    l, i, j = (int(s) for s in parts[4:7])
-    pl = header["plane"]
-    plane = PlaneGrid(pl["theta_lo"], pl["theta_top"], pl["L1"], pl["L2"], pl["n_theta"], pl["n_p"])
-    t, p = plane.centre(l, i, j)
-    pdict = SimParams(**header["params"]).replace(**VARIANTS[variant]).to_dict()
-    return _sim_task((record["key"], t, p, K, Ta, mu, header["r_obj"], header["geometry"], pdict))
 
 
 # ----------------------------------------------------------------------------- the comparison

@@ -1,5 +1,5 @@
 """The explorers' render path before the in-place update (baseline of
-tests/test_bench_widgets.py): every control change builds a new figure from
+benchmarks/test_bench_widgets.py): every control change builds a new figure from
 the library's plotting functions and renders it as IPython's inline backend
 does (``bbox_inches="tight"`` PNG).
 

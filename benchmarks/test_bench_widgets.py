@@ -7,11 +7,11 @@ cached background; the PNG is what the ``ipywidgets.Image`` sends).  Each round
 sets the control to a value not seen before (one pass over distinct values next
 to the default), so every cache keyed on that control misses; a toggle is
 measured cold (every cache cleared before the round).
-``old``: the render path of tests/_baseline_widgets.py in the same run (a new
+``old``: the render path of benchmarks/naive_render.py in the same run (a new
 figure from the library's plotting functions for every change, inline-backend
 PNG).
 
-Run: .venv/bin/python -m pytest tests/test_bench_widgets.py --benchmark-enable
+Run: bash tools/run_benchmarks.sh benchmarks/test_bench_widgets.py
 """
 from __future__ import annotations
 
@@ -23,7 +23,7 @@ import pytest  # noqa: E402
 
 from springgrasp import widgets  # noqa: E402
 
-import _baseline_widgets as base  # noqa: E402
+import naive_render as base  # noqa: E402
 
 pytest.importorskip("ipywidgets")
 

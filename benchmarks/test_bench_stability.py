@@ -1,7 +1,7 @@
 """Benchmarks of the stability area S(K) and of the design (disabled by
 default; run with ``--benchmark-enable``).  Every benchmark has the previous
-implementation (the frozen copies ``_baseline_stability``, ``_baseline_design``)
-as its baseline in the same run, in the same group:
+implementation (the library at the git revision ``baseline.BASELINE_REV``, imported
+beside the current one) as its baseline in the same run, in the same group:
 
 * method (a), the boundary integral, for 500 K values, and its growth with the
   number of K values (50, 200, 500, 2000);
@@ -16,10 +16,12 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
-import _baseline_design as old_design
-import _baseline_stability as old
+from baseline import BASELINE_REV, submodule
 from springgrasp.design import design, robust_design
 from springgrasp.stability import GraspPlane
+
+old = submodule(BASELINE_REV, "stability")
+old_design = submodule(BASELINE_REV, "design")
 
 K500 = np.linspace(0.05, 10.0, 500)
 

@@ -1,0 +1,68 @@
+#!/usr/bin/env python
+"""Re-simulate a random sample of the stored S_sim records and say how many regenerate.
+
+For each record of the sample the closing is run again (from its stored start, and with
+``--perturb EPS`` from a start EPS away in theta2 and p2) and compared with the stored
+outcome and end state (springgrasp.sim.regeneration).  Prints the fractions; with ``--out``
+also writes them as JSON (the book's simulation chapter reads ``data/sim_regeneration.json``).
+
+Usage::
+
+    python scripts/regenerate_records.py --sample 500 [--perturb 1e-12] [--workers 2] [--seed 0]
+    python scripts/regenerate_records.py --sample 500 --store   # both runs, into data/sim_regeneration.json
+"""
+from __future__ import annotations
+
+import argparse
+import json
+import platform
+import sys
+import time
+from concurrent.futures import ProcessPoolExecutor
+from pathlib import Path
+
+from springgrasp.sim.regeneration import PERTURBATION, regenerate_sample
+
+DATA = Path(__file__).resolve().parents[1] / "src" / "springgrasp" / "data"
+
+
+def main(argv=None) -> int:
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument("--sample", type=int, default=100, help="number of records (default 100)")
+    ap.add_argument("--seed", type=int, default=0)
+    ap.add_argument("--perturb", type=float, default=0.0, help="start this far from the stored start [rad, L]")
+    ap.add_argument("--workers", type=int, default=1)
+    ap.add_argument("--store", action="store_true",
+                    help=f"run from the stored starts and from starts {PERTURBATION:g} away; write data/sim_regeneration.json")
+    args = ap.parse_args(argv)
+    runs = [0.0, PERTURBATION] if args.store else [args.perturb]
+    out = {"_about": "Written by scripts/regenerate_records.py: stored S_sim records (sim_area_records.jsonl) "
+                     "re-simulated from their stored starts and from perturbed starts (springgrasp.sim.regeneration).",
+           "machine": f"{platform.machine()}, {platform.processor() or 'unknown processor'}",
+           "sample": args.sample, "seed": args.seed, "runs": []}
+    with ProcessPoolExecutor(args.workers) if args.workers > 1 else _Serial() as ex:
+        for eps in runs:
+            t0 = time.time()
+            rep = regenerate_sample(args.sample, seed=args.seed, perturbation=eps,
+                                    executor=ex if args.workers > 1 else None)
+            print(f"--- starts {eps:g} from the stored ones ({time.time() - t0:.0f} s)\n{rep.summary()}")
+            for d in rep.differing:
+                print(f"    {d['key']}: {d['stored']} -> {d['new']} (settled {d['settled']}, p2/L2 {d['p2_over_L2']})")
+            out["runs"].append(rep.to_dict())
+    if args.store:
+        path = DATA / "sim_regeneration.json"
+        path.write_text(json.dumps(out, indent=1) + "\n")
+        print(f"wrote {path}", file=sys.stderr)
+    return 0
+
+
+class _Serial:
+    def __enter__(self):
+        return None
+
+    def __exit__(self, *exc):
+        return False
+
+
+if __name__ == "__main__":
+    raise SystemExit(main())

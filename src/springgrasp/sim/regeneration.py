@@ -1,0 +1,307 @@
+"""Regeneration of the stored simulation records on the machine at hand.
+
+A stored record (``data/sim_area_records.jsonl``, written by
+:func:`springgrasp.sim.study.run_area_campaign`) is one simulated closing:
+its outcome, its end state and whether it had settled.  Run again on another
+CPU, the same closing differs at the ulp level from the first step on (BLAS
+kernels, fused multiply-adds), and a simulation can amplify that: a closing
+that has settled ends where it ended, but one that was still creeping, or
+that ended on the edge between two labels (a hold at ``p2 = 0.99999 L2``
+against an ejection), need not.  This module says which records are
+*decided* (settled, and away from every label threshold by a stated margin),
+measures the spread of an end state under perturbations of the initial state
+at the 1e-12 level, and re-simulates a random sample of any size to give the
+fraction of outcomes and end states that regenerate.
+
+Units: angles [rad], ``p2`` and ``y`` [L] (Table 1's length unit).
+"""
+from __future__ import annotations
+
+import json
+import math
+import random
+from concurrent.futures import Executor
+from dataclasses import asdict, dataclass, field
+from os import PathLike
+from pathlib import Path
+from typing import Any, Sequence
+
+from .._validation import int_arg, real_scalar
+from ..errors import InvalidParameterError
+from .run import SimParams, theta2_limits
+from .study import _LIMIT_TOL, TIP_FRACTION, VARIANTS, PlaneGrid, _sim_task, default_records_path, read_records
+
+__all__ = ["DECISION_MARGIN", "THETA_MARGIN", "PERTURBATION", "END_STATE_FIELDS", "END_STATE_FLOOR",
+           "is_decided", "resimulate", "end_state_spread", "RegenerationReport", "regenerate_sample",
+           "default_regeneration_path", "load_regeneration"]
+
+#: Margin of ``p2 / L2`` about every label threshold of the distal contact (the fingertip
+#: fraction :data:`~springgrasp.sim.study.TIP_FRACTION` and the tip ``p2 = L2``) inside which
+#: a record's outcome is not compared exactly [dimensionless].
+DECISION_MARGIN = 0.005
+#: Margin of ``theta2`` about the joint-limit band of the labels (1 deg from a stop) [rad].
+THETA_MARGIN = math.radians(0.5)
+#: Size of the perturbations of the initial state ``(theta2, p2)`` whose spread measures an
+#: end state's sensitivity [rad, L].
+PERTURBATION = 1e-12
+#: End-state fields of a record.
+END_STATE_FIELDS = ("t1", "t2", "p2", "y")
+#: Resolution of a stored end state: records keep 9 significant digits, so two runs that
+#: agree to the last bit may differ by 5e-9 of a value of order 1 after rounding [rad, L].
+END_STATE_FLOOR = 1e-8
+
+
+def is_decided(record: dict[str, Any], theta2_range: tuple[float, float], L2: float) -> bool:
+    """Whether a record's outcome is decided away from a label threshold.
+
+    A record is decided when the run had settled (``s``) and its end state
+    lies outside :data:`DECISION_MARGIN` of the fingertip fraction and of the
+    tip, and outside :data:`THETA_MARGIN` of the edges of the joint-limit
+    band (1 deg from a stop).  Only decided records are expected to give the
+    same outcome, bit for bit, on any machine.
+
+    Parameters
+    ----------
+    record : dict
+        A record of :func:`~springgrasp.sim.study.read_records`.
+    theta2_range : (float, float)
+        Joint limits [rad].
+    L2 : float
+        Distal phalanx length [L].
+
+    Returns
+    -------
+    bool
+    """
+    if not record.get("s") or record.get("p2") is None or record.get("t2") is None:
+        return False
+    q = record["p2"] / L2
+    if abs(q - TIP_FRACTION) < DECISION_MARGIN or q > 1.0 - DECISION_MARGIN:
+        return False
+    t2 = record["t2"]
+    for edge in (theta2_range[0] + _LIMIT_TOL, theta2_range[1] - _LIMIT_TOL):
+        if abs(t2 - edge) < THETA_MARGIN:
+            return False
+    return True
+
+
+def _task(record: dict[str, Any], header: dict[str, Any], dt: float = 0.0, dp: float = 0.0) -> tuple:
+    parts = record["key"].split("|")
+    mu, Ta, K = (float(s.split("=")[1]) for s in parts[:3])
+    variant = parts[3]
+    lev, i, j = (int(s) for s in parts[4:7])
+    pl = header["plane"]
+    plane = PlaneGrid(pl["theta_lo"], pl["theta_top"], pl["L1"], pl["L2"], pl["n_theta"], pl["n_p"])
+    t, p = plane.centre(lev, i, j)
+    pdict = SimParams(**header["params"]).replace(**VARIANTS[variant]).to_dict()
+    return (record["key"], t + dt, p + dp, K, Ta, mu, header["r_obj"], header["geometry"], pdict)
+
+
+def resimulate(record: dict[str, Any], header: dict[str, Any], *, dtheta2: float = 0.0,
+               dp2: float = 0.0) -> dict[str, Any]:
+    """Run the closing of one stored record again, optionally from a perturbed start.
+
+    Parameters
+    ----------
+    record : dict
+        A record of :func:`~springgrasp.sim.study.read_records`.
+    header : dict
+        The header of its file.
+    dtheta2, dp2 : float
+        Added to the record's initial ``theta2`` [rad] and ``p2`` [L].
+
+    Returns
+    -------
+    dict
+        A record of the same form.
+    """
+    dtheta2 = real_scalar("dtheta2", dtheta2)
+    dp2 = real_scalar("dp2", dp2)
+    return _sim_task(_task(record, header, dtheta2, dp2))
+
+
+def end_state_spread(record: dict[str, Any], header: dict[str, Any], *,
+                     eps: float = PERTURBATION, n: int = 4) -> dict[str, Any]:
+    """The record's closing from its start and from ``n`` starts ``eps`` away.
+
+    Parameters
+    ----------
+    record, header : dict
+        As for :func:`resimulate`.
+    eps : float
+        Perturbation of ``theta2`` [rad] and ``p2`` [L].
+    n : int
+        Number of perturbed starts, 1 to 4: ``theta2 + eps``, ``p2 - eps``,
+        ``theta2 - eps``, ``p2 + eps``, in this order.
+
+    Returns
+    -------
+    dict
+        ``runs`` (the ``n + 1`` records, the unperturbed first), ``outcomes`` (the set of their outcomes)
+        and ``spread`` (field -> max - min over the five end states, ``None``
+        where an end state is undefined).
+    """
+    eps = real_scalar("eps", eps, positive=True)
+    n = int_arg("n", n, 1)
+    if n > 4:
+        raise InvalidParameterError("n", f"must be at most 4, got {n}")
+    starts = ((0.0, 0.0), (eps, 0.0), (0.0, -eps), (-eps, 0.0), (0.0, eps))[:n + 1]
+    runs = [_sim_task(_task(record, header, dt, dp)) for dt, dp in starts]
+    spread: dict[str, float | None] = {}
+    for f in END_STATE_FIELDS:
+        v = [r[f] for r in runs]
+        spread[f] = None if any(x is None for x in v) else max(v) - min(v)
+    return {"runs": runs, "outcomes": {r["o"] for r in runs}, "spread": spread}
+
+
+@dataclass
+class RegenerationReport:
+    """Result of :func:`regenerate_sample`.
+
+    Attributes
+    ----------
+    n : int
+        Records re-simulated.
+    n_same_outcome : int
+        Of them, those that gave the stored outcome.
+    n_decided, n_decided_same_outcome : int
+        Decided records (:func:`is_decided`) and those of them that gave the stored outcome.
+    n_settled, n_settled_same_end_state : int
+        Settled records, and those whose end state lies within ``tolerance`` of the stored one.
+    n_same_end_state : int
+        Records (settled or not) whose end state lies within ``tolerance`` of the stored one.
+    tolerance : float
+        End-state tolerance [rad, L] (:data:`END_STATE_FLOOR` unless given).
+    perturbation : float
+        Distance of the starts from the stored ones [rad, L] (0: the stored starts).
+    max_difference : dict
+        Field -> largest ``|new - stored|`` over the sample (settled runs only, and all runs).
+    differing : list of dict
+        The records whose outcome changed: key, stored and new outcome, settled, ``p2 / L2``.
+    """
+
+    n: int
+    n_same_outcome: int
+    n_decided: int
+    n_decided_same_outcome: int
+    n_settled: int
+    n_settled_same_end_state: int
+    n_same_end_state: int
+    tolerance: float
+    perturbation: float
+    max_difference: dict[str, dict[str, float]] = field(default_factory=dict)
+    differing: list[dict[str, Any]] = field(default_factory=list)
+
+    def to_dict(self) -> dict[str, Any]:
+        """The report as JSON-ready data."""
+        return asdict(self)
+
+    def summary(self) -> str:
+        """Three lines for a terminal."""
+        pct = lambda a, b: f"{a}/{b} ({100.0 * a / b:.1f} %)" if b else f"{a}/{b}"  # noqa: E731
+        return (f"outcomes regenerated: {pct(self.n_same_outcome, self.n)}; "
+                f"of the decided records: {pct(self.n_decided_same_outcome, self.n_decided)}\n"
+                f"end states within {self.tolerance:g}: {pct(self.n_same_end_state, self.n)}; "
+                f"of the settled records: {pct(self.n_settled_same_end_state, self.n_settled)}\n"
+                f"largest difference (settled / all): " + ", ".join(
+                    f"{f} {d['settled']:.2g} / {d['all']:.2g}" for f, d in self.max_difference.items()))
+
+
+def regenerate_sample(n: int, *, seed: int = 0, path: str | PathLike[str] | None = None,
+                      tolerance: float = END_STATE_FLOOR, perturbation: float = 0.0,
+                      executor: Executor | None = None, keys: Sequence[str] | None = None) -> RegenerationReport:
+    """Re-simulate a random sample of stored records and compare.
+
+    Parameters
+    ----------
+    n : int
+        Sample size (at most the number of records).
+    seed : int
+        Seed of the sample (:class:`random.Random`, over the sorted keys).
+    path : path-like, optional
+        Records file; default :func:`~springgrasp.sim.study.default_records_path`.
+    tolerance : float
+        End-state tolerance [rad, L].
+    perturbation : float
+        Start each closing ``perturbation`` away from the stored start, in
+        ``theta2`` [rad] and ``p2`` [L] (0: the stored start).  With
+        :data:`PERTURBATION` this measures, on any one machine, how much of the
+        stored study regenerates under differences far larger than the ulp.
+    executor : concurrent.futures.Executor, optional
+        Where to run the simulations (default: here, one after another).
+    keys : sequence of str, optional
+        Re-simulate these records instead of a random sample.
+
+    Returns
+    -------
+    RegenerationReport
+    """
+    n = int_arg("n", n, 1)
+    seed = int_arg("seed", seed, 0)
+    tolerance = real_scalar("tolerance", tolerance, positive=True)
+    perturbation = real_scalar("perturbation", perturbation, nonnegative=True)
+    path = default_records_path() if path is None else path
+    header, recs = read_records(path)
+    if header is None or not recs:
+        raise FileNotFoundError(f"no stored records in {path} (python scripts/sim_area_campaign.py writes them)")
+    if keys is None:
+        keys = random.Random(seed).sample(sorted(recs), min(n, len(recs)))
+    sample = [recs[k] for k in keys]
+    tasks = [_task(r, header, perturbation, perturbation) for r in sample]
+    new = list(executor.map(_sim_task, tasks)) if executor is not None else [_sim_task(t) for t in tasks]
+    lim = theta2_limits()
+    L2 = header["plane"]["L2"]
+    rep = RegenerationReport(len(sample), 0, 0, 0, 0, 0, 0, tolerance, perturbation,
+                             {f: {"settled": 0.0, "all": 0.0} for f in END_STATE_FIELDS})
+    for old, nw in zip(sample, new):
+        same = old["o"] == nw["o"]
+        rep.n_same_outcome += same
+        if is_decided(old, lim, L2):
+            rep.n_decided += 1
+            rep.n_decided_same_outcome += same
+        if not same:
+            rep.differing.append({"key": old["key"], "stored": old["o"], "new": nw["o"], "settled": old["s"],
+                                  "p2_over_L2": None if old["p2"] is None else old["p2"] / L2})
+        d = {f: (0.0 if old[f] is None and nw[f] is None else
+                 math.inf if old[f] is None or nw[f] is None else abs(nw[f] - old[f])) for f in END_STATE_FIELDS}
+        within = all(v <= tolerance for v in d.values())
+        rep.n_same_end_state += within
+        for f, v in d.items():
+            rep.max_difference[f]["all"] = max(rep.max_difference[f]["all"], v)
+        if old["s"]:
+            rep.n_settled += 1
+            rep.n_settled_same_end_state += within
+            for f, v in d.items():
+                rep.max_difference[f]["settled"] = max(rep.max_difference[f]["settled"], v)
+    return rep
+
+
+def default_regeneration_path() -> Path:
+    """``springgrasp/data/sim_regeneration.json`` inside the package."""
+    return Path(__file__).resolve().parent.parent / "data" / "sim_regeneration.json"
+
+
+def load_regeneration(path: str | PathLike[str] | None = None) -> dict[str, Any]:
+    """The stored regeneration measurement (``scripts/regenerate_records.py --store``).
+
+    Parameters
+    ----------
+    path : path-like, optional
+        Default :func:`default_regeneration_path`.
+
+    Returns
+    -------
+    dict
+        ``sample``, ``seed``, ``machine`` and ``runs``: the
+        :meth:`RegenerationReport.to_dict` of the run from the stored starts
+        and of the run from starts :data:`PERTURBATION` away.
+
+    Raises
+    ------
+    FileNotFoundError
+        Naming the file and the command that writes it.
+    """
+    path = default_regeneration_path() if path is None else Path(path)
+    if not path.exists():
+        raise FileNotFoundError(f"{path} is missing: python scripts/regenerate_records.py --sample 500 --store writes it")
+    return json.loads(path.read_text(encoding="utf-8"))
