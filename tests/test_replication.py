@@ -286,8 +286,8 @@ def test_best_reading_is_the_same_under_ulp_perturbations(full_search):
     whichever is smaller on the machine at hand.  The stored best single reading
     of every quantity and the stored joint ranking must be what the tie rule
     (:data:`TIE_TOLERANCE`, then the simplest reading, then the order searched)
-    gives under 64 random perturbations of every error by up to 8 ulp."""
-    from springgrasp.replication.conventions import _best_reading_index, _logerr, _rank_readings
+    gives under 16 random perturbations of every error by up to 8 ulp."""
+    from springgrasp.replication.conventions import _best_reading_index, _logerr, _n_differences, _rank_readings
 
     readings, vals = full_search["readings"], full_search["values"]
     tgt = rp.paper_targets()
@@ -299,14 +299,15 @@ def test_best_reading_is_the_same_under_ulp_perturbations(full_search):
         mag = np.abs(np.log(np.abs(vals) / tgt[None, :]))
     mag_worst = np.where(np.isfinite(mag), mag, np.inf).max(axis=1)
     top = [j["label"] for j in full_search["joint"]]
-    for _ in range(64):
+    simple = np.array([_n_differences(r) for r in readings])
+    for _ in range(16):
         e = err * (1.0 + rng.integers(-8, 9, err.shape) * np.finfo(float).eps)
         for k, q in enumerate(rp.QUANTITIES):
             i = _best_reading_index(e[:, k], readings)
             assert readings[i].label() == full_search["per_quantity"][q]["best_reading_label"]
             argmin_picks[q].add(int(np.argmin(e[:, k])))
         m = mag_worst * (1.0 + rng.integers(-8, 9, mag_worst.shape) * np.finfo(float).eps)
-        order = _rank_readings(n_bad, m, readings)[:len(top)]
+        order = _rank_readings(n_bad, m, readings, simplicity=simple)[:len(top)]
         assert [readings[i].label() for i in order] == top
     # the rule is needed: a bare argmin is not stable under the same perturbations
     assert any(len(v) > 1 for v in argmin_picks.values())

@@ -484,13 +484,15 @@ def _best_reading_index(err: NDArray, readings: Sequence[Reading], tol: float = 
 
 
 def _rank_readings(n_bad: NDArray, worst: NDArray, readings: Sequence[Reading],
-                  tol: float = TIE_TOLERANCE) -> NDArray:
+                   tol: float = TIE_TOLERANCE, simplicity: NDArray | None = None) -> NDArray:
     """Order of ``readings`` by ``n_bad`` (ascending), then ``worst`` with ties within ``tol``.
 
     Readings with the same ``n_bad`` whose ``worst`` values lie within ``tol``
     of the first of their run (in ascending order of ``worst``) form one tied
     group; a group is ordered by the rule of :func:`_best_reading_index`
-    (simplest first, then the order of ``readings``).
+    (simplest first, then the order of ``readings``).  ``simplicity`` (the
+    :func:`_n_differences` of every reading) may be given to save its
+    computation.
 
     Returns
     -------
@@ -500,16 +502,17 @@ def _rank_readings(n_bad: NDArray, worst: NDArray, readings: Sequence[Reading],
     n_bad = np.asarray(n_bad)
     worst = np.asarray(worst, dtype=float)
     order = np.lexsort((worst, n_bad))
+    nb, w = n_bad[order], worst[order]
     group = np.empty(len(order), dtype=np.int64)
-    g, start = -1, None
-    for j, i in enumerate(order):
-        key = (int(n_bad[i]), float(worst[i]))
-        if start is None or key[0] != start[0] or not (key[1] <= start[1] + tol or key[1] == start[1]):
+    g, start_nb, start_w = -1, None, None
+    for j in range(len(order)):
+        if start_nb is None or nb[j] != start_nb or not (w[j] <= start_w + tol or w[j] == start_w):
             g += 1
-            start = key
-        group[i] = g
-    simple = np.array([_n_differences(r) for r in readings], dtype=np.int64)
-    return np.lexsort((np.arange(len(readings)), simple, group))
+            start_nb, start_w = nb[j], w[j]
+        group[order[j]] = g
+    if simplicity is None:
+        simplicity = np.array([_n_differences(r) for r in readings], dtype=np.int64)
+    return np.lexsort((np.arange(len(readings)), simplicity, group))
 
 
 def discrete_search(readings: Sequence[Reading] | None = None, top: int = 10) -> dict[str, Any]:
