@@ -14,20 +14,21 @@ Messages (``<name>: <condition>``):
 * ``must be finite (got NaN or infinity)``
 * ``must be > 0, got <element>`` / ``must be >= 0, got <element>``
 * ``must be a scalar`` (:func:`real_scalar`)
+* ``must be a non-empty list of numbers`` (:func:`real_list`)
 * ``must be an integer >= <lo>, got <repr>`` (:func:`int_arg`)
 * ``must be one of <a>, <b>, ..., got <repr>`` (:func:`choice_arg`)
 * ``must be two numbers LO HI`` / ``LO must not exceed HI, got ...`` (:func:`range_arg`)
 """
 from __future__ import annotations
 
-from typing import Any, Sequence
+from typing import Any, Iterable, Sequence
 
 import numpy as np
 from numpy.typing import NDArray
 
 from .errors import InvalidParameterError
 
-__all__ = ["real_array", "real_scalar", "int_arg", "choice_arg", "range_arg"]
+__all__ = ["real_array", "real_scalar", "real_list", "int_arg", "choice_arg", "range_arg"]
 
 
 def _not_real(name: str, value: Any) -> InvalidParameterError:
@@ -41,7 +42,6 @@ def real_array(
     positive: bool = False,
     nonnegative: bool = False,
     finite: bool = True,
-    **_ignored: Any,
 ) -> NDArray[np.float64]:
     """``value`` as a finite float array, or an error naming ``name``.
 
@@ -96,7 +96,8 @@ def real_array(
     return arr
 
 
-def real_scalar(name: str, value: Any, *, positive: bool = False, nonnegative: bool = False) -> float:
+def real_scalar(name: str, value: Any, *, positive: bool = False, nonnegative: bool = False,
+                finite: bool = True) -> float:
     """``value`` as a finite Python float (a 0-d input), or an error naming ``name``.
 
     Parameters
@@ -107,15 +108,46 @@ def real_scalar(name: str, value: Any, *, positive: bool = False, nonnegative: b
         A real number (see :func:`real_array`).
     positive, nonnegative : bool
         Require ``> 0`` / ``>= 0``.
+    finite : bool, default True
+        Reject NaN and infinities (see :func:`real_array`).
 
     Returns
     -------
     float
     """
-    arr = real_array(name, value, positive=positive, nonnegative=nonnegative)
+    arr = real_array(name, value, positive=positive, nonnegative=nonnegative, finite=finite)
     if arr.ndim != 0:
         raise InvalidParameterError(name, "must be a scalar")
     return float(arr)
+
+
+def real_list(name: str, value: Any, *, positive: bool = False, nonnegative: bool = False) -> NDArray[np.float64]:
+    """``value`` (any iterable of real numbers, e.g. a generator) as a non-empty 1-D float array.
+
+    Parameters
+    ----------
+    name : str
+        Parameter name used in the error.
+    value : iterable of float
+        Real numbers (see :func:`real_array`); a single number counts as a list of one.
+    positive, nonnegative : bool
+        Require every element ``> 0`` / ``>= 0``.
+
+    Returns
+    -------
+    ndarray of float64, shape (n,), n >= 1
+
+    Raises
+    ------
+    InvalidParameterError
+        As :func:`real_array`, or ``must be a non-empty list of numbers``.
+    """
+    if not isinstance(value, (str, bytes, np.ndarray, list, tuple)) and isinstance(value, Iterable):
+        value = list(value)  # generators, dict views, ranges
+    arr = np.atleast_1d(real_array(name, value, positive=positive, nonnegative=nonnegative))
+    if arr.ndim != 1 or arr.size == 0:
+        raise InvalidParameterError(name, "must be a non-empty list of numbers")
+    return arr
 
 
 def int_arg(name: str, value: Any, lo: int) -> int:
