@@ -62,8 +62,7 @@ from typing import Any
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
-from .._validation import real_array, real_scalar
-from ..errors import InvalidParameterError
+from .._validation import choice_arg, int_arg, range_arg, real_array, real_scalar
 from ..geometry import FingerGeometry, load_geometry
 from ..kinematics import j2_entries, solve_linkage
 from ..statics import _friction_lever, spring_torque
@@ -247,8 +246,10 @@ def follow(
     Ta = _Ta(Ta)
     mu = real_scalar("mu", mu, nonnegative=True)
     r = real_scalar("r_contact", r_contact, nonnegative=True)
-    if friction not in ("paper", "coulomb"):
-        raise InvalidParameterError("friction", f"must be 'paper' or 'coulomb', got {friction!r}")
+    theta2_range = range_arg("theta2_range", theta2_range)
+    step = real_scalar("step", step, positive=True)
+    max_steps = int_arg("max_steps", max_steps, 1)
+    friction = choice_arg("friction", friction, ("paper", "coulomb"))
     th, pp = np.broadcast_arrays(real_array("theta2", theta2), real_array("p2", p2))
     th = th.ravel().copy()
     pp = pp.ravel().copy()

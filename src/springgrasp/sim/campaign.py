@@ -31,6 +31,7 @@ from typing import Any, Callable, Iterable
 
 import numpy as np
 
+from .._validation import choice_arg, int_arg, range_arg, real_list, real_scalar
 from ..errors import InvalidParameterError
 from ..geometry import FingerGeometry, load_geometry
 from .analytic import _equilibrium_3pt, equilibrium_3pt, follow
@@ -80,6 +81,8 @@ def sim_category(outcome: str, theta2: float, theta2_range: tuple[float, float])
     -------
     str or None
     """
+    theta2 = real_scalar("theta2", theta2, finite=False)
+    theta2_range = range_arg("theta2_range", theta2_range)
     if outcome == "infeasible":
         return None
     if outcome == "ejection":
@@ -135,6 +138,9 @@ def equilibrium_4pt(theta1: float, theta2: float, K: float, Ta: float, mu: float
     from ..statics import spring_torque
 
     g = load_geometry(geometry)
+    theta1, theta2 = real_scalar("theta1", theta1), real_scalar("theta2", theta2)
+    K, Ta = real_scalar("K", K, nonnegative=True), real_scalar("Ta", Ta, positive=True)
+    mu = real_scalar("mu", mu)
     pose = solve_linkage(theta1, theta2, g, strict=False)
     X1, Y1, X2, Y2 = (float(v) for v in j2_entries(pose, g))
     Tk = float(spring_torque(K, pose.gamma, g))
@@ -169,6 +175,8 @@ def setup_bound(theta2: float, r_obj: float, geometry: FingerGeometry | None = N
     float
     """
     g = load_geometry(geometry)
+    theta2, r_obj = real_scalar("theta2", theta2), real_scalar("r_obj", r_obj, positive=True)
+    tol = real_scalar("tol", tol, positive=True)
     if not initial_state(theta2, g.L2 * (1 - tol), g, r_obj).feasible:
         return 1.0
     lo, hi = tol, 1 - tol
@@ -314,20 +322,24 @@ def run_campaign(
         figures it contains).
     """
     g = load_geometry(geometry)
-    Ks = [float(k) for k in K_values]
-    if not Ks or any(not (math.isfinite(k) and k >= 0) for k in Ks):
-        raise InvalidParameterError("K_values", f"must be a non-empty list of finite values >= 0, got {Ks!r}")
-    th2 = np.radians(np.asarray(list(theta2_deg), dtype=float))
-    q = np.asarray(list(p2_frac), dtype=float)
-    if th2.size == 0 or q.size == 0 or np.any(~np.isfinite(th2)) or np.any((q <= 0) | (q >= 1)):
-        raise InvalidParameterError("p2_frac", "the grid must be non-empty with 0 < p2/L2 < 1")
+    Ks = real_list("K_values", K_values, nonnegative=True).tolist()
+    th2 = np.radians(real_list("theta2_deg", theta2_deg))
+    q = real_list("p2_frac", p2_frac)
+    if np.any((q <= 0) | (q >= 1)):
+        raise InvalidParameterError("p2_frac", f"must lie in (0, 1), got {float(q[(q <= 0) | (q >= 1)][0])!r}")
+    Ta, mu = real_scalar("Ta", Ta, positive=True), real_scalar("mu", mu, nonnegative=True)
+    r_obj = real_scalar("r_obj", r_obj, positive=True)
+    halving_stride = int_arg("halving_stride", halving_stride, 1)
+    fine_shape = (int_arg("fine_shape", fine_shape[0], 2), int_arg("fine_shape", fine_shape[1], 2))
+    workers = int_arg("workers", workers, 1)
+    grid = choice_arg("grid", grid, ("rectangular", "feasible"))
     object_modes = list(object_modes)
     for m_ in object_modes:
         if m_ not in ("free", "fixed"):
             raise InvalidParameterError("object_modes", f"must contain only 'free' and 'fixed', got {m_!r}")
     p = SimParams() if params is None else params
-    if grid not in ("rectangular", "feasible"):
-        raise InvalidParameterError("grid", f"must be 'rectangular' or 'feasible', got {grid!r}")
+    if not isinstance(p, SimParams):
+        raise InvalidParameterError("params", f"must be a SimParams, got {type(p).__name__}")
     if grid == "feasible":
         lo_b = np.array([setup_bound(t, r_obj, g) for t in th2])
         Q = lo_b[:, None] + q[None, :] * (1.0 - lo_b[:, None])
@@ -344,8 +356,6 @@ def run_campaign(
         variants["sphere_object"] = {"object_shape": "sphere"}
         variants["object_free_x"] = {"object_free_x": True}
     n_feas_half = sum(initial_state(th2[i], P2[i, j], g, r_obj).feasible for i, j in halving_pts)
-    if isinstance(workers, bool) or not isinstance(workers, int) or workers < 1:
-        raise InvalidParameterError("workers", f"must be an integer >= 1, got {workers!r}")
     counter = [0, len(object_modes) * len(Ks) * th2.size * q.size + (len(variants) * len(Ks) * n_feas_half if halving else 0)]
     doc: dict[str, Any] = {
         "config": {"K_values": Ks, "theta2_deg": np.degrees(th2), "p2_frac": q, "grid": grid, "p2_frac_grid": Q, "Ta": Ta, "mu": mu, "r_obj": r_obj,

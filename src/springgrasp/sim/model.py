@@ -47,27 +47,11 @@ import math
 from dataclasses import dataclass, asdict, replace
 from typing import Any
 
+from .._validation import choice_arg, int_arg, range_arg, real_array, real_scalar
 from ..errors import InvalidParameterError
 from ..geometry import FingerGeometry, load_geometry
 
 __all__ = ["SimParams", "build_mjcf", "spring_reference", "theta2_limits"]
-
-
-def _pos(name: str, value: Any, *, allow_zero: bool = False) -> float:
-    if isinstance(value, bool):
-        raise InvalidParameterError(name, f"must be a real number, got {value!r}")
-    try:
-        v = float(value)
-    except (TypeError, ValueError):
-        raise InvalidParameterError(name, f"must be a real number, got {value!r}") from None
-    if not math.isfinite(v):
-        raise InvalidParameterError(name, f"must be finite, got {value!r}")
-    if allow_zero:
-        if v < 0:
-            raise InvalidParameterError(name, f"must be >= 0, got {v!r}")
-    elif not v > 0:
-        raise InvalidParameterError(name, f"must be > 0, got {v!r}")
-    return v
 
 
 @dataclass(frozen=True)
@@ -165,13 +149,11 @@ class SimParams:
     def __post_init__(self) -> None:
         for name in ("timestep", "damping", "ramp", "settle_speed", "settle_window", "lost", "thickness", "density", "object_mass",
                      "contact_timeconst", "impratio"):
-            object.__setattr__(self, name, _pos(name, getattr(self, name)))
-        object.__setattr__(self, "hold", _pos("hold", self.hold, allow_zero=True))
-        object.__setattr__(self, "decide", _pos("decide", self.decide, allow_zero=True))
-        if isinstance(self.substeps, bool) or not isinstance(self.substeps, int) or self.substeps < 1:
-            raise InvalidParameterError("substeps", f"must be an integer >= 1, got {self.substeps!r}")
-        if self.object_shape not in ("cylinder", "sphere"):
-            raise InvalidParameterError("object_shape", f"must be 'cylinder' or 'sphere', got {self.object_shape!r}")
+            object.__setattr__(self, name, real_scalar(name, getattr(self, name), positive=True))
+        for name in ("hold", "decide"):
+            object.__setattr__(self, name, real_scalar(name, getattr(self, name), nonnegative=True))
+        object.__setattr__(self, "substeps", int_arg("substeps", self.substeps, 1))
+        choice_arg("object_shape", self.object_shape, ("cylinder", "sphere"))
         for name in ("object_free_x", "fixed_object"):
             if not isinstance(getattr(self, name), bool):
                 raise InvalidParameterError(name, f"must be True or False, got {getattr(self, name)!r}")
@@ -236,6 +218,7 @@ def theta2_limits(geometry: FingerGeometry | None = None, *, lower: float = 0.0)
     from ..kinematics import solve_linkage
 
     g = load_geometry(geometry)
+    lower = real_scalar("lower", lower)
     th = np.linspace(-math.pi, math.pi, 3601)
     ok = solve_linkage(0.0, th, g, strict=False).closes
     idx = np.flatnonzero(ok)
@@ -327,9 +310,14 @@ def build_mjcf(
         ``params``.
     """
     g = load_geometry(geometry)
-    K = _pos("K", K, allow_zero=True)
-    mu = _pos("mu", mu, allow_zero=True)
-    r_obj = _pos("r_obj", r_obj)
+    K = real_scalar("K", K, nonnegative=True)
+    mu = real_scalar("mu", mu, nonnegative=True)
+    r_obj = real_scalar("r_obj", r_obj, positive=True)
+    object_pos = real_array("object_pos", object_pos)
+    if object_pos.shape != (2,):
+        raise InvalidParameterError("object_pos", "must be two numbers X Y")
+    if theta2_range is not None:
+        theta2_range = range_arg("theta2_range", theta2_range)
     p = SimParams() if params is None else params
     if not isinstance(p, SimParams):
         raise InvalidParameterError("params", f"must be a SimParams, got {type(p).__name__}")

@@ -23,6 +23,7 @@ from typing import Any
 
 import numpy as np
 
+from .._validation import int_arg, real_scalar
 from ..errors import InvalidParameterError
 from ..geometry import FingerGeometry, load_geometry
 from ..kinematics import solve_linkage
@@ -71,18 +72,6 @@ class InitialState:
     reason: str = ""
 
 
-def _num(name: str, value: Any) -> float:
-    if isinstance(value, bool):
-        raise InvalidParameterError(name, f"must be a real number, got {value!r}")
-    try:
-        v = float(value)
-    except (TypeError, ValueError):
-        raise InvalidParameterError(name, f"must be a real number, got {value!r}") from None
-    if not math.isfinite(v):
-        raise InvalidParameterError(name, f"must be finite, got {value!r}")
-    return v
-
-
 def initial_state(
     theta2: float, p2: float, geometry: FingerGeometry | None = None, r_obj: float = 1.5, *, fixed_object: bool = False
 ) -> InitialState:
@@ -121,13 +110,23 @@ def initial_state(
     ``d = 0`` the finger's statics do not depend on ``theta1``).
     """
     g = load_geometry(geometry)
-    theta2 = _num("theta2", theta2)
-    p2 = _num("p2", p2)
-    r = _num("r_obj", r_obj)
-    if not r > 0:
-        raise InvalidParameterError("r_obj", f"must be > 0, got {r!r}")
+    theta2 = real_scalar("theta2", theta2)
+    p2 = _p2(p2, g)
+    r = real_scalar("r_obj", r_obj, positive=True)
+    if not isinstance(fixed_object, bool):
+        raise InvalidParameterError("fixed_object", f"must be True or False, got {fixed_object!r}")
+    return _initial_state(theta2, p2, g, r, fixed_object)
+
+
+def _p2(p2: Any, g: FingerGeometry) -> float:
+    p2 = real_scalar("p2", p2)
     if not 0 < p2 < g.L2:
         raise InvalidParameterError("p2", f"must lie in (0, L2) = (0, {g.L2:g}), got {p2!r}")
+    return p2
+
+
+def _initial_state(theta2: float, p2: float, g: FingerGeometry, r: float, fixed_object: bool) -> InitialState:
+    """Kernel of :func:`initial_state` (trusts its input)."""
     A = g.L1 + p2 * math.cos(theta2) - r * math.sin(theta2)
     B = -p2 * math.sin(theta2) - r * math.cos(theta2)
     rho = math.hypot(A, B)
@@ -348,21 +347,17 @@ def simulate(
         On invalid input (the message names the parameter).
     """
     g = load_geometry(geometry)
+    theta2 = real_scalar("theta2", theta2)
+    p2 = _p2(p2, g)
+    K = real_scalar("K", K, nonnegative=True)
+    Ta = real_scalar("Ta", Ta, positive=True)
+    mu = real_scalar("mu", mu, nonnegative=True)
+    r_obj = real_scalar("r_obj", r_obj, positive=True)
     p = SimParams() if params is None else params
     if not isinstance(p, SimParams):
         raise InvalidParameterError("params", f"must be a SimParams, got {type(p).__name__}")
-    K = _num("K", K)
-    if K < 0:
-        raise InvalidParameterError("K", f"must be >= 0, got {K!r}")
-    Ta = _num("Ta", Ta)
-    if not Ta > 0:
-        raise InvalidParameterError("Ta", f"must be > 0, got {Ta!r}")
-    mu = _num("mu", mu)
-    if mu < 0:
-        raise InvalidParameterError("mu", f"must be >= 0, got {mu!r}")
-    if isinstance(record_every, bool) or not isinstance(record_every, (int, np.integer)) or record_every < 1:
-        raise InvalidParameterError("record_every", f"must be an integer >= 1, got {record_every!r}")
-    init = initial_state(theta2, p2, g, r_obj, fixed_object=p.fixed_object)
+    record_every = int_arg("record_every", record_every, 1)
+    init = _initial_state(theta2, p2, g, r_obj, p.fixed_object)
     nan = math.nan
     if not init.feasible:
         return SimResult("infeasible", {"palm": 0.0, "proximal": 0.0, "distal": 0.0}, nan, nan, nan, nan, nan,

@@ -69,7 +69,7 @@ from typing import Any, Callable, Iterable, Sequence
 
 import numpy as np
 
-from .._validation import choice_arg, int_arg, real_scalar
+from .._validation import choice_arg, int_arg, range_arg, real_array, real_list, real_scalar
 from ..errors import InvalidParameterError
 from ..geometry import FingerGeometry, load_geometry
 from .model import SimParams, theta2_limits
@@ -162,8 +162,9 @@ def verdict(compare: dict[str, Any], S_sim_se: Sequence[float], K_values: Sequen
     -------
     str
     """
+    Ks = real_list("K_values", K_values).tolist()
+    S_sim_se = real_list("S_sim_se", S_sim_se, nonnegative=True).tolist()
     m = compare["metrics"][metric]
-    Ks = list(K_values)
     if not compare["S_sim_max"] > 0 or compare["S_sim_max"] <= 2.0 * S_sim_se[Ks.index(compare["K_opt_sim"])]:
         return "untestable"
     if m["K_opt"] is None:
@@ -193,6 +194,16 @@ class PlaneGrid:
     L2: float
     n_theta: int
     n_p: int
+
+    def __post_init__(self) -> None:
+        for name in ("theta_lo", "theta_top"):
+            object.__setattr__(self, name, real_scalar(name, getattr(self, name)))
+        for name in ("L1", "L2"):
+            object.__setattr__(self, name, real_scalar(name, getattr(self, name), positive=True))
+        for name in ("n_theta", "n_p"):
+            object.__setattr__(self, name, int_arg(name, getattr(self, name), 1))
+        if not self.theta_lo < self.theta_top:
+            raise InvalidParameterError("theta_top", f"must exceed theta_lo = {self.theta_lo:g}, got {self.theta_top:g}")
 
     def shape(self, level: int) -> tuple[int, int]:
         """Cells ``(n_theta, n_p)`` at ``level``."""
@@ -240,6 +251,7 @@ def plane_grid(geometry: FingerGeometry | None = None, mu: float = 0.5, r_obj: f
     from ..stability import GraspPlane
 
     g = load_geometry(geometry)
+    mu, r_obj = real_scalar("mu", mu), real_scalar("r_obj", r_obj, positive=True)
     n_theta = int_arg("n_theta", n_theta, 2)
     n_p = int_arg("n_p", n_p, 2)
     pl = GraspPlane(g, "3-point", mu, r_obj)
@@ -273,6 +285,9 @@ def sim_label(outcome: str, theta2: float, theta2_range: tuple[float, float], ob
         ``BIT[grasp type]`` (or ``TIP_BIT[grasp type]`` for a fingertip hold)
         if the outcome is a grasp of that plane off the stop, else 0.
     """
+    theta2 = real_scalar("theta2", theta2, finite=False)
+    theta2_range = range_arg("theta2_range", theta2_range)
+    p2_over_L2 = real_scalar("p2_over_L2", p2_over_L2, finite=False)
     gt = {"2-point": "3-point"}.get(outcome, outcome) if object_mode == "fixed" else outcome
     if gt not in BIT or not math.isfinite(theta2):
         return 0
@@ -301,6 +316,7 @@ def record_label(record: dict[str, Any], theta2_range: tuple[float, float], L2: 
     -------
     int
     """
+    L2 = real_scalar("L2", L2, positive=True)
     nan = math.nan
     t2 = nan if record["t2"] is None else record["t2"]
     q = nan if record["p2"] is None else record["p2"] / L2
@@ -504,7 +520,7 @@ def coulomb_outcomes(theta2: Any, p2: Any, geometry: FingerGeometry | None, gras
     r_obj = real_scalar("r_obj", r_obj, positive=True)
     r = r_obj if r_contact is None else real_scalar("r_contact", r_contact, nonnegative=True)
     n_steps = int_arg("n_steps", n_steps, 4)
-    t0, q0 = np.broadcast_arrays(np.asarray(theta2, dtype=float), np.asarray(p2, dtype=float))
+    t0, q0 = np.broadcast_arrays(real_array("theta2", theta2), real_array("p2", p2))
     shape = t0.shape
     t0, q0 = t0.ravel(), q0.ravel()
     k = K / Ta
@@ -607,6 +623,10 @@ def coulomb_labeler(geometry: FingerGeometry | None, grasp_type: str, K: float, 
     callable
     """
     g = load_geometry(geometry)
+    K, Ta = real_scalar("K", K, nonnegative=True), real_scalar("Ta", Ta, positive=True)
+    mu, r_obj = real_scalar("mu", mu, nonnegative=True), real_scalar("r_obj", r_obj, positive=True)
+    r_contact = None if r_contact is None else real_scalar("r_contact", r_contact, nonnegative=True)
+    friction = choice_arg("friction", friction, ("coulomb", "paper"))
     fixed = choice_arg("object_mode", object_mode, ("free", "fixed")) == "fixed"
     bit = BIT[choice_arg("grasp_type", grasp_type, tuple(BIT))]
 
@@ -651,6 +671,14 @@ class Case:
     variant: str = "base"
     levels: int = 2
     subset: str = "all"
+
+    def __post_init__(self) -> None:
+        object.__setattr__(self, "mu", real_scalar("mu", self.mu, nonnegative=True))
+        object.__setattr__(self, "Ta", real_scalar("Ta", self.Ta, positive=True))
+        object.__setattr__(self, "K", real_scalar("K", self.K, nonnegative=True))
+        choice_arg("variant", self.variant, tuple(VARIANTS))
+        object.__setattr__(self, "levels", int_arg("levels", self.levels, 0))
+        choice_arg("subset", self.subset, ("all", "checker"))
 
     def tag(self) -> str:
         """Case part of the record keys."""
@@ -780,12 +808,16 @@ def run_area_campaign(
     """
     g = load_geometry(geometry)
     r_obj = real_scalar("r_obj", r_obj, positive=True)
+    n_theta, n_p = int_arg("n_theta", n_theta, 2), int_arg("n_p", n_p, 2)
     workers = int_arg("workers", workers, 1)
+    max_new = None if max_new is None else int_arg("max_new", max_new, 0)
     p0 = STUDY_PARAMS if params is None else params
+    if not isinstance(p0, SimParams):
+        raise InvalidParameterError("params", f"must be a SimParams, got {type(p0).__name__}")
     cases = list(cases)
     for c in cases:
-        choice_arg("variant", c.variant, tuple(VARIANTS))
-        choice_arg("subset", c.subset, ("all", "checker"))
+        if not isinstance(c, Case):
+            raise InvalidParameterError("cases", f"must hold Case objects, got {type(c).__name__}")
     mu0 = cases[0].mu if cases else 0.5
     plane = plane_grid(g, mu0, r_obj, n_theta=n_theta, n_p=n_p)
     path = Path(path)
@@ -964,7 +996,10 @@ def analytic_curves(geometry: FingerGeometry | None, K_values: Sequence[float], 
     from ..stability import stability_area
 
     g = load_geometry(geometry)
-    Ks = [float(k) for k in K_values]
+    Ks = real_list("K_values", K_values, nonnegative=True).tolist()
+    Ta, mu = real_scalar("Ta", Ta, positive=True), real_scalar("mu", mu, nonnegative=True)
+    r_obj, levels = real_scalar("r_obj", r_obj, positive=True), int_arg("levels", levels, 0)
+    choice_arg("object_mode", object_mode, ("free", "fixed"))
     plane = plane_grid(g, mu, r_obj)
     out: dict[str, dict[str, list[float]]] = {}
     for gt in BIT:
@@ -1001,10 +1036,13 @@ def compare_curves(K_values: Sequence[float], S_sim: Sequence[float], curves: di
         ``regret`` (``S_sim(K_opt) / max S_sim``; None if ``S_sim`` is 0
         everywhere) and ``spearman`` (None if a curve is constant).
     """
+    Ks = real_list("K_values", K_values)
+    ss = real_list("S_sim", S_sim)
+    if ss.shape != Ks.shape:
+        raise InvalidParameterError("S_sim", f"must have one value per K ({Ks.size}), got {ss.size}")
+    curves = {name: real_list(f"curves[{name!r}]", cur) for name, cur in curves.items()}
     from scipy.stats import spearmanr
 
-    Ks = np.asarray(K_values, dtype=float)
-    ss = np.asarray(S_sim, dtype=float)
     smax = float(ss.max())
     out: dict[str, Any] = {"K_opt_sim": float(Ks[int(np.argmax(ss))]) if smax > 0 else None, "S_sim_max": smax,
                            "metrics": {}}
