@@ -6,13 +6,19 @@ the same bad values in that parameter (the others valid) and must raise
 parameter's name and whose message is the one of
 :mod:`springgrasp._validation` for that value.  :data:`SPECS` lists the
 functions; :func:`test_specs_cover_every_public_function` checks the list
-against the modules' ``__all__``.
+against the ``__all__`` of every public module of the package (found by
+walking it, as ``tests/test_imports.py`` does), so a new public function or
+input class without a spec fails.  MuJoCo is blocked while a bad argument is
+passed: it must be rejected before any simulation is built.
 """
 from __future__ import annotations
 
 import importlib
 import inspect
 import math
+import os
+import pkgutil
+import sys
 from dataclasses import dataclass, field
 from typing import Any, Callable
 
@@ -23,6 +29,7 @@ matplotlib.use("Agg")
 import numpy as np  # noqa: E402
 import pytest  # noqa: E402
 
+import springgrasp  # noqa: E402
 from springgrasp import TABLE1  # noqa: E402
 from springgrasp._validation import int_arg, range_arg, real_array  # noqa: E402
 from springgrasp.errors import InvalidParameterError  # noqa: E402
@@ -32,16 +39,15 @@ NOT_REAL = ["0.5", b"1", True, None, 1 + 2j]
 #: Real but not finite.
 NOT_FINITE = [math.nan, math.inf, -math.inf]
 
-#: Modules whose ``__all__`` is checked (private modules ``_name`` are not public).
-MODULES = [
-    "springgrasp", "springgrasp.geometry", "springgrasp.kinematics", "springgrasp.statics",
-    "springgrasp.grasptypes", "springgrasp.rbounds", "springgrasp.stiffness",
-    "springgrasp.replication", "springgrasp.replication.paper", "springgrasp.replication.conventions",
-    "springgrasp.replication.fits", "springgrasp.replication.report",
-    "springgrasp.cli", "springgrasp.cli.ranges", "springgrasp.cli.design",
-    "springgrasp.plotting", "springgrasp.plotting_stability", "springgrasp.widgets",
-    "springgrasp.stability", "springgrasp.design", "springgrasp.equilibrium", "springgrasp.sim.analytic",
-]
+
+def _public_modules() -> list[str]:
+    """The package and every module of it with no private component (``_name``), ``__main__`` excluded."""
+    walked = (m.name for m in pkgutil.walk_packages(springgrasp.__path__, "springgrasp."))
+    return ["springgrasp"] + sorted(n for n in walked if not any(part.startswith("_") for part in n.split(".")))
+
+
+#: Modules whose ``__all__`` is checked.
+MODULES = _public_modules()
 #: Modules whose functions are written against the shared signatures (geometry, grasp_type, K, Ta, mu, r_obj).
 ENGINE = ("springgrasp.stability", "springgrasp.design", "springgrasp.equilibrium", "springgrasp.sim.analytic")
 
@@ -223,8 +229,98 @@ SPECS: list[Spec] = [
     Spec("springgrasp.sim.analytic.distal_force_sign", G | {"K": 1.0, "Ta": 1.0, "theta2": 0.5},
          {"K": "nonneg", "Ta": "positive", "theta2": "real"}),
     Spec("springgrasp.sim.analytic.follow", G | {"K": 1.0, "Ta": 1.0, "mu": 0.5, "theta2": 0.5, "p2": 1.0},
-         {"K": "nonneg", "Ta": "positive", "mu": "real", "theta2": "real", "p2": "real"}),
+         {"K": "nonneg", "Ta": "positive", "mu": "real", "theta2": "real", "p2": "real", "r_contact": "nonneg",
+          "theta2_range": "range", "step": "positive", "max_steps": "int>=1"}),
+    # input classes of the stability engine
+    *[Spec(f"springgrasp.stability.{c}", {"mu": 0.5, "r_obj": 1.5},
+           {"mu": "real", "r_obj": "positive", "n_table": "int>=17", "theta2_limits": "real"})
+      for c in ("GraspPlane", "plane.PlaneSetup")],
+    # the simulation (springgrasp.sim): every bad value is rejected before MuJoCo is imported
+    Spec("springgrasp.sim.model.SimParams", {},
+         {n: "positive" for n in ("timestep", "damping", "ramp", "lost", "settle_speed", "settle_window", "thickness",
+                                  "density", "object_mass", "contact_timeconst", "impratio")}
+         | {"hold": "nonneg", "decide": "nonneg", "substeps": "int>=1"}),
+    Spec("springgrasp.sim.model.theta2_limits", {"lower": 0.0}, {"lower": "real"}),
+    Spec("springgrasp.sim.model.build_mjcf", G | {"K": 1.0, "mu": 0.5, "r_obj": 1.5, "object_pos": (0.0, 2.0)},
+         {"K": "nonneg", "mu": "nonneg", "r_obj": "positive", "object_pos": "real", "theta2_range": "range|None"}),
+    Spec("springgrasp.sim.run.initial_state", G | {"theta2": 0.5, "p2": 1.0, "r_obj": 1.5},
+         {"theta2": "real", "p2": "real", "r_obj": "positive"}),
+    # an initial state that cannot be set up (the object would overlap the proximal phalanx): valid arguments
+    # are answered without a simulation
+    Spec("springgrasp.sim.run.simulate", G | {"theta2": 0.5, "p2": 0.1, "K": 1.0, "Ta": 1.0, "mu": 0.5, "r_obj": 1.5},
+         {"theta2": "real", "p2": "real", "K": "nonneg", "Ta": "positive", "mu": "nonneg", "r_obj": "positive",
+          "record_every": "int>=1"}),
+    Spec("springgrasp.sim.campaign.sim_category", {"outcome": "3-point", "theta2": 0.5, "theta2_range": (0.0, 3.0)},
+         {"theta2": "pose", "theta2_range": "range"}),
+    Spec("springgrasp.sim.campaign.equilibrium_4pt", G | {"theta1": 1.2, "theta2": 0.5, "K": 1.0, "Ta": 1.0, "mu": 0.5},
+         {"theta1": "real", "theta2": "real", "K": "nonneg", "Ta": "positive", "mu": "real"}),
+    Spec("springgrasp.sim.campaign.setup_bound", G | {"theta2": 0.5, "r_obj": 1.5, "tol": 1e-3},
+         {"theta2": "real", "r_obj": "positive", "tol": "positive"}),
+    Spec("springgrasp.sim.campaign.run_campaign",
+         G | {"K_values": [1.0], "theta2_deg": [30.0], "p2_frac": [0.5], "Ta": 1.0, "mu": 0.5, "r_obj": 1.5,
+              "halving": False, "object_modes": ("fixed",), "fine_shape": (2, 2)},
+         {"K_values": "nonneg", "theta2_deg": "real", "p2_frac": "real", "Ta": "positive", "mu": "nonneg",
+          "r_obj": "positive", "halving_stride": "int>=1", "workers": "int>=1"}),
+    Spec("springgrasp.sim.study.PlaneGrid",
+         {"theta_lo": 0.0, "theta_top": 2.0, "L1": 1.0, "L2": 1.0, "n_theta": 2, "n_p": 2},
+         {"theta_lo": "real", "theta_top": "real", "L1": "positive", "L2": "positive", "n_theta": "int>=1",
+          "n_p": "int>=1"}),
+    Spec("springgrasp.sim.study.Case", {"mu": 0.5, "Ta": 1.0, "K": 1.0},
+         {"mu": "nonneg", "Ta": "positive", "K": "nonneg", "levels": "int>=0"}),
+    Spec("springgrasp.sim.study.plane_grid", G | {"mu": 0.5, "r_obj": 1.5, "n_theta": 2, "n_p": 2},
+         {"mu": "real", "r_obj": "positive", "n_theta": "int>=2", "n_p": "int>=2"}),
+    Spec("springgrasp.sim.study.sim_label", {"outcome": "3-point", "theta2": 0.5, "theta2_range": (0.0, 3.0)},
+         {"theta2": "pose", "theta2_range": "range", "p2_over_L2": "pose"}),
+    Spec("springgrasp.sim.study.record_label",
+         {"record": {"o": "3-point", "t2": 0.5, "p2": 1.0}, "theta2_range": (0.0, 3.0), "L2": 2.0},
+         {"theta2_range": "range", "L2": "positive"}),
+    Spec("springgrasp.sim.study.adaptive_area", {"label_fn": lambda cells: [0] * len(cells), "levels": 0},
+         {"levels": "int>=0"}, lazy=lambda: {"plane": _plane()}),
+    Spec("springgrasp.sim.study.coulomb_outcomes",
+         G | {"theta2": [0.5], "p2": [1.0], "grasp_type": "3-point", "K": 1.0, "Ta": 1.0, "mu": 0.5, "r_obj": 1.5,
+              "n_steps": 8},
+         {"theta2": "real", "p2": "real", "K": "nonneg", "Ta": "positive", "mu": "nonneg", "r_obj": "positive",
+          "r_contact": "nonneg|None", "n_steps": "int>=4"}),
+    Spec("springgrasp.sim.study.coulomb_labeler", G | {"grasp_type": "3-point", "K": 1.0, "Ta": 1.0, "mu": 0.5, "r_obj": 1.5},
+         {"K": "nonneg", "Ta": "positive", "mu": "nonneg", "r_obj": "positive", "r_contact": "nonneg|None"}),
+    Spec("springgrasp.sim.study.run_area_campaign", G | {"cases": [], "path": os.devnull, "r_obj": 1.5, "n_theta": 2, "n_p": 2},
+         {"r_obj": "positive", "n_theta": "int>=2", "n_p": "int>=2", "workers": "int>=1", "max_new": "int>=0|None"}),
+    Spec("springgrasp.sim.study.analytic_curves", G | {"K_values": [1.0], "Ta": 1.0, "mu": 0.5, "r_obj": 1.5, "levels": 0},
+         {"K_values": "nonneg", "Ta": "positive", "mu": "nonneg", "r_obj": "positive", "levels": "int>=0"}),
+    Spec("springgrasp.sim.study.compare_curves", {"K_values": [1.0, 2.0], "S_sim": [0.1, 0.2], "curves": {"paper": [0.1, 0.3]}},
+         {"K_values": "real", "S_sim": "real"}),
+    Spec("springgrasp.sim.study.verdict", {"S_sim_se": [0.01, 0.01], "K_values": [1.0, 2.0], "metric": "paper"},
+         {"S_sim_se": "nonneg", "K_values": "real"},
+         lazy=lambda: {"compare": importlib.import_module("springgrasp.sim.study").compare_curves(
+             [1.0, 2.0], [0.1, 0.2], {"paper": [0.1, 0.3]})}),
+    # drawing: the axes are not touched before the numbers are checked
+    Spec("springgrasp.sim.plotting.draw_gripper", {"theta1": 1.2, "theta2": 0.5, "y_obj": 2.0, "r_obj": 1.5},
+         {"theta1": "real", "theta2": "real", "y_obj": "real", "r_obj": "positive"}, args=(None,)),
+    Spec("springgrasp.sim.plotting.animate_closing", {"example": {"history": {}}, "r_obj": 1.5, "frames": 4},
+         {"r_obj": "positive", "frames": "int>=2", "figsize": "positive", "dpi": "int>=1"}),
 ]
+
+
+def _plane():
+    from springgrasp.sim.study import PlaneGrid
+
+    return PlaneGrid(0.0, 2.0, 1.0, 1.0, 2, 2)
+
+
+#: Public functions that run simulations or long computations with valid arguments, or need a drawing surface:
+#: their rejections are tested, their valid arguments are not run here (tests/test_sim*.py run them).
+EXPENSIVE = ("run_campaign", "run_area_campaign", "analytic_curves", "draw_gripper", "animate_closing", "setup_bound")
+
+#: Public classes that are results of the library (records it returns), not input, with what makes them.
+RESULT_TYPES = {
+    "GraspTypeDesign": "design", "Design": "design", "RobustGraspType": "robust_design", "RobustDesign": "robust_design",
+    "ResidualCoefficients": "residual_coefficients", "SizeRange": "object_size_limits", "Pose": "the grasp poses",
+    "GraspFeasibility": "grasp_feasibility", "LinkagePose": "solve_linkage", "BoundPose": "the R bounds",
+    "KRange": "k_ranges", "Reading": "a convention reading of the replication (its fields are labels)",
+    "FitSpec": "fit_specs", "StabilityRegion": "stability_region", "CurveSegments": "the equilibrium curve",
+    "Lattice": "the residual tabulated by a GraspPlane", "InitialState": "initial_state", "SimResult": "simulate",
+    "AreaResult": "adaptive_area",
+}
 
 #: Public functions whose parameters are not numbers (or are results of other
 #: functions, not user input), with the reason.
@@ -248,6 +344,22 @@ NOT_NUMERIC = {
     "plot_design": "a design result", "plot_design_ranges": "a design result",
     "plot_stability_regions": "(K, mu) panels of a figure of the paper", "paper_figure": "a figure number of the paper",
     "eq15_5point": "geometry only", "Theta1Rule": "a type alias", "area_sweep": "removed (the same as stability.stability_area)",
+    # springgrasp.sim: stored documents and their figures, labels, file paths
+    "spring_reference": "geometry only", "analytic_category": "an outcome label (str)",
+    "default_data_path": "no parameters", "default_records_path": "no parameters", "default_study_path": "no parameters",
+    "load_campaign": "a file path", "load_study": "a file path", "read_records": "a file path",
+    "read_document": "a file path, keys and a description (str)", "save_campaign": "a campaign document and a file path",
+    "summarize": "a campaign document (run_campaign)", "terminal_progress": "a stream",
+    "campaign_areas": "a records file and Cases (validated by Case); its keywords go through run_area_campaign",
+    "resimulate": "a stored record and its file's header", "record_key": "a Case and the cell indices of adaptive_area",
+    "plot_outcome_maps": "a campaign document and labels", "plot_agreement": "a campaign document",
+    "plot_history": "a stored closing", "plot_area_curves": "a study document and labels",
+    # springgrasp.stability's method modules: kernels that take a PlaneSetup/GraspPlane (validated there)
+    "area_rows": "kernel of method (a) on validated planes", "area": "kernel of method (a) on a validated plane",
+    "curve_segments": "kernel of method (a) on a validated plane", "basins": "kernel of method (a) on a validated plane",
+    "in_region": "kernel of method (a) on a validated plane", "region": "kernel of method (a) on a validated plane",
+    "walk": "kernel of method (b) on a Lattice", "classify": "kernel of method (b) on a validated plane",
+    "area_grid": "kernel of method (b) on a validated plane", "trajectory_ends": "kernel on a validated plane",
 }
 
 
@@ -297,8 +409,14 @@ def _cases():
                                    marks=marks)
 
 
+@pytest.fixture
+def no_mujoco(monkeypatch):
+    """``import mujoco`` fails: any simulation started raises ImportError, not InvalidParameterError."""
+    monkeypatch.setitem(sys.modules, "mujoco", None)
+
+
 @pytest.mark.parametrize("spec,name,rule,value", list(_cases()))
-def test_uniform_rejection(spec: Spec, name: str, rule: str, value: Any):
+def test_uniform_rejection(spec: Spec, name: str, rule: str, value: Any, no_mujoco):
     kwargs = dict(spec.kwargs)
     if spec.lazy is not None:
         kwargs.update(spec.lazy())
@@ -310,8 +428,8 @@ def test_uniform_rejection(spec: Spec, name: str, rule: str, value: Any):
 
 
 def test_specs_cover_every_public_function():
-    """Every function or class in a module's ``__all__`` is in :data:`SPECS`, or in
-    :data:`NOT_NUMERIC` with a reason, or is a result type (a dataclass of results)."""
+    """Every function or class in the ``__all__`` of a public module is in :data:`SPECS`, or in
+    :data:`NOT_NUMERIC` with a reason, or is an exception or a result type (:data:`RESULT_TYPES`)."""
     listed = {s.qualname.rsplit(".", 1)[1] for s in SPECS}
     missing = []
     for modname in MODULES:
@@ -320,10 +438,19 @@ def test_specs_cover_every_public_function():
             obj = getattr(mod, name)
             if not callable(obj) or name in listed or name in NOT_NUMERIC:
                 continue
-            if inspect.isclass(obj) and (issubclass(obj, Exception) or name != "FingerGeometry"):
-                continue  # exceptions and result records (BoundPose, KRange, Pose, Reading, ...)
+            if inspect.isclass(obj) and (issubclass(obj, Exception) or name in RESULT_TYPES):
+                continue
             missing.append(f"{modname}.{name}")
     assert not missing, f"public functions without a validation spec: {missing}"
+
+
+def test_walk_finds_the_simulation_and_every_module_declares_all():
+    """The walk reaches ``springgrasp.sim.*`` (the guard is not vacuous there), and every
+    public module says what it exports."""
+    assert {"springgrasp.sim", "springgrasp.sim.model", "springgrasp.sim.run", "springgrasp.sim.campaign",
+            "springgrasp.sim.study", "springgrasp.sim.analytic", "springgrasp.sim.plotting"} <= set(MODULES)
+    assert not [m for m in MODULES if not hasattr(importlib.import_module(m), "__all__")]
+    assert not [k for k in RESULT_TYPES if k in {s.qualname.rsplit(".", 1)[1] for s in SPECS}]
 
 
 def test_specs_name_real_parameters():
@@ -337,11 +464,11 @@ def test_specs_name_real_parameters():
     assert not stale, stale
 
 
-def test_valid_arguments_are_accepted():
+def test_valid_arguments_are_accepted(no_mujoco):
     """The base arguments of the specs are valid (so each rejection is caused by the bad value alone)."""
     cheap = [s for s in SPECS if s.module not in ENGINE and s.module != "springgrasp.plotting_stability"
              and not s.qualname.endswith(("fit_hidden_parameters", "k_ranges_animation", "stability_animation", "solve_ratio_offsets",
-                                          "design_result", "input_scan"))]
+                                          "design_result", "input_scan") + EXPENSIVE)]
     import matplotlib.pyplot as plt
 
     for spec in cheap:
@@ -364,3 +491,16 @@ def test_obsolete_keywords_are_gone():
             if p.name not in {"equilibrium.py", "stability.py", "design.py"} and pattern.search(p.read_text())]
     assert not hits, hits
     assert np.isfinite(real_array("x", 1.0))
+
+
+def test_helpers_reject_unknown_keywords():
+    """A misspelled keyword of a helper is an error, not silently ignored."""
+    import springgrasp._validation as v
+
+    for name in v.__all__:
+        params = inspect.signature(getattr(v, name)).parameters.values()
+        assert not any(p.kind is inspect.Parameter.VAR_KEYWORD for p in params), name
+    with pytest.raises(TypeError):
+        real_array("x", 1.0, postive=True)
+    with pytest.raises(TypeError):
+        range_arg("x", (0.0, 1.0), nonnegtive=True)
