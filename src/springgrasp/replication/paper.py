@@ -17,6 +17,7 @@ from typing import Any
 import numpy as np
 from numpy.typing import NDArray
 
+from .._stored import STORED, missing_file, stored_path
 from .._validation import real_scalar
 from ..errors import InvalidParameterError
 
@@ -99,11 +100,22 @@ def read_data(name: str) -> dict[str, Any]:
     Returns
     -------
     dict
+
+    Raises
+    ------
+    InvalidParameterError
+        If ``name`` is not a JSON file stored with the package.
+    FileNotFoundError
+        If it is one but is missing (the message names the path and the
+        command that regenerates it).
     """
-    files = sorted(p.name[:-5] for p in resources.files("springgrasp").joinpath("data").iterdir() if p.name.endswith(".json"))
+    files = sorted(n[:-5] for n in STORED if n.endswith(".json"))
     if name not in files:
         raise InvalidParameterError("name", f"must be one of {', '.join(files)}, got {name!r}")
-    return json.loads(resources.files("springgrasp").joinpath(f"data/{name}.json").read_text(encoding="utf-8"))
+    res = resources.files("springgrasp").joinpath(f"data/{name}.json")
+    if not res.is_file():
+        raise missing_file(stored_path(f"{name}.json"))
+    return json.loads(res.read_text(encoding="utf-8"))
 
 
 def paper_values() -> dict[str, Any]:

@@ -31,6 +31,7 @@ from typing import Any, Callable, Iterable
 
 import numpy as np
 
+from .._stored import is_stored, missing_file
 from .._validation import choice_arg, int_arg, range_arg, real_list, real_scalar
 from ..errors import InvalidParameterError
 from ..geometry import FingerGeometry, load_geometry
@@ -653,11 +654,18 @@ def read_document(path: str | PathLike[str], keys: tuple[str, ...], what: str) -
     ------
     InvalidParameterError
         (``path``) if the file cannot be read, is not JSON or lacks a key.
+    FileNotFoundError
+        If ``path`` is a file stored with the package and is missing (the
+        message names the command that regenerates it).
     """
     path = Path(path)
     try:
         with open(path, encoding="utf-8") as fh:
             doc = json.load(fh)
+    except FileNotFoundError as exc:
+        if is_stored(path):
+            raise missing_file(path) from None
+        raise InvalidParameterError("path", f"cannot read {str(path)!r}: {exc.strerror}") from None
     except OSError as exc:
         raise InvalidParameterError("path", f"cannot read {str(path)!r}: {exc.strerror}") from None
     except json.JSONDecodeError as exc:

@@ -69,6 +69,7 @@ from typing import Any, Callable, Iterable, Sequence
 
 import numpy as np
 
+from .._stored import is_stored, missing_file
 from .._validation import choice_arg, int_arg, range_arg, real_array, real_list, real_scalar
 from ..errors import InvalidParameterError
 from ..geometry import FingerGeometry, load_geometry
@@ -711,23 +712,35 @@ def _sim_task(args):
             "s": bool(r.settled), "w": round(r.wall_time, 4)}
 
 
-def read_records(path: str | PathLike[str]) -> tuple[dict[str, Any] | None, dict[str, dict[str, Any]]]:
+def read_records(path: str | PathLike[str] | None = None) -> tuple[dict[str, Any] | None, dict[str, dict[str, Any]]]:
     """Header and records of a records file (a truncated last line is ignored).
 
     Parameters
     ----------
-    path : path-like
-        JSON-lines file written by :func:`run_area_campaign`.
+    path : path-like, optional
+        JSON-lines file written by :func:`run_area_campaign`; default
+        :func:`default_records_path` (the stored campaign).
 
     Returns
     -------
     (dict or None, dict)
-        The header line and the records by key (empty if the file does not exist).
+        The header line and the records by key.
+
+    Raises
+    ------
+    FileNotFoundError
+        If the stored campaign is missing (the message names the command that
+        regenerates it).
+    InvalidParameterError
+        (``path``) if another file does not exist.
     """
-    path = Path(path)
+    path = default_records_path() if path is None else Path(path)
     header, recs = None, {}
     if not path.exists():
-        return header, recs
+        if is_stored(path):
+            raise missing_file(path)
+        raise InvalidParameterError("path", f"cannot read {str(path)!r}: no such file (a records file is written by "
+                                            f"run_area_campaign, or python scripts/sim_area_campaign.py --records PATH)")
     with open(path, encoding="utf-8") as fh:
         for line in fh:
             try:
@@ -822,7 +835,7 @@ def run_area_campaign(
     plane = plane_grid(g, mu0, r_obj, n_theta=n_theta, n_p=n_p)
     path = Path(path)
     head = _header(plane, g, r_obj, p0)
-    old_head, done = read_records(path)
+    old_head, done = read_records(path) if path.exists() else (None, {})
     head = json.loads(json.dumps(head))
     if old_head is not None:
         same = all(old_head.get(k) == head[k] for k in head if k != "variants")

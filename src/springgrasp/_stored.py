@@ -1,0 +1,82 @@
+"""The files stored with the package in ``springgrasp/data`` (private).
+
+Every file the library reads at run time is listed in :data:`STORED` with the
+command that writes it; the wheel ships them all (``pyproject.toml``,
+package-data).  A loader that finds one missing raises
+:func:`missing_file`: a :class:`FileNotFoundError` naming the path and that
+command, never an empty result.
+"""
+from __future__ import annotations
+
+from pathlib import Path
+
+__all__ = ["DATA_DIR", "STORED", "stored_path", "is_stored", "missing_file"]
+
+#: Directory of the stored files inside the installed package.
+DATA_DIR = Path(__file__).resolve().parent / "data"
+
+#: File name -> command (run from the repository's top level) that regenerates it.
+STORED = {
+    "paper_values.json": "none: the values are typed from the paper (Section 5); restore the file with "
+                         "`git checkout -- src/springgrasp/data/paper_values.json`",
+    "reproduction.json": "python scripts/search_conventions.py",
+    "convention_search.json": "python scripts/search_conventions.py",
+    "reproduction_design.json": "python scripts/make_design_table.py",
+    "sim_campaign.json": "python scripts/sim_campaign.py",
+    "sim_campaign_summary.json": "python scripts/sim_campaign.py",
+    "sim_area_records.jsonl": "python scripts/sim_area_campaign.py",
+    "sim_area.json": "python scripts/sim_area_campaign.py --analyse src/springgrasp/data/sim_area.json "
+                     "--runs SUMMARIES (after the campaign, python scripts/sim_area_campaign.py --summary SUMMARY)",
+}
+
+
+def stored_path(name: str) -> Path:
+    """Path of the stored file ``name`` (a key of :data:`STORED`).
+
+    Parameters
+    ----------
+    name : str
+        File name, e.g. ``"sim_area_records.jsonl"``.
+
+    Returns
+    -------
+    pathlib.Path
+    """
+    if name not in STORED:
+        raise KeyError(f"{name!r} is not a file stored with springgrasp (see springgrasp._stored.STORED)")
+    return DATA_DIR / name
+
+
+def is_stored(path: str | Path) -> bool:
+    """Whether ``path`` is one of the package's stored files.
+
+    Parameters
+    ----------
+    path : path-like
+        Any path.
+
+    Returns
+    -------
+    bool
+    """
+    p = Path(path)
+    return p.name in STORED and p.resolve().parent == DATA_DIR
+
+
+def missing_file(path: str | Path) -> FileNotFoundError:
+    """The error for a stored file that is not there: names the path and the command that regenerates it.
+
+    Parameters
+    ----------
+    path : path-like
+        The missing file (one of :data:`STORED` in :data:`DATA_DIR`).
+
+    Returns
+    -------
+    FileNotFoundError
+        To be raised.
+    """
+    p = Path(path)
+    how = STORED.get(p.name, "the script that wrote it (see scripts/)")
+    return FileNotFoundError(f"stored file {str(p)!r} of springgrasp is missing (an incomplete installation or "
+                             f"checkout); regenerate it with: {how}")
