@@ -180,8 +180,6 @@ def test_tiny_campaign_roundtrip_and_figures(tmp_path):
 
 def test_saved_campaign_data_if_present():
     path = default_data_path()
-    if not path.exists():
-        pytest.skip("campaign data not generated yet (scripts/sim_campaign.py)")
     doc = load_campaign(path)
     s = doc["summary"]
     assert set(s) >= {"agreement", "equilibrium_error", "time_per_sim", "halving"}

@@ -139,10 +139,7 @@ def test_campaign_is_independent_of_workers_and_resumes(tmp_path):
 
 
 def _stored_sample():
-    path = default_records_path()
-    if not path.exists():
-        return None, []
-    header, recs = read_records(path)
+    header, recs = read_records(default_records_path())
     # the first stored record (in key order) of every (settings variant, outcome, label, level) found, at most twelve
     lim = theta2_limits()
     seen, pick = set(), []
@@ -160,8 +157,6 @@ def _stored_sample():
 def test_stored_records_are_regenerated_by_the_code():
     """CI subset: a few stored simulations run again give the stored outcome and end state."""
     header, sample = _stored_sample()
-    if not sample:
-        pytest.skip("no stored area campaign (scripts/sim_area_campaign.py)")
     assert len(sample) >= 8
     assert {"3-point", "2-point"} <= {r["o"] for r in sample}
     for rec in sample:
@@ -231,10 +226,8 @@ def test_area_figure_and_offline_animation():
 def test_stored_study_areas_follow_from_the_stored_records():
     """The areas of the stored study (sim_area.json) are those the stored
     records give (no simulation: every cell needed is in the file)."""
-    from springgrasp.sim.study import campaign_areas, default_study_path, load_study
+    from springgrasp.sim.study import campaign_areas, load_study
 
-    if not default_study_path().exists() or not default_records_path().exists():
-        pytest.skip("no stored area campaign")
     study = load_study()
     sw = study["sweeps"]["main"]
     cfg = study["config"]["sweeps"]["main"]
