@@ -291,8 +291,8 @@ SPECS: list[Spec] = [
          {"K_values": "real", "S_sim": "real"}),
     Spec("springgrasp.sim.study.verdict", {"S_sim_se": [0.01, 0.01], "K_values": [1.0, 2.0], "metric": "paper"},
          {"S_sim_se": "nonneg", "K_values": "real"},
-         lazy=lambda: {"compare": importlib.import_module("springgrasp.sim.study").compare_curves(
-             [1.0, 2.0], [0.1, 0.2], {"paper": [0.1, 0.3]})}),
+         lazy=lambda: {"compare": {"K_opt_sim": 2.0, "S_sim_max": 0.2, "metrics": {  # as compare_curves gives it
+             "paper": {"K_opt": 2.0, "S_sim_at_K_opt": 0.2, "regret": 1.0, "spearman": 1.0}}}}),
     # drawing: the axes are not touched before the numbers are checked
     Spec("springgrasp.sim.plotting.draw_gripper", {"theta1": 1.2, "theta2": 0.5, "y_obj": 2.0, "r_obj": 1.5},
          {"theta1": "real", "theta2": "real", "y_obj": "real", "r_obj": "positive"}, args=(None,)),

@@ -330,12 +330,12 @@ def draw_gripper(ax, theta1: float, theta2: float, y_obj: float, *, geometry=Non
     list
         The artists drawn.
     """
+    theta1, theta2 = real_scalar("theta1", theta1), real_scalar("theta2", theta2)
+    y_obj, r_obj = real_scalar("y_obj", y_obj), real_scalar("r_obj", r_obj, positive=True)
     from matplotlib.patches import Circle
 
     from ..geometry import load_geometry
 
-    theta1, theta2 = real_scalar("theta1", theta1), real_scalar("theta2", theta2)
-    y_obj, r_obj = real_scalar("y_obj", y_obj), real_scalar("r_obj", r_obj, positive=True)
     g = load_geometry(geometry)
     art = [ax.add_patch(Circle((0.0, y_obj), r_obj, fc="#f4c7c3", ec="#d62728", lw=1.5))]
     art += ax.plot([-g.L0, g.L0], [0, 0], color="0.2", lw=5, solid_capstyle="butt")
@@ -379,18 +379,18 @@ def animate_closing(example: dict[str, Any], *, geometry=None, r_obj: float = 1.
     str
         HTML.
     """
-    import matplotlib.pyplot as plt
-    from matplotlib.animation import FuncAnimation
-
-    from ..geometry import load_geometry
-    from ..widgets import offline_jshtml
-
     r_obj, frames = real_scalar("r_obj", r_obj, positive=True), int_arg("frames", frames, 2)
     figsize, dpi = real_array("figsize", figsize, positive=True), int_arg("dpi", dpi, 1)
     if figsize.shape != (2,):
         raise InvalidParameterError("figsize", "must be two numbers WIDTH HEIGHT")
     if not isinstance(example, dict) or "history" not in example:
         raise InvalidParameterError("example", "must hold a recorded 'history'")
+    import matplotlib.pyplot as plt
+    from matplotlib.animation import FuncAnimation
+
+    from ..geometry import load_geometry
+    from ..widgets import offline_jshtml
+
     g = load_geometry(geometry)
     h = {k: np.asarray([np.nan if v is None else v for v in vals], dtype=float) for k, vals in example["history"].items()}
     n = len(h["t"])
