@@ -26,6 +26,7 @@ from os import PathLike
 from pathlib import Path
 from typing import Any, Sequence
 
+from .._stored import missing_file, stored_path
 from .._validation import int_arg, real_scalar
 from ..errors import InvalidParameterError
 from .run import SimParams, theta2_limits
@@ -278,7 +279,7 @@ def regenerate_sample(n: int, *, seed: int = 0, path: str | PathLike[str] | None
 
 def default_regeneration_path() -> Path:
     """``springgrasp/data/sim_regeneration.json`` inside the package."""
-    return Path(__file__).resolve().parent.parent / "data" / "sim_regeneration.json"
+    return stored_path("sim_regeneration.json")
 
 
 def load_regeneration(path: str | PathLike[str] | None = None) -> dict[str, Any]:
@@ -303,5 +304,5 @@ def load_regeneration(path: str | PathLike[str] | None = None) -> dict[str, Any]
     """
     path = default_regeneration_path() if path is None else Path(path)
     if not path.exists():
-        raise FileNotFoundError(f"{path} is missing: python scripts/regenerate_records.py --sample 500 --store writes it")
+        raise missing_file(path)
     return json.loads(path.read_text(encoding="utf-8"))
