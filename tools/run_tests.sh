@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # Run all checks: the library tests (tests/) and the notebook drift gate
 # (pytest --nbval-lax over book/*.ipynb), in one pytest session, in .venv.
-# Extra arguments are passed to pytest (e.g. -x, -k name).
+# Extra arguments are passed to pytest (e.g. -x, -k name; -n 0 runs in one process).
 set -euo pipefail
 cd "$(dirname "${BASH_SOURCE[0]}")/.."
 
@@ -26,7 +26,9 @@ if [[ ${#notebooks[@]} -eq 0 ]]; then
 fi
 
 set +e
-.venv/bin/python -m pytest tests "${notebooks[@]}" \
+# -n auto --dist loadfile: one worker per core (pytest-xdist); a test file, or a notebook with its
+# kernel, stays on one worker.
+.venv/bin/python -m pytest tests "${notebooks[@]}" -n auto --dist loadfile \
   --nbval-lax --nbval-current-env --nbval-cell-timeout=600 "$@"
 rc=$?
 set -e
