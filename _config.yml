@@ -72,8 +72,14 @@ launch_buttons:
   deepnote_url: ""
   thebe: false
 
+# PDF (bash tools/build_pdf.sh: jupyter-book's pdflatex builder, i.e. Sphinx's
+# LaTeX builder + latexmk). sphinx-jupyterbook-latex runs xelatex whatever is set.
 latex:
-  latex_engine: pdflatex
+  latex_engine: xelatex
+  latex_documents:
+    targetname: springgrasp.tex
+    # The title page carries the root page's title (Sphinx drops it from the text).
+    title: 'A metric to design spring stiffness of underactuated fingers: a replication'
 
 sphinx:
   config:
