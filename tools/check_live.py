@@ -13,6 +13,11 @@ package, through Playwright) and, for each checked chapter:
    shows its one-line message instead of a figure;
 4. saves screenshots (before, after, impossible) under .ci/screenshots/.
 
+In the statics chapter it also asserts, before running, that a MyST ``{ref}``
+renders as a link (an ``<a>`` in a rendered markdown cell, by jupyterlab-myst)
+and, at the end, that no toast asks about Jupyter news (switched off by the
+settings overrides of tools/lab-overrides.json, as in tools/lab.sh).
+
 Every wait is bounded; JupyterLab is stopped at the end; every request to a
 host other than 127.0.0.1 is blocked by the browser (host resolver rules), and any
 such request fails the check.
@@ -44,10 +49,13 @@ ROOT = Path(__file__).resolve().parent.parent
 #: (cells with a slider); ``slider``: index of the slider moved by one step;
 #: ``impossible``: (slider index, key, count): the key presses that make the
 #: combination impossible (an object too large for the grasp type), or None;
-#: ``message``: text the explorer then shows instead of its figure.
+#: ``message``: text the explorer then shows instead of its figure; ``ref`` (optional):
+#: (text, href) of a MyST ``{ref}`` of the notebook that must render as a link
+#: (jupyterlab-myst), or None.
 CHECKS = [
     {"name": "statics", "notebook": "book/statics.ipynb", "explorer": 0, "slider": 0,
-     "impossible": (2, "End", 1), "message": "cannot hold this object"},
+     "impossible": (2, "End", 1), "message": "cannot hold this object",
+     "ref": ("Eq. (11)", "#statics-eq11")},
     {"name": "bifurcations", "notebook": "book/bifurcations.ipynb", "explorer": 0, "slider": 0, "impossible": None},
     {"name": "metric", "notebook": "book/metric.ipynb", "explorer": 0, "slider": 0, "impossible": None},
     {"name": "example", "notebook": "book/example.ipynb", "explorer": 0, "slider": 0, "impossible": None},
@@ -89,13 +97,15 @@ class Lab:
         tmp = Path(tempfile.mkdtemp(prefix="springgrasp-lab-"))
         self.tmp = tmp
         settings = tmp / "settings"
-        # No autosave, no news or update checks (they would ask the network).
+        # No news prompt, news or update checks (they would ask the network): the
+        # defaults of tools/lab-overrides.json, as tools/lab.sh sets them.
+        app_settings = tmp / "app-settings"
+        app_settings.mkdir()
+        shutil.copy(ROOT / "tools" / "lab-overrides.json", app_settings / "overrides.json")
+        # No autosave.
         (settings / "@jupyterlab" / "docmanager-extension").mkdir(parents=True)
         (settings / "@jupyterlab" / "docmanager-extension" / "plugin.jupyterlab-settings").write_text(
             json.dumps({"autosave": False}))
-        (settings / "@jupyterlab" / "apputils-extension").mkdir(parents=True)
-        (settings / "@jupyterlab" / "apputils-extension" / "notification.jupyterlab-settings").write_text(
-            json.dumps({"checkForUpdates": False, "fetchNews": "false"}))
         # Every cell in the DOM (no windowing), so every explorer can be found.
         (settings / "@jupyterlab" / "notebook-extension").mkdir(parents=True)
         (settings / "@jupyterlab" / "notebook-extension" / "tracker.jupyterlab-settings").write_text(
@@ -116,7 +126,8 @@ class Lab:
             "--ServerApp.ip=127.0.0.1", f"--ServerApp.port={self.port}", "--ServerApp.port_retries=0",
             f"--IdentityProvider.token={self.token}", f"--ServerApp.root_dir={workdir}",
             "--ServerApp.open_browser=False", "--LabApp.expose_app_in_browser=True",
-            f"--LabApp.user_settings_dir={settings}", f"--LabApp.workspaces_dir={tmp / 'workspaces'}",
+            f"--LabApp.user_settings_dir={settings}", f"--LabApp.app_settings_dir={app_settings}",
+            f"--LabApp.workspaces_dir={tmp / 'workspaces'}",
             "--LabApp.news_url=", "--LabServerApp.extra_labextensions_path=[]",
         ]
         if hasattr(os, "geteuid") and os.geteuid() == 0:
@@ -151,6 +162,32 @@ def _say(msg: str) -> None:
     print(f"check_live: {msg}", flush=True)
 
 
+def check_ref(page, check: dict, shots: Path, report: list) -> bool:
+    """A ``{ref}`` role renders as a link in a rendered markdown cell (MyST, not raw text)."""
+    name, (text, href) = check["name"], check["ref"]
+    rendered = ".jp-MarkdownCell.jp-mod-rendered"
+    link = page.locator(f'{rendered} a[href="{href}"]', has_text=text).first
+    # Rendered markdown cells whose visible text (not the hidden editor's) shows a raw role.
+    count_raw = f"() => [...document.querySelectorAll('{rendered}')].filter(c => c.innerText.includes('{{ref}}')).length"
+    try:
+        link.wait_for(state="attached", timeout=30_000)
+    except Exception as exc:  # noqa: BLE001 - reported as a failed check
+        report.append(f"{name}: FAIL: no <a href={href!r}> {text!r} in a rendered markdown cell "
+                      f"({page.evaluate(count_raw)} cell(s) show a raw {{ref}}; {type(exc).__name__})")
+        return False
+    raw = page.evaluate(count_raw)
+    report.append(f"{name}: MyST {{ref}} rendered as a link: <a href={href!r}> {link.inner_text()!r}; "
+                  f"{raw} rendered cell(s) with a raw {{ref}}")
+    _say(report[-1])
+    cell = link.locator("xpath=ancestor::div[contains(concat(' ', @class, ' '), ' jp-MarkdownCell ')]")
+    cell.scroll_into_view_if_needed(timeout=10_000)
+    cell.screenshot(path=str(shots / f"live-{name}-myst.png"), timeout=20_000)
+    if raw:
+        report.append(f"{name}: FAIL: {raw} rendered markdown cell(s) still show a raw {{ref}}")
+        return False
+    return True
+
+
 def run_check(page, lab: Lab, check: dict, shots: Path, report: list) -> bool:
     name = check["name"]
     _say(f"{name}: opening {check['notebook']}")
@@ -167,6 +204,8 @@ def run_check(page, lab: Lab, check: dict, shots: Path, report: list) -> bool:
             return !!k && k.connectionStatus === 'connected' && k.status === 'idle'
                 && !!ind && ind.getAttribute('data-status') === 'idle';
         }""", timeout=120_000, polling=250)
+    if check.get("ref") and not check_ref(page, check, shots, report):
+        ok = False
     _say(f"{name}: kernel idle; running all cells")
     t0 = time.monotonic()
     # notebook:run-all-cells resolves when every cell has run; polled, bounded
@@ -297,6 +336,14 @@ def main(argv=None) -> int:
                     except Exception:  # noqa: BLE001
                         pass
                     ok = False
+            # The news prompt is switched off (tools/lab-overrides.json): no toast asks.
+            try:
+                news = page.locator(".Toastify__toast", has_text="news").count()
+                report.append(f"news prompt: {'FAIL: shown' if news else 'not shown'}")
+                ok &= not news
+            except Exception as exc:  # noqa: BLE001 - reported as a failed check
+                report.append(f"news prompt: FAIL: {type(exc).__name__}")
+                ok = False
             browser.close()
     finally:
         lab.stop()
