@@ -10,7 +10,7 @@ Executed notebooks: the HTML build (tools/build_book.sh) executes every
 notebook and myst-nb writes each executed notebook, with all its outputs, to
 _build/jupyter_execute/. If every chapter's copy there is up to date (same
 cells as the notebook in book/, newer than it and than every file of the
-library under src/), those copies are staged; otherwise (or with --execute)
+library under src/springgrasp/), those copies are staged; otherwise (or with --execute)
 the notebooks of book/ are executed here, with the timeout of _config.yml.
 
 Outputs that have no printed form are dropped from the staged notebooks:
@@ -54,7 +54,7 @@ def _read(path: Path) -> dict:
 
 
 def _library_mtime() -> float:
-    files = [p for p in (ROOT / "src").rglob("*") if p.is_file() and "__pycache__" not in p.parts]
+    files = [p for p in (ROOT / "src" / "springgrasp").rglob("*") if p.is_file() and "__pycache__" not in p.parts]
     return max((p.stat().st_mtime for p in files), default=0.0)
 
 
