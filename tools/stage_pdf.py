@@ -77,6 +77,8 @@ def stale_reasons(notebooks: list[Path]) -> list[str]:
 def _printable(output: dict) -> bool:
     """False for an output that would leave no content, only a repr, in the PDF."""
     data = output.get("data", {})
+    if "scrapbook" in output.get("metadata", {}):
+        return True  # a myst-nb glue value: pages refer to it by name
     if WIDGET_VIEW in data:
         return False
     plain = data.get("text/plain", "")
