@@ -10,6 +10,11 @@ Usage::
 
     python scripts/regenerate_records.py --sample 500 [--perturb 1e-12] [--workers 2] [--seed 0]
     python scripts/regenerate_records.py --sample 500 --store   # both runs, into data/sim_regeneration.json
+    python scripts/regenerate_records.py --check-ranges         # tests/data/sim_check_ranges.json
+
+``--check-ranges`` stores, for the small sample the tests re-simulate in CI
+(springgrasp.sim.regeneration.check_sample), the range of every closing over 32 perturbed
+starts and K (1 +- 4 ulp): what a run on another machine is compared with.
 """
 from __future__ import annotations
 
@@ -21,9 +26,29 @@ import time
 from concurrent.futures import ProcessPoolExecutor
 from pathlib import Path
 
-from springgrasp.sim.regeneration import PERTURBATION, regenerate_sample
+import numpy as np
 
-DATA = Path(__file__).resolve().parents[1] / "src" / "springgrasp" / "data"
+from springgrasp.sim.regeneration import PERTURBATION, check_sample, perturbed_range, regenerate_sample
+from springgrasp.sim.study import read_records
+
+ROOT = Path(__file__).resolve().parents[1]
+DATA = ROOT / "src" / "springgrasp" / "data"
+
+
+def machine() -> dict:
+    """What the numbers depend on: the CPU and the numeric libraries."""
+    cpu = "unknown"
+    try:
+        for line in Path("/proc/cpuinfo").read_text().splitlines():
+            if line.startswith("model name"):
+                cpu = line.split(":", 1)[1].strip()
+                break
+    except OSError:
+        pass
+    import mujoco
+
+    return {"machine": platform.machine(), "cpu": cpu, "python": platform.python_version(),
+            "numpy": np.__version__, "mujoco": mujoco.__version__}
 
 
 def main(argv=None) -> int:
@@ -32,13 +57,28 @@ def main(argv=None) -> int:
     ap.add_argument("--seed", type=int, default=0)
     ap.add_argument("--perturb", type=float, default=0.0, help="start this far from the stored start [rad, L]")
     ap.add_argument("--workers", type=int, default=1)
+    ap.add_argument("--check-ranges", action="store_true",
+                    help="store the perturbed ranges of the CI sample in tests/data/sim_check_ranges.json")
     ap.add_argument("--store", action="store_true",
                     help=f"run from the stored starts and from starts {PERTURBATION:g} away; write data/sim_regeneration.json")
     args = ap.parse_args(argv)
+    if args.check_ranges:
+        header, recs = read_records()
+        keys = check_sample(recs, header)
+        t0 = time.time()
+        out = {"_about": "Written by scripts/regenerate_records.py --check-ranges: for the stored S_sim records that "
+                         "tests/test_sim_study.py re-simulates, the range of each closing over 32 starts 1e-12 away "
+                         "and K (1 +- 4 ulp) (springgrasp.sim.regeneration.perturbed_range).",
+               "machine": machine(), "perturbation": PERTURBATION,
+               "records": {k: {"record": recs[k], **perturbed_range(recs[k], header)} for k in keys}}
+        path = ROOT / "tests" / "data" / "sim_check_ranges.json"
+        path.write_text(json.dumps(out, indent=1) + "\n")
+        print(f"wrote {path} ({len(keys)} records, {time.time() - t0:.0f} s)", file=sys.stderr)
+        return 0
     runs = [0.0, PERTURBATION] if args.store else [args.perturb]
     out = {"_about": "Written by scripts/regenerate_records.py: stored S_sim records (sim_area_records.jsonl) "
                      "re-simulated from their stored starts and from perturbed starts (springgrasp.sim.regeneration).",
-           "machine": f"{platform.machine()}, {platform.processor() or 'unknown processor'}",
+           "machine": machine(),
            "sample": args.sample, "seed": args.seed, "runs": []}
     with ProcessPoolExecutor(args.workers) if args.workers > 1 else _Serial() as ex:
         for eps in runs:

@@ -1,16 +1,17 @@
 """Markers for tests that need an optional dependency (skipped, with the reason, where it is missing)."""
 from __future__ import annotations
 
-import importlib.util
-
 import pytest
 
-#: MuJoCo (the extra ``sim``) is installed.
-HAS_MUJOCO = importlib.util.find_spec("mujoco") is not None
+#: Why MuJoCo cannot be used here, or None where it can.
+MUJOCO_MISSING: str | None = None
 try:
     import mujoco  # noqa: F401
 except ModuleNotFoundError:
-    HAS_MUJOCO = False
+    MUJOCO_MISSING = "requires mujoco (pip install springgrasp[sim])"
+except (ImportError, OSError) as exc:  # installed but broken (a missing shared library, say)
+    MUJOCO_MISSING = f"requires mujoco, which is installed but does not import: {exc}"
+HAS_MUJOCO = MUJOCO_MISSING is None
 
-#: The test runs the MuJoCo simulation: skipped where MuJoCo is missing.
-requires_mujoco = pytest.mark.skipif(not HAS_MUJOCO, reason="requires mujoco (pip install springgrasp[sim])")
+#: The test runs the MuJoCo simulation: skipped, with the reason, where MuJoCo cannot be used.
+requires_mujoco = pytest.mark.skipif(not HAS_MUJOCO, reason=MUJOCO_MISSING or "")

@@ -286,31 +286,47 @@ def test_best_reading_is_the_same_under_ulp_perturbations(full_search):
     whichever is smaller on the machine at hand.  The stored best single reading
     of every quantity and the stored joint ranking must be what the tie rule
     (:data:`TIE_TOLERANCE`, then the simplest reading, then the order searched)
-    gives under 16 random perturbations of every error by up to 8 ulp."""
-    from springgrasp.replication.conventions import _best_reading_index, _logerr, _n_differences, _rank_readings
+    gives when every K of the search moves by up to 8 ulp (16 draws); and the
+    rule must have room: tied errors lie within 1e-12 of each other, the next
+    reading at least 1e-6 away (a reading nearer than that would be a knife
+    edge of the tie rule itself, and fails here)."""
+    from springgrasp.replication.conventions import (TIE_TOLERANCE, _best_reading_index, _logerr, _n_differences,
+                                                     _rank_readings)
 
     readings, vals = full_search["readings"], full_search["values"]
     tgt = rp.paper_targets()
-    err = _logerr(vals, tgt[None, :])
     rng = np.random.default_rng(0)
-    argmin_picks = {q: set() for q in rp.QUANTITIES}
-    n_bad = np.sum(~(vals > 0), axis=1)
-    with np.errstate(divide="ignore", invalid="ignore"):
-        mag = np.abs(np.log(np.abs(vals) / tgt[None, :]))
-    mag_worst = np.where(np.isfinite(mag), mag, np.inf).max(axis=1)
-    top = [j["label"] for j in full_search["joint"]]
     simple = np.array([_n_differences(r) for r in readings])
+    top = [j["label"] for j in full_search["joint"]]
+
+    def worst_of(v):
+        with np.errstate(divide="ignore", invalid="ignore"):
+            mag = np.abs(np.log(np.abs(v) / tgt[None, :]))
+        return np.where(np.isfinite(mag), mag, np.inf).max(axis=1)
+
+    n_bad = np.sum(~(vals > 0), axis=1)
+    err = _logerr(vals, tgt[None, :])
+    for k in range(len(rp.QUANTITIES)):  # the rule's room, per quantity
+        e = np.sort(err[np.isfinite(err[:, k]), k])
+        gaps = e - e[0]
+        assert gaps[gaps <= TIE_TOLERANCE].max() < 1e-12 and gaps[gaps > TIE_TOLERANCE].min() > 1e-6
+    w = worst_of(vals)
+    for nb in np.unique(n_bad[np.argsort(w)][:50]):  # and in the joint ranking's leading groups
+        g = np.sort(w[(n_bad == nb) & np.isfinite(w)])
+        d = np.diff(g)
+        assert not np.any((d > 1e-12) & (d <= 1e-6))
+    argmin_picks = {q: set() for q in rp.QUANTITIES}
     for _ in range(16):
-        e = err * (1.0 + rng.integers(-8, 9, err.shape) * np.finfo(float).eps)
+        v = vals * (1.0 + rng.integers(-8, 9, vals.shape) * np.finfo(float).eps)
+        e = _logerr(v, tgt[None, :])
         for k, q in enumerate(rp.QUANTITIES):
             i = _best_reading_index(e[:, k], readings)
             assert readings[i].label() == full_search["per_quantity"][q]["best_reading_label"]
             argmin_picks[q].add(int(np.argmin(e[:, k])))
-        m = mag_worst * (1.0 + rng.integers(-8, 9, mag_worst.shape) * np.finfo(float).eps)
-        order = _rank_readings(n_bad, m, readings, simplicity=simple)[:len(top)]
+        order = _rank_readings(np.sum(~(v > 0), axis=1), worst_of(v), readings, simplicity=simple)[:len(top)]
         assert [readings[i].label() for i in order] == top
     # the rule is needed: a bare argmin is not stable under the same perturbations
-    assert any(len(v) > 1 for v in argmin_picks.values())
+    assert any(len(p) > 1 for p in argmin_picks.values())
 
 
 def test_stored_best_readings_follow_the_tie_rule():

@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import json
 import math
+from pathlib import Path
 
 import numpy as np
 import pytest
@@ -145,64 +146,78 @@ def test_campaign_is_independent_of_workers_and_resumes(tmp_path):
         run_area_campaign(cases, tmp_path / "a.jsonl", n_theta=5, n_p=4)
 
 
-def _stored_sample():
-    header, recs = read_records(default_records_path())
-    # the first stored record (in key order) of every (settings variant, outcome, label, level) found, at most twelve
-    lim = theta2_limits()
-    seen, pick = set(), []
-    for key in sorted(recs):
-        r = recs[key]
-        variant, level = key.split("|")[3], key.split("|")[4]
-        mode = "fixed" if variant == "fixed_object" else "free"
-        kind = (variant, r["o"], record_label(r, lim, header["plane"]["L2"], mode), level)
-        if kind not in seen:
-            seen.add(kind)
-            pick.append(r)
-    return header, pick[:12]
+CHECK = json.loads((Path(__file__).parent / "data" / "sim_check_ranges.json").read_text())
 
 
 @requires_mujoco
 def test_stored_records_are_regenerated_by_the_code():
-    """CI subset: a few stored simulations, run again, give what was stored.
+    """CI subset: stored simulations, run again here, give what was stored.
 
-    What each comparison guards, with a tolerance that holds on any machine:
+    ``tests/data/sim_check_ranges.json`` (``scripts/regenerate_records.py
+    --check-ranges``) holds, for a sample of every kind of stored record, the
+    range of its closing over 32 starts 1e-12 away and K (1 +- 4 ulp) on the
+    machine that stored it.  What each comparison guards, on any machine:
 
-    * the outcome of a *decided* record (settled, and away from every label
+    * the outcome of a *decided* record (settled, away from every label
       threshold: :func:`~springgrasp.sim.regeneration.is_decided`) is compared
-      exactly; a record that is not decided must give one of the outcomes its
-      closing gives from starts 1e-12 away (it may sit on an edge between two);
-    * the end state of a settled record must lie within ten times the spread of
-      its closing from starts 1e-12 apart, and never further than
-      the stored resolution (END_STATE_FLOOR) when that spread is 0 (three
-      starts: the stored one, theta2 + 1e-12, p2 - 1e-12): a drift of
-      the model or the code moves it by more, ulp-level differences between
-      CPUs (which act like a perturbation of the start) do not;
+      exactly; any other record must give one of the outcomes of its range
+      (it may sit on an edge between two: reported, not pinned);
+    * the end state of a settled record must lie in its stored range widened
+      by half its width and two stored digits on each side: another CPU's
+      rounding acts like the perturbations that made the range, a drift of the
+      model or the code moves the closing out of it;
+    * so must a run from a start 1e-12 away in theta2 and p2 (one of the
+      perturbations of the range): a change that makes the closing more
+      sensitive fails here, since the stored width does not grow with the code
+      under test;
     * an unsettled record's end state (still creeping) is not compared.
     """
-    from springgrasp.sim.regeneration import END_STATE_FIELDS, END_STATE_FLOOR, end_state_spread, is_decided
+    from springgrasp.sim.regeneration import END_STATE_FIELDS, is_decided, resimulate, stored_resolution
 
-    header, sample = _stored_sample()
-    assert len(sample) >= 8
-    assert {"3-point", "2-point"} <= {r["o"] for r in sample}
+    header, recs = read_records()
     lim, L2 = theta2_limits(), header["plane"]["L2"]
-    n_exact = n_state = 0
-    for rec in sample:
-        sp = end_state_spread(rec, header, n=2)
-        new = sp["runs"][0]
+    n_decided = 0
+    for key, chk in CHECK["records"].items():
+        rec = recs[key]
+        assert rec == chk["record"], key  # the records file and the check file agree
+        new = resimulate(rec, header)
         if is_decided(rec, lim, L2):
-            assert new["o"] == rec["o"], rec["key"]
-            n_exact += 1
+            n_decided += 1
+            assert new["o"] == rec["o"], key
+            assert new["s"], key
         else:
-            assert rec["o"] in sp["outcomes"] | {new["o"]}, rec["key"]
-        if rec["s"]:
-            n_state += 1
-            for f in END_STATE_FIELDS:
-                if rec[f] is None:
-                    assert new[f] is None, (rec["key"], f)
-                else:
-                    tol = max(END_STATE_FLOOR, 10.0 * sp["spread"][f])
-                    assert abs(new[f] - rec[f]) <= tol, (rec["key"], f, new[f], rec[f], tol)
-    assert n_exact >= 3 and n_state >= 3  # which records are decided or settled follows from the stored data
+            assert new["o"] in chk["outcomes"], (key, new["o"], chk["outcomes"])
+        if not rec["s"]:
+            continue
+        eps = CHECK["perturbation"]
+        moved = resimulate(rec, header, dtheta2=eps, dp2=eps)
+        for f in END_STATE_FIELDS:
+            lo, hi = chk["min"][f], chk["max"][f]
+            if lo is None:
+                continue
+            w, res = hi - lo, 2.0 * stored_resolution(max(abs(lo), abs(hi)))
+            for run in (new, moved):
+                assert lo - 0.5 * w - res <= run[f] <= hi + 0.5 * w + res, (key, f, run[f], lo, hi)
+    assert n_decided >= 10 and len(CHECK["records"]) - n_decided >= 4
+
+
+def test_check_sample_covers_the_kinds_of_record():
+    """The CI sample is what check_sample picks from the stored records now."""
+    from springgrasp.sim.regeneration import check_sample
+
+    header, recs = read_records()
+    assert check_sample(recs, header) == list(CHECK["records"])
+    assert {"3-point", "2-point", "4-point", "ejection"} <= {c["record"]["o"] for c in CHECK["records"].values()}
+
+
+def test_stored_resolution():
+    from springgrasp.sim.regeneration import stored_resolution
+
+    assert stored_resolution(1.23456789) == pytest.approx(1e-8)
+    assert stored_resolution(-0.000654412249) == pytest.approx(1e-12)
+    assert stored_resolution(0.0) == 0.0
+    # two 9-digit values one step apart differ by more than the step after rounding, less than twice it
+    assert 1e-8 < 1.2345679 - 1.23456789 < 2 * stored_resolution(1.2345679)
 
 
 @requires_mujoco
@@ -210,8 +225,8 @@ def test_end_state_spread_measures_a_perturbed_start():
     """The spread is 0 for identical starts and is what the perturbed runs give."""
     from springgrasp.sim.regeneration import end_state_spread, resimulate
 
-    header, sample = _stored_sample()
-    rec = next(r for r in sample if r["s"])
+    header, recs = read_records()
+    rec = recs[next(iter(CHECK["records"]))]
     sp = end_state_spread(rec, header, eps=1e-12, n=2)
     strip = lambda r: {k: v for k, v in r.items() if k != "w"}  # noqa: E731  (w: wall time)
     assert strip(sp["runs"][0]) == strip(resimulate(rec, header))
@@ -233,7 +248,8 @@ def test_decided_records_are_away_from_the_label_thresholds():
     assert not is_decided(base | {"p2": 2.0 * (TIP_FRACTION + 0.5 * DECISION_MARGIN)}, lim, 2.0)
     assert not is_decided(base | {"p2": 2.0 * 0.99999}, lim, 2.0)
     assert not is_decided(base | {"t2": math.radians(1.2)}, lim, 2.0)
-    assert not is_decided(base | {"p2": None}, lim, 2.0)
+    assert is_decided(base | {"o": "proximal-only", "p2": None}, lim, 2.0)  # no distal contact: no p2 threshold
+    assert not is_decided(base | {"t2": None}, lim, 2.0)
 
 
 def test_stored_regeneration_record_is_consistent():
@@ -251,6 +267,14 @@ def test_stored_regeneration_record_is_consistent():
         assert r["n_settled_same_end_state"] <= r["n_settled"] <= r["n"]
         assert r["n"] - r["n_same_outcome"] == len(r["differing"])
     assert base["n_decided_same_outcome"] == base["n_decided"]
+    # the exact comparison of decided records rests on this: none changes its outcome from a perturbed start
+    assert pert["n_decided_same_outcome"] == pert["n_decided"] > 0
+    from springgrasp.sim.regeneration import is_decided
+
+    header, recs = read_records()
+    lim, L2 = theta2_limits(), header["plane"]["L2"]
+    for d in base["differing"] + pert["differing"]:
+        assert d["key"] in recs and not is_decided(recs[d["key"]], lim, L2), d
 
 
 def test_record_key_roundtrip():

@@ -414,10 +414,17 @@ def _golden(values):
     return np.array([np.nan if v is None else v for v in values], dtype=float)
 
 
-def _area_tolerance(plane, K, S):
-    """1e-12 + 10 x the spread of S over K (1 +- 4 ulp)."""
+def _assert_areas_equal_golden(plane, K, S, gold):
+    """|S - golden| < 1e-12 + 10 x the spread of S over K (1 +- 4 ulp), NaN where the golden is NaN.
+
+    The measured tolerance is capped at 1e-10 rad (its largest value here is about 1e-12): a change
+    that made S sensitive at the ulp level would fail, not widen its own tolerance."""
     spread = np.maximum(np.abs(plane.area_boundary(K * (1 + ULP4)) - S), np.abs(plane.area_boundary(K * (1 - ULP4)) - S))
-    return AREA_FLOOR + 10.0 * spread
+    tol = AREA_FLOOR + 10.0 * spread
+    np.testing.assert_array_equal(np.isnan(S), np.isnan(gold))
+    ok = ~np.isnan(gold)
+    assert ok.any() and np.all(np.isfinite(tol[ok])) and tol[ok].max() < 1e-10
+    np.testing.assert_array_less(np.abs(S - gold)[ok], tol[ok])
 
 
 @pytest.mark.parametrize("key", list(GOLDEN["area"]))
@@ -425,8 +432,7 @@ def test_area_boundary_equals_baseline(key):
     grasp_type, mu = key.split("|")
     K = np.array(_IN["area_K"])
     plane = GraspPlane(None, grasp_type, float(mu))
-    S = plane.area_boundary(K)
-    np.testing.assert_array_less(np.abs(S - _golden(GOLDEN["area"][key])), _area_tolerance(plane, K, S))
+    _assert_areas_equal_golden(plane, K, plane.area_boundary(K), _golden(GOLDEN["area"][key]))
 
 
 @pytest.mark.parametrize("key", list(GOLDEN["area_dense"]))
@@ -436,8 +442,7 @@ def test_area_boundary_equals_baseline_on_a_dense_K_grid(key):
     grasp_type, mu, r_obj = key.split("|")
     K = np.array(_IN["dense_K"])
     plane = GraspPlane(None, grasp_type, float(mu), float(r_obj))
-    S = plane.area_boundary(K)
-    np.testing.assert_array_less(np.abs(S - _golden(GOLDEN["area_dense"][key])), _area_tolerance(plane, K, S))
+    _assert_areas_equal_golden(plane, K, plane.area_boundary(K), _golden(GOLDEN["area_dense"][key]))
 
 
 @pytest.mark.parametrize("grasp_type", ["3-point", "4-point"])
@@ -455,10 +460,11 @@ def test_area_boundary_of_one_K_equals_its_value_among_many(grasp_type):
 
 @pytest.mark.parametrize("key", list(GOLDEN["motion"]))
 def test_motion_equals_baseline(key):
-    """Outcomes of the motion equal the stored ones except at states whose outcome
-    changes when the state moves by 4 ulp (a knife edge: up to 3 % of these random states, for
-    3-point, mu = -0.2, K = 5.6; at most 5 % allowed);
-    where the motion ends, to 1e-9 rad (the lattice step is 1e-3 rad)."""
+    """Outcomes of the motion and where it ends (to 1e-9 rad; the lattice step is 1e-3 rad)
+    equal the stored ones at the 1000 random states, none of which changes its outcome when
+    moved by 4 ulp (asserted).  The last 30 states lie on C = 0 (the lower edge of D), where a
+    4-ulp move can decide the outcome: there the stored outcome must be one of those the moved
+    states give (a knife edge, reported, not pinned)."""
     grasp_type, mu, K = key.split("|")
     K = float(K)
     pn = GraspPlane(None, grasp_type, float(mu))
@@ -467,15 +473,21 @@ def test_motion_equals_baseline(key):
     o_old = np.array([int(c) for c in gold["outcome"]])
     f_old = _golden(gold["theta2_final"])
     o, f = pn.classify(t, p, K)
+    same = lambda a, b: (np.isnan(a) & np.isnan(b)) | (np.abs(a - b) <= 1e-9)  # noqa: E731
     edge = np.zeros(t.shape, dtype=bool)
+    seen = [o]
     for s in (1 + ULP4, 1 - ULP4):
         for tt, pp in ((t * s, p), (t, p * s)):
             oo, ff = pn.classify(tt, pp, K)
-            edge |= (oo != o) | ~((np.isnan(ff) & np.isnan(f)) | (np.abs(ff - f) <= 1e-9))
-    assert edge.mean() < 0.05
-    np.testing.assert_array_equal(o[~edge], o_old[~edge])
-    ok = (np.isnan(f) & np.isnan(f_old)) | (np.abs(f - f_old) <= 1e-9)
-    assert np.all(ok[~edge])
+            edge |= (oo != o) | ~same(ff, f)
+            seen.append(oo)
+    rand = np.arange(t.size) < 1000
+    assert not edge[rand].any()
+    np.testing.assert_array_equal(o[rand], o_old[rand])
+    assert np.all(same(f, f_old)[rand])
+    c0 = ~rand
+    assert np.all(same(f, f_old)[c0 & ~edge]) and np.all((o == o_old)[c0 & ~edge])
+    assert np.all(np.any(np.stack(seen)[:, c0] == o_old[c0], axis=0))
     assert float(pn.area_grid(K, n_theta=60)) == pytest.approx(gold["area_grid_60"], abs=1e-12)
 
 

@@ -297,6 +297,11 @@ SPECS: list[Spec] = [
          lazy=lambda: _stored_record()),
     Spec("springgrasp.sim.regeneration.end_state_spread", {"eps": 1e-12, "n": 1}, {"eps": "positive", "n": "int>=1"},
          lazy=lambda: _stored_record()),
+    Spec("springgrasp.sim.regeneration.perturbed_range", {"n": 1, "eps": 1e-12}, {"n": "int>=1", "eps": "positive"},
+         lazy=lambda: _stored_record()),
+    Spec("springgrasp.sim.regeneration.stored_resolution", {"x": 1.0}, {"x": "real"}),
+    Spec("springgrasp.sim.regeneration.check_sample", {"limit": 3}, {"limit": "int>=1"},
+         lazy=lambda: dict(zip(("header", "records"), __import__("springgrasp.sim.study", fromlist=["x"]).read_records()))),
     Spec("springgrasp.sim.regeneration.regenerate_sample", {"n": 1, "seed": 0},
          {"n": "int>=1", "seed": "int>=0", "tolerance": "positive", "perturbation": "nonneg"}),
     # drawing: the axes are not touched before the numbers are checked
@@ -323,7 +328,7 @@ def _plane():
 #: Public functions that run simulations or long computations with valid arguments, or need a drawing surface:
 #: their rejections are tested, their valid arguments are not run here (tests/test_sim*.py run them).
 EXPENSIVE = ("run_campaign", "run_area_campaign", "analytic_curves", "draw_gripper", "animate_closing", "setup_bound",
-             "resimulate", "end_state_spread", "regenerate_sample")
+             "resimulate", "end_state_spread", "regenerate_sample", "perturbed_range")
 
 #: Public classes that are results of the library (records it returns), not input, with what makes them.
 RESULT_TYPES = {

@@ -449,9 +449,14 @@ TIE_TOLERANCE = 1e-9
 
 
 def _n_differences(reading: Reading) -> int:
-    """How many conventions of ``reading`` differ from :data:`DEFAULT_READING` (its label's parts)."""
-    label = reading.label()
-    return 0 if label == "default conventions" else label.count(", ") + 1
+    """How many conventions of ``reading`` differ from :data:`DEFAULT_READING` (the parts of its label)."""
+    n = 0
+    for k, v in asdict(reading).items():
+        if v != getattr(DEFAULT_READING, k):
+            if k in ("gamma_sign", "gamma_offset_deg") and reading.gamma_def != "signed":
+                continue  # not part of an unsigned reading (as in Reading.label)
+            n += 1
+    return n
 
 
 def _best_reading_index(err: NDArray, readings: Sequence[Reading], tol: float = TIE_TOLERANCE) -> int:

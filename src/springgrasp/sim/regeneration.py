@@ -4,14 +4,16 @@ A stored record (``data/sim_area_records.jsonl``, written by
 :func:`springgrasp.sim.study.run_area_campaign`) is one simulated closing:
 its outcome, its end state and whether it had settled.  Run again on another
 CPU, the same closing differs at the ulp level from the first step on (BLAS
-kernels, fused multiply-adds), and a simulation can amplify that: a closing
-that has settled ends where it ended, but one that was still creeping, or
-that ended on the edge between two labels (a hold at ``p2 = 0.99999 L2``
-against an ejection), need not.  This module says which records are
-*decided* (settled, and away from every label threshold by a stated margin),
-measures the spread of an end state under perturbations of the initial state
-at the 1e-12 level, and re-simulates a random sample of any size to give the
-fraction of outcomes and end states that regenerate.
+kernels, fused multiply-adds, vectorised transcendental functions), and the
+simulation amplifies that: from starts 1e-12 apart (or 1e-15: the spread is
+the same) a closing that was still creeping ends up to 0.1 apart, one that
+ended on the edge between two labels (a hold at ``p2 = 0.99999 L2`` against
+an ejection) may change its outcome, and even a settled one may stop
+elsewhere in a continuum of frictional holds (up to 0.14 in ``p2``).  This
+module says which records are *decided* (settled, and away from every label
+threshold by a stated margin), measures the range of a closing's end state
+over perturbed starts and forces, and re-simulates a random sample of any
+size to give the fraction of outcomes and end states that regenerate.
 
 Units: angles [rad], ``p2`` and ``y`` [L] (Table 1's length unit).
 """
@@ -30,15 +32,19 @@ from .._stored import missing_file, stored_path
 from .._validation import int_arg, real_scalar
 from ..errors import InvalidParameterError
 from .run import SimParams, theta2_limits
-from .study import _LIMIT_TOL, TIP_FRACTION, VARIANTS, PlaneGrid, _sim_task, default_records_path, read_records
+from .study import (_LIMIT_TOL, TIP_FRACTION, VARIANTS, PlaneGrid, _sim_task, default_records_path, read_records,
+                    record_label)
 
 __all__ = ["DECISION_MARGIN", "THETA_MARGIN", "PERTURBATION", "END_STATE_FIELDS", "END_STATE_FLOOR",
-           "is_decided", "resimulate", "end_state_spread", "RegenerationReport", "regenerate_sample",
+           "stored_resolution", "is_decided", "resimulate", "end_state_spread", "perturbed_range", "check_sample",
+           "RegenerationReport", "regenerate_sample",
            "default_regeneration_path", "load_regeneration"]
 
 #: Margin of ``p2 / L2`` about every label threshold of the distal contact (the fingertip
 #: fraction :data:`~springgrasp.sim.study.TIP_FRACTION` and the tip ``p2 = L2``) inside which
-#: a record's outcome is not compared exactly [dimensionless].
+#: a record's outcome is not compared exactly [dimensionless].  A chosen margin, checked by the
+#: stored measurement (``data/sim_regeneration.json``): every decided record of a 500-record
+#: sample keeps its outcome from starts :data:`PERTURBATION` away (a test asserts it).
 DECISION_MARGIN = 0.005
 #: Margin of ``theta2`` about the joint-limit band of the labels (1 deg from a stop) [rad].
 THETA_MARGIN = math.radians(0.5)
@@ -47,9 +53,29 @@ THETA_MARGIN = math.radians(0.5)
 PERTURBATION = 1e-12
 #: End-state fields of a record.
 END_STATE_FIELDS = ("t1", "t2", "p2", "y")
-#: Resolution of a stored end state: records keep 9 significant digits, so two runs that
-#: agree to the last bit may differ by 5e-9 of a value of order 1 after rounding [rad, L].
+#: Resolution of a stored end state of order 1: records keep 9 significant digits
+#: (:func:`stored_resolution` gives it for any value) [rad, L].
 END_STATE_FLOOR = 1e-8
+
+
+def stored_resolution(x: float) -> float:
+    """One step of the 9 significant digits a record keeps of ``x`` (0 for ``x = 0``).
+
+    Two runs a few ulp apart can be stored one step apart (when their values
+    straddle a rounding point), and the difference of two stored values one
+    step apart can exceed the step by rounding of the difference itself.
+
+    Parameters
+    ----------
+    x : float
+        A stored value.
+
+    Returns
+    -------
+    float
+    """
+    x = real_scalar("x", x)
+    return 0.0 if x == 0.0 else 10.0 ** (math.floor(math.log10(abs(x))) - 8)
 
 
 def is_decided(record: dict[str, Any], theta2_range: tuple[float, float], L2: float) -> bool:
@@ -74,11 +100,12 @@ def is_decided(record: dict[str, Any], theta2_range: tuple[float, float], L2: fl
     -------
     bool
     """
-    if not record.get("s") or record.get("p2") is None or record.get("t2") is None:
+    if not record.get("s") or record.get("t2") is None:
         return False
-    q = record["p2"] / L2
-    if abs(q - TIP_FRACTION) < DECISION_MARGIN or q > 1.0 - DECISION_MARGIN:
-        return False
+    if record.get("p2") is not None:  # no distal contact (proximal-only): no p2 threshold to be near
+        q = record["p2"] / L2
+        if abs(q - TIP_FRACTION) < DECISION_MARGIN or q > 1.0 - DECISION_MARGIN:
+            return False
     t2 = record["t2"]
     for edge in (theta2_range[0] + _LIMIT_TOL, theta2_range[1] - _LIMIT_TOL):
         if abs(t2 - edge) < THETA_MARGIN:
@@ -86,7 +113,8 @@ def is_decided(record: dict[str, Any], theta2_range: tuple[float, float], L2: fl
     return True
 
 
-def _task(record: dict[str, Any], header: dict[str, Any], dt: float = 0.0, dp: float = 0.0) -> tuple:
+def _task(record: dict[str, Any], header: dict[str, Any], dt: float = 0.0, dp: float = 0.0,
+          k_scale: float = 1.0) -> tuple:
     parts = record["key"].split("|")
     mu, Ta, K = (float(s.split("=")[1]) for s in parts[:3])
     variant = parts[3]
@@ -95,7 +123,7 @@ def _task(record: dict[str, Any], header: dict[str, Any], dt: float = 0.0, dp: f
     plane = PlaneGrid(pl["theta_lo"], pl["theta_top"], pl["L1"], pl["L2"], pl["n_theta"], pl["n_p"])
     t, p = plane.centre(lev, i, j)
     pdict = SimParams(**header["params"]).replace(**VARIANTS[variant]).to_dict()
-    return (record["key"], t + dt, p + dp, K, Ta, mu, header["r_obj"], header["geometry"], pdict)
+    return (record["key"], t + dt, p + dp, K * k_scale, Ta, mu, header["r_obj"], header["geometry"], pdict)
 
 
 def resimulate(record: dict[str, Any], header: dict[str, Any], *, dtheta2: float = 0.0,
@@ -153,6 +181,84 @@ def end_state_spread(record: dict[str, Any], header: dict[str, Any], *,
         v = [r[f] for r in runs]
         spread[f] = None if any(x is None for x in v) else max(v) - min(v)
     return {"runs": runs, "outcomes": {r["o"] for r in runs}, "spread": spread}
+
+
+def perturbed_range(record: dict[str, Any], header: dict[str, Any], *, n: int = 32,
+                    eps: float = PERTURBATION) -> dict[str, Any]:
+    """Range of a closing's outcome and end state over perturbed starts and forces.
+
+    The closing is run from its start, from ``n`` starts moved by ``eps`` in
+    ``theta2`` and ``p2`` (signs from a fixed sequence), and with the spring
+    ``K (1 +- 4 ulp)``, which moves every step's forces as another CPU's
+    rounding does.  Stored beside a record, the range is what a later run on
+    any machine is compared with (its width cannot grow with the code under
+    test).
+
+    Parameters
+    ----------
+    record, header : dict
+        As for :func:`resimulate`.
+    n : int
+        Number of perturbed starts.
+    eps : float
+        Perturbation of the start [rad, L].
+
+    Returns
+    -------
+    dict
+        ``outcomes`` (sorted list), ``min`` and ``max`` (field -> value, or
+        ``None`` where an end state is undefined in some run), ``runs`` (count).
+    """
+    n = int_arg("n", n, 1)
+    eps = real_scalar("eps", eps, positive=True)
+    rng = random.Random(0)
+    starts = [(0.0, 0.0, 1.0)] + [(rng.choice((-eps, eps)), rng.choice((-eps, eps)), 1.0) for _ in range(n)]
+    ulp4 = 4.0 * 2.0 ** -52
+    starts += [(0.0, 0.0, 1.0 + ulp4), (0.0, 0.0, 1.0 - ulp4)]
+    runs = [_sim_task(_task(record, header, dt, dp, ks)) for dt, dp, ks in starts]
+    lo: dict[str, float | None] = {}
+    hi: dict[str, float | None] = {}
+    for f in END_STATE_FIELDS:
+        v = [r[f] for r in runs]
+        lo[f], hi[f] = (None, None) if any(x is None for x in v) else (min(v), max(v))
+    return {"outcomes": sorted({r["o"] for r in runs}), "min": lo, "max": hi, "runs": len(runs)}
+
+
+def check_sample(records: dict[str, dict[str, Any]], header: dict[str, Any], limit: int = 18) -> list[str]:
+    """Keys of a small sample covering every kind of stored record, for a check in CI.
+
+    The first record (in key order) of every combination of settings variant,
+    outcome, label, refinement level and :func:`is_decided`: at most
+    ``limit`` of them, two thirds decided and one third not.
+
+    Parameters
+    ----------
+    records : dict
+        Records by key (:func:`~springgrasp.sim.study.read_records`).
+    header : dict
+        Their file's header.
+    limit : int
+        Largest sample.
+
+    Returns
+    -------
+    list of str
+    """
+    limit = int_arg("limit", limit, 1)
+    lim, L2 = theta2_limits(), header["plane"]["L2"]
+    seen: set = set()
+    decided, other = [], []
+    for key in sorted(records):
+        r = records[key]
+        parts = key.split("|")
+        mode = "fixed" if parts[3] == "fixed_object" else "free"
+        d = is_decided(r, lim, L2)
+        kind = (parts[3], r["o"], record_label(r, lim, L2, mode), parts[4], d)
+        if kind not in seen:
+            seen.add(kind)
+            (decided if d else other).append(key)
+    n_other = min(len(other), limit // 3)
+    return decided[:limit - n_other] + other[:n_other]
 
 
 @dataclass
