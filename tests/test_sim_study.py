@@ -50,7 +50,8 @@ def test_coulomb_walker_agrees_with_follow_on_the_3point_plane():
     inD = P**2 + 2 * 1.5 * P * np.cos(T) >= 0
     for K in (2.0, 6.0):
         for friction, rc in (("coulomb", 1.5), ("paper", 0.0)):
-            a = coulomb_outcomes(T, P, None, "3-point", K, r_contact=rc, friction=friction)
+            a = coulomb_outcomes(T, P, None, "3-point", K, r_contact=rc, friction=friction,
+                                 theta2_range=theta2_limits(), tip="eject", n_steps=2000)
             b = follow(T, P, K=K, r_contact=rc, friction=friction, theta2_range=theta2_limits())["outcome"]
             assert np.mean((a == b)[inD]) > 0.995, (K, friction)
 

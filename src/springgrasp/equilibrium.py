@@ -614,6 +614,11 @@ def eq16_4point(theta1: ArrayLike, theta2: ArrayLike, geometry: FingerGeometry |
     g = load_geometry(geometry)
     t1, t2 = _arr("theta1", theta1), _arr("theta2", theta2)
     K, Ta, mu = _arr("K", K, nonnegative=True), _arr("Ta", Ta, positive=True), _arr("mu", mu)
+    return _eq16_4point(t1, t2, K, Ta, mu, g)
+
+
+def _eq16_4point(t1, t2, K, Ta, mu, g: FingerGeometry) -> NDArray[np.float64]:
+    """Kernel of :func:`eq16_4point` (trusts its input)."""
     X1, Y1, X2, Y2, Tk = _xy_tk(t1, t2, K, Ta, g)
     G = _friction_lever(t2, mu)  # below Eq. 5
     C1 = _c_f1(t1, mu)  # Eq. 13
@@ -644,6 +649,11 @@ def eq17_3point(theta1: ArrayLike, theta2: ArrayLike, geometry: FingerGeometry |
     g = load_geometry(geometry)
     t1, t2 = _arr("theta1", theta1), _arr("theta2", theta2)
     K, Ta, mu = _arr("K", K, nonnegative=True), _arr("Ta", Ta, positive=True), _arr("mu", mu)
+    return _eq17_3point(t1, t2, K, Ta, mu, g)
+
+
+def _eq17_3point(t1, t2, K, Ta, mu, g: FingerGeometry) -> NDArray[np.float64]:
+    """Kernel of :func:`eq17_3point` (trusts its input)."""
     X1, Y1, X2, Y2, Tk = _xy_tk(t1, t2, K, Ta, g)
     G = _friction_lever(t2, mu)  # below Eq. 5
     with np.errstate(divide="ignore", invalid="ignore"):
@@ -666,7 +676,16 @@ def trajectory_invariant(theta2: ArrayLike, p2: ArrayLike, geometry: FingerGeome
     g = load_geometry(geometry)
     t2 = _arr("theta2", theta2)
     p2 = _arr("p2", p2)
-    return p2 * p2 + 2.0 * g.L1 * p2 * np.cos(t2)  # Eq. 18
+    return _trajectory_invariant(t2, p2, g.L1)
+
+
+def _trajectory_invariant(t2: NDArray[np.float64], p2: NDArray[np.float64], L1: float, r: float = 0.0):
+    """Kernel of :func:`trajectory_invariant` (trusts its input) [L^2].  With
+    ``r > 0`` the invariant ``C_r = C - 2 L1 r sin theta2`` of a distal
+    phalanx sliding on a fixed cylinder of radius ``r`` (the distance from O1
+    to the cylinder's centre is constant); ``r = 0`` is Eq. (18)."""
+    C = p2 * p2 + 2.0 * L1 * p2 * np.cos(t2)  # Eq. 18
+    return C if r == 0.0 else C - 2.0 * L1 * r * np.sin(t2)
 
 
 def trajectory(theta2: ArrayLike, C: ArrayLike, geometry: FingerGeometry | None = None) -> NDArray[np.float64]:

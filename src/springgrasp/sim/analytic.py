@@ -35,23 +35,16 @@ between ``e(+mu)`` and ``e(-mu)`` rather than one curve).
 
 With ``d = 0`` (Table 1 default) nothing here depends on ``theta1``.
 
-Relation to the walker of the stability metric
-----------------------------------------------
-:func:`follow` and :func:`springgrasp.stability.motion.walk` follow the same
-motion (same trajectories, friction rules and release test) but are kept
-apart on purpose.  :func:`follow` is the prediction the MuJoCo simulation is
-scored against: it starts from arbitrary simulated states, evaluates the
-printed kinematics (Eqs. 3b, 5) afresh at every step of a continuous walk
-along the trajectory (Newton-projected), reports the poses where Eq. (3b) is
-0/0 as ``"singular"`` and ends at the tip without testing whether ``F1``
-changes sign there, exactly as the stored campaign outcomes were produced.
-The stability walker works on a lattice of the residual tabulated once per
-stiffness (by virtual work, regular where Eq. 3b is 0/0), counts a sign change
-reached by the tip as a stable end, and is what the area of the stability
-region is computed with, including the Coulomb-aware variant
-(``springgrasp.stability.stability_area(..., method="grid", metric="coulomb")``).
-Making :func:`follow` use the lattice would change the campaign's outcomes at
-the lattice resolution and its singular set, so the two stay separate.
+Why :func:`follow` has a walker of its own
+------------------------------------------
+It is the prediction the stored outcome-map campaign
+(:mod:`springgrasp.sim.campaign`) was scored with: a continuous walk along
+the trajectory that evaluates the printed kinematics (Eqs. 3b, 5) afresh at
+every step and reports the poses where Eq. (3b) is 0/0 as ``"singular"``.
+Every other motion of the library ends on the lattice of
+:func:`springgrasp.stability.motion.walk` (the residual tabulated by virtual
+work, regular there); moving :func:`follow` onto it would change the stored
+outcomes at the lattice resolution and their singular set.
 """
 from __future__ import annotations
 
@@ -63,6 +56,7 @@ import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
 from .._validation import real_array, real_scalar
+from ..equilibrium import _trajectory_invariant
 from ..errors import InvalidParameterError
 from ..geometry import FingerGeometry, load_geometry
 from ..kinematics import j2_entries, solve_linkage
@@ -88,10 +82,10 @@ def _terms(theta2: NDArray, K: float, Ta: float, g: FingerGeometry):
 
 def equilibrium_3pt(theta2: ArrayLike, K: float, Ta: float = 1.0, mu: float = 0.5,
                     geometry: FingerGeometry | None = None) -> NDArray[np.float64]:
-    """Equilibrium contact point of the 3-point grasp, Eq. (17) [length].
-
-    ``e = -L1 G [Y1 Ta + (X1 + Y1) Tk] / [Y2 Ta + (X2 + Y2) Tk]`` with
-    ``G = cos theta2 + mu sin theta2``.  NaN where the linkage does not close.
+    """Equilibrium contact point of the 3-point grasp, Eq. (17) [length]:
+    :func:`springgrasp.equilibrium.eq17_3point` at ``theta1 = 0`` (with ``d = 0``
+    the printed Eq. 17 does not depend on ``theta1``).  NaN where the linkage
+    does not close.
 
     Parameters
     ----------
@@ -112,16 +106,11 @@ def equilibrium_3pt(theta2: ArrayLike, K: float, Ta: float = 1.0, mu: float = 0.
     ndarray
         ``e`` [length].
     """
+    from ..equilibrium import _eq17_3point
+
     g = load_geometry(geometry)
-    return _equilibrium_3pt(real_array("theta2", theta2), _K(K), _Ta(Ta), real_scalar("mu", mu), g)
-
-
-def _equilibrium_3pt(th: NDArray, K: float, Ta: float, mu: float, g: FingerGeometry) -> NDArray[np.float64]:
-    """Kernel of :func:`equilibrium_3pt` (trusts its input)."""
-    num1, num2, _ = _terms(th, K, Ta, g)
-    G = _friction_lever(th, mu)  # below Eq. 5
-    with np.errstate(divide="ignore", invalid="ignore"):
-        return -g.L1 * G * num1 / num2  # Eq. 17
+    th = real_array("theta2", theta2)
+    return _eq17_3point(np.zeros_like(th), th, _K(K), _Ta(Ta), real_scalar("mu", mu), g)
 
 
 def proximal_force_sign(theta2: ArrayLike, p2: ArrayLike, K: float, Ta: float = 1.0, mu: float = 0.5,
@@ -271,7 +260,7 @@ def follow(
     out[active & (pp <= 0)] = "joint"
     out[active & (pp >= L2)] = "tip"
     active = out == ""
-    C0 = pp**2 + 2 * L1 * pp * np.cos(th) - 2 * L1 * r * np.sin(th)
+    C0 = _trajectory_invariant(th, pp, L1, r)
     for _ in range(max_steps):
         if not active.any():
             break
@@ -296,7 +285,7 @@ def follow(
         p_new = p + sgn * vq * step * L2
         # project back onto the level curve C = C0 (Newton along p2)
         for _k in range(2):
-            Cn = p_new**2 + 2 * L1 * p_new * np.cos(t_new) - 2 * L1 * r * np.sin(t_new) - C0[i]
+            Cn = _trajectory_invariant(t_new, p_new, L1, r) - C0[i]
             dcp = 2 * p_new + 2 * L1 * np.cos(t_new)
             ok = np.abs(dcp) > 1e-9
             p_new = np.where(ok, p_new - Cn / np.where(ok, dcp, 1.0), p_new)

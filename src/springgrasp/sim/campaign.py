@@ -33,12 +33,13 @@ import numpy as np
 
 from ..errors import InvalidParameterError
 from ..geometry import FingerGeometry, load_geometry
-from .analytic import _equilibrium_3pt, equilibrium_3pt, follow
+from ..equilibrium import _eq16_4point, _eq17_3point
+from .analytic import equilibrium_3pt, follow
 from .model import SimParams, theta2_limits
 from .run import initial_state, simulate
 
 __all__ = [
-    "CATEGORIES", "ANALYTIC_VARIANTS", "setup_bound", "sim_category", "analytic_category", "equilibrium_4pt",
+    "CATEGORIES", "ANALYTIC_VARIANTS", "setup_bound", "sim_category", "analytic_category",
     "run_campaign", "save_campaign", "load_campaign", "default_data_path", "summarize", "read_document",
     "terminal_progress",
 ]
@@ -106,44 +107,6 @@ def analytic_category(outcome: str) -> str | None:
     """
     return {"stable": "distal", "stuck": "distal", "joint": "enveloping", "tip": "ejection",
             "release": "limit", "limit": "limit"}.get(outcome)
-
-
-def equilibrium_4pt(theta1: float, theta2: float, K: float, Ta: float, mu: float,
-                    geometry: FingerGeometry | None = None) -> float:
-    """Equilibrium distal contact point of the 4-point grasp, Eq. (16) [length]
-    (``C_F1``, ``C_F2`` of Eqs. 13-14 at the given ``theta1``).
-
-    Parameters
-    ----------
-    theta1, theta2 : float
-        Finger pose [rad].
-    K : float
-        Spring stiffness [N m / rad].
-    Ta : float
-        Motor torque [N m].
-    mu : float
-        Friction coefficient.
-    geometry : FingerGeometry, optional
-        Finger geometry; default :data:`springgrasp.TABLE1`.
-
-    Returns
-    -------
-    float
-        ``e`` [length]; NaN where the denominator vanishes.
-    """
-    from ..kinematics import j2_entries, solve_linkage
-    from ..statics import spring_torque
-
-    g = load_geometry(geometry)
-    pose = solve_linkage(theta1, theta2, g, strict=False)
-    X1, Y1, X2, Y2 = (float(v) for v in j2_entries(pose, g))
-    Tk = float(spring_torque(K, pose.gamma, g))
-    G = math.cos(theta2) + mu * math.sin(theta2)
-    cf1 = math.cos(theta1) + mu * math.sin(theta1)
-    cf2 = math.cos(theta1 + theta2) - mu * math.sin(theta1 + theta2)
-    num = g.L1 * (cf2 - cf1 * G) * (Y1 * Ta + (X1 + Y1) * Tk)
-    den = (Y2 * cf1 + Y1 * cf2) * Ta + ((X2 + Y2) * cf1 + (X1 + Y1) * cf2) * Tk
-    return num / den if den != 0 else math.nan  # Eq. 16
 
 
 def setup_bound(theta2: float, r_obj: float, geometry: FingerGeometry | None = None, *, tol: float = 1e-4) -> float:
@@ -522,8 +485,8 @@ def summarize(doc: dict[str, Any]) -> dict[str, Any]:
             # equilibrium-point errors of the distal equilibria (settled runs only)
             settled = np.asarray(s["settled"], dtype=bool)
             dmask = np.isin(oc, ["3-point", "2-point"]) & np.isfinite(pp) & (cat_s == "distal") & settled
-            e_p = _equilibrium_3pt(th, K, Ta, mu, g)  # final states, NaN where infeasible
-            e_m = _equilibrium_3pt(th, K, Ta, -mu, g)
+            e_p = _eq17_3point(np.zeros_like(th), th, K, Ta, mu, g)  # final states, NaN where infeasible
+            e_m = _eq17_3point(np.zeros_like(th), th, K, Ta, -mu, g)
             err = np.abs(pp - e_p)[dmask] / L2
             lo, hi = np.minimum(e_p, e_m), np.maximum(e_p, e_m)
             inband = ((pp >= lo - 0.01 * L2) & (pp <= hi + 0.01 * L2))[dmask]
@@ -538,7 +501,7 @@ def summarize(doc: dict[str, Any]) -> dict[str, Any]:
             dist_band = np.maximum(0.0, np.maximum(lo - pp, pp - hi))[dmask] / L2
             e5 = np.abs(pp - (g.L1 - g.L0))[(oc == "5-point") & np.isfinite(pp) & settled] / L2
             m4 = (oc == "4-point") & np.isfinite(pp) & np.isfinite(th1) & settled
-            e4 = np.array([abs(pp[i, j] - equilibrium_4pt(th1[i, j], th[i, j], K, Ta, mu, g)) / L2 for i, j in zip(*np.nonzero(m4))])
+            e4 = np.abs(pp[m4] - _eq16_4point(th1[m4], th[m4], K, Ta, mu, g)) / L2
             stat = lambda x: {"n": int(x.size), "median": float(np.median(x)) if x.size else None,
                               "max": float(np.max(x)) if x.size else None}
             out["equilibrium_error"][object_mode][Kk] = {

@@ -69,7 +69,7 @@ from typing import Any, Callable, Iterable, Sequence
 
 import numpy as np
 
-from .._validation import choice_arg, int_arg, real_scalar
+from .._validation import choice_arg, int_arg, range_arg, real_scalar
 from ..errors import InvalidParameterError
 from ..geometry import FingerGeometry, load_geometry
 from .model import SimParams, theta2_limits
@@ -439,31 +439,22 @@ def adaptive_area(plane: PlaneGrid, label_fn: Callable[[list[tuple[int, int, int
 
 
 #: Outcomes of :func:`coulomb_outcomes`.
-WALK_OUTCOMES = ("stable", "stuck", "joint", "tip", "limit", "release", "singular")
+WALK_OUTCOMES = ("stable", "stuck", "joint", "tip", "limit", "release", "singular", "outside")
 
 
 def coulomb_outcomes(theta2: Any, p2: Any, geometry: FingerGeometry | None, grasp_type: str, K: float, Ta: float = 1.0,
                      mu: float = 0.5, r_obj: float = 1.5, *, r_contact: float | None = None,
-                     friction: str = "coulomb", n_steps: int = 2000) -> np.ndarray:
+                     friction: str = "coulomb", theta2_range: Sequence[float] | None = None, tip: str = "sign",
+                     n_steps: int = 1600) -> np.ndarray:
     """End of the self-adaptive motion with Coulomb friction, for the 3- or
-    4-point plane (vectorised over the states).
+    4-point plane (vectorised over the states): the names of the outcomes of
+    :func:`springgrasp.stability.motion.coulomb_motion`, the motion of the
+    Coulomb-aware metric (``stability_area(..., method="grid", metric="coulomb")``;
+    the book's rules (C1)-(C3)).
 
-    The residual ``Q = A p2 - B`` of :func:`springgrasp.equilibrium.residual_coefficients`
-    (``Q3 = p1 p2 F1``, Eq. 17; ``Q4`` of Eq. 16 with ``theta1`` from the
-    plane's rule, :func:`springgrasp.equilibrium.grasp_theta1`) gives the
-    direction: with ``friction="coulomb"`` the state closes (``theta2``
-    decreases) if ``Q(+mu) > 0``, opens if ``Q(-mu) < 0``, and otherwise static
-    friction holds it (``"stuck"``); with ``"paper"`` the sign of ``Q(+mu)``
-    alone decides, as in Eq. (2).  It then moves along the contact
-    trajectory ``p2^2 + 2 L1 p2 cos theta2 - 2 L1 r sin theta2 = const``
-    (``r = r_contact``: 0 for Eq. 18, ``r_obj`` for the cylinder) on a lattice
-    of ``n_steps`` steps of ``theta2`` until ``Q`` changes sign (``"stable"``),
-    the contact reaches the joint (``"joint"``, ``p2 <= 0``) or the tip
-    (``"tip"``), ``theta2`` leaves the joint limits of the simulated finger
-    (``"limit"``), or the distal contact force ``F2 = T2 / p2`` is not positive
-    (``"release"``: the spring opens the distal phalanx; Eq. 10).  The same
-    rules as :func:`springgrasp.sim.analytic.follow`, which walks the 3-point
-    plane only (their outcomes agree on the 3-point plane; tested).
+    With the defaults (the plane's ``theta2`` range, the tip rule ``"sign"``,
+    1600 lattice steps) the states of a 400 x 400 grid of the plane end
+    exactly as in that metric (tested).
 
     Parameters
     ----------
@@ -482,21 +473,31 @@ def coulomb_outcomes(theta2: Any, p2: Any, geometry: FingerGeometry | None, gras
     r_obj : float
         Object radius [L].
     r_contact : float, optional
-        Radius of the contact trajectory [L]; default ``r_obj``.
+        Radius of the contact trajectory [L]: 0 for Eq. (18), default ``r_obj``
+        (the distal phalanx sliding on the fixed cylinder).
     friction : {"coulomb", "paper"}
-        Friction rule.
+        Sign rule of the friction.
+    theta2_range : (float, float), optional
+        Lattice of the motion [rad]; default the plane's ``[theta_lo,
+        theta_top]``; :func:`springgrasp.sim.model.theta2_limits` gives the
+        simulated finger's joint limits.  States with ``theta2`` outside are ``"outside"``.
+    tip : {"sign", "eject"}
+        At the tip the walk ends stable if the residual has changed sign there
+        (``"sign"``, the metric's rule), else, or always (``"eject"``), ``"tip"``.
     n_steps : int
-        Lattice steps over the joint range.
+        Lattice steps over ``theta2_range``.
 
     Returns
     -------
     ndarray of str
         One of :data:`WALK_OUTCOMES` per state.
     """
-    from ..equilibrium import residual_coefficients, transmission_torques
+    from ..stability.motion import TIP_RULES, coulomb_motion
+    from ..stability.plane import PlaneSetup
 
     grasp_type = choice_arg("grasp_type", grasp_type, tuple(BIT))
     friction = choice_arg("friction", friction, ("coulomb", "paper"))
+    tip = choice_arg("tip", tip, TIP_RULES)
     g = load_geometry(geometry)
     K = real_scalar("K", K, nonnegative=True)
     Ta = real_scalar("Ta", Ta, positive=True)
@@ -504,67 +505,29 @@ def coulomb_outcomes(theta2: Any, p2: Any, geometry: FingerGeometry | None, gras
     r_obj = real_scalar("r_obj", r_obj, positive=True)
     r = r_obj if r_contact is None else real_scalar("r_contact", r_contact, nonnegative=True)
     n_steps = int_arg("n_steps", n_steps, 4)
+    rng = None if theta2_range is None else range_arg("theta2_range", theta2_range)
+    if rng is not None and not rng[0] < rng[1]:
+        raise InvalidParameterError("theta2_range", "must be two angles [rad] lo < hi")
     t0, q0 = np.broadcast_arrays(np.asarray(theta2, dtype=float), np.asarray(p2, dtype=float))
-    shape = t0.shape
-    t0, q0 = t0.ravel(), q0.ravel()
-    k = K / Ta
-    lo, hi = theta2_limits(g)
-    lat = np.linspace(lo, hi, n_steps + 1)
-    h = (hi - lo) / n_steps
-    L1, L2 = g.L1, g.L2
+    plane = PlaneSetup._trusted(g, grasp_type, mu, r_obj)
+    codes = coulomb_motion(plane, t0.ravel(), q0.ravel(), K / Ta, metric=friction, r=r, theta2_range=rng, tip=tip,
+                           n_steps=n_steps)
+    return _OUTCOME_NAME[codes].reshape(t0.shape)
 
-    def Q(th, pp, m):
-        co = residual_coefficients(th, g, grasp_type, mu=m, r_obj=r_obj)
-        return (co.A0 + co.A1 * k) * pp - (co.B0 + co.B1 * k)
 
-    def T2(th):
-        co = residual_coefficients(th, g, grasp_type, mu=mu, r_obj=r_obj)
-        _, _, m21, m22, dg, _ = transmission_torques(co.theta1, th, g)
-        return m21 + m22 * dg * k  # Eq. 10 per unit Ta
+def _outcome_names() -> np.ndarray:
+    from ..stability.motion import RELEASE, SINGULAR, STUCK
+    from ..stability.results import BASE, LIMIT_HIGH, LIMIT_LOW, OUTSIDE, STABLE, TIP
 
-    lat_Qp, lat_Qm, lat_T2 = Q(lat, 0.0, mu), None, T2(lat)
-    co_p = residual_coefficients(lat, g, grasp_type, mu=mu, r_obj=r_obj)
-    co_m = residual_coefficients(lat, g, grasp_type, mu=-mu, r_obj=r_obj)
-    Ap, Bp = co_p.A0 + co_p.A1 * k, co_p.B0 + co_p.B1 * k
-    Am, Bm = co_m.A0 + co_m.A1 * k, co_m.B0 + co_m.B1 * k
-    del lat_Qp, lat_Qm
-    out = np.full(t0.size, "", dtype=object)
-    qp, qm = Q(t0, q0, mu), Q(t0, q0, -mu)
-    if friction == "paper":
-        d = np.sign(qp)
-        use_plus = np.ones(t0.size, bool)
-    else:
-        d = np.where(qp > 0, 1.0, np.where(qm < 0, -1.0, 0.0))
-        use_plus = d >= 0
-        out[(d == 0) & np.isfinite(qp) & np.isfinite(qm)] = "stuck"
-    out[~np.isfinite(qp) | ~np.isfinite(qm)] = "singular"
-    out[(out == "") & ~(T2(t0) > 0)] = "release"
-    out[(out == "") & (d == 0)] = "stable"
-    Cc = q0 * q0 + 2 * L1 * q0 * np.cos(t0) - 2 * L1 * r * np.sin(t0)
-    act = np.flatnonzero(out == "")
-    pos = (t0[act] - lo) / h
-    step = np.where(d[act] > 0, -1, 1)  # closing: theta2 decreases
-    j = np.where(step > 0, np.floor(pos).astype(int) + 1, np.ceil(pos).astype(int) - 1)
-    sg = d[act]
-    while act.size:
-        res = np.full(act.size, "", dtype=object)
-        res[(j < 0) | (j > n_steps)] = "limit"
-        jj = np.clip(j, 0, n_steps)
-        tj = lat[jj]
-        disc = (L1 * np.cos(tj)) ** 2 + Cc[act] + 2 * L1 * r * np.sin(tj)
-        pj = -L1 * np.cos(tj) + np.sqrt(np.maximum(disc, 0.0))
-        res[(res == "") & ((disc < 0) | (pj <= 0))] = "joint"
-        res[(res == "") & (pj >= L2)] = "tip"
-        res[(res == "") & ~(lat_T2[jj] > 0)] = "release"
-        up = use_plus[act]
-        Qj = np.where(up, Ap[jj] * pj - Bp[jj], Am[jj] * pj - Bm[jj])
-        res[(res == "") & ~np.isfinite(Qj)] = "singular"
-        res[(res == "") & (Qj * sg <= 0)] = "stable"
-        fin = res != ""
-        out[act[fin]] = res[fin]
-        keep = ~fin
-        act, j, step, sg = act[keep], j[keep] + step[keep], step[keep], sg[keep]
-    return out.reshape(shape).astype(str)
+    names = {STABLE: "stable", STUCK: "stuck", BASE: "joint", TIP: "tip", LIMIT_LOW: "limit", LIMIT_HIGH: "limit",
+             RELEASE: "release", SINGULAR: "singular", OUTSIDE: "outside"}
+    out = np.full(max(names) + 1, "", dtype=object)
+    for c, n in names.items():
+        out[c] = n
+    return out.astype(str)
+
+
+_OUTCOME_NAME = _outcome_names()
 
 
 @functools.lru_cache(maxsize=200_000)
@@ -574,7 +537,8 @@ def _feasible(theta2: float, p2: float, r_obj: float, gkey: tuple, fixed: bool =
 
 def coulomb_labeler(geometry: FingerGeometry | None, grasp_type: str, K: float, Ta: float = 1.0, mu: float = 0.5,
                     r_obj: float = 1.5, *, friction: str = "coulomb",
-                    r_contact: float | None = None, feasible_only: bool = False, object_mode: str = "free") -> Callable:
+                    r_contact: float | None = None, feasible_only: bool = False, object_mode: str = "free",
+                    **walk: Any) -> Callable:
     """A ``label_fn`` for :func:`adaptive_area` from :func:`coulomb_outcomes`:
     the grasp type's bit where the motion ends ``stable`` or ``stuck``.
 
@@ -601,6 +565,8 @@ def coulomb_labeler(geometry: FingerGeometry | None, grasp_type: str, K: float, 
     object_mode : {"free", "fixed"}
         Set-up rule with ``feasible_only``: the object free on the symmetry
         line, or held in space (then only the proximal phalanx limits it).
+    **walk :
+        ``theta2_range``, ``tip``, ``n_steps`` of :func:`coulomb_outcomes`.
 
     Returns
     -------
@@ -613,7 +579,7 @@ def coulomb_labeler(geometry: FingerGeometry | None, grasp_type: str, K: float, 
     def fn(cells):
         t = np.array([c[3] for c in cells])
         p = np.array([c[4] for c in cells])
-        o = coulomb_outcomes(t, p, g, grasp_type, K, Ta, mu, r_obj, r_contact=r_contact, friction=friction)
+        o = coulomb_outcomes(t, p, g, grasp_type, K, Ta, mu, r_obj, r_contact=r_contact, friction=friction, **walk)
         lab = np.isin(o, ["stable", "stuck"]).astype(int) * bit
         if feasible_only:
             gkey = tuple(sorted(g.to_dict().items()))
@@ -929,14 +895,16 @@ def analytic_curves(geometry: FingerGeometry | None, K_values: Sequence[float], 
     * ``paper`` -- Eq. (63), :func:`springgrasp.stability.stability_area`
       (the book's metric: contact point fixed in space, friction of a closing
       motion);
-    * ``coulomb`` -- the Coulomb-aware rule (cylinder trajectory, Coulomb
-      friction, release test): :func:`springgrasp.stability.stability_area`
-      with ``method="grid", metric="coulomb"`` on 400 x 400 cells;
-    * ``coulomb_feasible`` -- the same rule (:func:`coulomb_outcomes`, by
-      :func:`adaptive_area`: 24 x 24 cells, ``levels`` refinements), counting
-      only the states that can be set up in the simulation (``object_mode``: the object free on the
+    * ``coulomb`` -- the Coulomb-aware metric (the book's (C1)-(C4)):
+      :func:`springgrasp.stability.stability_area` with ``method="grid",
+      metric="coulomb"`` on 400 x 400 cells;
+    * ``coulomb_feasible`` -- the same motion (:func:`coulomb_outcomes` with
+      its defaults, the metric's walker and lattice), by :func:`adaptive_area`
+      (24 x 24 cells, ``levels`` refinements), counting only the states that
+      can be set up in the simulation (``object_mode``: the object free on the
       symmetry line, or held fixed in space);
-    * ``paper_feasible`` -- the paper's motion rule (Eq. 18, ``friction="paper"``)
+    * ``paper_feasible`` -- the same walker with the paper's sign of friction
+      on the trajectories of Eq. (18) (``friction="paper", r_contact=0``),
       counting only those states.
 
     Parameters

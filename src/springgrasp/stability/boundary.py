@@ -34,6 +34,7 @@ from dataclasses import dataclass
 import numpy as np
 from numpy.typing import NDArray
 
+from ..equilibrium import _trajectory_invariant
 from .plane import PlaneSetup, _traj, trajectory_ends
 from .results import CurveSegments, StabilityRegion
 
@@ -311,8 +312,8 @@ def _curve(R: _Rows) -> CurveSegments:
         # e clipped to [0, L2], NaN taken as 0 (fmax/fmin drop a NaN operand)
         ea = np.fmin(np.fmax(Ba / Aa, 0.0), L2)
         eb = np.fmin(np.fmax(Bb / Ab, 0.0), L2)
-    Ca = np.maximum(ea * ea + 2 * L1 * ea * np.cos(ta), 0.0)
-    Cb = np.maximum(eb * eb + 2 * L1 * eb * np.cos(tb), 0.0)
+    Ca = np.maximum(_trajectory_invariant(ta, ea, L1), 0.0)
+    Cb = np.maximum(_trajectory_invariant(tb, eb, L1), 0.0)
     open_a = s0 > 0
     open_b = s1 < 1
     if i.size:
@@ -335,7 +336,7 @@ def _critical_C(R: _Rows, cur: CurveSegments) -> tuple[NDArray[np.intp], NDArray
     has_top = top < np.pi
     if has_top.any():
         parts_r.append(rows_all[has_top])
-        parts_c.append((R.L2**2 + 2 * R.L1 * R.L2 * np.cos(top))[has_top])
+        parts_c.append(_trajectory_invariant(top, R.L2, R.L1)[has_top])
     parts_r += [cur.row[cur.open_a], cur.row[cur.open_b]]
     parts_c += [cur.C_a[cur.open_a], cur.C_b[cur.open_b]]
     if cur.row.size > 1:
@@ -699,7 +700,7 @@ def in_region(plane: PlaneSetup, t: NDArray[np.float64], p: NDArray[np.float64],
     k : float
         ``K / Ta`` [1/rad].
     """
-    C = p * p + 2.0 * plane.L1 * p * np.cos(t)  # Eq. 18 invariant
+    C = _trajectory_invariant(t, p, plane.L1)  # Eq. 18
     inD = (t >= plane.theta_lo) & (t <= plane.theta_top) & (p >= 0) & (p <= plane.L2) & (C > 0)
     lo, hi, ne = basins(plane, k, np.where(inD, C, 1.0))
     return inD & ne & (t >= lo) & (t <= hi)
@@ -774,7 +775,7 @@ def region(plane: PlaneSetup, K: float, Ta: float = 1.0) -> StabilityRegion:
         co = plane.coefficients(loc)
         with np.errstate(divide="ignore", invalid="ignore"):
             el = (co.B0 + co.B1 * k) / (co.A0 + co.A1 * k)
-            Cl = el * el + 2 * plane.L1 * el * np.cos(loc)
+            Cl = _trajectory_invariant(loc, el, plane.L1)
         okl = np.isfinite(Cl) & (el >= 0) & (el <= plane.L2)
         if okl.any():
             jm = int(np.nanargmax(np.where(okl, Cl, -np.inf)))

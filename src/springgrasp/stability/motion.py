@@ -7,22 +7,17 @@ neither the equilibrium curve nor its crossings with the trajectories (it
 imports nothing from :mod:`springgrasp.stability.boundary`, tested), so its
 agreement with method (a) is a cross-check.
 
-The walker :func:`walk` is the one used by :mod:`springgrasp.sim.analytic`
-too.  It takes a *family of trajectories* and a *rule* for the direction:
-
-* trajectories ``C_r(theta2, p2) = p2^2 + 2 L1 p2 cos theta2 - 2 L1 r
-  sin theta2 = const``: ``r = 0`` is Eq. (18) (the contact point fixed in
-  space), ``r = r_obj`` the distal phalanx sliding on a fixed cylinder of
-  that radius (the distance from O1 to the centre is invariant); on a lattice
-  of ``theta2`` the height is ``p2 = -L1 cos theta2 + sqrt(L1^2 cos^2 theta2 +
-  C_r + 2 L1 r sin theta2)``;
-* friction rule ``"paper"``: the sign of the residual with the friction of
-  Eq. (2) as printed (``G = cos theta2 + mu sin theta2``) decides;
-  ``"coulomb"``: the state closes if the residual with ``+mu`` is positive,
-  opens if the one with ``-mu`` is negative, and otherwise is stuck (static
-  friction holds it);
-* optionally the *release* test: the state ends where the distal contact
-  force is not positive (``F2 <= 0``; the distal phalanx leaves the object).
+:func:`walk` is the one lattice walker of the library: the paper's metric
+(:func:`area_grid`, through its exact shortcut :func:`_walk_paper`), the
+Coulomb-aware metric (:func:`area_grid_coulomb`) and the analytic curves of
+the simulated-area comparison (:func:`coulomb_motion`, called by
+:func:`springgrasp.sim.study.coulomb_outcomes`) all end a motion with it.  It
+takes a *family of trajectories* ``C_r(theta2, p2) = p2^2 + 2 L1 p2 cos
+theta2 - 2 L1 r sin theta2 = const`` (``r = 0``: Eq. 18; ``r = r_obj``: the
+distal phalanx sliding on a fixed cylinder), a *rule* for the direction
+(``"paper"``: the friction of Eq. 2 as printed; ``"coulomb"``: the book's rule
+(C1)), the optional release test (C3) and a tip rule.  The Coulomb rule is
+stated once, in the book's simulation chapter, (C1)-(C4).
 
 Direction: ``Q > 0`` (``F1 > 0`` for the 3-point grasp) closes the proximal
 phalanx, the contact point moves towards the joint, ``theta2`` and ``p2``
@@ -36,14 +31,19 @@ from dataclasses import dataclass
 import numpy as np
 from numpy.typing import NDArray
 
+from ..equilibrium import _trajectory_invariant
 from .plane import PlaneSetup, _traj
 from .results import BASE, LIMIT_HIGH, LIMIT_LOW, OUTSIDE, STABLE, TIP
 
-__all__ = ["Lattice", "walk", "classify", "area_grid", "STUCK", "RELEASE"]
+__all__ = ["Lattice", "walk", "classify", "area_grid", "coulomb_lattice", "coulomb_motion", "area_grid_coulomb",
+           "STUCK", "RELEASE", "SINGULAR", "TIP_RULES"]
 
-#: Extra outcome codes of :func:`walk` (static friction holds the state; the
-#: distal contact force is not positive).
-STUCK, RELEASE = 6, 7
+#: Extra outcome codes of the Coulomb-aware motion (:func:`coulomb_motion`):
+#: static friction holds the state; the distal contact force is not positive;
+#: the residual is not finite.
+STUCK, RELEASE, SINGULAR = 6, 7, 8
+#: Tip rules of :func:`walk`.
+TIP_RULES = ("sign", "eject")
 
 
 @dataclass(frozen=True)
@@ -73,14 +73,15 @@ class Lattice:
 
 def _height(L1: float, cos_t: NDArray, sin_t: NDArray | None, C: NDArray, r: float) -> NDArray:
     """``p2`` of the trajectory ``C_r`` at lattice columns [L]."""
-    if r == 0.0:
-        return _traj(L1 * cos_t, C)
-    return _traj(L1 * cos_t, C + 2.0 * L1 * r * sin_t)
+    with np.errstate(invalid="ignore"):  # NaN past the fold of a C_r trajectory
+        if r == 0.0:
+            return _traj(L1 * cos_t, C)
+        return _traj(L1 * cos_t, C + 2.0 * L1 * r * sin_t)
 
 
 def walk(lat: Lattice, L1: float, L2: float, row: NDArray[np.intp], theta0: NDArray[np.float64],
          C: NDArray[np.float64], sgn: NDArray[np.float64], *, r: float = 0.0, release: bool = False,
-         rule: str = "paper") -> tuple[NDArray[np.int8], NDArray[np.float64]]:
+         rule: str = "paper", tip: str = "sign") -> tuple[NDArray[np.int8], NDArray[np.float64]]:
     """Walk states along their trajectories on the lattice (trusted input).
 
     Parameters
@@ -101,15 +102,20 @@ def walk(lat: Lattice, L1: float, L2: float, row: NDArray[np.intp], theta0: NDAr
     r : float
         Radius of the trajectory family [L] (0: Eq. 18).
     release : bool
-        End a walk where ``F2 <= 0`` (outcome :data:`RELEASE`).
+        End a walk where ``F2 <= 0`` or not finite (outcome :data:`RELEASE`).
     rule : {"paper", "coulomb"}
         Which residual decides the end of a closing or opening walk.
+    tip : {"sign", "eject"}
+        A walk that reaches the tip (``p2 = L2``) ends stable if the residual
+        has changed sign by the tip (``"sign"``, the paper's plane: the
+        equilibrium lies on the phalanx) or is ejected in any case
+        (``"eject"``: the contact left the phalanx).
 
     Returns
     -------
     outcome : ndarray of int8
         :data:`STABLE`, :data:`TIP`, :data:`BASE`, :data:`LIMIT_LOW`,
-        :data:`LIMIT_HIGH` or :data:`RELEASE`.
+        :data:`LIMIT_HIGH`, :data:`RELEASE` or :data:`SINGULAR`.
     theta2_final : ndarray
         Where the walk ended [rad].
 
@@ -120,8 +126,9 @@ def walk(lat: Lattice, L1: float, L2: float, row: NDArray[np.intp], theta0: NDAr
     counts).  At each point, in this order: beyond the lattice (joint limit),
     past the tip (``p2 > L2``, located exactly on the trajectory: stable if
     the residual changes sign by the tip, else ejection), at the joint
-    (``p2 <= 0``), released (``F2 <= 0``), sign change of the residual
-    (stable).
+    (``p2 <= 0``, or no real ``p2``: past the fold of a ``C_r`` trajectory),
+    released (``F2 <= 0``), residual not finite (singular),
+    sign change of the residual (stable).
     """
     th = lat.theta2
     n_last = th.size - 1
@@ -154,7 +161,7 @@ def walk(lat: Lattice, L1: float, L2: float, row: NDArray[np.intp], theta0: NDAr
         pj = _height(L1, cos_l[Jc], None if sin_l is None else sin_l[Jc], Cc[:, None], r)
         lim = hi_lim | lo_lim
         over = ~lim & (step[:, None] > 0) & (pj > L2)
-        base = ~lim & (pj <= 0)
+        base = ~lim & ~(pj > 0)  # at the joint O2, or past the fold of a C_r trajectory (no real p2)
         if rule == "coulomb" and lat.A_open is not None:
             closing = (sg > 0)[:, None]
             Aj = np.where(closing, Aflat[flat], Aoflat[flat])
@@ -162,11 +169,12 @@ def walk(lat: Lattice, L1: float, L2: float, row: NDArray[np.intp], theta0: NDAr
         else:
             Aj, Bj = Aflat[flat], Bflat[flat]
         Qj = Aj * pj - Bj
+        sing = ~lim & ~np.isfinite(Qj)
         flip = ~lim & (Qj * sg[:, None] <= 0)
-        term = lim | over | base | flip
+        term = lim | over | base | flip | sing
         rel = None
         if F2flat is not None:
-            rel = ~lim & (F2flat[flat] <= 0)
+            rel = ~lim & ~(F2flat[flat] > 0)
             term |= rel
         anyt = term.any(axis=1)
         f = np.argmax(term, axis=1)
@@ -179,6 +187,7 @@ def walk(lat: Lattice, L1: float, L2: float, row: NDArray[np.intp], theta0: NDAr
             c_over = over[ii, fi]
             c_base = base[ii, fi]
             c_rel = rel[ii, fi] if rel is not None else np.zeros(ii.size, bool)
+            c_sing = sing[ii, fi]
             tj = th[Jc[ii, fi]]
             res = np.full(ii.size, STABLE, dtype=np.int8)
             fin = tj.copy()
@@ -202,12 +211,13 @@ def walk(lat: Lattice, L1: float, L2: float, row: NDArray[np.intp], theta0: NDAr
                 else:
                     Ax, Bx = _interp_rows(tx, th, lat.A, ro), _interp_rows(tx, th, lat.B, ro)
                 Qx = Ax * L2 - Bx
-                res[o] = np.where(Qx * sg[ii[o]] <= 0, STABLE, TIP)
+                res[o] = np.where(Qx * sg[ii[o]] <= 0, STABLE, TIP) if tip == "sign" else TIP
                 fin[o] = tx
             nb = c_base & ~c_over & ~c_hi & ~c_lo
             res[nb] = BASE
             nr_ = c_rel & ~c_base & ~c_over & ~c_hi & ~c_lo
             res[nr_] = RELEASE
+            res[c_sing & ~c_rel & ~c_base & ~c_over & ~c_hi & ~c_lo] = SINGULAR
             outcome[g_] = res
             final[g_] = fin
         keep = ~anyt
@@ -230,7 +240,7 @@ def _interp_rows(x: NDArray, th: NDArray, F: NDArray, rows: NDArray) -> NDArray:
 def _tip_theta(L1: float, L2: float, r: float, C: NDArray, ta: NDArray, tb: NDArray) -> NDArray:
     """``theta2`` where the trajectory ``C_r`` reaches ``p2 = L2`` between ``ta`` and
     ``tb`` (bisection on ``L2^2 + 2 L1 L2 cos t - 2 L1 r sin t = C``)."""
-    f = lambda t: L2 * L2 + 2 * L1 * L2 * np.cos(t) - 2 * L1 * r * np.sin(t) - C  # noqa: E731
+    f = lambda t: _trajectory_invariant(t, L2, L1, r) - C  # noqa: E731
     a, b = np.minimum(ta, tb), np.maximum(ta, tb)
     fa = f(a)
     for _ in range(60):
@@ -403,7 +413,7 @@ def _start(plane: PlaneSetup, t: NDArray, p: NDArray, k: NDArray, co0=None):
     """States of D and their residual at each ``K / Ta`` of ``k``:
     ``(idx, C, Q0)`` with ``Q0`` of shape (len(k), len(idx))."""
     L1, L2 = plane.L1, plane.L2
-    C = p * p + 2.0 * L1 * p * np.cos(t)  # Eq. 18 invariant
+    C = _trajectory_invariant(t, p, L1)  # Eq. 18
     tol = 1e-12 * (L1 * L1 + L2 * L2)  # states on C = 0 up to rounding belong to D
     inD = plane.in_domain(t, p, C, tol)
     C = np.maximum(C, 0.0)
@@ -493,7 +503,7 @@ def area_grid(plane: PlaneSetup, k: NDArray[np.float64], n_theta: int = 400, n_p
     key = ("grid", n_theta, n_p)
     cache = plane._lattices
     if key not in cache:
-        C = p * p + 2.0 * plane.L1 * p * np.cos(t)
+        C = _trajectory_invariant(t, p, plane.L1)
         inD = plane.in_domain(t, p, C, 1e-12 * (plane.L1**2 + plane.L2**2))
         cache[key] = plane.coefficients(t[inD])
     co0 = cache[key]
@@ -507,28 +517,149 @@ def area_grid(plane: PlaneSetup, k: NDArray[np.float64], n_theta: int = 400, n_p
     return out
 
 
+def coulomb_lattice(plane: PlaneSetup, k: float, *, theta2_range: tuple[float, float] | None = None,
+                    n_steps: int = 1600) -> Lattice:
+    """The residuals of the Coulomb-aware motion tabulated on a ``theta2`` lattice
+    for one ``k = K / Ta`` (trusted input; 3- and 4-point planes).
+
+    Parameters
+    ----------
+    plane : PlaneSetup
+        A 3- or 4-point plane; ``|mu|`` is the friction coefficient.
+    k : float
+        ``K / Ta`` [1/rad].
+    theta2_range : (float, float), optional
+        Ends of the lattice [rad]; default the plane's ``[theta_lo, theta_top]``.
+        A walk that leaves it ends at a joint limit.
+    n_steps : int
+        Lattice steps.
+
+    Returns
+    -------
+    Lattice
+        ``A, B`` with ``+mu`` (closing), ``A_open, B_open`` with ``-mu``
+        (opening) and ``F2`` the distal joint torque ``T2`` per unit ``Ta``
+        (the sign of ``F2 = T2 / p2``, Eq. 10).
+    """
+    from ..equilibrium import _transmission_torques
+
+    lo, hi = (plane.theta_lo, plane.theta_top) if theta2_range is None else theta2_range
+    th = np.linspace(lo, hi, n_steps + 1)
+    cc, co = _signed_planes(plane)
+    c, o = cc.coefficients(th), co.coefficients(th)
+    _, _, m21, m22, dg, _ = _transmission_torques(c.theta1, th, plane.geometry)
+    return Lattice(th, (c.A0 + c.A1 * k)[None, :], (c.B0 + c.B1 * k)[None, :],
+                   (o.A0 + o.A1 * k)[None, :], (o.B0 + o.B1 * k)[None, :], (m21 + m22 * k * dg)[None, :])
+
+
+def _signed_planes(plane: PlaneSetup) -> tuple[PlaneSetup, PlaneSetup]:
+    """The plane with the friction of a closing (``+|mu|``) and of an opening (``-|mu|``) motion (cached)."""
+    pair = plane.__dict__.get("_signed")
+    if pair is None:
+        mu = abs(plane.mu)
+        pair = (PlaneSetup._trusted(plane.geometry, plane.grasp_type, mu, plane.r_obj, plane.theta1_rule),
+                PlaneSetup._trusted(plane.geometry, plane.grasp_type, -mu, plane.r_obj, plane.theta1_rule))
+        plane._signed = pair
+    return pair
+
+
+def coulomb_motion(plane: PlaneSetup, t: NDArray[np.float64], p: NDArray[np.float64], k: float, *,
+                   metric: str = "coulomb", r: float | None = None, theta2_range: tuple[float, float] | None = None,
+                   tip: str = "sign", n_steps: int = 1600, start=None) -> NDArray[np.int8]:
+    """End of the motion with the Coulomb sign rule and the release test from
+    initial states ``(t, p)`` (trusted input; 3- and 4-point planes).
+
+    The rule is the book's (C1)-(C3) (:doc:`simulation`): with
+    ``metric="coulomb"`` a state closes if the residual with ``+mu`` is
+    positive, opens if the one with ``-mu`` is negative and is otherwise held
+    by static friction (:data:`STUCK`); with ``metric="paper"`` the sign of
+    the residual with ``+mu`` alone decides (Eq. 2).  A state where ``F2 <=
+    0`` is released at once (:data:`RELEASE`); the others follow the
+    trajectory ``C_r`` with :func:`walk` (release test on).
+
+    Parameters
+    ----------
+    plane : PlaneSetup
+        A 3- or 4-point plane.
+    t, p : ndarray (n,)
+        Initial states [rad], [L].
+    k : float
+        ``K / Ta`` [1/rad].
+    metric : {"coulomb", "paper"}
+        Sign rule of the friction.
+    r : float, optional
+        Radius of the trajectory family [L]; default the plane's ``r_obj``
+        (0: Eq. 18).
+    theta2_range : (float, float), optional
+        Lattice of the motion (:func:`coulomb_lattice`); states whose
+        ``theta2`` lies outside it are :data:`OUTSIDE`.
+    tip : {"sign", "eject"}
+        Tip rule of :func:`walk`.
+    n_steps : int
+        Lattice steps.
+    start : tuple, optional
+        ``(closing, opening, F2)`` coefficients at the states (a cache of
+        :func:`area_grid_coulomb`).
+
+    Returns
+    -------
+    ndarray of int8 (n,)
+        :data:`STABLE`, :data:`STUCK`, :data:`TIP`, :data:`BASE`,
+        :data:`LIMIT_LOW`, :data:`LIMIT_HIGH`, :data:`RELEASE`,
+        :data:`SINGULAR` or :data:`OUTSIDE`.
+    """
+    from ..equilibrium import _transmission_torques
+
+    r = plane.r_obj if r is None else r
+    lat = coulomb_lattice(plane, k, theta2_range=theta2_range, n_steps=n_steps)
+    lo, hi = lat.theta2[0], lat.theta2[-1]
+    out = np.full(t.size, OUTSIDE, dtype=np.int8)
+    inside = np.flatnonzero((t >= lo) & (t <= hi))
+    if inside.size == 0:
+        return out
+    ti, pi = t[inside], p[inside]
+    if start is None:
+        cc, co = _signed_planes(plane)
+        c0, o0 = cc.coefficients(ti), co.coefficients(ti)
+        _, _, n21, n22, ndg, _ = _transmission_torques(c0.theta1, ti, plane.geometry)
+    else:
+        c0, o0, (n21, n22, ndg) = start
+    Qc = (c0.A0 + c0.A1 * k) * pi - (c0.B0 + c0.B1 * k)
+    Qo = (o0.A0 + o0.A1 * k) * pi - (o0.B0 + o0.B1 * k)
+    F2 = n21 + n22 * k * ndg  # T2 per unit Ta, the sign of F2 (Eq. 10)
+    if metric == "coulomb":
+        sgn = np.where(Qc > 0, 1.0, np.where(Qo < 0, -1.0, 0.0))
+    else:
+        sgn = np.sign(Qc)
+    ok = np.isfinite(Qc) & np.isfinite(Qo) & np.isfinite(F2)
+    res = np.full(ti.size, SINGULAR, dtype=np.int8)
+    res[ok & ~(F2 > 0)] = RELEASE
+    res[ok & (F2 > 0) & (sgn == 0)] = STUCK if metric == "coulomb" else STABLE
+    move = np.flatnonzero(ok & (F2 > 0) & (sgn != 0))
+    Cr = _trajectory_invariant(ti[move], pi[move], plane.L1, r)
+    res[move], _ = walk(lat, plane.L1, plane.L2, np.zeros(move.size, np.intp), ti[move], Cr, sgn[move], r=r,
+                        release=True, rule=metric, tip=tip)
+    out[inside] = res
+    return out
+
+
 def area_grid_coulomb(plane: PlaneSetup, k: NDArray[np.float64], Ta: float, n_theta: int = 400, n_p: int = 400,
                       n_steps: int = 1600) -> NDArray[np.float64]:
     """Area of the region that ends at rest under the Coulomb sign rule [rad]
     (3- and 4-point planes; trusted input; vectorised over ``k``).
 
-    Each cell centre follows the trajectory of a distal phalanx sliding on the
-    fixed cylinder of radius ``r_obj`` (``C_r`` with ``r = r_obj``, see the
-    module docstring): it closes if the residual with ``+mu`` is positive,
-    opens if the one with ``-mu`` is negative, and otherwise static friction
-    holds it where it is (counted as at rest).  A walk ends at rest where the
-    residual of its direction of motion changes sign, and not at rest at the
-    tip, at the joint O2, at a joint limit or where the distal contact force
-    ``F2 = T2 / p2`` is not positive (the distal phalanx leaves the object).
-    With ``mu = 0`` and ``r_obj -> 0`` it tends to the paper's construction
-    plus the release test.  On the 4-point plane the residual is that of
-    Eq. (16) (``C_F1``, ``C_F2`` and ``G`` at ``+mu`` and ``-mu``, ``theta1`` from
-    the plane's rule), as the paper treats that plane like the 3-point one.
+    The cell centres of the grid in D follow :func:`coulomb_motion` (the
+    trajectory on the cylinder of radius ``r_obj``, the plane's ``theta2``
+    range, the tip rule ``"sign"``); the area counts those that end
+    :data:`STABLE` or :data:`STUCK`.  With ``mu = 0`` and ``r_obj -> 0`` it
+    tends to the paper's construction plus the release test.  On the 4-point
+    plane the residual is that of Eq. (16) with ``theta1`` from the plane's
+    rule, as the paper treats that plane like the 3-point one.
 
     Parameters
     ----------
     plane : PlaneSetup
-        A 3- or 4-point plane; its ``mu`` is the friction coefficient (``>= 0``).
+        A 3- or 4-point plane; its ``mu`` is the friction coefficient.
     k : ndarray
         ``K / Ta`` [1/rad].
     Ta : float
@@ -539,35 +670,19 @@ def area_grid_coulomb(plane: PlaneSetup, k: NDArray[np.float64], Ta: float, n_th
     from .._validation import choice_arg
     from ..equilibrium import _transmission_torques
 
-    gt = choice_arg("grasp_type", plane.grasp_type, ("3-point", "4-point"))
-    mu, r = abs(plane.mu), plane.r_obj
+    choice_arg("grasp_type", plane.grasp_type, ("3-point", "4-point"))
     k = np.asarray(k, dtype=float)
     T, P, cell = plane._grid(n_theta, n_p)
     t, p = T.ravel(), P.ravel()
     L1, L2 = plane.L1, plane.L2
-    close = PlaneSetup._trusted(plane.geometry, gt, mu, r, plane.theta1_rule)
-    opening = PlaneSetup._trusted(plane.geometry, gt, -mu, r, plane.theta1_rule)
-    th = np.linspace(plane.theta_lo, plane.theta_top, n_steps + 1)
-    cc, co = close.coefficients(th), opening.coefficients(th)
-    _, _, m21, m22, dg, _ = _transmission_torques(cc.theta1, th, plane.geometry)
-    Cr = p * p + 2.0 * L1 * p * np.cos(t) - 2.0 * L1 * r * np.sin(t)
-    inD = plane.in_domain(t, p, p * p + 2.0 * L1 * p * np.cos(t), 1e-12 * (L1**2 + L2**2))
+    inD = plane.in_domain(t, p, _trajectory_invariant(t, p, L1), 1e-12 * (L1**2 + L2**2))
     idx = np.flatnonzero(inD)
-    c0, o0 = close.coefficients(t[idx]), opening.coefficients(t[idx])
+    cc, co = _signed_planes(plane)
+    c0, o0 = cc.coefficients(t[idx]), co.coefficients(t[idx])
     _, _, n21, n22, ndg, _ = _transmission_torques(c0.theta1, t[idx], plane.geometry)
+    start = (c0, o0, (n21, n22, ndg))
     out = np.empty(k.shape)
     for i, kk in np.ndenumerate(k):
-        Qc = (c0.A0 + c0.A1 * kk) * p[idx] - (c0.B0 + c0.B1 * kk)
-        Qo = (o0.A0 + o0.A1 * kk) * p[idx] - (o0.B0 + o0.B1 * kk)
-        F2 = n21 + n22 * kk * ndg  # T2 per unit Ta, the sign of F2 (Eq. 10)
-        sgn = np.where(Qc > 0, 1.0, np.where(Qo < 0, -1.0, 0.0))
-        ok = np.isfinite(Qc) & np.isfinite(Qo) & np.isfinite(F2)
-        rest = ok & (sgn == 0) & (F2 > 0)
-        move = ok & (sgn != 0) & (F2 > 0)
-        lat = Lattice(th, (cc.A0 + cc.A1 * kk)[None, :], (cc.B0 + cc.B1 * kk)[None, :],
-                      (co.A0 + co.A1 * kk)[None, :], (co.B0 + co.B1 * kk)[None, :], (m21 + m22 * kk * dg)[None, :])
-        mv = idx[move]
-        res, _ = walk(lat, L1, L2, np.zeros(mv.size, np.intp), t[mv], Cr[mv], sgn[move], r=r, release=True,
-                      rule="coulomb")
-        out[i] = (np.count_nonzero(rest) + np.count_nonzero(res == STABLE)) * cell
+        res = coulomb_motion(plane, t[idx], p[idx], float(kk), n_steps=n_steps, start=start)
+        out[i] = np.count_nonzero((res == STABLE) | (res == STUCK)) * cell
     return out

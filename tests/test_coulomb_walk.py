@@ -1,0 +1,73 @@
+"""One walker for the Coulomb-aware motion: the metric (springgrasp.stability,
+method b, metric="coulomb") and the analytic curves of the simulated-area
+comparison (springgrasp.sim.study.coulomb_outcomes) end every state alike."""
+from __future__ import annotations
+
+import numpy as np
+import pytest
+
+from springgrasp import InvalidParameterError
+from springgrasp.sim.model import theta2_limits
+from springgrasp.sim.study import adaptive_area, coulomb_labeler, coulomb_outcomes, plane_grid
+from springgrasp.stability import GraspPlane, stability_area
+
+N = 60  # grid cells per side; the metric's lattice has 4 N steps
+
+
+def _rest(outcomes):
+    return np.isin(outcomes, ["stable", "stuck"])
+
+
+@pytest.mark.parametrize("grasp_type", ["3-point", "4-point"])
+@pytest.mark.parametrize("K", [2.5, 6.0, 15.0])
+def test_coulomb_outcomes_are_the_metric_motion(grasp_type, K):
+    """On the metric's grid the states that end at rest are counted exactly as
+    stability_area(..., metric="coulomb") counts them."""
+    plane = GraspPlane(None, grasp_type, 0.5, 1.5)
+    T, P, cell = plane.grid(N)
+    inD = plane.in_domain(T, P, P * P + 3.0 * P * np.cos(T), 1e-12 * (1.5**2 + 2.0**2))
+    o = coulomb_outcomes(T, P, None, grasp_type, K, n_steps=4 * N)
+    S = float(stability_area(None, grasp_type, K, method="grid", metric="coulomb", n_theta=N))
+    assert np.count_nonzero(_rest(o) & inD) * cell == S > 0
+
+
+@pytest.mark.parametrize("K", [6.0, 15.0])
+def test_adaptive_curve_without_refinement_is_the_metric(K):
+    """The adaptive area of the comparison's labeler (no refinement, no
+    feasibility) counts the same cells as the metric."""
+    res = adaptive_area(plane_grid(n_theta=N, n_p=N), coulomb_labeler(None, "3-point", K, n_steps=4 * N), levels=0)
+    S = float(stability_area(None, "3-point", K, method="grid", metric="coulomb", n_theta=N))
+    cell = plane_grid(n_theta=N, n_p=N).cell_area(0)
+    assert round(res.area["3-point"] / cell) == round(S / cell) > 0
+
+
+@pytest.mark.parametrize("K", [2.0, 6.0, 15.0])
+def test_tip_rule_and_range_options(K):
+    """``tip="eject"`` ends at the tip every walk that ``"sign"`` may call stable
+    there and changes nothing else."""
+    plane = plane_grid(n_theta=48, n_p=48)
+    T = np.array([[plane.centre(0, i, j)[0] for j in range(48)] for i in range(48)])
+    P = np.array([[plane.centre(0, i, j)[1] for j in range(48)] for i in range(48)])
+    sign = coulomb_outcomes(T, P, None, "3-point", K)
+    eject = coulomb_outcomes(T, P, None, "3-point", K, tip="eject")
+    d = sign != eject
+    assert np.all((sign[d] == "stable") & (eject[d] == "tip"))
+
+
+def test_joint_limit_range():
+    """With the simulated finger's joint limits as the lattice, states beyond
+    the plane's theta_top are walked instead of being outside."""
+    lo, hi = theta2_limits()
+    t = np.array([2.4, 2.4])
+    p = np.array([1.9, 1.95])
+    assert np.all(coulomb_outcomes(t, p, None, "3-point", 6.0) == "outside")
+    assert np.all(coulomb_outcomes(t, p, None, "3-point", 6.0, theta2_range=(lo, hi)) != "outside")
+
+
+def test_option_validation():
+    with pytest.raises(InvalidParameterError) as exc:
+        coulomb_outcomes(1.0, 1.0, None, "3-point", 2.0, tip="bounce")
+    assert exc.value.parameter == "tip"
+    with pytest.raises(InvalidParameterError) as exc:
+        coulomb_outcomes(1.0, 1.0, None, "3-point", 2.0, theta2_range=(1.0, 1.0))
+    assert exc.value.parameter == "theta2_range"
