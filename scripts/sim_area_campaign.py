@@ -6,6 +6,7 @@ Usage::
     python scripts/sim_area_campaign.py [--workers 2] [--sweeps main mu ta fixed halving]
                                         [--records PATH] [--quick] [--summary PATH]
     python scripts/sim_area_campaign.py --analyse src/springgrasp/data/sim_area.json --runs SUMMARIES
+    python scripts/sim_area_campaign.py --curves src/springgrasp/data/sim_area.json
     python scripts/sim_area_campaign.py --throughput OUT [--workers N]
 
 Every simulation is appended to the records file (JSON lines, default the
@@ -55,6 +56,33 @@ def cases_for(names):
     return out
 
 
+def add_curves(sw):
+    """The analytic curves of a sweep (``analytic``) and their comparison with its ``S_sim`` (``compare``)."""
+    from springgrasp.sim.study import METRICS, analytic_curves, compare_curves
+
+    sw["analytic"] = analytic_curves(None, sw["K"], sw["Ta"], sw["mu"], object_mode=sw["object_mode"])
+    sw["compare"] = {gt: compare_curves(sw["K"], sw["sim"][gt], {m: sw["analytic"][gt.split("+")[0]][m] for m in METRICS})
+                     for gt in ("3-point", "4-point", "3-point+tip", "4-point+tip")}
+
+
+def recompute_curves(path):
+    """Recompute the analytic curves and comparisons of an analysed document in place
+    (nothing is simulated; the simulated areas are kept)."""
+    from springgrasp.sim.study import load_study
+
+    doc = load_study(path)
+    for name, sw in doc["sweeps"].items():
+        add_curves(sw)
+        print(f"sweep {name}: curves done", file=sys.stderr)
+    write_document(doc, path)
+    print(f"wrote {path}", file=sys.stderr)
+
+
+def write_document(doc, path):
+    with open(path, "w", encoding="utf-8") as fh:
+        json.dump(doc, fh, indent=None, separators=(",", ":"))
+
+
 def analyse(records, runs, out_path, bench=(), rerun=None):
     """Areas, analytic curves, comparison, K/Ta test and halving checks -> one JSON document."""
     import math
@@ -62,8 +90,7 @@ def analyse(records, runs, out_path, bench=(), rerun=None):
     import numpy as np
 
     from springgrasp.sim.model import theta2_limits
-    from springgrasp.sim.study import (METRICS, VARIANTS, Case, analytic_curves, campaign_areas, compare_curves,
-                                       read_records, record_label)
+    from springgrasp.sim.study import METRICS, VARIANTS, Case, campaign_areas, read_records, record_label
 
     header, recs = read_records(records)
     lim = theta2_limits()
@@ -100,9 +127,7 @@ def analyse(records, runs, out_path, bench=(), rerun=None):
             sw["sim"][gt] = [areas[c.tag()].area[gt] for c in cases]
             sw["sim"][gt + "_se"] = [areas[c.tag()].std_error[gt] for c in cases]
             sw["sim"][gt + "_bound"] = [areas[c.tag()].error[gt] for c in cases]
-        sw["analytic"] = analytic_curves(None, Ks, Ta, mu, object_mode=omode)
-        sw["compare"] = {gt: compare_curves(Ks, sw["sim"][gt], {m: sw["analytic"][gt.split("+")[0]][m] for m in METRICS})
-                         for gt in ("3-point", "4-point", "3-point+tip", "4-point+tip")}
+        add_curves(sw)
         doc["sweeps"][name] = sw
         print(f"sweep {name}: done", file=sys.stderr)
     # K / Ta only?  the Ta sweep against the main sweep at equal K / Ta
@@ -179,8 +204,7 @@ def analyse(records, runs, out_path, bench=(), rerun=None):
                                 "title": (f"{cat}: mu = {mu_e:g}, K = {K:g} N m/rad, start theta2 = {math.degrees(th):.1f} deg, "
                                           f"p2/L2 = {p2 / L2:.3f}; ends {r.outcome}, theta2 = {math.degrees(r.theta2):.1f} deg"
                                           + ("" if not math.isfinite(r.p2) else f", p2/L2 = {r.p2 / L2:.2f}"))})
-    with open(out_path, "w", encoding="utf-8") as fh:
-        json.dump(doc, fh, indent=None, separators=(",", ":"))
+    write_document(doc, out_path)
     print(f"wrote {out_path}", file=sys.stderr)
     return doc
 
@@ -201,6 +225,8 @@ def main(argv=None) -> int:
     ap.add_argument("--quick", action="store_true", help="a 6 x 6 grid, two K, no refinement (smoke test)")
     ap.add_argument("--analyse", metavar="OUT", default=None,
                     help="do not simulate: write the areas, analytic curves and comparison of the records to OUT")
+    ap.add_argument("--curves", metavar="DOC", default=None,
+                    help="do not simulate: recompute the analytic curves and comparisons of the analysed document DOC in place")
     ap.add_argument("--runs", nargs="*", default=[], help="with --analyse: run summaries (--summary files) to store")
     ap.add_argument("--bench", nargs="*", default=[], help="with --analyse: throughput measurements (JSON) to store")
     ap.add_argument("--rerun", default=None, help="with --analyse: summary (JSON) of a from-scratch rerun to store")
@@ -208,6 +234,9 @@ def main(argv=None) -> int:
                     help="measure simulations per second: the level-0 cells at K = 3 and 6 (mu 0.5, Ta 1) "
                          "with --workers workers into a scratch records file; write the result to OUT")
     a = ap.parse_args(argv)
+    if a.curves:
+        recompute_curves(a.curves)
+        return 0
     if a.throughput:
         import tempfile
 
