@@ -1,5 +1,5 @@
 #!/usr/bin/env python
-"""Simulate the stability area S_sim(K) of the 3- and 4-point planes (springgrasp.sim.study).
+"""Simulate the stability area S_sim(K) of the 3- and 4-point planes (springgrasp.sim.area_campaign) and analyse it (springgrasp.sim.compare).
 
 Usage::
 
@@ -42,7 +42,7 @@ EXAMPLES = (("stable 3-point grasp", 0.5, 6.0, "base", 15, 20),
 
 
 def cases_for(names):
-    from springgrasp.sim.study import VARIANTS, Case
+    from springgrasp.sim.area_campaign import VARIANTS, Case
 
     out = []
     for name in names:
@@ -58,7 +58,7 @@ def cases_for(names):
 
 def add_curves(sw):
     """The analytic curves of a sweep (``analytic``) and their comparison with its ``S_sim`` (``compare``)."""
-    from springgrasp.sim.study import METRICS, analytic_curves, compare_curves
+    from springgrasp.sim.compare import METRICS, analytic_curves, compare_curves
 
     sw["analytic"] = analytic_curves(None, sw["K"], sw["Ta"], sw["mu"], object_mode=sw["object_mode"])
     sw["compare"] = {gt: compare_curves(sw["K"], sw["sim"][gt], {m: sw["analytic"][gt.split("+")[0]][m] for m in METRICS})
@@ -68,7 +68,7 @@ def add_curves(sw):
 def recompute_curves(path):
     """Recompute the analytic curves and comparisons of an analysed document in place
     (nothing is simulated; the simulated areas are kept)."""
-    from springgrasp.sim.study import load_study
+    from springgrasp.sim.compare import load_study
 
     doc = load_study(path)
     for name, sw in doc["sweeps"].items():
@@ -90,7 +90,9 @@ def analyse(records, runs, out_path, bench=(), rerun=None):
     import numpy as np
 
     from springgrasp.sim.model import theta2_limits
-    from springgrasp.sim.study import METRICS, VARIANTS, Case, campaign_areas, read_records, record_label
+    from springgrasp.sim.area import record_label
+    from springgrasp.sim.area_campaign import VARIANTS, Case, campaign_areas, read_records
+    from springgrasp.sim.compare import METRICS
 
     header, recs = read_records(records)
     lim = theta2_limits()
@@ -189,7 +191,7 @@ def analyse(records, runs, out_path, bench=(), rerun=None):
     doc["examples"] = []
     base_p = SimParams(**header["params"])
     L2 = header["plane"]["L2"]
-    from springgrasp.sim.study import PlaneGrid
+    from springgrasp.sim.area import PlaneGrid
 
     plane = PlaneGrid(**header["plane"])
     for cat, mu_e, K, v, i, j in EXAMPLES:
@@ -210,7 +212,7 @@ def analyse(records, runs, out_path, bench=(), rerun=None):
 
 
 def _bar():
-    from springgrasp.sim.campaign import terminal_progress
+    from springgrasp.sim.documents import terminal_progress
 
     return terminal_progress()
 
@@ -240,7 +242,7 @@ def main(argv=None) -> int:
     if a.throughput:
         import tempfile
 
-        from springgrasp.sim.study import Case, run_area_campaign
+        from springgrasp.sim.area_campaign import Case, run_area_campaign
 
         with tempfile.TemporaryDirectory() as tmp:
             l0 = os.getloadavg()
@@ -254,7 +256,7 @@ def main(argv=None) -> int:
             json.dump(res, fh)
         return 0
     if a.analyse:
-        from springgrasp.sim.study import default_records_path as _drp
+        from springgrasp.sim.area_campaign import default_records_path as _drp
 
         runs = {}
         for f in a.runs:
@@ -274,7 +276,7 @@ def main(argv=None) -> int:
         return 0
     try:
         from springgrasp.errors import InvalidParameterError
-        from springgrasp.sim.study import Case, default_records_path, run_area_campaign
+        from springgrasp.sim.area_campaign import Case, default_records_path, run_area_campaign
     except ImportError as exc:  # pragma: no cover
         print(f"error: {exc} (install the 'sim' extra)", file=sys.stderr)
         return 2

@@ -21,7 +21,7 @@ import numpy as np
 
 
 def _bar():
-    from springgrasp.sim.campaign import terminal_progress
+    from springgrasp.sim.documents import terminal_progress
 
     return terminal_progress()
 
@@ -44,7 +44,7 @@ def main(argv: list[str] | None = None) -> int:
     a = ap.parse_args(argv)
     try:
         from springgrasp.errors import InvalidParameterError
-        from springgrasp.sim.campaign import run_campaign, save_campaign
+        from springgrasp.sim.outcome_map import run_campaign, save_campaign
     except ImportError as exc:  # pragma: no cover
         print(f"error: {exc} (install the 'sim' extra: pip install springgrasp[sim])", file=sys.stderr)
         return 2

@@ -1,6 +1,6 @@
 """One walker for the Coulomb-aware motion: the metric (springgrasp.stability,
 method b, metric="coulomb") and the analytic curves of the simulated-area
-comparison (springgrasp.sim.study.coulomb_outcomes) end every state alike."""
+comparison (springgrasp.sim.analytic.coulomb_outcomes) end every state alike."""
 from __future__ import annotations
 
 import numpy as np
@@ -8,7 +8,8 @@ import pytest
 
 from springgrasp import InvalidParameterError
 from springgrasp.sim.model import theta2_limits
-from springgrasp.sim.study import adaptive_area, coulomb_labeler, coulomb_outcomes, plane_grid
+from springgrasp.sim.analytic import coulomb_outcomes
+from springgrasp.sim.area import adaptive_area, coulomb_labeler, plane_grid
 from springgrasp.stability import GraspPlane, stability_area
 
 N = 60  # grid cells per side; the metric's lattice has 4 N steps

@@ -11,7 +11,7 @@ mujoco = pytest.importorskip("mujoco")
 from springgrasp import TABLE1, InvalidParameterError  # noqa: E402
 from springgrasp.sim import SimParams, build_mjcf, initial_state, simulate, spring_reference, theta2_limits  # noqa: E402
 from springgrasp.sim.analytic import distal_force_sign, equilibrium_3pt, follow, proximal_force_sign  # noqa: E402
-from springgrasp.sim.campaign import (  # noqa: E402
+from springgrasp.sim.outcome_map import (  # noqa: E402
     analytic_category, default_data_path, load_campaign, run_campaign, save_campaign, sim_category,
 )
 
@@ -211,7 +211,7 @@ def test_public_functions_document_every_parameter():
         return names
 
     missing = []
-    for modname in ("model", "run", "analytic", "campaign", "plotting", "study"):
+    for modname in ("model", "run", "analytic", "outcome_map", "plotting", "area", "area_campaign", "compare", "documents"):
         mod = importlib.import_module(f"springgrasp.sim.{modname}")
         for name in mod.__all__:
             obj = getattr(mod, name)

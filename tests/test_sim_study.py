@@ -1,4 +1,4 @@
-"""Tests of springgrasp.sim.study: the adaptive area, the Coulomb walker, the
+"""Tests of springgrasp.sim.area, .area_campaign and .compare: the adaptive area, the Coulomb walker, the
 campaign's determinism and resuming, and the stored records (re-simulated)."""
 from __future__ import annotations
 
@@ -12,10 +12,10 @@ mujoco = pytest.importorskip("mujoco")
 
 from springgrasp import InvalidParameterError  # noqa: E402
 from springgrasp.sim import SimParams, simulate, theta2_limits  # noqa: E402
-from springgrasp.sim.analytic import follow  # noqa: E402
-from springgrasp.sim.study import (  # noqa: E402
-    BIT, STUDY_PARAMS, Case, adaptive_area, coulomb_labeler, coulomb_outcomes, default_records_path, plane_grid,
-    read_records, record_key, record_label, resimulate, run_area_campaign, sim_label,
+from springgrasp.sim.analytic import coulomb_outcomes, follow  # noqa: E402
+from springgrasp.sim.area import BIT, adaptive_area, coulomb_labeler, plane_grid, record_label, sim_label  # noqa: E402
+from springgrasp.sim.area_campaign import (  # noqa: E402
+    STUDY_PARAMS, Case, default_records_path, read_records, record_key, resimulate, run_area_campaign,
 )
 
 
@@ -184,7 +184,7 @@ def test_record_key_roundtrip():
 
 
 def _tiny_study():
-    from springgrasp.sim.study import compare_curves
+    from springgrasp.sim.compare import compare_curves
 
     K = [1.0, 2.0, 3.0]
     sim = {"3-point": [0.0, 0.1, 0.2], "3-point_se": [0.0, 0.01, 0.01], "3-point_bound": [0.0, 0.02, 0.02],
@@ -196,7 +196,7 @@ def _tiny_study():
 
 
 def test_compare_curves_and_verdict():
-    from springgrasp.sim.study import verdict
+    from springgrasp.sim.compare import verdict
 
     st = _tiny_study()
     c = st["sweeps"]["main"]["compare"]["3-point"]
@@ -232,7 +232,8 @@ def test_area_figure_and_offline_animation():
 def test_stored_study_areas_follow_from_the_stored_records():
     """The areas of the stored study (sim_area.json) are those the stored
     records give (no simulation: every cell needed is in the file)."""
-    from springgrasp.sim.study import campaign_areas, default_study_path, load_study
+    from springgrasp.sim.area_campaign import campaign_areas
+    from springgrasp.sim.compare import default_study_path, load_study
 
     if not default_study_path().exists() or not default_records_path().exists():
         pytest.skip("no stored area campaign")

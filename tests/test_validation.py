@@ -224,6 +224,10 @@ SPECS: list[Spec] = [
          {"K": "nonneg", "Ta": "positive", "theta2": "real"}),
     Spec("springgrasp.sim.analytic.follow", G | {"K": 1.0, "Ta": 1.0, "mu": 0.5, "theta2": 0.5, "p2": 1.0},
          {"K": "nonneg", "Ta": "positive", "mu": "real", "theta2": "real", "p2": "real"}),
+    Spec("springgrasp.sim.analytic.coulomb_outcomes",
+         G | {"grasp_type": "3-point", "K": 1.0, "Ta": 1.0, "mu": 0.5, "r_obj": 1.5, "theta2": 0.5, "p2": 1.0},
+         {"K": "nonneg", "Ta": "positive", "mu": "nonneg", "r_obj": "positive", "theta2": "real", "p2": "real",
+          "r_contact": "nonneg|None", "theta2_range": "range|None", "n_steps": "int>=4"}),
 ]
 
 #: Public functions whose parameters are not numbers (or are results of other

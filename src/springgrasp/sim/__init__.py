@@ -3,7 +3,11 @@
 * :mod:`springgrasp.sim.model` -- the MJCF of the symmetric two-finger gripper;
 * :mod:`springgrasp.sim.run` -- quasi-static closing from an initial contact state;
 * :mod:`springgrasp.sim.analytic` -- the analytic outcome (Eqs. 17-18) to compare with;
-* :mod:`springgrasp.sim.campaign` -- the grid campaign and its saved data;
+* :mod:`springgrasp.sim.outcome_map` -- the outcome maps of a grid of initial states and their saved data;
+* :mod:`springgrasp.sim.area` -- areas of labelled regions of the plane by adaptive refinement;
+* :mod:`springgrasp.sim.area_campaign` -- the resumable campaign of simulated areas ``S_sim(K)``;
+* :mod:`springgrasp.sim.compare` -- ``S_sim(K)`` against the analytic ``S(K)`` (the stored analysis);
+* :mod:`springgrasp.sim.documents` -- reading the stored documents;
 * :mod:`springgrasp.sim.plotting` -- the figures of the book chapter.
 
 Importing this package does not import :mod:`mujoco`; building or running a

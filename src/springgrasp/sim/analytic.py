@@ -38,7 +38,7 @@ With ``d = 0`` (Table 1 default) nothing here depends on ``theta1``.
 Why :func:`follow` has a walker of its own
 ------------------------------------------
 It is the prediction the stored outcome-map campaign
-(:mod:`springgrasp.sim.campaign`) was scored with: a continuous walk along
+(:mod:`springgrasp.sim.outcome_map`) was scored with: a continuous walk along
 the trajectory that evaluates the printed kinematics (Eqs. 3b, 5) afresh at
 every step and reports the poses where Eq. (3b) is 0/0 as ``"singular"``.
 Every other motion of the library ends on the lattice of
@@ -50,19 +50,20 @@ from __future__ import annotations
 
 import math
 
-from typing import Any
+from typing import Any, Sequence
 
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
-from .._validation import real_array, real_scalar
+from .._validation import choice_arg, int_arg, range_arg, real_array, real_scalar
 from ..equilibrium import _trajectory_invariant
 from ..errors import InvalidParameterError
 from ..geometry import FingerGeometry, load_geometry
 from ..kinematics import j2_entries, solve_linkage
 from ..statics import _friction_lever, spring_torque
 
-__all__ = ["equilibrium_3pt", "proximal_force_sign", "distal_force_sign", "follow", "ANALYTIC_OUTCOMES"]
+__all__ = ["equilibrium_3pt", "proximal_force_sign", "distal_force_sign", "follow", "ANALYTIC_OUTCOMES", "coulomb_outcomes",
+           "WALK_OUTCOMES"]
 
 ANALYTIC_OUTCOMES = ("stable", "stuck", "joint", "tip", "limit", "release", "singular", "stall")
 
@@ -303,3 +304,95 @@ def follow(
     out[active] = "stall"
     shape = np.broadcast_shapes(np.shape(theta2), np.shape(p2))
     return {"outcome": out.reshape(shape).astype(str), "theta2": th.reshape(shape), "p2": pp.reshape(shape)}
+
+
+#: Outcomes of :func:`coulomb_outcomes`.
+WALK_OUTCOMES = ("stable", "stuck", "joint", "tip", "limit", "release", "singular", "outside")
+
+
+def coulomb_outcomes(theta2: Any, p2: Any, geometry: FingerGeometry | None, grasp_type: str, K: float, Ta: float = 1.0,
+                     mu: float = 0.5, r_obj: float = 1.5, *, r_contact: float | None = None,
+                     friction: str = "coulomb", theta2_range: Sequence[float] | None = None, tip: str = "sign",
+                     n_steps: int = 1600) -> np.ndarray:
+    """End of the self-adaptive motion with Coulomb friction, for the 3- or
+    4-point plane (vectorised over the states): the names of the outcomes of
+    :func:`springgrasp.stability.motion.coulomb_motion`, the motion of the
+    Coulomb-aware metric (``stability_area(..., method="grid", metric="coulomb")``;
+    the book's rules (C1)-(C3)).
+
+    With the defaults (the plane's ``theta2`` range, the tip rule ``"sign"``,
+    1600 lattice steps) the states of a 400 x 400 grid of the plane end
+    exactly as in that metric (tested).
+
+    Parameters
+    ----------
+    theta2, p2 : array_like
+        Initial states [rad], [L].
+    geometry : FingerGeometry or None
+        ``None`` takes Table 1.
+    grasp_type : {"3-point", "4-point"}
+        Plane.
+    K : float
+        Spring stiffness [N m/rad].
+    Ta : float
+        Motor torque [N m].
+    mu : float
+        Friction coefficient (>= 0).
+    r_obj : float
+        Object radius [L].
+    r_contact : float, optional
+        Radius of the contact trajectory [L]: 0 for Eq. (18), default ``r_obj``
+        (the distal phalanx sliding on the fixed cylinder).
+    friction : {"coulomb", "paper"}
+        Sign rule of the friction.
+    theta2_range : (float, float), optional
+        Lattice of the motion [rad]; default the plane's ``[theta_lo,
+        theta_top]``; :func:`springgrasp.sim.model.theta2_limits` gives the
+        simulated finger's joint limits.  States with ``theta2`` outside are ``"outside"``.
+    tip : {"sign", "eject"}
+        At the tip the walk ends stable if the residual has changed sign there
+        (``"sign"``, the metric's rule), else, or always (``"eject"``), ``"tip"``.
+    n_steps : int
+        Lattice steps over ``theta2_range``.
+
+    Returns
+    -------
+    ndarray of str
+        One of :data:`WALK_OUTCOMES` per state.
+    """
+    from ..stability.motion import COULOMB_GRASP_TYPES, TIP_RULES, coulomb_motion
+    from ..stability.plane import PlaneSetup
+
+    grasp_type = choice_arg("grasp_type", grasp_type, COULOMB_GRASP_TYPES)
+    friction = choice_arg("friction", friction, ("coulomb", "paper"))
+    tip = choice_arg("tip", tip, TIP_RULES)
+    g = load_geometry(geometry)
+    K = real_scalar("K", K, nonnegative=True)
+    Ta = real_scalar("Ta", Ta, positive=True)
+    mu = real_scalar("mu", mu, nonnegative=True)
+    r_obj = real_scalar("r_obj", r_obj, positive=True)
+    r = r_obj if r_contact is None else real_scalar("r_contact", r_contact, nonnegative=True)
+    n_steps = int_arg("n_steps", n_steps, 4)
+    rng = None if theta2_range is None else range_arg("theta2_range", theta2_range)
+    if rng is not None and not rng[0] < rng[1]:
+        raise InvalidParameterError("theta2_range", "must be two angles [rad] lo < hi")
+    t0, q0 = np.broadcast_arrays(real_array("theta2", theta2), real_array("p2", p2))
+    plane = PlaneSetup._trusted(g, grasp_type, mu, r_obj)
+    codes = coulomb_motion(plane, t0.ravel(), q0.ravel(), K / Ta, metric=friction, r=r, theta2_range=rng, tip=tip,
+                           n_steps=n_steps)
+    return _OUTCOME_NAME[codes].reshape(t0.shape)
+
+
+def _outcome_names() -> np.ndarray:
+    from ..stability.motion import RELEASE, SINGULAR, STUCK
+    from ..stability.results import BASE, LIMIT_HIGH, LIMIT_LOW, OUTSIDE, STABLE, TIP
+
+    names = {STABLE: "stable", STUCK: "stuck", BASE: "joint", TIP: "tip", LIMIT_LOW: "limit", LIMIT_HIGH: "limit",
+             RELEASE: "release", SINGULAR: "singular", OUTSIDE: "outside"}
+    out = np.full(max(names) + 1, "", dtype=object)
+    for c, n in names.items():
+        out[c] = n
+    return out.astype(str)
+
+
+_OUTCOME_NAME = _outcome_names()

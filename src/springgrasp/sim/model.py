@@ -115,7 +115,7 @@ class SimParams:
         joint rests on a stop have not changed for ``decide tau``, and every
         joint speed is below ``10 settle_speed / tau``.  Default 0 (off: run
         until settled, ``hold`` or ``lost``).  The end state is then a few
-        settle speeds from rest; :mod:`springgrasp.sim.study` checks on a
+        settle speeds from rest; :mod:`springgrasp.sim.area_campaign` checks on a
         sample that the outcomes do not change.
     thickness : float
         Thickness of the phalanx and palm boxes [length].  Default 0.08.

@@ -1,5 +1,5 @@
 """Figures of the simulation chapter, drawn from a saved campaign document
-(:func:`springgrasp.sim.campaign.load_campaign`); nothing is re-simulated."""
+(:func:`springgrasp.sim.outcome_map.load_campaign`); nothing is re-simulated."""
 from __future__ import annotations
 
 import math
@@ -8,7 +8,7 @@ from typing import Any
 import numpy as np
 
 from ..errors import InvalidParameterError
-from .campaign import CATEGORIES, analytic_category, sim_category
+from .outcome_map import CATEGORIES, analytic_category, sim_category
 
 __all__ = ["plot_outcome_maps", "plot_agreement", "plot_history", "plot_area_curves", "draw_gripper", "animate_closing", "CATEGORY_COLORS"]
 
@@ -34,7 +34,7 @@ def plot_outcome_maps(doc: dict[str, Any], object_mode: str = "free", variant: s
     """Outcome maps of the grasp-state plane, one panel per K.
 
     Background: the analytic category of every state of a fine grid
-    (``variant`` of :data:`springgrasp.sim.campaign.ANALYTIC_VARIANTS`), the
+    (``variant`` of :data:`springgrasp.sim.outcome_map.ANALYTIC_VARIANTS`), the
     equilibrium curves ``e(+mu)`` (solid) and ``e(-mu)`` (dashed) of Eq. (17)
     and the boundary of the states that can be set up with the object on the
     symmetry line (dotted; below it the cylinder would overlap the proximal
@@ -46,7 +46,7 @@ def plot_outcome_maps(doc: dict[str, Any], object_mode: str = "free", variant: s
     Parameters
     ----------
     doc : dict
-        Campaign document (:func:`springgrasp.sim.campaign.load_campaign`).
+        Campaign document (:func:`springgrasp.sim.outcome_map.load_campaign`).
     object_mode : {"free", "fixed"}
         Which simulations to draw.
     variant : str

@@ -11,7 +11,7 @@ agreement with method (a) is a cross-check.
 (:func:`area_grid`, through its exact shortcut :func:`_walk_paper`), the
 Coulomb-aware metric (:func:`area_grid_coulomb`) and the analytic curves of
 the simulated-area comparison (:func:`coulomb_motion`, called by
-:func:`springgrasp.sim.study.coulomb_outcomes`) all end a motion with it.  It
+:func:`springgrasp.sim.analytic.coulomb_outcomes`) all end a motion with it.  It
 takes a *family of trajectories* ``C_r(theta2, p2) = p2^2 + 2 L1 p2 cos
 theta2 - 2 L1 r sin theta2 = const`` (``r = 0``: Eq. 18; ``r = r_obj``: the
 distal phalanx sliding on a fixed cylinder), a *rule* for the direction
@@ -36,7 +36,7 @@ from .plane import PlaneSetup, _traj
 from .results import BASE, LIMIT_HIGH, LIMIT_LOW, OUTSIDE, STABLE, TIP
 
 __all__ = ["Lattice", "walk", "classify", "area_grid", "coulomb_lattice", "coulomb_motion", "area_grid_coulomb",
-           "STUCK", "RELEASE", "SINGULAR", "TIP_RULES"]
+           "STUCK", "RELEASE", "SINGULAR", "TIP_RULES", "COULOMB_GRASP_TYPES"]
 
 #: Extra outcome codes of the Coulomb-aware motion (:func:`coulomb_motion`):
 #: static friction holds the state; the distal contact force is not positive;
@@ -44,6 +44,8 @@ __all__ = ["Lattice", "walk", "classify", "area_grid", "coulomb_lattice", "coulo
 STUCK, RELEASE, SINGULAR = 6, 7, 8
 #: Tip rules of :func:`walk`.
 TIP_RULES = ("sign", "eject")
+#: Planes of the Coulomb-aware motion (those with a residual that depends on the friction's sign).
+COULOMB_GRASP_TYPES = ("3-point", "4-point")
 
 
 @dataclass(frozen=True)
@@ -670,7 +672,7 @@ def area_grid_coulomb(plane: PlaneSetup, k: NDArray[np.float64], Ta: float, n_th
     from .._validation import choice_arg
     from ..equilibrium import _transmission_torques
 
-    choice_arg("grasp_type", plane.grasp_type, ("3-point", "4-point"))
+    choice_arg("grasp_type", plane.grasp_type, COULOMB_GRASP_TYPES)
     k = np.asarray(k, dtype=float)
     T, P, cell = plane._grid(n_theta, n_p)
     t, p = T.ravel(), P.ravel()

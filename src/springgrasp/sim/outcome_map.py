@@ -1,5 +1,6 @@
-"""The simulation campaign: outcome maps of the grasp-state plane against the
-analytic prediction, the equilibrium-point error and the halving check.
+"""The outcome maps: where simulated closings from a grid of the grasp-state
+plane end, against the analytic prediction, with the equilibrium-point error
+and the halving check.
 
 :func:`run_campaign` returns (and :func:`save_campaign` writes) one JSON
 document; the book chapter reads it back with :func:`load_campaign` and never
@@ -35,13 +36,13 @@ from ..errors import InvalidParameterError
 from ..geometry import FingerGeometry, load_geometry
 from ..equilibrium import _eq16_4point, _eq17_3point
 from .analytic import equilibrium_3pt, follow
+from .documents import read_document
 from .model import SimParams, theta2_limits
 from .run import initial_state, simulate
 
 __all__ = [
     "CATEGORIES", "ANALYTIC_VARIANTS", "setup_bound", "sim_category", "analytic_category",
-    "run_campaign", "save_campaign", "load_campaign", "default_data_path", "summarize", "read_document",
-    "terminal_progress",
+    "run_campaign", "save_campaign", "load_campaign", "default_data_path", "summarize",
 ]
 
 CATEGORIES = ("distal", "enveloping", "ejection", "limit")
@@ -584,72 +585,3 @@ def load_campaign(path: str | PathLike[str] | None = None) -> dict[str, Any]:
     """
     return read_document(default_data_path() if path is None else path, ("sim", "config"),
                          "a simulation campaign document")
-
-
-def read_document(path: str | PathLike[str], keys: tuple[str, ...], what: str) -> dict[str, Any]:
-    """Read a JSON document that must be an object with ``keys``.
-
-    Parameters
-    ----------
-    path : path-like
-        The file.
-    keys : tuple of str
-        Keys the document must have.
-    what : str
-        What it is, for the error message.
-
-    Returns
-    -------
-    dict
-
-    Raises
-    ------
-    InvalidParameterError
-        (``path``) if the file cannot be read, is not JSON or lacks a key.
-    """
-    path = Path(path)
-    try:
-        with open(path, encoding="utf-8") as fh:
-            doc = json.load(fh)
-    except OSError as exc:
-        raise InvalidParameterError("path", f"cannot read {str(path)!r}: {exc.strerror}") from None
-    except json.JSONDecodeError as exc:
-        raise InvalidParameterError("path", f"{str(path)!r} is not valid JSON: {exc.msg}") from None
-    if not isinstance(doc, dict) or any(k not in doc for k in keys):
-        raise InvalidParameterError("path", f"{str(path)!r} is not {what}")
-    return doc
-
-
-def terminal_progress(stream=None) -> Callable[[int, int, str], None]:
-    """A ``progress(done, total, label)`` callback that draws a bar on
-    ``stream`` (default ``sys.stderr``) when it is a terminal, and does
-    nothing otherwise.
-
-    Parameters
-    ----------
-    stream : file-like, optional
-        Where to draw.
-
-    Returns
-    -------
-    callable
-    """
-    import sys
-
-    out = sys.stderr if stream is None else stream
-    tty = hasattr(out, "isatty") and out.isatty()
-    t0 = time.perf_counter()
-
-    def progress(done: int, total: int, label: str) -> None:
-        if not tty:
-            return
-        frac = done / total if total else 1.0
-        n = int(30 * frac)
-        el = time.perf_counter() - t0
-        eta = el / frac - el if frac > 0 else 0.0
-        out.write(f"\r[{'#' * n}{'.' * (30 - n)}] {done}/{total} {label:<28s} {el:6.0f} s, ETA {eta:5.0f} s")
-        out.flush()
-        if done >= total:
-            out.write("\n")
-
-    return progress

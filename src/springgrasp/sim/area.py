@@ -1,0 +1,393 @@
+"""Areas of labelled regions of the grasp-state plane by adaptive refinement:
+the simulated stability area ``S_sim`` and the analytic areas it is compared
+with (:mod:`springgrasp.sim.compare`).
+
+The plane and its cells
+-----------------------
+:class:`PlaneGrid`: the rectangle ``[theta_lo, theta_top] x [0, L2]`` of
+:class:`springgrasp.stability.GraspPlane` (``theta_top = arccos(-L2 / (2
+L1))``, the largest ``theta2`` of the paper's domain), cut into ``n_theta x
+n_p`` cells at level 0 and into ``2^l n_theta x 2^l n_p`` cells at level
+``l``.  A cell stands for its centre.  As in the library's grid method, a
+centre with ``C = p2^2 + 2 L1 p2 cos theta2 < 0`` lies outside the paper's
+domain (below the last integral of Eq. 63) and counts for nothing.
+
+Labels
+------
+The label of a state is a bit mask: bit 0 (:data:`BIT`\\ ``["3-point"]``) if
+it ends in a stable 3-point grasp, bit 1 if in a stable 4-point grasp.  For a
+simulation (:func:`sim_label`): the final contact set is that grasp type and
+the distal joint is off its stop (a finger resting on its stop is the
+``limit`` category of :mod:`springgrasp.sim.outcome_map`, not the equilibrium of
+Eqs. 16-17), and the distal contact lies on the phalanx, ``p2 < 0.99 L2``.
+A closing that ends with the object held by the *fingertip* (the end of the
+distal phalanx, ``p2 >= 0.99 L2``: the contact has left the phalanx, which
+the paper calls an ejection) sets bit 2 (3-point) or bit 3 (4-point) instead
+(:data:`TIP_BIT`); the areas are reported both without these tip holds (the
+grasps of the paper's plane) and with them (``"3-point+tip"``).  A state that cannot be set up with the object free on the
+symmetry line (:func:`springgrasp.sim.run.initial_state`: the cylinder would
+overlap the proximal phalanx or the palm) is labelled 0 and not simulated:
+that contact state does not exist for this object.
+
+Adaptive area
+-------------
+:func:`adaptive_area` labels all level-0 cells, then refines 2 x 2 every
+cell of the finest level whose label differs from one of its four
+neighbours (the cells straddling a boundary of the region), ``levels``
+times.  The area of a region is the sum of the cells of its leaves, and the
+sampling error is bounded by half the area of the finest leaves on its
+boundary (:class:`AreaResult`).  The same code labels analytic outcomes
+(:func:`coulomb_labeler`), which checks the error estimates against a fine
+uniform grid (tested).
+"""
+from __future__ import annotations
+
+import functools
+import math
+from dataclasses import dataclass, field
+from typing import Any, Callable
+
+import numpy as np
+
+from .._validation import choice_arg, int_arg
+from ..geometry import FingerGeometry, load_geometry
+from .analytic import coulomb_outcomes
+from .run import initial_state
+
+__all__ = ["BIT", "TIP_BIT", "AREA_MASKS", "TIP_FRACTION", "PlaneGrid", "plane_grid", "sim_label", "record_label",
+           "AreaResult", "adaptive_area", "coulomb_labeler"]
+
+#: Label bit of each grasp type of the stability planes.
+BIT = {"3-point": 1, "4-point": 2}
+#: Label bit of a closing that ends held by the fingertip (``p2 >= TIP_FRACTION L2``).
+TIP_BIT = {"3-point": 4, "4-point": 8}
+#: Areas reported: label masks.
+AREA_MASKS = {"3-point": 1, "4-point": 2, "3-point+tip": 1 | 4, "4-point+tip": 2 | 8}
+#: Contacts beyond this fraction of L2 are at the fingertip.
+TIP_FRACTION = 0.99
+
+_LIMIT_TOL = math.radians(1.0)
+
+
+@dataclass(frozen=True)
+class PlaneGrid:
+    """The grasp-state plane as a hierarchy of cells (module docstring).
+
+    Attributes
+    ----------
+    theta_lo, theta_top : float
+        ``theta2`` range [rad].
+    L1, L2 : float
+        Phalanx lengths [L].
+    n_theta, n_p : int
+        Cells of level 0 along ``theta2`` and ``p2``.
+    """
+
+    theta_lo: float
+    theta_top: float
+    L1: float
+    L2: float
+    n_theta: int
+    n_p: int
+
+    def shape(self, level: int) -> tuple[int, int]:
+        """Cells ``(n_theta, n_p)`` at ``level``."""
+        return self.n_theta << level, self.n_p << level
+
+    def cell_area(self, level: int) -> float:
+        """Area of one cell at ``level`` in the plane ``(theta2, p2 / L2)`` [rad]."""
+        nt, npp = self.shape(level)
+        return (self.theta_top - self.theta_lo) / nt / npp
+
+    def centre(self, level: int, i: int, j: int) -> tuple[float, float]:
+        """``(theta2 [rad], p2 [L])`` of the centre of cell ``(i, j)`` at ``level``."""
+        nt, npp = self.shape(level)
+        return (self.theta_lo + (i + 0.5) * (self.theta_top - self.theta_lo) / nt, (j + 0.5) * self.L2 / npp)
+
+    def in_domain(self, theta2: float, p2: float) -> bool:
+        """Whether the state lies in the paper's domain (``C >= 0``)."""
+        return p2 * p2 + 2.0 * self.L1 * p2 * math.cos(theta2) >= 0.0
+
+    def to_dict(self) -> dict[str, Any]:
+        """The fields as a JSON-serialisable dict."""
+        return {"theta_lo": self.theta_lo, "theta_top": self.theta_top, "L1": self.L1, "L2": self.L2,
+                "n_theta": self.n_theta, "n_p": self.n_p}
+
+
+def plane_grid(geometry: FingerGeometry | None = None, mu: float = 0.5, r_obj: float = 1.5, *,
+               n_theta: int = 24, n_p: int = 24) -> PlaneGrid:
+    """The plane of :class:`springgrasp.stability.GraspPlane` (3-point grasp) cut into cells.
+
+    Parameters
+    ----------
+    geometry : FingerGeometry, optional
+        Default :data:`springgrasp.TABLE1`.
+    mu : float
+        Friction coefficient (only narrows ``theta2`` where the linkage cannot close).
+    r_obj : float
+        Object radius [L], > 0.
+    n_theta, n_p : int
+        Cells of level 0 (>= 2 each).
+
+    Returns
+    -------
+    PlaneGrid
+    """
+    from ..stability import GraspPlane
+
+    g = load_geometry(geometry)
+    n_theta = int_arg("n_theta", n_theta, 2)
+    n_p = int_arg("n_p", n_p, 2)
+    pl = GraspPlane(g, "3-point", mu, r_obj)
+    return PlaneGrid(float(pl.theta_lo), float(pl.theta_top), g.L1, g.L2, n_theta, n_p)
+
+
+def sim_label(outcome: str, theta2: float, theta2_range: tuple[float, float], object_mode: str = "free",
+              p2_over_L2: float = 0.5) -> int:
+    """Label bits of a simulated end state (module docstring).
+
+    Parameters
+    ----------
+    outcome : str
+        :attr:`SimResult.outcome <springgrasp.sim.run.SimResult.outcome>`.
+    theta2 : float
+        Final distal joint angle [rad].
+    theta2_range : (float, float)
+        Joint limits [rad]; within 1 deg of one counts as on the stop.
+    object_mode : {"free", "fixed"}
+        With the object fixed in space there is no palm: the distal phalanx
+        alone in contact (outcome ``"2-point"``) is the equilibrium of the
+        3-point plane (Eq. 17, ``F1 = 0``), both phalanges (``"4-point"``) that
+        of the 4-point plane.
+    p2_over_L2 : float
+        Final distal contact ``p2 / L2``; from :data:`TIP_FRACTION` on the
+        object is held by the fingertip (:data:`TIP_BIT`).
+
+    Returns
+    -------
+    int
+        ``BIT[grasp type]`` (or ``TIP_BIT[grasp type]`` for a fingertip hold)
+        if the outcome is a grasp of that plane off the stop, else 0.
+    """
+    gt = {"2-point": "3-point"}.get(outcome, outcome) if object_mode == "fixed" else outcome
+    if gt not in BIT or not math.isfinite(theta2):
+        return 0
+    if theta2 - theta2_range[0] < _LIMIT_TOL or theta2_range[1] - theta2 < _LIMIT_TOL:
+        return 0
+    if math.isfinite(p2_over_L2) and p2_over_L2 >= TIP_FRACTION:
+        return TIP_BIT[gt]
+    return BIT[gt]
+
+
+def record_label(record: dict[str, Any], theta2_range: tuple[float, float], L2: float, object_mode: str = "free") -> int:
+    """:func:`sim_label` of a stored record.
+
+    Parameters
+    ----------
+    record : dict
+        A record of :func:`read_records`.
+    theta2_range : (float, float)
+        Joint limits [rad].
+    L2 : float
+        Distal phalanx length [L].
+    object_mode : {"free", "fixed"}
+        See :func:`sim_label`.
+
+    Returns
+    -------
+    int
+    """
+    nan = math.nan
+    t2 = nan if record["t2"] is None else record["t2"]
+    q = nan if record["p2"] is None else record["p2"] / L2
+    return sim_label(record["o"], t2, theta2_range, object_mode, q)
+
+
+@dataclass
+class AreaResult:
+    """Result of :func:`adaptive_area`.
+
+    Attributes
+    ----------
+    area : dict
+        Key of :data:`AREA_MASKS` (grasp type, or grasp type + ``"+tip"``
+        with the fingertip holds) -> area of the region [rad].
+    error : dict
+        Grasp type -> bound of the sampling error [rad]: half the area of the
+        finest-level leaves with a neighbour of the other label (every one of
+        them misjudged by half its area at worst).
+    std_error : dict
+        Grasp type -> standard error [rad]: ``a sqrt(n / 12)`` for ``n``
+        boundary leaves of area ``a`` (a boundary leaf's centre label misjudges
+        its covered fraction by an error uniform in ``[-a/2, a/2]``,
+        independently from leaf to leaf).
+    labels : dict
+        ``(level, i, j)`` -> label of every evaluated cell.
+    leaves : list
+        ``(level, i, j)`` of the cells not refined.
+    n_evaluated : int
+        Cells labelled inside the domain.
+    """
+
+    area: dict[str, float]
+    error: dict[str, float]
+    std_error: dict[str, float]
+    labels: dict[tuple[int, int, int], int] = field(repr=False)
+    leaves: list[tuple[int, int, int]] = field(repr=False)
+    n_evaluated: int = 0
+
+
+def _lookup(labels, l, i, j):
+    while l >= 0:
+        v = labels.get((l, i, j))
+        if v is not None:
+            return v
+        l, i, j = l - 1, i >> 1, j >> 1
+    return None
+
+
+def _differs(labels, plane, l, i, j, mask=None):
+    nt, npp = plane.shape(l)
+    me = labels[(l, i, j)]
+    for a, b in ((i - 1, j), (i + 1, j), (i, j - 1), (i, j + 1)):
+        if 0 <= a < nt and 0 <= b < npp:
+            v = _lookup(labels, l, a, b)
+            if v is not None and ((v ^ me) & (mask if mask is not None else ~0)):
+                return True
+    return False
+
+
+def _adaptive(plane: PlaneGrid, specs: dict[str, tuple[int, bool]], label_fn) -> dict[str, AreaResult] | None:
+    """Level-by-level refinement of several label maps at once.
+
+    ``specs``: id -> (levels, checker); ``label_fn(batch)`` labels a list of
+    ``(id, (level, i, j), theta2, p2)`` (all ids of one level together) and
+    returns a list of ints, or None to stop (then None is returned).
+    """
+    nt, npp = plane.shape(0)
+    st = {}
+    for sid, (lev, checker) in specs.items():
+        todo = [(0, i, j) for i in range(nt) for j in range(npp) if not checker or (i + j) % 2 == 0]
+        st[sid] = {"labels": {}, "refined": set(), "todo": todo, "n": 0, "levels": 0 if checker else lev}
+    for l in range(max((s["levels"] for s in st.values()), default=0) + 1):
+        batch = []
+        for sid, s in st.items():
+            for key in s["todo"]:
+                t, p = plane.centre(*key)
+                if plane.in_domain(t, p):
+                    batch.append((sid, key, t, p))
+                else:
+                    s["labels"][key] = 0
+        labs = label_fn(batch) if batch else []
+        if labs is None:
+            return None
+        for (sid, key, _t, _p), lab in zip(batch, labs):
+            st[sid]["labels"][key] = int(lab)
+            st[sid]["n"] += 1
+        for s in st.values():
+            nxt = []
+            if l < s["levels"]:
+                for key in s["todo"]:
+                    if _differs(s["labels"], plane, *key):
+                        s["refined"].add(key)
+                        _, i, j = key
+                        nxt += [(l + 1, 2 * i + a, 2 * j + b) for a in (0, 1) for b in (0, 1)]
+            s["todo"] = nxt
+    return {sid: _areas_from(plane, s["labels"], s["refined"], s["levels"], s["n"], checker=specs[sid][1])
+            for sid, s in st.items()}
+
+
+def _areas_from(plane, labels, refined, levels, n_eval, checker=False):
+    leaves = [k for k in labels if k not in refined]
+    w = 2.0 if checker else 1.0  # a checkerboard sample stands for twice its cells
+    area, error, se = {}, {}, {}
+    a = w * plane.cell_area(levels)
+    for gt, mask in AREA_MASKS.items():
+        area[gt] = w * sum(plane.cell_area(k[0]) for k in leaves if labels[k] & mask)
+        n_b = sum(1 for k in leaves if k[0] == levels and _differs(labels, plane, *k, mask=mask))
+        error[gt] = 0.5 * n_b * a
+        se[gt] = a * math.sqrt(n_b / 12.0)
+    return AreaResult(area, error, se, labels, leaves, n_eval)
+
+
+def adaptive_area(plane: PlaneGrid, label_fn: Callable[[list[tuple[int, int, int, float, float]]], list[int]],
+                  levels: int = 2) -> AreaResult:
+    """Areas of the labelled regions by adaptive refinement (module docstring).
+
+    Parameters
+    ----------
+    plane : PlaneGrid
+        The cells.
+    label_fn : callable
+        ``label_fn(cells) -> labels``: ``cells`` is a list of
+        ``(level, i, j, theta2, p2)`` inside the domain, the result one int
+        label per cell.  Called once per level.
+    levels : int
+        Refinements (>= 0).
+
+    Returns
+    -------
+    AreaResult
+    """
+    levels = int_arg("levels", levels, 0)
+    out = _adaptive(plane, {"": (levels, False)}, lambda batch: label_fn([(*k, t, p) for _s, k, t, p in batch]))
+    return out[""]
+
+
+@functools.lru_cache(maxsize=200_000)
+def _feasible(theta2: float, p2: float, r_obj: float, gkey: tuple, fixed: bool = False) -> bool:
+    return initial_state(theta2, p2, FingerGeometry.from_dict(dict(gkey)), r_obj, fixed_object=fixed).feasible
+
+
+def coulomb_labeler(geometry: FingerGeometry | None, grasp_type: str, K: float, Ta: float = 1.0, mu: float = 0.5,
+                    r_obj: float = 1.5, *, friction: str = "coulomb",
+                    r_contact: float | None = None, feasible_only: bool = False, object_mode: str = "free",
+                    **walk: Any) -> Callable:
+    """A ``label_fn`` for :func:`adaptive_area` from :func:`coulomb_outcomes`:
+    the grasp type's bit where the motion ends ``stable`` or ``stuck``.
+
+    Parameters
+    ----------
+    geometry : FingerGeometry or None
+        ``None`` takes Table 1.
+    grasp_type : {"3-point", "4-point"}
+        Plane.
+    K : float
+        Spring stiffness [N m/rad].
+    Ta : float
+        Motor torque [N m].
+    mu : float
+        Friction coefficient.
+    r_obj : float
+        Object radius [L].
+    friction : {"coulomb", "paper"}
+        Friction rule.
+    r_contact : float, optional
+        Radius of the contact trajectory [L]; default ``r_obj``.
+    feasible_only : bool
+        Label 0 the states that cannot be set up (:func:`springgrasp.sim.run.initial_state`).
+    object_mode : {"free", "fixed"}
+        Set-up rule with ``feasible_only``: the object free on the symmetry
+        line, or held in space (then only the proximal phalanx limits it).
+    **walk :
+        ``theta2_range``, ``tip``, ``n_steps`` of :func:`coulomb_outcomes`.
+
+    Returns
+    -------
+    callable
+    """
+    g = load_geometry(geometry)
+    fixed = choice_arg("object_mode", object_mode, ("free", "fixed")) == "fixed"
+    bit = BIT[choice_arg("grasp_type", grasp_type, tuple(BIT))]
+
+    def fn(cells):
+        t = np.array([c[3] for c in cells])
+        p = np.array([c[4] for c in cells])
+        o = coulomb_outcomes(t, p, g, grasp_type, K, Ta, mu, r_obj, r_contact=r_contact, friction=friction, **walk)
+        lab = np.isin(o, ["stable", "stuck"]).astype(int) * bit
+        if feasible_only:
+            gkey = tuple(sorted(g.to_dict().items()))
+            lab = lab * np.array([_feasible(float(a_), float(b_), float(r_obj), gkey, fixed) for a_, b_ in zip(t, p)])
+        return lab.tolist()
+
+    return fn

@@ -1,0 +1,343 @@
+"""The campaign of simulated areas ``S_sim(K)``: a resumable process pool
+whose every simulation is a record of a JSON-lines file.
+
+:func:`run_area_campaign` simulates a list of cases ``(mu, Ta, K, variant)``
+level by level with a process pool.  Every finished simulation is appended
+to a JSON-lines file as one record keyed by case and cell, so an interrupted
+campaign keeps its finished cases and continues where it stopped, and the
+records do not depend on the number of workers (each simulation is
+deterministic; tested).  ``variant`` names a change of
+:class:`springgrasp.sim.model.SimParams` (:data:`VARIANTS`) for the halving
+checks.
+"""
+from __future__ import annotations
+
+import json
+import math
+import time
+from dataclasses import dataclass
+from os import PathLike
+from pathlib import Path
+from typing import Any, Callable, Iterable
+
+from .._validation import choice_arg, int_arg, real_scalar
+from ..errors import InvalidParameterError
+from ..geometry import FingerGeometry, load_geometry
+from .area import AreaResult, PlaneGrid, _adaptive, plane_grid, record_label
+from .model import SimParams, theta2_limits
+from .run import initial_state, simulate
+
+__all__ = ["VARIANTS", "STUDY_PARAMS", "Case", "record_key", "run_area_campaign", "read_records", "campaign_areas",
+           "default_records_path", "resimulate"]
+
+#: Changes of the settings: the halving checks (one at a time) and the object
+#: held fixed in space (one finger, no palm: the assumption of Eq. 18).
+VARIANTS = {
+    "base": {},
+    "timestep/2": {"timestep": 1e-3},
+    "damping/2": {"damping": 0.5},
+    "closing_rate/2": {"ramp": 4.0},
+    "fixed_object": {"fixed_object": True},
+}
+
+#: Settings of the campaign: the defaults, and the run ends once the outcome is
+#: decided (2 tau unchanged, speeds below 10 settle speeds; see SimParams.decide).
+#: On 240 closings (60 states x K = 1, 4, 6, 10) this changed no outcome and no label.
+STUDY_PARAMS = SimParams(decide=2.0)
+
+
+def default_records_path() -> Path:
+    """``springgrasp/data/sim_area_records.jsonl`` inside the package."""
+    return Path(__file__).resolve().parent.parent / "data" / "sim_area_records.jsonl"
+
+
+@dataclass(frozen=True)
+class Case:
+    """One sweep point of the campaign.
+
+    Attributes
+    ----------
+    mu : float
+        Friction coefficient.
+    Ta : float
+        Motor torque [N m].
+    K : float
+        Spring stiffness [N m/rad].
+    variant : str
+        Key of :data:`VARIANTS` (``"base"``: the default settings).
+    levels : int
+        Refinements of the adaptive area.
+    subset : str
+        ``"all"`` or ``"checker"`` (level-0 cells with ``i + j`` even only,
+        no refinement: the halving checks).
+    """
+
+    mu: float
+    Ta: float
+    K: float
+    variant: str = "base"
+    levels: int = 2
+    subset: str = "all"
+
+    def tag(self) -> str:
+        """Case part of the record keys."""
+        return f"mu={self.mu!r}|Ta={self.Ta!r}|K={self.K!r}|{self.variant}"
+
+
+def record_key(case: Case, level: int, i: int, j: int) -> str:
+    """Key of one simulation in the records file.
+
+    Parameters
+    ----------
+    case : Case
+        The case.
+    level, i, j : int
+        The cell.
+
+    Returns
+    -------
+    str
+    """
+    return f"{case.tag()}|{level}|{i}|{j}"
+
+
+def _sim_task(args):
+    key, t, p, K, Ta, mu, r_obj, gdict, pdict = args
+    r = simulate(t, p, FingerGeometry.from_dict(gdict), K=K, Ta=Ta, mu=mu, r_obj=r_obj,
+                 params=SimParams(**pdict), record_every=10)
+    f = lambda x: None if not math.isfinite(x) else float(f"{x:.9g}")  # noqa: E731
+    return {"key": key, "o": r.outcome, "t1": f(r.theta1), "t2": f(r.theta2), "p2": f(r.p2), "y": f(r.y_obj),
+            "s": bool(r.settled), "w": round(r.wall_time, 4)}
+
+
+def read_records(path: str | PathLike[str]) -> tuple[dict[str, Any] | None, dict[str, dict[str, Any]]]:
+    """Header and records of a records file (a truncated last line is ignored).
+
+    Parameters
+    ----------
+    path : path-like
+        JSON-lines file written by :func:`run_area_campaign`.
+
+    Returns
+    -------
+    (dict or None, dict)
+        The header line and the records by key (empty if the file does not exist).
+    """
+    path = Path(path)
+    header, recs = None, {}
+    if not path.exists():
+        return header, recs
+    with open(path, encoding="utf-8") as fh:
+        for line in fh:
+            try:
+                r = json.loads(line)
+            except json.JSONDecodeError:
+                continue
+            if r.get("type") == "header":
+                header = r
+            elif "key" in r:
+                recs[r["key"]] = r
+    return header, recs
+
+
+def _header(plane: PlaneGrid, g: FingerGeometry, r_obj: float, params: SimParams) -> dict[str, Any]:
+    return {"type": "header", "plane": plane.to_dict(), "geometry": g.to_dict(), "r_obj": r_obj,
+            "params": params.to_dict(), "variants": VARIANTS}
+
+
+def _pool_map(tasks, workers, on_result):
+    if workers <= 1 or len(tasks) < 2:
+        for tk in tasks:
+            on_result(_sim_task(tk))
+        return
+    from concurrent.futures import ProcessPoolExecutor
+
+    with ProcessPoolExecutor(max_workers=workers) as ex:
+        for res in ex.map(_sim_task, tasks, chunksize=2):
+            on_result(res)
+
+
+def run_area_campaign(
+    cases: Iterable[Case],
+    path: str | PathLike[str],
+    *,
+    geometry: FingerGeometry | None = None,
+    r_obj: float = 1.5,
+    n_theta: int = 24,
+    n_p: int = 24,
+    params: SimParams | None = None,
+    workers: int = 1,
+    progress: Callable[[int, int, str], None] | None = None,
+    max_new: int | None = None,
+) -> dict[str, Any]:
+    """Simulate the cases level by level, appending every simulation to ``path``.
+
+    Parameters
+    ----------
+    cases : iterable of Case
+        Sweep points.
+    path : path-like
+        Records file (JSON lines; created, or continued if it exists with the
+        same header).
+    geometry : FingerGeometry, optional
+        Default Table 1.
+    r_obj : float
+        Object radius [L].
+    n_theta, n_p : int
+        Cells of level 0.
+    params : SimParams, optional
+        Baseline settings (default :data:`STUDY_PARAMS`); the variants change them.
+    workers : int
+        Worker processes (1: in this process).
+    progress : callable, optional
+        ``progress(done, total, label)`` after each simulation of a level.
+    max_new : int, optional
+        Stop after this many new simulations (to test resuming).
+
+    Returns
+    -------
+    dict
+        ``{"areas": {case tag: AreaResult}, "n_new": int, "n_reused": int,
+        "wall_time_s": float, "sim_cpu_s": float}``.
+
+    Raises
+    ------
+    InvalidParameterError
+        If the file's header belongs to other settings, or on bad input.
+    """
+    g = load_geometry(geometry)
+    r_obj = real_scalar("r_obj", r_obj, positive=True)
+    workers = int_arg("workers", workers, 1)
+    p0 = STUDY_PARAMS if params is None else params
+    cases = list(cases)
+    for c in cases:
+        choice_arg("variant", c.variant, tuple(VARIANTS))
+        choice_arg("subset", c.subset, ("all", "checker"))
+    mu0 = cases[0].mu if cases else 0.5
+    plane = plane_grid(g, mu0, r_obj, n_theta=n_theta, n_p=n_p)
+    path = Path(path)
+    head = _header(plane, g, r_obj, p0)
+    old_head, done = read_records(path)
+    head = json.loads(json.dumps(head))
+    if old_head is not None:
+        same = all(old_head.get(k) == head[k] for k in head if k != "variants")
+        ov = old_head.get("variants", {})
+        if not same or any(head["variants"].get(k) != v for k, v in ov.items()):
+            raise InvalidParameterError("path", f"{str(path)!r} holds records of other settings (header differs)")
+    path.parent.mkdir(parents=True, exist_ok=True)
+    fh = open(path, "a", encoding="utf-8")
+    if old_head is None or old_head.get("variants") != head["variants"]:  # new file, or variants added
+        fh.write(json.dumps(head, separators=(",", ":")) + "\n")
+        fh.flush()
+    lim = theta2_limits(g)
+    gd = g.to_dict()
+    t0 = time.perf_counter()
+    stats = {"new": 0, "reused": 0, "cpu": 0.0, "level": 0}
+    by_tag = {c.tag(): c for c in cases}
+    pdicts = {c.tag(): p0.replace(**VARIANTS[c.variant]).to_dict() for c in cases}
+    feas_cache: dict[tuple, bool] = {}
+    fixed = {c.tag(): bool(pdicts[c.tag()]["fixed_object"]) for c in cases}
+
+    def label_fn(batch):
+        tasks, keys = [], []
+        for tag, key, t, pp in batch:
+            fk = (key, fixed[tag])
+            if fk not in feas_cache:
+                feas_cache[fk] = initial_state(t, pp, g, r_obj, fixed_object=fixed[tag]).feasible
+            if not feas_cache[fk]:
+                keys.append(None)
+                continue
+            c = by_tag[tag]
+            rk = record_key(c, *key)
+            keys.append(rk)
+            if rk in done:
+                stats["reused"] += 1
+            else:
+                tasks.append((rk, t, pp, c.K, c.Ta, c.mu, r_obj, gd, pdicts[tag]))
+        stop = False
+        if max_new is not None and len(tasks) > max_new - stats["new"]:
+            tasks, stop = tasks[:max(0, max_new - stats["new"])], True
+        n_tasks, cnt = len(tasks), [0]
+        label = f"level {stats['level']}"
+
+        def on_result(res):
+            fh.write(json.dumps(res, separators=(",", ":")) + "\n")
+            fh.flush()
+            done[res["key"]] = res
+            stats["new"] += 1
+            stats["cpu"] += res["w"]
+            cnt[0] += 1
+            if progress is not None:
+                progress(cnt[0], n_tasks, label)
+
+        _pool_map(tasks, workers, on_result)
+        stats["level"] += 1
+        if stop:
+            return None
+        return [0 if rk is None else record_label(done[rk], lim, g.L2, "fixed" if fixed[tag] else "free")
+                for rk, (tag, *_rest) in zip(keys, batch)]
+
+    try:
+        areas = _adaptive(plane, {c.tag(): (c.levels, c.subset == "checker") for c in cases}, label_fn)
+    finally:
+        fh.close()
+    return {"areas": areas or {}, "n_new": stats["new"], "n_reused": stats["reused"],
+            "wall_time_s": time.perf_counter() - t0, "sim_cpu_s": stats["cpu"], "complete": areas is not None}
+
+
+def campaign_areas(path: str | PathLike[str], cases: Iterable[Case], **kw: Any) -> dict[str, AreaResult]:
+    """Areas of ``cases`` from a finished records file, without simulating.
+
+    Parameters
+    ----------
+    path : path-like
+        Records file.
+    cases : iterable of Case
+        The cases (all their simulations must be in the file).
+    **kw :
+        ``geometry``, ``r_obj``, ``n_theta``, ``n_p``, ``params`` as given to
+        :func:`run_area_campaign`.
+
+    Returns
+    -------
+    dict
+        Case tag -> :class:`AreaResult`.
+
+    Raises
+    ------
+    InvalidParameterError
+        If a simulation is missing from the file.
+    """
+    header, recs = read_records(path)
+    if header is None:
+        raise InvalidParameterError("path", f"{str(path)!r} is not a records file")
+    out = run_area_campaign(cases, path, workers=1, max_new=0, **kw)
+    if not out["complete"]:
+        raise InvalidParameterError("path", f"{str(path)!r} lacks simulations of these cases")
+    return out["areas"]
+
+
+def resimulate(record: dict[str, Any], header: dict[str, Any]) -> dict[str, Any]:
+    """Run the simulation of one stored record again (same settings) and
+    return a record of the same form.
+
+    Parameters
+    ----------
+    record : dict
+        A record of :func:`read_records`.
+    header : dict
+        The header of its file.
+
+    Returns
+    -------
+    dict
+    """
+    parts = record["key"].split("|")
+    mu, Ta, K = (float(s.split("=")[1]) for s in parts[:3])
+    variant = parts[3]
+    l, i, j = (int(s) for s in parts[4:7])
+    pl = header["plane"]
+    plane = PlaneGrid(pl["theta_lo"], pl["theta_top"], pl["L1"], pl["L2"], pl["n_theta"], pl["n_p"])
+    t, p = plane.centre(l, i, j)
+    pdict = SimParams(**header["params"]).replace(**VARIANTS[variant]).to_dict()
+    return _sim_task((record["key"], t, p, K, Ta, mu, header["r_obj"], header["geometry"], pdict))

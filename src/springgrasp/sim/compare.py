@@ -1,0 +1,184 @@
+"""The simulated stability area ``S_sim(K)`` against the analytic ``S(K)``:
+the analytic curves, each curve's ``K_opt``, its regret and rank correlation,
+the verdict, and the stored analysis (``springgrasp/data/sim_area.json``,
+written by ``scripts/sim_area_campaign.py``).
+
+The paper chooses the spring that maximises the area ``S(K)`` of the
+stability region (Eq. 63, :func:`springgrasp.stability.stability_area`);
+:mod:`springgrasp.sim.area_campaign` measures the same area on the simulated
+gripper.
+"""
+from __future__ import annotations
+
+import math
+from os import PathLike
+from pathlib import Path
+from typing import Any, Sequence
+
+import numpy as np
+
+from ..geometry import FingerGeometry, load_geometry
+from .area import BIT, adaptive_area, coulomb_labeler, plane_grid
+from .documents import read_document
+
+__all__ = ["METRICS", "analytic_curves", "compare_curves", "verdict", "default_study_path", "load_study"]
+
+def default_study_path() -> Path:
+    """``springgrasp/data/sim_area.json`` inside the package (the analysed campaign)."""
+    return Path(__file__).resolve().parent.parent / "data" / "sim_area.json"
+
+
+def load_study(path: str | PathLike[str] | None = None) -> dict[str, Any]:
+    """Read the analysed campaign (``scripts/sim_area_campaign.py --analyse``).
+
+    Parameters
+    ----------
+    path : path-like, optional
+        Default :func:`default_study_path`.
+
+    Returns
+    -------
+    dict
+
+    Raises
+    ------
+    InvalidParameterError
+        If the file cannot be read or is not a study document.
+    """
+    return read_document(default_study_path() if path is None else path, ("sweeps", "config"), "a study document")
+
+
+def verdict(compare: dict[str, Any], S_sim_se: Sequence[float], K_values: Sequence[float], metric: str) -> str:
+    """Does ``metric`` pick the right spring?  ``"yes"`` if the simulated area
+    at its ``K_opt`` is within two standard errors of the largest simulated
+    area, ``"no"`` otherwise, ``"untestable"`` if no K gives a simulated
+    stable grasp of the type.
+
+    Parameters
+    ----------
+    compare : dict
+        Output of :func:`compare_curves`.
+    S_sim_se : sequence of float
+        Standard errors of ``S_sim`` on ``K_values`` [rad].
+    K_values : sequence of float
+        The sweep [N m/rad].
+    metric : str
+        Key of ``compare["metrics"]``.
+
+    Returns
+    -------
+    str
+    """
+    m = compare["metrics"][metric]
+    Ks = list(K_values)
+    if not compare["S_sim_max"] > 0 or compare["S_sim_max"] <= 2.0 * S_sim_se[Ks.index(compare["K_opt_sim"])]:
+        return "untestable"
+    if m["K_opt"] is None:
+        return "no"
+    i_opt, i_max = Ks.index(m["K_opt"]), Ks.index(compare["K_opt_sim"])
+    tol = 2.0 * math.hypot(S_sim_se[i_opt], S_sim_se[i_max])
+    return "yes" if compare["S_sim_max"] - m["S_sim_at_K_opt"] <= tol else "no"
+
+
+#: Analytic area curves compared with the simulation (see :func:`analytic_curves`).
+METRICS = ("paper", "coulomb", "coulomb_feasible", "paper_feasible")
+
+
+def analytic_curves(geometry: FingerGeometry | None, K_values: Sequence[float], Ta: float = 1.0, mu: float = 0.5,
+                    r_obj: float = 1.5, *, levels: int = 3,
+                    object_mode: str = "free") -> dict[str, dict[str, list[float]]]:
+    """The analytic areas ``S(K)`` of the 3- and 4-point planes [rad].
+
+    * ``paper`` -- Eq. (63), :func:`springgrasp.stability.stability_area`
+      (the book's metric: contact point fixed in space, friction of a closing
+      motion);
+    * ``coulomb`` -- the Coulomb-aware metric (the book's (C1)-(C4)):
+      :func:`springgrasp.stability.stability_area` with ``method="grid",
+      metric="coulomb"`` on 400 x 400 cells;
+    * ``coulomb_feasible`` -- the same motion (:func:`coulomb_outcomes` with
+      its defaults, the metric's walker and lattice), by :func:`adaptive_area`
+      (24 x 24 cells, ``levels`` refinements), counting only the states that
+      can be set up in the simulation (``object_mode``: the object free on the
+      symmetry line, or held fixed in space);
+    * ``paper_feasible`` -- the same walker with the paper's sign of friction
+      on the trajectories of Eq. (18) (``friction="paper", r_contact=0``),
+      counting only those states.
+
+    Parameters
+    ----------
+    geometry : FingerGeometry or None
+        ``None`` takes Table 1.
+    K_values : sequence of float
+        Stiffnesses [N m/rad].
+    Ta : float
+        Motor torque [N m].
+    mu : float
+        Friction coefficient.
+    r_obj : float
+        Object radius [L].
+    levels : int
+        Refinements of the adaptive areas.
+    object_mode : {"free", "fixed"}
+        Set-up rule of the ``*_feasible`` curves.
+
+    Returns
+    -------
+    dict
+        ``{grasp_type: {metric: [S per K], metric + "_se": [standard error per K]}}``.
+    """
+    from ..stability import stability_area
+
+    g = load_geometry(geometry)
+    Ks = [float(k) for k in K_values]
+    plane = plane_grid(g, mu, r_obj)
+    out: dict[str, dict[str, list[float]]] = {}
+    for gt in BIT:
+        cur: dict[str, list[float]] = {"paper": [float(v) for v in stability_area(g, gt, np.asarray(Ks), Ta, mu, r_obj)]}
+        # the engine's Coulomb-aware area (method b, 400 x 400 cells); its sampling error is below 1e-3 rad
+        cur["coulomb"] = [float(v) for v in stability_area(g, gt, np.asarray(Ks), Ta, mu, r_obj, method="grid",
+                                                           metric="coulomb", n_theta=400)]
+        for name, kw in (("coulomb_feasible", {"feasible_only": True, "object_mode": object_mode}),
+                         ("paper_feasible", {"feasible_only": True, "friction": "paper", "r_contact": 0.0,
+                                             "object_mode": object_mode})):
+            res = [adaptive_area(plane, coulomb_labeler(g, gt, K, Ta, mu, r_obj, **kw), levels) for K in Ks]
+            cur[name] = [r.area[gt] for r in res]
+            cur[name + "_se"] = [r.std_error[gt] for r in res]
+        out[gt] = cur
+    return out
+
+
+def compare_curves(K_values: Sequence[float], S_sim: Sequence[float], curves: dict[str, Sequence[float]]) -> dict[str, Any]:
+    """``K_opt`` of each curve, the regret of choosing it and its rank correlation with ``S_sim``.
+
+    Parameters
+    ----------
+    K_values : sequence of float
+        Stiffnesses [N m/rad] of the sweep.
+    S_sim : sequence of float
+        Simulated areas [rad].
+    curves : dict
+        Metric name -> analytic areas [rad] on the same ``K_values``.
+
+    Returns
+    -------
+    dict
+        ``K_opt_sim``, ``S_sim_max`` and per metric ``K_opt``, ``S_sim_at_K_opt``,
+        ``regret`` (``S_sim(K_opt) / max S_sim``; None if ``S_sim`` is 0
+        everywhere) and ``spearman`` (None if a curve is constant).
+    """
+    from scipy.stats import spearmanr
+
+    Ks = np.asarray(K_values, dtype=float)
+    ss = np.asarray(S_sim, dtype=float)
+    smax = float(ss.max())
+    out: dict[str, Any] = {"K_opt_sim": float(Ks[int(np.argmax(ss))]) if smax > 0 else None, "S_sim_max": smax,
+                           "metrics": {}}
+    for name, cur in curves.items():
+        c = np.asarray(cur, dtype=float)
+        i = int(np.argmax(c))
+        rho = None
+        if np.ptp(c) > 0 and np.ptp(ss) > 0:
+            rho = float(spearmanr(c, ss).statistic)
+        out["metrics"][name] = {"K_opt": float(Ks[i]) if c.max() > 0 else None, "S_sim_at_K_opt": float(ss[i]),
+                                "regret": float(ss[i] / smax) if smax > 0 else None, "spearman": rho}
+    return out
