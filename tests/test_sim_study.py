@@ -216,12 +216,12 @@ def test_area_figure_and_offline_animation():
     import matplotlib
 
     matplotlib.use("Agg")
-    from springgrasp.sim.plotting import animate_closing, plot_area_curves
+    from springgrasp.sim.plotting import animate_closing, plot_simulated_areas
 
-    fig = plot_area_curves(_tiny_study(), "3-point")
+    fig = plot_simulated_areas(_tiny_study(), "3-point")
     assert len(fig.axes) == 1
     with pytest.raises(InvalidParameterError):
-        plot_area_curves(_tiny_study(), "3-point", "nope")
+        plot_simulated_areas(_tiny_study(), "3-point", "nope")
     r = simulate(math.radians(85.0), 1.7, None, K=6.0, params=STUDY_PARAMS, record_every=25)
     html = animate_closing({"history": {k: v.tolist() for k, v in r.history.items()}, "title": "t"}, frames=4)
     assert "<img" in html and "http" not in html.replace("http://www.w3.org", "")

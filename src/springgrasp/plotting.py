@@ -18,6 +18,8 @@ from numpy.typing import ArrayLike
 from ._validation import choice_arg, real_array, real_scalar
 from .geometry import FingerGeometry, load_geometry
 from .grasptypes import GRASP_TYPES
+from .drawing import GRASP_COLORS, GRIPPER_STYLES, GripperArtists, finger_points
+from .drawing import axes as _axes
 from .kinematics import solve_linkage
 from .statics import finger_statics
 
@@ -25,16 +27,6 @@ __all__ = ["draw_finger", "draw_grasp", "plot_mechanism", "plot_r_bounds", "plot
 
 #: R above this is drawn as absent in Fig. 7 (an upper bound that is not active, or its pole).
 R_CLIP = 3.0
-
-_COLORS = {"5-point": "tab:blue", "4-point": "tab:orange", "3-point": "tab:green", "2-point": "tab:red"}
-
-
-def _axes(ax=None, **kw):
-    import matplotlib.pyplot as plt
-
-    if ax is None:
-        _, ax = plt.subplots(**kw)
-    return ax
 
 
 def draw_finger(
@@ -77,25 +69,7 @@ def draw_finger(
     theta1 = real_scalar("theta1", theta1)
     theta2 = real_scalar("theta2", theta2)
     ax = _axes(ax, figsize=(5, 5))
-    o1 = np.array([g.L0, 0.0])
-    o2 = o1 + g.L1 * np.array([np.cos(theta1), np.sin(theta1)])
-    tip = o2 + g.L2 * np.array([np.cos(theta1 + theta2), np.sin(theta1 + theta2)])
-    pts = {"O1": o1, "O2": o2, "tip": tip}
-    pose = solve_linkage(theta1, theta2, g, strict=False)
-    if linkage and bool(pose.closes):
-        m = o1 + g.d * np.array([np.cos(g.alpha), np.sin(g.alpha)])
-        a = m + g.a * np.array([np.cos(pose.phi1), np.sin(pose.phi1)])
-        b = a + g.b * np.array([np.cos(pose.phi2), np.sin(pose.phi2)])
-        pts.update(M=m, A=a, B=b)
-    sides = (1.0, -1.0) if mirror else (1.0,)
-    ax.plot([-g.L0, g.L0], [0, 0], color=color, lw=4, solid_capstyle="butt")
-    for s in sides:
-        P = {k: v * np.array([s, 1.0]) for k, v in pts.items()}
-        ax.plot(*np.array([P["O1"], P["O2"], P["tip"]]).T, color=color, lw=3)
-        ax.plot(*np.array([P["O1"], P["O2"]]).T, "o", color=color, ms=5)
-        if "A" in P:
-            ax.plot(*np.array([P["O1"], P["M"], P["A"], P["B"], P["O2"]]).T, color="tab:gray", lw=1.5)
-            ax.plot(*np.array([P["A"], P["B"]]).T, "o", color="tab:gray", ms=4)
+    GripperArtists(ax, "figure", g, finger_points(theta1, theta2, g, linkage=linkage), mirror=mirror, color=color)
     ax.set_aspect("equal")
     ax.set_xlabel("x [L]")
     ax.set_ylabel("y [L]")
@@ -163,7 +137,9 @@ def draw_grasp(
         K = float(kr.K_at_R_max if bound == "max" else kr.K_at_R_min)
     draw_finger(th1, th2, g, ax=ax)
     y = float(b.y_obj)
-    ax.add_patch(__import__("matplotlib.patches", fromlist=["Circle"]).Circle((0, y), r_obj, fill=False, ec="tab:purple", lw=1.5))
+    from matplotlib.patches import Circle
+
+    ax.add_patch(Circle((0, y), r_obj, **GRIPPER_STYLES["figure"]["obj"]))
     o1 = np.array([g.L0, 0.0])
     u1 = np.array([np.cos(th1), np.sin(th1)])
     u2 = np.array([np.cos(th1 + th2), np.sin(th1 + th2)])
@@ -229,9 +205,9 @@ def plot_r_bounds(
         ok = ok & np.isfinite(pair["min"].R) & np.isfinite(pair["max"].R) & (pair["max"].R < R_CLIP) & (pair["min"].R < R_CLIP)
         lo = np.where(ok, pair["min"].R, np.nan)
         hi = np.where(ok, pair["max"].R, np.nan)
-        ax.fill_between(r, lo, hi, color=_COLORS[gt], alpha=0.25, label=gt)
-        ax.plot(r, lo, color=_COLORS[gt], lw=1)
-        ax.plot(r, hi, color=_COLORS[gt], lw=1, ls="--")
+        ax.fill_between(r, lo, hi, color=GRASP_COLORS[gt], alpha=0.25, label=gt)
+        ax.plot(r, lo, color=GRASP_COLORS[gt], lw=1)
+        ax.plot(r, hi, color=GRASP_COLORS[gt], lw=1, ls="--")
     ax.set_ylim(bottom=0.0)
     ax.set_xlabel("object radius r_obj [L]")
     ax.set_ylabel("torque ratio R = T2/T1")
@@ -360,13 +336,13 @@ def plot_k_ranges(
         y = i
         if kr.feasible:
             ax.barh(y + 0.18, float(kr.K_max - kr.K_min), left=float(kr.K_min), height=0.34,
-                    color=_COLORS[gt], label="this model" if i == 0 else None)
+                    color=GRASP_COLORS[gt], label="this model" if i == 0 else None)
             ax.text(float(kr.K_max), y + 0.18, f" [{float(kr.K_min):.4g}, {float(kr.K_max):.4g}]", va="center", fontsize=8)
         else:
             ax.text(0, y + 0.18, f" cannot occur: {kr.reason}", va="center", fontsize=8)
         if paper and gt in paper:
             lo, hi = paper[gt]
-            ax.barh(y - 0.18, hi - lo, left=lo, height=0.34, color="none", edgecolor=_COLORS[gt], hatch="//",
+            ax.barh(y - 0.18, hi - lo, left=lo, height=0.34, color="none", edgecolor=GRASP_COLORS[gt], hatch="//",
                     label="paper (as printed)" if i == 0 else None)
         labels.append(gt)
     ax.set_yticks(range(len(labels)), labels)

@@ -17,6 +17,8 @@ from typing import Any, Sequence
 import numpy as np
 from numpy.typing import ArrayLike
 
+from .drawing import GRASP_COLORS
+from .drawing import axes as _axes
 from .equilibrium import Theta1Rule, c_zero_trajectory, residual_coefficients, trajectory
 from ._validation import real_array, real_scalar
 from .errors import InvalidParameterError
@@ -36,20 +38,12 @@ __all__ = [
     "FIGURES",
 ]
 
-_COLORS = {"5-point": "tab:blue", "4-point": "tab:orange", "3-point": "tab:green"}
-
 
 def _conditions(Ta: Any, mu: Any, r_obj: Any) -> tuple[float, float, float]:
     """``Ta`` [N m] > 0, ``mu`` [1] of either sign (Section 4.2), ``r_obj`` [L] > 0, validated."""
     return real_scalar("Ta", Ta, positive=True), real_scalar("mu", mu), real_scalar("r_obj", r_obj, positive=True)
 
 
-def _axes(ax=None, **kw):
-    import matplotlib.pyplot as plt
-
-    if ax is None:
-        _, ax = plt.subplots(**kw)
-    return ax
 
 
 def plot_equilibrium_curves(
@@ -168,20 +162,13 @@ def plot_stability_region(
     deg = np.degrees
     ax.contourf(deg(T), P / g.L2, inside.astype(float), levels=[0.5, 1.5], colors=["#cfe8ff"])
     th = np.linspace(plane.theta_lo, plane.theta_top, 800)
-    co = plane.coefficients(th)
-    A, B = co.at(K_over_Ta)
-    with np.errstate(divide="ignore", invalid="ignore"):
-        e = B / A / g.L2
-    e = np.where((e > -0.2) & (e < 1.5), e, np.nan)
-    e[np.abs(np.diff(e, prepend=e[0])) > 0.5] = np.nan
+    e, reg, bounding, tangency = _region_lines(plane, th, plane.coefficients(th), K, Ta)
     for Cv in np.linspace(0.0, plane.C_max, trajectories + 2)[1:-1]:
         ax.plot(deg(th), np.minimum(trajectory(th, Cv, g), 1e9) / g.L2, color="0.75", lw=0.6)
     ax.plot(deg(th), e, color="k", lw=1.5, label="equilibrium curve $e/L_2$")
-    reg = plane.region(K, Ta)
-    if np.isfinite(reg.C_star):
-        ax.plot(deg(th), trajectory(th, reg.C_star, g) / g.L2, color="tab:blue", ls="--", lw=1.2,
-                label="bounding trajectory (Eq. 64)")
-        ax.plot([deg(reg.theta_i2)], [reg.p_i / g.L2], "o", color="tab:blue", ms=4)
+    if bounding is not None:
+        ax.plot(deg(th), bounding, color="tab:blue", ls="--", lw=1.2, label="bounding trajectory (Eq. 64)")
+        ax.plot([tangency[0]], [tangency[1]], "o", color="tab:blue", ms=4)
     ax.plot(deg(th), c_zero_trajectory(th, g) / g.L2, color="tab:green", lw=1.2, label="$C = 0$ trajectory")
     ax.axhline(1.0, color="k", lw=0.8, ls=":")
     ax.set_xlim(deg(plane.theta_lo), deg(plane.theta_top))
@@ -191,6 +178,26 @@ def plot_stability_region(
     ax.set_title(f"{plane.grasp_type}, K = {K:g}, mu = {plane.mu:g}: S = {reg.area:.3f} rad ({reg.kind})", fontsize="medium")
     ax.legend(fontsize="x-small", loc="upper left")
     return ax
+
+
+def _region_lines(plane: GraspPlane, th, co, K: float, Ta: float):
+    """The lines of the stability region at ``K`` [N m/rad] on the abscissa ``th``
+    [rad] with the plane's coefficients ``co`` there: the equilibrium curve
+    ``e / L2`` (NaN off the drawn range and across its poles), the region
+    (:class:`springgrasp.stability.StabilityRegion`), the bounding trajectory
+    ``p2 / L2`` of Eq. (64) and its tangency point ``(theta2 [deg], p2 / L2)``
+    (both None for an empty region).  Shared by :func:`plot_stability_region`
+    and the stability explorer."""
+    g = plane.geometry
+    A, B = co.at(float(K) / float(Ta))
+    with np.errstate(divide="ignore", invalid="ignore"):
+        e = B / A / g.L2
+    e = np.where((e > -0.2) & (e < 1.5), e, np.nan)
+    e[np.abs(np.diff(e, prepend=e[0])) > 0.5] = np.nan
+    reg = plane.region(K, Ta)
+    if not np.isfinite(reg.C_star):
+        return e, reg, None, None
+    return e, reg, trajectory(th, reg.C_star, g) / g.L2, (np.degrees(reg.theta_i2), reg.p_i / g.L2)
 
 
 def plot_stability_regions(
@@ -320,7 +327,7 @@ def plot_area_curves(
     Ks = np.linspace(0.02, 10.0, 400) * Ta if K is None else np.asarray(K, dtype=float)
     for m in grasp_types:
         S = GraspPlane(geometry, m, mu, r_obj).area_boundary(Ks / Ta)
-        ax.plot(Ks, S, color=_COLORS.get(m), label=m)
+        ax.plot(Ks, S, color=GRASP_COLORS.get(m), label=m)
     ax.set_xlabel("K [N m / rad]")
     ax.set_ylabel("S [rad]")
     ax.set_title(f"Area of the stability regions (Ta = {Ta:g} N m, mu = {mu:g}, r_obj = {r_obj:g})", fontsize="medium")
@@ -356,7 +363,7 @@ def plot_design(
         md = design_result.grasp_types.get(m)
         if md is None or not md.feasible:
             continue
-        c = _COLORS.get(m)
+        c = GRASP_COLORS.get(m)
         ax.plot(md.K, md.S, color=c, label=f"{m}: K_opt = {md.K_opt:.3g}, S = {md.S_max:.3f}")
         ax.plot([md.K_opt], [md.S_max], "o", color=c)
         if paper and m in paper:
@@ -393,7 +400,7 @@ def plot_design_ranges(design_result: Any, *, ax=None, grasp_types: Sequence[str
         if md is None or not md.feasible:
             ax.text(0.0, i, "  not feasible", va="center", fontsize="small")
             continue
-        ax.barh(i, md.K_max - md.K_min, left=md.K_min, height=0.5, color=_COLORS.get(m), alpha=0.6)
+        ax.barh(i, md.K_max - md.K_min, left=md.K_min, height=0.5, color=GRASP_COLORS.get(m), alpha=0.6)
         ax.plot([md.K_opt], [i], "kD", ms=5)
         ax.text(md.K_max, i, f"  [{md.K_min:.3g}, {md.K_max:.3g}], K_opt = {md.K_opt:.3g}", va="center", fontsize="x-small")
     ax.axvline(0.0, color="k", lw=0.6)

@@ -7,10 +7,11 @@ from typing import Any
 
 import numpy as np
 
+from ..drawing import GripperArtists, finger_points, offline_jshtml
 from ..errors import InvalidParameterError
 from .outcome_map import CATEGORIES, analytic_category, sim_category
 
-__all__ = ["plot_outcome_maps", "plot_agreement", "plot_history", "plot_area_curves", "draw_gripper", "animate_closing", "CATEGORY_COLORS"]
+__all__ = ["plot_outcome_maps", "plot_agreement", "plot_history", "plot_simulated_areas", "draw_gripper", "animate_closing", "CATEGORY_COLORS"]
 
 CATEGORY_COLORS = {"distal": "#2ca02c", "enveloping": "#1f77b4", "ejection": "#d62728", "limit": "#7f7f7f"}
 _FILL = {"distal": "#d9f2d9", "enveloping": "#d6e6f5", "ejection": "#f7d4d4", "limit": "#ececec"}
@@ -227,7 +228,7 @@ _METRIC_STYLE = {
 }
 
 
-def plot_area_curves(study: dict[str, Any], grasp_type: str = "3-point", sweep: str = "main", *, ax=None):
+def plot_simulated_areas(study: dict[str, Any], grasp_type: str = "3-point", sweep: str = "main", *, ax=None):
     """``S(K)`` of the analytic metrics and the simulated ``S_sim(K)`` (with
     two standard errors; dotted: counting the closings that end held by the
     fingertip) for one plane, from the stored study
@@ -292,22 +293,6 @@ def plot_area_curves(study: dict[str, Any], grasp_type: str = "3-point", sweep: 
     return fig
 
 
-def _finger_points(theta1: float, theta2: float, g) -> dict[str, np.ndarray]:
-    from ..kinematics import solve_linkage
-
-    O1 = np.array([g.L0, 0.0])
-    e = lambda a: np.array([math.cos(a), math.sin(a)])  # noqa: E731
-    O2 = O1 + g.L1 * e(theta1)
-    tip = O2 + g.L2 * e(theta1 + theta2)
-    pose = solve_linkage(theta1, theta2, g, strict=False)
-    pts = {"O1": O1, "O2": O2, "tip": tip}
-    if bool(pose.closes):
-        M = O1 + g.d * e(g.alpha)
-        A = M + g.a * e(float(pose.phi1))
-        pts.update(M=M, A=A, B=A + g.b * e(float(pose.phi2)))
-    return pts
-
-
 def draw_gripper(ax, theta1: float, theta2: float, y_obj: float, *, geometry=None, r_obj: float = 1.5):
     """Draw the symmetric gripper and the object at one state (palm frame).
 
@@ -329,22 +314,10 @@ def draw_gripper(ax, theta1: float, theta2: float, y_obj: float, *, geometry=Non
     list
         The artists drawn.
     """
-    from matplotlib.patches import Circle
-
     from ..geometry import load_geometry
 
     g = load_geometry(geometry)
-    art = [ax.add_patch(Circle((0.0, y_obj), r_obj, fc="#f4c7c3", ec="#d62728", lw=1.5))]
-    art += ax.plot([-g.L0, g.L0], [0, 0], color="0.2", lw=5, solid_capstyle="butt")
-    p = _finger_points(theta1, theta2, g)
-    for sx in (1.0, -1.0):
-        f = lambda k: p[k] * np.array([sx, 1.0])  # noqa: E731
-        art += ax.plot(*np.array([f("O1"), f("O2")]).T, color="#1f77b4", lw=4, solid_capstyle="round")
-        art += ax.plot(*np.array([f("O2"), f("tip")]).T, color="#1f77b4", lw=4, solid_capstyle="round")
-        if "A" in p:
-            art += ax.plot(*np.array([f("M"), f("A"), f("B"), f("O2")]).T, color="#ff7f0e", lw=1.5)
-        art += ax.plot(*np.array([f("O1"), f("O2")]).T, "o", color="k", ms=3)
-    return art
+    return GripperArtists(ax, "simulation", g, finger_points(theta1, theta2, g), obj=(y_obj, r_obj)).artists
 
 
 def animate_closing(example: dict[str, Any], *, geometry=None, r_obj: float = 1.5, frames: int = 36,
@@ -354,7 +327,7 @@ def animate_closing(example: dict[str, Any], *, geometry=None, r_obj: float = 1.
     Drawn by :func:`draw_gripper` from the recorded ``theta1``, ``theta2`` and
     ``y_obj`` of ``example["history"]`` (a stored simulation), with the time,
     the contacts carrying force and the grasp-state ``(theta2, p2 / L2)`` in the
-    title; converted with :func:`springgrasp.widgets.offline_jshtml`.
+    title; converted with :func:`springgrasp.drawing.offline_jshtml`.
 
     Parameters
     ----------
@@ -380,7 +353,6 @@ def animate_closing(example: dict[str, Any], *, geometry=None, r_obj: float = 1.
     from matplotlib.animation import FuncAnimation
 
     from ..geometry import load_geometry
-    from ..widgets import offline_jshtml
 
     if not isinstance(example, dict) or "history" not in example:
         raise InvalidParameterError("example", "must hold a recorded 'history'")

@@ -1,272 +1,34 @@
-"""Interactive explorers for the notebooks (ipywidgets), and kernel-free
-players for the static HTML book (matplotlib ``to_jshtml``).
-
-One explorer per section of the paper, each one figure that is updated in
-place (``set_data``) and sent to the browser as a PNG (an ``ipywidgets.Image``):
-
-* :func:`statics_explorer` - the finger at the pose of an R bound and its
-  contact forces (Section 2, Eqs. 5, 11);
-* :func:`bounds_explorer` - the R bounds and object-size limits against
-  ``r_obj`` and ``mu`` (Section 3, Eqs. 21-62);
-* :func:`stability_explorer` - the stability region against ``K`` and its
-  area ``S(K)`` (Section 4, Eqs. 15-18, 63);
-* :func:`design_explorer` - ``S(K)``, the ``K`` ranges and the optimum against
-  ``Ta`` and ``mu`` (Section 5);
-* :func:`ranges_explorer` - the ``K`` ranges of one's own finger (designer's guide);
-* :func:`simulation_explorer` - one simulated closing from a chosen initial state (simulation chapter).
-
-A control change recomputes only what it affects: every stage is cached on
-the values it depends on (the grasp-state plane on ``(grasp_type, mu, r_obj)``,
-``S`` on ``K / Ta``, the K ranges at ``Ta = 1`` since Eq. (11) is exactly
-proportional to ``Ta``), and the figure's artists are updated in place.  An
-impossible combination (an object too large for the grasp type, a linkage that
-cannot close, an invalid geometry) hides the figure and shows a one-line
-message instead, never a traceback.
-
-Units: the sliders set ``Ta`` [N m], ``K`` [N m/rad], ``mu`` [1] and ``r_obj`` [L].
-"""
+"""The explorers of the book's chapters (see :mod:`springgrasp.widgets`)."""
 from __future__ import annotations
-
-import html as _html
-import io
-from collections import OrderedDict
-from typing import Any, Callable
 
 import numpy as np
 
-from ._validation import choice_arg, real_array, real_scalar
-from .errors import InvalidParameterError
-from .geometry import TABLE1, FingerGeometry, load_geometry
+from ..drawing import GRASP_COLORS, GripperArtists, finger_points
+from ..geometry import FingerGeometry, load_geometry
+from ..grasptypes import GRASP_TYPES
+from .framework import _Cache, _Explorer, _nice_limits, _slider, _toggle
 
-__all__ = [
-    "safe_render", "statics_explorer", "bounds_explorer", "stability_explorer", "design_explorer",
-    "ranges_explorer", "simulation_explorer", "k_ranges_animation", "stability_animation", "offline_jshtml",
-]
-
-_COLORS = {"5-point": "tab:blue", "4-point": "tab:orange", "3-point": "tab:green", "2-point": "tab:red"}
-_GRASP_TYPES = ("5-point", "4-point", "3-point", "2-point")
-#: Resolution of the PNG sent to the browser [dots per inch].
-DPI = 72
-
-
-def safe_render(render: Callable[..., Any], **kwargs: Any) -> str | None:
-    """Call ``render(**kwargs)``; on invalid input return the message instead of raising.
-
-    Parameters
-    ----------
-    render : callable
-        Drawing function, called as ``render(**kwargs)``.
-    **kwargs
-        Keyword arguments passed to ``render``.
-
-    Returns
-    -------
-    str or None
-        ``None`` when ``render`` succeeded (or returned None), the string
-        ``render`` returned when it reports an impossible combination, else a
-        short message naming the offending parameter.
-    """
-    try:
-        problem = render(**kwargs)
-    except InvalidParameterError as exc:
-        return f"Cannot draw this combination: {exc}"
-    return problem if isinstance(problem, str) else None
-
-
-class _Cache:
-    """A small least-recently-used cache of one computation stage."""
-
-    def __init__(self, size: int = 8):
-        self.size = size
-        self.data: OrderedDict = OrderedDict()
-
-    def get(self, key, compute: Callable[[], Any]):
-        if key in self.data:
-            self.data.move_to_end(key)
-            return self.data[key]
-        value = compute()
-        self.data[key] = value
-        if len(self.data) > self.size:
-            self.data.popitem(last=False)
-        return value
-
-    def clear(self) -> None:
-        self.data.clear()
-
-
-class _Explorer:
-    """Controls, one figure updated in place, a PNG image and a message line.
-
-    Subclasses build their artists in ``_build`` and update them in
-    ``_update(changed, **values)``, which returns ``None`` or the one-line
-    message of an impossible combination.
-    """
-
-    figsize = (10.0, 4.0)
-    ncols = 2
-
-    def __init__(self, geometry: FingerGeometry | None):
-        import ipywidgets as w
-        from matplotlib.backends.backend_agg import FigureCanvasAgg
-        from matplotlib.figure import Figure
-
-        self.base = load_geometry(geometry)
-        self.fig = Figure(figsize=self.figsize, dpi=DPI)
-        FigureCanvasAgg(self.fig)
-        axes = self.fig.subplots(1, self.ncols)
-        self.axes = list(np.atleast_1d(axes))
-        self.controls = self._controls(w)
-        self.caches: dict[str, _Cache] = {}
-        self.dynamic: list = []  # artists redrawn on every update (blitted over a cached background)
-        self.epoch = 0  # bumped when a static artist changes, so the background is redrawn
-        self._bg_key = None
-        self._bg = None
-        self._build()
-        for a in self.dynamic:
-            a.set_animated(True)
-        self.image = w.Image(format="png", layout=w.Layout(width=f"{self.figsize[0] * DPI:.0f}px"))
-        self.msg = w.HTML()
-        for name, c in self.controls.items():
-            c.observe(lambda change, name=name: self.refresh(name), names="value")
-        self.refresh(None)
-
-    # -- stages -----------------------------------------------------------
-    def cache(self, name: str, size: int = 8) -> _Cache:
-        return self.caches.setdefault(name, _Cache(size))
-
-    def clear_cache(self) -> None:
-        """Forget every cached stage (the next update computes everything)."""
-        for c in self.caches.values():
-            c.clear()
-
-    def values(self) -> dict[str, Any]:
-        return {k: c.value for k, c in self.controls.items()}
-
-    def png(self) -> bytes:
-        """Render the figure to PNG bytes (what the browser receives).
-
-        The static part (axes, ticks, labels, legends) is drawn only when the
-        axis limits or a static artist changed, and cached; the artists in
-        ``dynamic`` are drawn over it on every call (blitting)."""
-        from PIL import Image
-
-        canvas = self.fig.canvas
-        key = (self.epoch,) + tuple((ax.get_xlim(), ax.get_ylim()) for ax in self.axes)
-        if key != self._bg_key:
-            canvas.draw()  # animated (dynamic) artists are skipped
-            self._bg = canvas.copy_from_bbox(self.fig.bbox)
-            self._bg_key = key
-        else:
-            canvas.restore_region(self._bg)
-        for a in self.dynamic:
-            self.fig.draw_artist(a)
-        w, h = canvas.get_width_height()
-        buf = io.BytesIO()
-        Image.frombuffer("RGBA", (w, h), canvas.buffer_rgba(), "raw", "RGBA", 0, 1).save(
-            buf, format="PNG", compress_level=1)
-        return buf.getvalue()
-
-    def refresh(self, changed: str | None) -> str | None:
-        """Update the figure for the current control values after ``changed``
-        moved (None: everything); returns the message shown, or None."""
-        try:
-            problem = self._update(changed, **self.values())
-        except InvalidParameterError as exc:
-            problem = f"Cannot draw this combination: {exc}"
-        if problem is not None:
-            self.msg.value = f"<b>{_html.escape(problem)}</b>"
-            self.image.layout.display = "none"
-            return problem
-        self.msg.value = ""
-        self.image.value = self.png()
-        self.image.layout.display = None
-        return None
-
-    def widget(self, rows: list):
-        import ipywidgets as w
-
-        box = w.VBox([w.HBox(rows), self.msg, self.image])
-        box.explorer = self
-        return box
-
-    # -- to implement ---------------------------------------------------------
-    def _controls(self, w) -> dict:
-        raise NotImplementedError
-
-    def _build(self) -> None:
-        raise NotImplementedError
-
-    def _update(self, changed: str | None, **values) -> str | None:
-        raise NotImplementedError
-
-
-def _nice_limits(lo: float, hi: float) -> tuple[float, float]:
-    """Round axis limits outwards to a coarse step, so that small changes of the
-    data keep the limits (and the cached background) unchanged."""
-    span = max(hi - lo, 1e-9)
-    q = 10.0 ** np.floor(np.log10(span)) / 2.0
-    return float(np.floor(lo / q) * q), float(np.ceil(hi / q) * q)
-
-
-def _slider(w, value, lo, hi, step, description):
-    return w.FloatSlider(value=value, min=lo, max=hi, step=step, description=description,
-                         continuous_update=False, readout_format=".2f")
-
-
-def _toggle(w, options, value, description):
-    return w.ToggleButtons(options=list(options), value=value, description=description,
-                           style={"button_width": "70px"})
-
+__all__ = ["statics_explorer", "bounds_explorer", "stability_explorer", "design_explorer", "ranges_explorer",
+           "simulation_explorer"]
 
 # ----------------------------------------------------------------------------- the gripper
 class _Gripper:
-    """Artists of the symmetric gripper, its linkage, the object and the contact
-    forces (as :func:`springgrasp.plotting.draw_grasp` draws them), updated in place."""
+    """The explorers' gripper (:class:`springgrasp.drawing.GripperArtists`) with
+    the object and the contact forces, updated in place."""
 
     def __init__(self, ax):
-        from matplotlib.patches import Circle
-
         self.ax = ax
-        self.palm, = ax.plot([], [], color="k", lw=4, solid_capstyle="butt")
-        self.fingers = [ax.plot([], [], color="k", lw=3, marker="o", ms=4)[0] for _ in range(2)]
-        self.links = [ax.plot([], [], color="tab:gray", lw=1.5, marker="o", ms=3)[0] for _ in range(2)]
-        self.obj = Circle((0, 0), 1.0, fill=False, ec="tab:purple", lw=1.5)
-        ax.add_patch(self.obj)
+        self.gripper = GripperArtists(ax, "explorer", None, obj=(0.0, 1.0))
         self.forces = [ax.annotate("", xy=(0, 0), xytext=(0, 0), arrowprops=dict(arrowstyle="->", color="tab:red", lw=1.5))
                        for _ in range(4)]
         ax.set_aspect("equal", adjustable="box")
         ax.set_xlabel("x [L]")
         ax.set_ylabel("y [L]")
-        self.artists = [self.palm, *self.fingers, *self.links, self.obj, *self.forces]
+        self.artists = [*self.gripper.artists, *self.forces]
 
     def update(self, g: FingerGeometry, theta1: float, theta2: float, y_obj: float, r_obj: float,
                arrows: list, force_scale: float = 0.5) -> None:
-        from .kinematics import _solve_linkage
-
-        o1 = np.array([g.L0, 0.0])
-        u1 = np.array([np.cos(theta1), np.sin(theta1)])
-        o2 = o1 + g.L1 * u1
-        tip = o2 + g.L2 * np.array([np.cos(theta1 + theta2), np.sin(theta1 + theta2)])
-        pose = _solve_linkage(np.asarray(theta1, float), np.asarray(theta2, float), g, strict=False)
-        pts = [o1, o2, tip]
-        link = None
-        if bool(pose.closes):
-            m = o1 + g.d * np.array([np.cos(g.alpha), np.sin(g.alpha)])
-            a = m + g.a * np.array([np.cos(float(pose.phi1)), np.sin(float(pose.phi1))])
-            b = a + g.b * np.array([np.cos(float(pose.phi2)), np.sin(float(pose.phi2))])
-            link = [o1, m, a, b, o2]
-        self.palm.set_data([-g.L0, g.L0], [0.0, 0.0])
-        for line, s in zip(self.fingers, (1.0, -1.0)):
-            P = np.array(pts) * np.array([s, 1.0])
-            line.set_data(P[:, 0], P[:, 1])
-        for line, s in zip(self.links, (1.0, -1.0)):
-            if link is None:
-                line.set_data([], [])
-            else:
-                P = np.array(link) * np.array([s, 1.0])
-                line.set_data(P[:, 0], P[:, 1])
-        self.obj.set_center((0.0, y_obj))
-        self.obj.set_radius(r_obj)
+        self.gripper.update(g, finger_points(theta1, theta2, g), (y_obj, r_obj))
         k = 0
         for s in (1.0, -1.0):
             for base, vec in arrows:
@@ -285,9 +47,9 @@ class _Gripper:
 
 def _grasp_state(g: FingerGeometry, grasp_type: str, bound: str, K: float | None, Ta: float, mu: float, r_obj: float):
     """Pose, K and contact forces at one R bound (as ``draw_grasp``), or the reason it cannot occur."""
-    from .rbounds import _r_bounds
-    from .statics import finger_statics
-    from .stiffness import _k_ranges
+    from ..rbounds import _r_bounds
+    from ..statics import finger_statics
+    from ..stiffness import _k_ranges
 
     b = _r_bounds(g, np.asarray(mu), np.asarray(r_obj), "derived")[grasp_type][bound]
     if not bool(b.feasible):
@@ -328,7 +90,7 @@ class _KBars:
         self.bars = []
         self.labels = []
         for i, gt in enumerate(self.types):
-            r = Rectangle((0, i - 0.2), 0, 0.4, color=_COLORS[gt])
+            r = Rectangle((0, i - 0.2), 0, 0.4, color=GRASP_COLORS[gt])
             ax.add_patch(r)
             self.bars.append(r)
             self.labels.append(ax.text(0, i, "", va="center", fontsize=8))
@@ -362,7 +124,7 @@ class _KBars:
 
 def _k_ranges_at_1(cache: _Cache, g: FingerGeometry, mu: float, r_obj: float):
     """K ranges at Ta = 1 N m (every K of Eq. 11 is proportional to Ta)."""
-    from .stiffness import _k_ranges
+    from ..stiffness import _k_ranges
 
     return cache.get((g, mu, r_obj), lambda: _k_ranges(g, np.asarray(1.0), np.asarray(mu), np.asarray(r_obj), "derived"))
 
@@ -434,22 +196,22 @@ class _BoundsExplorer(_Explorer):
         return dict(mu=_slider(w, 0.5, 0.0, 1.0, 0.05, "mu"), r_obj=_slider(w, 1.5, 0.3, 3.0, 0.05, "r_obj [L]"))
 
     def _build(self):
-        from .grasptypes import object_size_limits
+        from ..grasptypes import object_size_limits
 
         self.r_grid = np.linspace(0.05, 3.5, 300)
         self.mu_grid = np.linspace(0.0, 1.0, 101)
         self.lines = {}
         for ax, x in zip(self.axes, (self.r_grid, self.mu_grid)):
-            for gt in _GRASP_TYPES:
-                lo, = ax.plot(x, np.full_like(x, np.nan), color=_COLORS[gt], lw=1.2, label=gt)
-                hi, = ax.plot(x, np.full_like(x, np.nan), color=_COLORS[gt], lw=1.2, ls="--")
+            for gt in GRASP_TYPES:
+                lo, = ax.plot(x, np.full_like(x, np.nan), color=GRASP_COLORS[gt], lw=1.2, label=gt)
+                hi, = ax.plot(x, np.full_like(x, np.nan), color=GRASP_COLORS[gt], lw=1.2, ls="--")
                 self.lines[(id(ax), gt)] = (lo, hi)
             ax.set_ylim(0.0, 1.6)
             ax.set_ylabel("torque ratio R = T2/T1")
         limits = object_size_limits(self.base)
         for gt, s in limits.items():
             if s.exists and np.isfinite(s.r_max):
-                self.axes[0].axvline(float(s.r_max), color=_COLORS[gt], lw=0.8, ls=":")
+                self.axes[0].axvline(float(s.r_max), color=GRASP_COLORS[gt], lw=0.8, ls=":")
         self.axes[0].set_xlim(self.r_grid[0], self.r_grid[-1])
         self.axes[1].set_xlim(0.0, 1.0)
         self.axes[0].set_xlabel("object radius r_obj [L]  (dotted: size limit of each grasp type, Eqs. 24-32)")
@@ -465,7 +227,7 @@ class _BoundsExplorer(_Explorer):
 
     @staticmethod
     def _set(lines, bounds):
-        from .plotting import R_CLIP
+        from ..plotting import R_CLIP
 
         for gt, (lo_line, hi_line) in lines.items():
             pair = bounds[gt]
@@ -475,22 +237,22 @@ class _BoundsExplorer(_Explorer):
             hi_line.set_ydata(np.where(ok, pair["max"].R, np.nan))
 
     def _update(self, changed, mu, r_obj):
-        from .rbounds import _r_bounds
+        from ..rbounds import _r_bounds
 
         g = self.base
         if changed in (None, "mu"):
             b = self.cache("vs_r").get(mu, lambda: _r_bounds(g, np.asarray(mu), self.r_grid, "derived"))
-            self._set({gt: self.lines[(id(self.axes[0]), gt)] for gt in _GRASP_TYPES}, b)
+            self._set({gt: self.lines[(id(self.axes[0]), gt)] for gt in GRASP_TYPES}, b)
             self.titles[0].set_text(f"R bounds against r_obj at mu = {mu:g} (solid: R_min, dashed: R_max)")
             self.mark_mu.set_xdata([mu, mu])
         if changed in (None, "r_obj"):
             b = self.cache("vs_mu").get(r_obj, lambda: _r_bounds(g, self.mu_grid, np.asarray(r_obj), "derived"))
-            self._set({gt: self.lines[(id(self.axes[1]), gt)] for gt in _GRASP_TYPES}, b)
+            self._set({gt: self.lines[(id(self.axes[1]), gt)] for gt in GRASP_TYPES}, b)
             self.mark_r.set_xdata([r_obj, r_obj])
             self.titles[1].set_text(f"R bounds against mu at r_obj = {r_obj:g}")
         here = self.cache("here").get((mu, r_obj), lambda: _r_bounds(g, np.asarray(mu), np.asarray(r_obj), "derived"))
         parts = []
-        for gt in _GRASP_TYPES:
+        for gt in GRASP_TYPES:
             lo, hi = here[gt]["min"], here[gt]["max"]
             if bool(lo.feasible) and bool(hi.feasible):
                 parts.append(f"{gt[0]}-pt [{float(lo.R):.3f}, {float(hi.R):.3f}]")
@@ -546,7 +308,7 @@ class _RegionArtists:
     @staticmethod
     def setup(plane, n_grid: int, n_traj: int):
         """Everything that depends on the plane only: grid, curves' abscissa, trajectories."""
-        from .equilibrium import c_zero_trajectory, trajectory
+        from ..equilibrium import c_zero_trajectory, trajectory
 
         g = plane.geometry
         T, P, _ = plane.grid(n_grid)
@@ -569,19 +331,10 @@ class _RegionArtists:
     @staticmethod
     def state(plane, setup, K: float, Ta: float):
         """Everything that depends on K / Ta: region mask, equilibrium curve, bounding trajectory."""
-        from .equilibrium import trajectory
+        from ..plotting_stability import _region_lines
 
-        g = plane.geometry
-        k = K / Ta
-        inside = plane.in_region(setup["T"], setup["P"], k)
-        A, B = setup["co"].at(k)
-        with np.errstate(divide="ignore", invalid="ignore"):
-            e = B / A / g.L2
-        e = np.where((e > -0.2) & (e < 1.5), e, np.nan)
-        e[np.abs(np.diff(e, prepend=e[0])) > 0.5] = np.nan
-        reg = plane.region(K, Ta)
-        bounding = trajectory(setup["th"], reg.C_star, g) / g.L2 if np.isfinite(reg.C_star) else None
-        tang = (np.degrees(reg.theta_i2), reg.p_i / g.L2) if np.isfinite(reg.C_star) else None
+        inside = plane.in_region(setup["T"], setup["P"], K / Ta)
+        e, reg, bounding, tang = _region_lines(plane, setup["th"], setup["co"], K, Ta)
         return dict(inside=inside, e=e, bounding=bounding, tangency=tang, area=float(reg.area), kind=reg.kind)
 
     def set_state(self, setup, st, title: str) -> None:
@@ -628,7 +381,7 @@ class _StabilityExplorer(_Explorer):
         self._plane_key = None
 
     def _plane(self, grasp_type, mu, r_obj):
-        from .stability import GraspPlane
+        from ..stability import GraspPlane
 
         key = (grasp_type, mu, r_obj)
         return key, self.cache("plane", 6).get(key, lambda: (
@@ -694,10 +447,10 @@ class _DesignExplorer(_Explorer):
         tr = blended_transform_factory(ax.transData, ax.transAxes)
         self.curves, self.spans, self.opts = {}, {}, {}
         for i, gt in enumerate(self.types):
-            self.spans[gt] = Rectangle((0, 0.02 + 0.04 * i), 0, 0.035, transform=tr, color=_COLORS[gt], alpha=0.6)
+            self.spans[gt] = Rectangle((0, 0.02 + 0.04 * i), 0, 0.035, transform=tr, color=GRASP_COLORS[gt], alpha=0.6)
             ax.add_patch(self.spans[gt])
-            self.curves[gt], = ax.plot([], [], color=_COLORS[gt], lw=1.5, label=f"{gt}: S(K)")
-            self.opts[gt], = ax.plot([], [], "o", color=_COLORS[gt], ms=7, mec="k")
+            self.curves[gt], = ax.plot([], [], color=GRASP_COLORS[gt], lw=1.5, label=f"{gt}: S(K)")
+            self.opts[gt], = ax.plot([], [], "o", color=GRASP_COLORS[gt], ms=7, mec="k")
         ax.set_xlim(0.0, 8.0)
         ax.set_xlabel("K [N m/rad]  (bars: K range of Eq. 11; dots: optimum within it)")
         ax.set_ylabel("S [rad]")
@@ -707,7 +460,7 @@ class _DesignExplorer(_Explorer):
         self.fig.subplots_adjust(left=0.08, right=0.98, top=0.86, bottom=0.14)
 
     def _update(self, changed, Ta, mu, r_obj):
-        from .stability import GraspPlane
+        from ..stability import GraspPlane
 
         g = self.base
         ranges = _k_ranges_at_1(self.cache("ranges"), g, mu, r_obj)
@@ -797,7 +550,7 @@ class _RangesExplorer(_Explorer):
             (g, Ta, mu, r_obj), lambda: _grasp_state(g, "5-point", "max", None, Ta, mu, r_obj))
         if problem:
             return problem
-        from .kinematics import _solve_linkage
+        from ..kinematics import _solve_linkage
 
         pose = _solve_linkage(np.asarray(state["theta1"]), np.asarray(state["theta2"]), g, strict=False)
         if not bool(pose.closes):
@@ -861,7 +614,7 @@ class _SimulationExplorer(_Explorer):
         self.fig.subplots_adjust(left=0.07, right=0.97, top=0.86, bottom=0.13, wspace=0.25)
 
     def _update(self, changed, theta2, p2, K, mu):
-        from .sim.run import simulate
+        from ..sim.run import simulate
 
         g = self.base
         res = self.cache("run").get((theta2, p2, K, mu), lambda: simulate(
@@ -907,156 +660,3 @@ def simulation_explorer(geometry: FingerGeometry | None = None):
     ex = _SimulationExplorer(geometry)
     c = ex.controls
     return ex.widget([c["theta2"], c["p2"], c["K"], c["mu"]])
-
-
-# ----------------------------------------------------------------------------- kernel-free players
-def stability_animation(
-    geometry: FingerGeometry | None = None,
-    grasp_type: str = "3-point",
-    K_values=tuple(np.round(np.arange(0.5, 6.01, 0.25), 2)),
-    Ta: float = 1.0,
-    mu: float = 0.5,
-    r_obj: float = 1.5,
-) -> str:
-    """Precomputed frames of the stability region and its area as K moves
-    (Figs. 10-11, 13-14) as an HTML/JavaScript player that needs no kernel.
-
-    Parameters
-    ----------
-    geometry : FingerGeometry, optional
-        Finger geometry; default :data:`springgrasp.TABLE1`.
-    grasp_type : {"3-point", "4-point", "5-point"}, default "3-point"
-        Grasp type whose region is drawn.
-    K_values : sequence of float
-        Spring stiffnesses [N m/rad], > 0; one frame each.
-    Ta : float, default 1.0
-        Motor torque [N m], > 0.
-    mu : float, default 0.5
-        Static friction coefficient [1].
-    r_obj : float, default 1.5
-        Object radius [L], > 0.
-
-    Returns
-    -------
-    str
-        HTML to display with ``IPython.display.HTML`` (no network reference).
-    """
-    from matplotlib import animation
-    from matplotlib.backends.backend_agg import FigureCanvasAgg
-    from matplotlib.figure import Figure
-
-    from .stability import GraspPlane
-
-    g = load_geometry(geometry)
-    grasp_type = choice_arg("grasp_type", grasp_type, ("3-point", "4-point", "5-point"))
-    Ks = real_array("K_values", K_values, positive=True).ravel()
-    Ta = real_scalar("Ta", Ta, positive=True)
-    mu = real_scalar("mu", mu)
-    r_obj = real_scalar("r_obj", r_obj, positive=True)
-    plane = GraspPlane(g, grasp_type, mu, r_obj)
-    setup = _RegionArtists.setup(plane, 120, 8)
-    fig = Figure(figsize=(10.0, 3.8), dpi=DPI)
-    FigureCanvasAgg(fig)
-    ax0, ax1 = fig.subplots(1, 2)
-    region = _RegionArtists(ax0)
-    region.set_plane(plane, setup)
-    K_line = np.linspace(max(0.05, Ks.min() * 0.5), Ks.max() * 1.2, 80)
-    S = plane.area_boundary(K_line / Ta)
-    ax1.plot(K_line, S, color="tab:blue", lw=1.5)
-    mark = ax1.axvline(Ks[0], color="k", lw=0.8, ls=":")
-    point, = ax1.plot([], [], "o", color="tab:blue", ms=5)
-    ax1.set_xlabel("K [N m/rad]")
-    ax1.set_ylabel("S [rad]")
-    ax1.set_title(f"Area of the stability region (Eq. 63), {grasp_type}", fontsize=9)
-    fig.subplots_adjust(left=0.07, right=0.98, top=0.9, bottom=0.14, wspace=0.2)
-    states = [_RegionArtists.state(plane, setup, float(K), Ta) for K in Ks]
-
-    def frame(i):
-        st = states[i]
-        region.set_state(setup, st, f"{grasp_type}, K = {Ks[i]:g} N m/rad, mu = {mu:g}: S = {st['area']:.3f} rad")
-        mark.set_xdata([Ks[i], Ks[i]])
-        point.set_data([Ks[i]], [st["area"]])
-        return []
-
-    anim = animation.FuncAnimation(fig, frame, frames=len(Ks), interval=400, blit=False)
-    html = anim.to_jshtml(default_mode="once")
-    return offline_jshtml(html)
-
-
-def k_ranges_animation(
-    geometry: FingerGeometry | None = None,
-    *,
-    Ta_values=(0.5, 0.75, 1.0, 1.25, 1.5),
-    mu: float = 0.5,
-    r_obj: float = 1.5,
-) -> str:
-    """Precomputed frames of the K ranges for several Ta (Figs. 17, 20, 22) as
-    an HTML/JavaScript player that needs no kernel (``Animation.to_jshtml``).
-
-    Parameters
-    ----------
-    geometry : FingerGeometry, optional
-        Finger geometry; default :data:`springgrasp.TABLE1`.
-    Ta_values : sequence of float, default (0.5, 0.75, 1.0, 1.25, 1.5)
-        Motor torques [N m], > 0; one frame each.
-    mu : float, default 0.5
-        Static friction coefficient [dimensionless], >= 0.
-    r_obj : float, default 1.5
-        Object radius [L], > 0.
-
-    Returns
-    -------
-    str
-        HTML to display with ``IPython.display.HTML``.
-    """
-    Ta_values = np.atleast_1d(real_array("Ta_values", Ta_values, positive=True))
-    mu = real_scalar("mu", mu, nonnegative=True)
-    r_obj = real_scalar("r_obj", r_obj, positive=True)
-    import matplotlib.pyplot as plt
-    from matplotlib import animation
-
-    from . import plotting
-
-    g = TABLE1 if geometry is None else geometry
-    fig, ax = plt.subplots(figsize=(7, 3))
-    Ta_values = list(Ta_values)
-
-    def frame(i):
-        ax.clear()
-        plotting.plot_k_ranges(g, mu=mu, r_obj=r_obj, Ta=Ta_values[i], ax=ax)
-        return ax.patches
-
-    anim = animation.FuncAnimation(fig, frame, frames=len(Ta_values), interval=700, blit=False)
-    html = anim.to_jshtml(default_mode="once")
-    plt.close(fig)
-    return offline_jshtml(html)
-
-
-#: Text labels for matplotlib's jshtml player buttons, which otherwise need Font Awesome from a CDN.
-_JSHTML_ICONS = {
-    "fa fa-play fa-flip-horizontal": "&#9664;", "fa fa-fast-backward": "&#9198;", "fa fa-step-backward": "&#9194;",
-    "fa fa-fast-forward": "&#9197;", "fa fa-step-forward": "&#9193;", "fa fa-pause": "&#10074;&#10074;",
-    "fa fa-minus": "&minus;", "fa fa-plus": "+", "fa fa-play": "&#9654;",
-}
-
-
-def offline_jshtml(html: str) -> str:
-    """Make a matplotlib ``to_jshtml`` player self-contained: drop the Font
-    Awesome stylesheet it links from a CDN and draw its buttons with text.
-
-    Parameters
-    ----------
-    html : str
-        Output of :meth:`matplotlib.animation.Animation.to_jshtml`.
-
-    Returns
-    -------
-    str
-        The same player with no reference to the network.
-    """
-    import re
-
-    html = re.sub(r"<link[^>]*font-awesome[^>]*>", "", html)
-    for cls, label in _JSHTML_ICONS.items():
-        html = html.replace(f'<i class="{cls}"></i>', label)
-    return html
