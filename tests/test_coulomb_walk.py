@@ -72,3 +72,24 @@ def test_option_validation():
     with pytest.raises(InvalidParameterError) as exc:
         coulomb_outcomes(1.0, 1.0, None, "3-point", 2.0, theta2_range=(1.0, 1.0))
     assert exc.value.parameter == "theta2_range"
+
+
+def test_one_outcome_vocabulary():
+    """Codes, names, the book's table and the comparison categories agree."""
+    from pathlib import Path
+
+    from springgrasp.sim.outcome_map import CATEGORY_OF_OUTCOME
+    from springgrasp.stability import MOTION_OUTCOMES, OUTCOME_MEANINGS, OUTCOME_NAMES, outcome_names
+
+    assert set(OUTCOME_NAMES) == set(OUTCOME_MEANINGS) == set(range(len(OUTCOME_NAMES)))
+    assert set(OUTCOME_NAMES.values()) == set(MOTION_OUTCOMES) - {"stall"}
+    assert set(CATEGORY_OF_OUTCOME) == set(MOTION_OUTCOMES) - {"singular", "stall", "outside"}
+    assert list(outcome_names(np.array([0, 6]))) == [OUTCOME_NAMES[0], OUTCOME_NAMES[6]]
+    table = (Path(__file__).resolve().parent.parent / "book" / "nomenclature.md").read_text(encoding="utf-8")
+    for name in MOTION_OUTCOMES:
+        assert f"| `{name}` |" in table, name
+    plane = plane_grid(n_theta=12, n_p=12)
+    T = np.array([[plane.centre(0, i, j)[0] for j in range(12)] for i in range(12)])
+    P = np.array([[plane.centre(0, i, j)[1] for j in range(12)] for i in range(12)])
+    for gt in ("3-point", "4-point"):
+        assert set(np.unique(coulomb_outcomes(T, P, None, gt, 6.0))) <= set(MOTION_OUTCOMES)

@@ -92,7 +92,7 @@ def test_infeasible_states_are_reported():
         (lambda: initial_state(float("nan"), 1.0, None, 1.5), "theta2"),
         (lambda: simulate(1.0, 1.0, None, K=1.0, Ta=0.0), "Ta"),
         (lambda: simulate(1.0, 1.0, None, K=1.0, record_every=0), "record_every"),
-        (lambda: follow(1.0, 1.0, K=1.0, friction="viscous"), "friction"),
+        (lambda: follow(1.0, 1.0, K=1.0, metric="viscous"), "metric"),
         (lambda: run_campaign([], object_modes=("free",)), "K_values"),
         (lambda: run_campaign([1.0], object_modes=("floating",)), "object_modes"),
     ],
@@ -115,7 +115,7 @@ def test_analytic_equilibrium_is_the_zero_of_F1():
     # on the falling side of the hump (theta2 = 105 deg) the equilibrium attracts:
     # a state just above it closes onto it and stops there
     for f in (1.05, 0.95):
-        out = follow(th[5], e[5] * f, K=2.0, r_contact=0.0)
+        out = follow(th[5], e[5] * f, K=2.0, trajectory="fixed_point")
         assert str(out["outcome"]) == "stable"
         assert float(out["p2"]) == pytest.approx(float(equilibrium_3pt(out["theta2"], 2.0, 1.0, 0.5)), abs=0.01)
     # on the rising side (theta2 = 90 deg) it repels: above it the state closes until F2 = 0 (release)
@@ -134,7 +134,7 @@ def test_three_point_grasp_and_halving():
     em = float(equilibrium_3pt(base.theta2, K3, 1.0, -0.5))
     assert min(ep, em) - 0.02 <= base.p2 <= max(ep, em) + 0.02 or ep > TABLE1.L2
     # the Coulomb variant of the analytic model predicts a distal equilibrium there
-    a = follow(T3, Q3 * 2.0, K=K3, r_contact=1.5, friction="coulomb", theta2_range=theta2_limits())
+    a = follow(T3, Q3 * 2.0, K=K3, trajectory="cylinder", metric="coulomb", theta2_range=theta2_limits())
     assert analytic_category(str(a["outcome"])) == "distal"
     p = SimParams()
     for change in ({"timestep": p.timestep / 2}, {"damping": p.damping / 2}, {"ramp": p.ramp * 2}):

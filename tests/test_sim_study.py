@@ -49,11 +49,11 @@ def test_coulomb_walker_agrees_with_follow_on_the_3point_plane():
     P = np.array([[plane.centre(0, i, j)[1] for j in range(40)] for i in range(40)])
     inD = P**2 + 2 * 1.5 * P * np.cos(T) >= 0
     for K in (2.0, 6.0):
-        for friction, rc in (("coulomb", 1.5), ("paper", 0.0)):
-            a = coulomb_outcomes(T, P, None, "3-point", K, r_contact=rc, friction=friction,
+        for metric, traj in (("coulomb", "cylinder"), ("paper", "fixed_point")):
+            a = coulomb_outcomes(T, P, None, "3-point", K, trajectory=traj, metric=metric,
                                  theta2_range=theta2_limits(), tip="eject", n_steps=2000)
-            b = follow(T, P, K=K, r_contact=rc, friction=friction, theta2_range=theta2_limits())["outcome"]
-            assert np.mean((a == b)[inD]) > 0.995, (K, friction)
+            b = follow(T, P, K=K, trajectory=traj, metric=metric, theta2_range=theta2_limits())["outcome"]
+            assert np.mean((a == b)[inD]) > 0.995, (K, metric)
 
 
 @pytest.mark.parametrize("grasp_type", ["3-point", "4-point"])
@@ -83,7 +83,7 @@ def test_coulomb_walker_stuck_band():
 @pytest.mark.parametrize("call, name", [
     (lambda: coulomb_outcomes(1.0, 1.0, None, "5-point", 2.0), "grasp_type"),
     (lambda: coulomb_outcomes(1.0, 1.0, None, "3-point", -2.0), "K"),
-    (lambda: coulomb_outcomes(1.0, 1.0, None, "3-point", 2.0, friction="viscous"), "friction"),
+    (lambda: coulomb_outcomes(1.0, 1.0, None, "3-point", 2.0, metric="viscous"), "metric"),
     (lambda: plane_grid(n_theta=1), "n_theta"),
     (lambda: SimParams(decide=-1.0), "decide"),
 ])

@@ -223,11 +223,11 @@ SPECS: list[Spec] = [
     Spec("springgrasp.sim.analytic.distal_force_sign", G | {"K": 1.0, "Ta": 1.0, "theta2": 0.5},
          {"K": "nonneg", "Ta": "positive", "theta2": "real"}),
     Spec("springgrasp.sim.analytic.follow", G | {"K": 1.0, "Ta": 1.0, "mu": 0.5, "theta2": 0.5, "p2": 1.0},
-         {"K": "nonneg", "Ta": "positive", "mu": "real", "theta2": "real", "p2": "real"}),
+         {"K": "nonneg", "Ta": "positive", "mu": "real", "r_obj": "positive", "theta2": "real", "p2": "real"}),
     Spec("springgrasp.sim.analytic.coulomb_outcomes",
          G | {"grasp_type": "3-point", "K": 1.0, "Ta": 1.0, "mu": 0.5, "r_obj": 1.5, "theta2": 0.5, "p2": 1.0},
          {"K": "nonneg", "Ta": "positive", "mu": "nonneg", "r_obj": "positive", "theta2": "real", "p2": "real",
-          "r_contact": "nonneg|None", "theta2_range": "range|None", "n_steps": "int>=4"}),
+          "theta2_range": "range|None", "n_steps": "int>=4"}),
 ]
 
 #: Public functions whose parameters are not numbers (or are results of other
@@ -251,7 +251,7 @@ NOT_NUMERIC = {
     "safe_render": "a callable and its keyword arguments", "offline_jshtml": "an HTML string",
     "plot_design": "a design result", "plot_design_ranges": "a design result",
     "plot_stability_regions": "(K, mu) panels of a figure of the paper", "paper_figure": "a figure number of the paper",
-    "eq15_5point": "geometry only", "Theta1Rule": "a type alias", "area_sweep": "removed (the same as stability.stability_area)",
+    "eq15_5point": "geometry only", "Theta1Rule": "a type alias", "outcome_names": "outcome codes (results of the motion)", "area_sweep": "removed (the same as stability.stability_area)",
 }
 
 

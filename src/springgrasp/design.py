@@ -31,20 +31,8 @@ boundary integral of :mod:`springgrasp.stability`.  ``metric="coulomb"`` is the
 area of the states of the same plane from which the *Coulomb-aware* motion
 ends at rest (:func:`springgrasp.stability.stability_area` with
 ``method="grid", metric="coulomb"``), the rule that predicts the simulated
-gripper of :mod:`springgrasp.sim` (see the book's simulation chapter).  With
-the residual ``Q = A p2 - B`` of the grasp type (Eq. 17: ``Q3 = p1 p2 F1``;
-Eq. 16 for the 4-point plane, ``theta1`` from the plane's rule):
-
-* the state closes (``theta2`` decreases) if ``Q(+mu) > 0``, opens if
-  ``Q(-mu) < 0`` (the friction of Eq. 2 takes the sign of the motion), and
-  otherwise static friction holds it: a band of equilibria between
-  ``e(-mu)`` and ``e(+mu)`` instead of the curve of Eq. (17);
-* it moves along ``p2^2 + 2 L1 p2 cos theta2 - 2 L1 r_obj sin theta2 =
-  const``, the contact of a distal phalanx sliding on a fixed cylinder
-  (Eq. 18 is the case ``r_obj = 0``);
-* it ends, not at rest, where the distal contact force ``F2 = T2 / p2``
-  (Eqs. 8, 10) is not positive: the spring opens the distal phalanx and the
-  contact of the paper's construction would have to pull.
+gripper of :mod:`springgrasp.sim`: the book's rules (C1)-(C4) (simulation
+chapter).
 
 It changes the area, not the procedure: the same K ranges, the same sweep
 over each range.  The area is counted on ``100 x 100`` cells (sampling error
@@ -76,10 +64,9 @@ import numpy as np
 from numpy.typing import NDArray
 
 from ._validation import choice_arg, int_arg, range_arg, real_scalar
-from .equilibrium import Theta1Rule, _theta1_rule
+from .equilibrium import EQUILIBRIUM_GRASP_TYPES, Theta1Rule, _theta1_rule
 from .errors import InvalidParameterError
 from .geometry import FingerGeometry, load_geometry
-from .grasptypes import GRASP_TYPES
 from .stability import METRICS, GraspPlane
 from .stability import boundary as _boundary
 
@@ -95,7 +82,7 @@ __all__ = [
 ]
 
 #: Grasp types that the design procedure treats (the 2-point grasp is not stable, Section 4.2).
-DESIGN_GRASP_TYPES = tuple(sorted(t for t in GRASP_TYPES if t != "2-point"))
+DESIGN_GRASP_TYPES = EQUILIBRIUM_GRASP_TYPES
 
 Progress = Callable[[int, int], None]
 

@@ -222,7 +222,7 @@ def plot_k_vs_r_obj(
     mu_values: Sequence[float] = (0.2, 0.5, 0.8),
     r_obj: ArrayLike | None = None,
     Ta: float = 1.0,
-    grasp_types: Sequence[str] = ("5-point", "4-point", "3-point"),
+    grasp_types: Sequence[str] = GRASP_TYPES[:3],
     fig=None,
 ):
     """K at the upper R bound (left column) and at the lower R bound (right
@@ -331,7 +331,7 @@ def plot_k_ranges(
     ax = _axes(ax, figsize=(6, 3))
     res = _k_ranges(g, np.asarray(Ta), np.asarray(mu), np.asarray(r_obj), "derived")
     labels = []
-    for i, gt in enumerate(("5-point", "4-point", "3-point")):
+    for i, gt in enumerate(GRASP_TYPES[:3]):
         kr = res[gt]
         y = i
         if kr.feasible:

@@ -19,7 +19,8 @@ from numpy.typing import ArrayLike
 
 from .drawing import GRASP_COLORS
 from .drawing import axes as _axes
-from .equilibrium import Theta1Rule, c_zero_trajectory, residual_coefficients, trajectory
+from .grasptypes import GRASP_TYPES
+from .equilibrium import EQUILIBRIUM_GRASP_TYPES, Theta1Rule, c_zero_trajectory, residual_coefficients, trajectory
 from ._validation import real_array, real_scalar
 from .errors import InvalidParameterError
 from .geometry import FingerGeometry, load_geometry
@@ -300,7 +301,7 @@ def plot_area_curves(
     mu: float = 0.5,
     r_obj: float = 1.5,
     *,
-    grasp_types: Sequence[str] = ("3-point", "4-point", "5-point"),
+    grasp_types: Sequence[str] = EQUILIBRIUM_GRASP_TYPES,
     ax=None,
 ):
     """``S(K)`` of the 3-, 4- and 5-point grasps for one set of conditions
@@ -340,7 +341,7 @@ def plot_design(
     *,
     ax=None,
     paper: dict[str, tuple[float, float]] | None = None,
-    grasp_types: Sequence[str] = ("3-point", "4-point", "5-point"),
+    grasp_types: Sequence[str] = EQUILIBRIUM_GRASP_TYPES,
 ):
     """Result of the design procedure (Figs. 18, 21, 23): ``S(K)`` of each grasp
     type inside its K range, the optimum marked; optionally the paper's optimal
@@ -377,7 +378,7 @@ def plot_design(
     return ax
 
 
-def plot_design_ranges(design_result: Any, *, ax=None, grasp_types: Sequence[str] = ("5-point", "4-point", "3-point")):
+def plot_design_ranges(design_result: Any, *, ax=None, grasp_types: Sequence[str] = GRASP_TYPES[:3]):
     """K range of each grasp type with the design optimum marked (Figs. 20, 22
     with the design overlaid; the bare ranges are
     :func:`springgrasp.plotting.plot_k_ranges`).

@@ -26,12 +26,11 @@ given by the sign of ``F1`` until
   spring opens the distal phalanx (``T2 < 0``) would be followed along a
   contact that physically does not exist.
 
-Friction: with ``friction="paper"`` the friction term of Eq. (2) always has
-the paper's sign (``G = cos theta2 + mu sin theta2``, the friction of a closing
-motion).  With ``friction="coulomb"`` the sign follows the motion: the
-state closes if ``F1(+mu) > 0``, opens if ``F1(-mu) < 0`` and otherwise sticks
-where it is (``"stuck"``: static friction holds it; a band of equilibria
-between ``e(+mu)`` and ``e(-mu)`` rather than one curve).
+Friction: ``metric="paper"`` is Eq. (2) as printed (``G = cos theta2 + mu sin
+theta2``, the friction of a closing motion); ``metric="coulomb"`` is the
+book's rule (C1) (the simulation chapter), with ``"stuck"`` where static
+friction holds the state.  The outcome names are the library's one vocabulary
+(:data:`springgrasp.stability.MOTION_OUTCOMES`).
 
 With ``d = 0`` (Table 1 default) nothing here depends on ``theta1``.
 
@@ -62,10 +61,13 @@ from ..geometry import FingerGeometry, load_geometry
 from ..kinematics import j2_entries, solve_linkage
 from ..statics import _friction_lever, spring_torque
 
-__all__ = ["equilibrium_3pt", "proximal_force_sign", "distal_force_sign", "follow", "ANALYTIC_OUTCOMES", "coulomb_outcomes",
-           "WALK_OUTCOMES"]
+__all__ = ["equilibrium_3pt", "proximal_force_sign", "distal_force_sign", "follow", "coulomb_outcomes"]
 
-ANALYTIC_OUTCOMES = ("stable", "stuck", "joint", "tip", "limit", "release", "singular", "stall")
+
+def _trajectories() -> tuple[str, ...]:
+    from ..stability.motion import TRAJECTORIES
+
+    return TRAJECTORIES
 
 
 def _terms(theta2: NDArray, K: float, Ta: float, g: FingerGeometry):
@@ -197,10 +199,11 @@ def follow(
     K: float,
     Ta: float = 1.0,
     mu: float = 0.5,
-    r_contact: float = 0.0,
+    r_obj: float = 1.5,
+    trajectory: str = "fixed_point",
     geometry: FingerGeometry | None = None,
     theta2_range: tuple[float, float] = (0.0, math.radians(178.0)),
-    friction: str = "paper",
+    metric: str = "paper",
     step: float = 2e-3,
     max_steps: int = 4000,
 ) -> dict[str, NDArray]:
@@ -212,15 +215,17 @@ def follow(
         Initial states [rad], [length] (broadcast together).
     K, Ta, mu : float
         Stiffness [N m/rad] (>= 0), motor torque [N m] (> 0), friction (>= 0).
-    r_contact : float
-        Radius of the contact trajectory: 0 for Eq. (18), ``r_obj`` for a
-        fixed cylinder (see the module docstring).
+    r_obj : float
+        Object radius [L] (> 0; the cylinder of ``trajectory="cylinder"``).
+    trajectory : {"fixed_point", "cylinder"}
+        The contact point fixed in space (Eq. 18) or the distal phalanx
+        sliding on the fixed cylinder of radius ``r_obj`` (module docstring).
     geometry : FingerGeometry, optional
         Finger geometry; default :data:`springgrasp.TABLE1`.
     theta2_range : (float, float)
         Joint limits of ``theta2`` [rad].
-    friction : {"paper", "coulomb"}
-        Friction sign rule (module docstring).
+    metric : {"paper", "coulomb"}
+        Sign rule of the friction (module docstring).
     step : float
         Step along the trajectory in the plane ``(theta2 [rad], p2 / L2)``.
     max_steps : int
@@ -229,16 +234,16 @@ def follow(
     Returns
     -------
     dict
-        ``outcome`` (array of str, :data:`ANALYTIC_OUTCOMES`), ``theta2`` and
+        ``outcome`` (array of str, :data:`springgrasp.stability.MOTION_OUTCOMES`), ``theta2`` and
         ``p2`` (final state; at ``"stable"`` the equilibrium point).
     """
     g = load_geometry(geometry)
     K = _K(K)
     Ta = _Ta(Ta)
     mu = real_scalar("mu", mu, nonnegative=True)
-    r = real_scalar("r_contact", r_contact, nonnegative=True)
-    if friction not in ("paper", "coulomb"):
-        raise InvalidParameterError("friction", f"must be 'paper' or 'coulomb', got {friction!r}")
+    r_obj = real_scalar("r_obj", r_obj, positive=True)
+    metric = choice_arg("metric", metric, ("paper", "coulomb"))
+    r = r_obj if choice_arg("trajectory", trajectory, _trajectories()) == "cylinder" else 0.0
     th, pp = np.broadcast_arrays(real_array("theta2", theta2), real_array("p2", p2))
     th = th.ravel().copy()
     pp = pp.ravel().copy()
@@ -246,7 +251,7 @@ def follow(
     n = th.size
     out = np.full(n, "", dtype=object)
     s_close = _proximal_force_sign(th, pp, K, Ta, mu, g)
-    if friction == "paper":
+    if metric == "paper":
         direction = s_close.copy()  # +1 close, -1 open
         mu_run = np.full(n, mu)
     else:
@@ -306,13 +311,9 @@ def follow(
     return {"outcome": out.reshape(shape).astype(str), "theta2": th.reshape(shape), "p2": pp.reshape(shape)}
 
 
-#: Outcomes of :func:`coulomb_outcomes`.
-WALK_OUTCOMES = ("stable", "stuck", "joint", "tip", "limit", "release", "singular", "outside")
-
-
 def coulomb_outcomes(theta2: Any, p2: Any, geometry: FingerGeometry | None, grasp_type: str, K: float, Ta: float = 1.0,
-                     mu: float = 0.5, r_obj: float = 1.5, *, r_contact: float | None = None,
-                     friction: str = "coulomb", theta2_range: Sequence[float] | None = None, tip: str = "sign",
+                     mu: float = 0.5, r_obj: float = 1.5, *, trajectory: str = "cylinder",
+                     metric: str = "coulomb", theta2_range: Sequence[float] | None = None, tip: str = "sign",
                      n_steps: int = 1600) -> np.ndarray:
     """End of the self-adaptive motion with Coulomb friction, for the 3- or
     4-point plane (vectorised over the states): the names of the outcomes of
@@ -340,10 +341,10 @@ def coulomb_outcomes(theta2: Any, p2: Any, geometry: FingerGeometry | None, gras
         Friction coefficient (>= 0).
     r_obj : float
         Object radius [L].
-    r_contact : float, optional
-        Radius of the contact trajectory [L]: 0 for Eq. (18), default ``r_obj``
-        (the distal phalanx sliding on the fixed cylinder).
-    friction : {"coulomb", "paper"}
+    trajectory : {"cylinder", "fixed_point"}
+        The distal phalanx sliding on the fixed cylinder of radius ``r_obj``
+        (C2), or the contact point fixed in space (Eq. 18).
+    metric : {"coulomb", "paper"}
         Sign rule of the friction.
     theta2_range : (float, float), optional
         Lattice of the motion [rad]; default the plane's ``[theta_lo,
@@ -358,41 +359,27 @@ def coulomb_outcomes(theta2: Any, p2: Any, geometry: FingerGeometry | None, gras
     Returns
     -------
     ndarray of str
-        One of :data:`WALK_OUTCOMES` per state.
+        One of :data:`springgrasp.stability.MOTION_OUTCOMES` per state (not ``"stall"``).
     """
     from ..stability.motion import COULOMB_GRASP_TYPES, TIP_RULES, coulomb_motion
     from ..stability.plane import PlaneSetup
+    from ..stability.results import outcome_names
 
     grasp_type = choice_arg("grasp_type", grasp_type, COULOMB_GRASP_TYPES)
-    friction = choice_arg("friction", friction, ("coulomb", "paper"))
+    metric = choice_arg("metric", metric, ("coulomb", "paper"))
+    trajectory = choice_arg("trajectory", trajectory, _trajectories())
     tip = choice_arg("tip", tip, TIP_RULES)
     g = load_geometry(geometry)
     K = real_scalar("K", K, nonnegative=True)
     Ta = real_scalar("Ta", Ta, positive=True)
     mu = real_scalar("mu", mu, nonnegative=True)
     r_obj = real_scalar("r_obj", r_obj, positive=True)
-    r = r_obj if r_contact is None else real_scalar("r_contact", r_contact, nonnegative=True)
     n_steps = int_arg("n_steps", n_steps, 4)
     rng = None if theta2_range is None else range_arg("theta2_range", theta2_range)
     if rng is not None and not rng[0] < rng[1]:
         raise InvalidParameterError("theta2_range", "must be two angles [rad] lo < hi")
     t0, q0 = np.broadcast_arrays(real_array("theta2", theta2), real_array("p2", p2))
     plane = PlaneSetup._trusted(g, grasp_type, mu, r_obj)
-    codes = coulomb_motion(plane, t0.ravel(), q0.ravel(), K / Ta, metric=friction, r=r, theta2_range=rng, tip=tip,
-                           n_steps=n_steps)
-    return _OUTCOME_NAME[codes].reshape(t0.shape)
-
-
-def _outcome_names() -> np.ndarray:
-    from ..stability.motion import RELEASE, SINGULAR, STUCK
-    from ..stability.results import BASE, LIMIT_HIGH, LIMIT_LOW, OUTSIDE, STABLE, TIP
-
-    names = {STABLE: "stable", STUCK: "stuck", BASE: "joint", TIP: "tip", LIMIT_LOW: "limit", LIMIT_HIGH: "limit",
-             RELEASE: "release", SINGULAR: "singular", OUTSIDE: "outside"}
-    out = np.full(max(names) + 1, "", dtype=object)
-    for c, n in names.items():
-        out[c] = n
-    return out.astype(str)
-
-
-_OUTCOME_NAME = _outcome_names()
+    codes = coulomb_motion(plane, t0.ravel(), q0.ravel(), K / Ta, metric=metric, trajectory=trajectory,
+                           theta2_range=rng, tip=tip, n_steps=n_steps)
+    return outcome_names(codes).reshape(t0.shape)

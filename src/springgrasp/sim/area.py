@@ -340,8 +340,8 @@ def _feasible(theta2: float, p2: float, r_obj: float, gkey: tuple, fixed: bool =
 
 
 def coulomb_labeler(geometry: FingerGeometry | None, grasp_type: str, K: float, Ta: float = 1.0, mu: float = 0.5,
-                    r_obj: float = 1.5, *, friction: str = "coulomb",
-                    r_contact: float | None = None, feasible_only: bool = False, object_mode: str = "free",
+                    r_obj: float = 1.5, *, metric: str = "coulomb",
+                    trajectory: str = "cylinder", feasible_only: bool = False, object_mode: str = "free",
                     **walk: Any) -> Callable:
     """A ``label_fn`` for :func:`adaptive_area` from :func:`coulomb_outcomes`:
     the grasp type's bit where the motion ends ``stable`` or ``stuck``.
@@ -360,10 +360,10 @@ def coulomb_labeler(geometry: FingerGeometry | None, grasp_type: str, K: float, 
         Friction coefficient.
     r_obj : float
         Object radius [L].
-    friction : {"coulomb", "paper"}
-        Friction rule.
-    r_contact : float, optional
-        Radius of the contact trajectory [L]; default ``r_obj``.
+    metric : {"coulomb", "paper"}
+        Sign rule of the friction.
+    trajectory : {"cylinder", "fixed_point"}
+        Contact trajectory (:func:`springgrasp.sim.analytic.coulomb_outcomes`).
     feasible_only : bool
         Label 0 the states that cannot be set up (:func:`springgrasp.sim.run.initial_state`).
     object_mode : {"free", "fixed"}
@@ -383,7 +383,7 @@ def coulomb_labeler(geometry: FingerGeometry | None, grasp_type: str, K: float, 
     def fn(cells):
         t = np.array([c[3] for c in cells])
         p = np.array([c[4] for c in cells])
-        o = coulomb_outcomes(t, p, g, grasp_type, K, Ta, mu, r_obj, r_contact=r_contact, friction=friction, **walk)
+        o = coulomb_outcomes(t, p, g, grasp_type, K, Ta, mu, r_obj, trajectory=trajectory, metric=metric, **walk)
         lab = np.isin(o, ["stable", "stuck"]).astype(int) * bit
         if feasible_only:
             gkey = tuple(sorted(g.to_dict().items()))

@@ -101,7 +101,7 @@ def analytic_curves(geometry: FingerGeometry | None, K_values: Sequence[float], 
       can be set up in the simulation (``object_mode``: the object free on the
       symmetry line, or held fixed in space);
     * ``paper_feasible`` -- the same walker with the paper's sign of friction
-      on the trajectories of Eq. (18) (``friction="paper", r_contact=0``),
+      on the trajectories of Eq. (18) (``metric="paper", trajectory="fixed_point"``),
       counting only those states.
 
     Parameters
@@ -138,7 +138,7 @@ def analytic_curves(geometry: FingerGeometry | None, K_values: Sequence[float], 
         cur["coulomb"] = [float(v) for v in stability_area(g, gt, np.asarray(Ks), Ta, mu, r_obj, method="grid",
                                                            metric="coulomb", n_theta=400)]
         for name, kw in (("coulomb_feasible", {"feasible_only": True, "object_mode": object_mode}),
-                         ("paper_feasible", {"feasible_only": True, "friction": "paper", "r_contact": 0.0,
+                         ("paper_feasible", {"feasible_only": True, "metric": "paper", "trajectory": "fixed_point",
                                              "object_mode": object_mode})):
             res = [adaptive_area(plane, coulomb_labeler(g, gt, K, Ta, mu, r_obj, **kw), levels) for K in Ks]
             cur[name] = [r.area[gt] for r in res]

@@ -41,18 +41,22 @@ from .model import SimParams, theta2_limits
 from .run import initial_state, simulate
 
 __all__ = [
-    "CATEGORIES", "ANALYTIC_VARIANTS", "setup_bound", "sim_category", "analytic_category",
+    "CATEGORIES", "CATEGORY_OF_OUTCOME", "ANALYTIC_VARIANTS", "setup_bound", "sim_category", "analytic_category",
     "run_campaign", "save_campaign", "load_campaign", "default_data_path", "summarize",
 ]
 
 CATEGORIES = ("distal", "enveloping", "ejection", "limit")
+#: Category of each outcome name of the motion (the table of the book's nomenclature).
+CATEGORY_OF_OUTCOME = {"stable": "distal", "stuck": "distal", "joint": "enveloping", "tip": "ejection",
+                       "release": "limit", "limit": "limit"}
 
-#: Analytic variants: (r_contact multiplier of r_obj, friction rule).
+#: Analytic variants: (trajectory, metric) of :func:`springgrasp.sim.analytic.follow`.
 #: ``paper`` is the paper's model (Eq. 18: contact point fixed in space, friction
 #: of a closing motion); ``cylinder`` follows the exact trajectory on a fixed
 #: cylinder; ``cylinder_coulomb`` also lets the friction sign follow the motion
 #: (static friction can hold a state).
-ANALYTIC_VARIANTS = {"paper": (0.0, "paper"), "cylinder": (1.0, "paper"), "cylinder_coulomb": (1.0, "coulomb")}
+ANALYTIC_VARIANTS = {"paper": ("fixed_point", "paper"), "cylinder": ("cylinder", "paper"),
+                     "cylinder_coulomb": ("cylinder", "coulomb")}
 
 _LIMIT_TOL = math.radians(1.0)
 
@@ -99,15 +103,14 @@ def analytic_category(outcome: str) -> str | None:
     Parameters
     ----------
     outcome : str
-        One of :data:`springgrasp.sim.analytic.ANALYTIC_OUTCOMES`.
+        One of :data:`springgrasp.stability.MOTION_OUTCOMES`.
 
     Returns
     -------
     str or None
         None for ``singular`` and ``stall``.
     """
-    return {"stable": "distal", "stuck": "distal", "joint": "enveloping", "tip": "ejection",
-            "release": "limit", "limit": "limit"}.get(outcome)
+    return CATEGORY_OF_OUTCOME.get(outcome)
 
 
 def setup_bound(theta2: float, r_obj: float, geometry: FingerGeometry | None = None, *, tol: float = 1e-4) -> float:
@@ -341,13 +344,15 @@ def run_campaign(
     codes = {"stable": 0, "stuck": 1, "joint": 2, "tip": 3, "limit": 4, "release": 5, "singular": 6, "stall": 7}
     feas_fine = np.array([[initial_state(a, b, g, r_obj).feasible for b in fq * g.L2] for a in ft])
     doc["fine"] = {"theta2_deg": np.degrees(ft), "p2_frac": fq, "codes": codes, "feasible_free": feas_fine}
-    for name, (rm, fr) in ANALYTIC_VARIANTS.items():
+    for name, (traj, metric) in ANALYTIC_VARIANTS.items():
         doc["analytic"][name] = {}
         doc["fine"][name] = {}
         for K in Ks:
-            a = follow(T, P, K=K, Ta=Ta, mu=mu, r_contact=rm * r_obj, geometry=g, theta2_range=lim, friction=fr)
+            a = follow(T, P, K=K, Ta=Ta, mu=mu, r_obj=r_obj, trajectory=traj, geometry=g, theta2_range=lim,
+                       metric=metric)
             doc["analytic"][name][f"{K:g}"] = {"outcome": a["outcome"], "theta2": a["theta2"], "p2": a["p2"]}
-            fa = follow(FT, FP, K=K, Ta=Ta, mu=mu, r_contact=rm * r_obj, geometry=g, theta2_range=lim, friction=fr)
+            fa = follow(FT, FP, K=K, Ta=Ta, mu=mu, r_obj=r_obj, trajectory=traj, geometry=g, theta2_range=lim,
+                        metric=metric)
             doc["fine"][name][f"{K:g}"] = np.vectorize(codes.get)(fa["outcome"]).astype(int)
     # the library's own 3-point stability region (springgrasp.stability), when available
     try:

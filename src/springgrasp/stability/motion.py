@@ -15,7 +15,7 @@ the simulated-area comparison (:func:`coulomb_motion`, called by
 takes a *family of trajectories* ``C_r(theta2, p2) = p2^2 + 2 L1 p2 cos
 theta2 - 2 L1 r sin theta2 = const`` (``r = 0``: Eq. 18; ``r = r_obj``: the
 distal phalanx sliding on a fixed cylinder), a *rule* for the direction
-(``"paper"``: the friction of Eq. 2 as printed; ``"coulomb"``: the book's rule
+(``metric="paper"``: the friction of Eq. 2 as printed; ``"coulomb"``: the book's rule
 (C1)), the optional release test (C3) and a tip rule.  The Coulomb rule is
 stated once, in the book's simulation chapter, (C1)-(C4).
 
@@ -32,20 +32,20 @@ import numpy as np
 from numpy.typing import NDArray
 
 from ..equilibrium import _trajectory_invariant
-from .plane import PlaneSetup, _traj
-from .results import BASE, LIMIT_HIGH, LIMIT_LOW, OUTSIDE, STABLE, TIP
+from .plane import STABILITY_GRASP_TYPES, PlaneSetup, _traj
+from .results import BASE, LIMIT_HIGH, LIMIT_LOW, OUTSIDE, RELEASE, SINGULAR, STABLE, STUCK, TIP
 
 __all__ = ["Lattice", "walk", "classify", "area_grid", "coulomb_lattice", "coulomb_motion", "area_grid_coulomb",
-           "STUCK", "RELEASE", "SINGULAR", "TIP_RULES", "COULOMB_GRASP_TYPES"]
+           "TIP_RULES", "TRAJECTORIES", "COULOMB_GRASP_TYPES"]
 
-#: Extra outcome codes of the Coulomb-aware motion (:func:`coulomb_motion`):
-#: static friction holds the state; the distal contact force is not positive;
-#: the residual is not finite.
-STUCK, RELEASE, SINGULAR = 6, 7, 8
 #: Tip rules of :func:`walk`.
 TIP_RULES = ("sign", "eject")
+#: Contact trajectories of the Coulomb-aware motion: the distal phalanx sliding
+#: on the fixed cylinder of radius ``r_obj`` (C2), or the contact point fixed in
+#: space (Eq. 18).
+TRAJECTORIES = ("cylinder", "fixed_point")
 #: Planes of the Coulomb-aware motion (those with a residual that depends on the friction's sign).
-COULOMB_GRASP_TYPES = ("3-point", "4-point")
+COULOMB_GRASP_TYPES = tuple(t for t in STABILITY_GRASP_TYPES if t != "5-point")
 
 
 @dataclass(frozen=True)
@@ -82,8 +82,8 @@ def _height(L1: float, cos_t: NDArray, sin_t: NDArray | None, C: NDArray, r: flo
 
 
 def walk(lat: Lattice, L1: float, L2: float, row: NDArray[np.intp], theta0: NDArray[np.float64],
-         C: NDArray[np.float64], sgn: NDArray[np.float64], *, r: float = 0.0, release: bool = False,
-         rule: str = "paper", tip: str = "sign") -> tuple[NDArray[np.int8], NDArray[np.float64]]:
+         C: NDArray[np.float64], sgn: NDArray[np.float64], *, r_obj: float = 0.0, release: bool = False,
+         metric: str = "paper", tip: str = "sign") -> tuple[NDArray[np.int8], NDArray[np.float64]]:
     """Walk states along their trajectories on the lattice (trusted input).
 
     Parameters
@@ -99,13 +99,14 @@ def walk(lat: Lattice, L1: float, L2: float, row: NDArray[np.intp], theta0: NDAr
         Trajectory invariant ``C_r`` of each state [L^2].
     sgn : ndarray
         Direction: +1 closes (``theta2`` decreases on the lattice), -1 opens.
-        With ``rule="coulomb"`` the residual of the direction of motion is
+        With ``metric="coulomb"`` the residual of the direction of motion is
         used (``+mu`` closing, ``-mu`` opening).
-    r : float
-        Radius of the trajectory family [L] (0: Eq. 18).
+    r_obj : float
+        Radius of the cylinder the contact slides on, the trajectory family
+        ``C_r`` [L] (0: the contact point fixed in space, Eq. 18).
     release : bool
         End a walk where ``F2 <= 0`` or not finite (outcome :data:`RELEASE`).
-    rule : {"paper", "coulomb"}
+    metric : {"paper", "coulomb"}
         Which residual decides the end of a closing or opening walk.
     tip : {"sign", "eject"}
         A walk that reaches the tip (``p2 = L2``) ends stable if the residual
@@ -132,6 +133,7 @@ def walk(lat: Lattice, L1: float, L2: float, row: NDArray[np.intp], theta0: NDAr
     released (``F2 <= 0``), residual not finite (singular),
     sign change of the residual (stable).
     """
+    r, rule = r_obj, metric
     th = lat.theta2
     n_last = th.size - 1
     h = (th[-1] - th[0]) / n_last
@@ -475,7 +477,7 @@ def classify(plane: PlaneSetup, t: NDArray[np.float64], p: NDArray[np.float64], 
     -------
     outcome : ndarray of int8
         :data:`STABLE`, :data:`TIP`, :data:`BASE`, :data:`LIMIT_LOW`,
-        :data:`LIMIT_HIGH` or :data:`OUTSIDE` (see :data:`OUTCOME_NAMES`).
+        :data:`LIMIT_HIGH` or :data:`OUTSIDE` (see :data:`~springgrasp.stability.results.OUTCOME_NAMES`).
     theta2_final : ndarray
         Where the motion ended [rad] (NaN for ``OUTSIDE``).
     """
@@ -566,7 +568,8 @@ def _signed_planes(plane: PlaneSetup) -> tuple[PlaneSetup, PlaneSetup]:
 
 
 def coulomb_motion(plane: PlaneSetup, t: NDArray[np.float64], p: NDArray[np.float64], k: float, *,
-                   metric: str = "coulomb", r: float | None = None, theta2_range: tuple[float, float] | None = None,
+                   metric: str = "coulomb", trajectory: str = "cylinder",
+                   theta2_range: tuple[float, float] | None = None,
                    tip: str = "sign", n_steps: int = 1600, start=None) -> NDArray[np.int8]:
     """End of the motion with the Coulomb sign rule and the release test from
     initial states ``(t, p)`` (trusted input; 3- and 4-point planes).
@@ -589,9 +592,9 @@ def coulomb_motion(plane: PlaneSetup, t: NDArray[np.float64], p: NDArray[np.floa
         ``K / Ta`` [1/rad].
     metric : {"coulomb", "paper"}
         Sign rule of the friction.
-    r : float, optional
-        Radius of the trajectory family [L]; default the plane's ``r_obj``
-        (0: Eq. 18).
+    trajectory : {"cylinder", "fixed_point"}
+        The contact slides on the fixed cylinder of the plane's ``r_obj``
+        (C2), or stays fixed in space (Eq. 18).
     theta2_range : (float, float), optional
         Lattice of the motion (:func:`coulomb_lattice`); states whose
         ``theta2`` lies outside it are :data:`OUTSIDE`.
@@ -612,7 +615,7 @@ def coulomb_motion(plane: PlaneSetup, t: NDArray[np.float64], p: NDArray[np.floa
     """
     from ..equilibrium import _transmission_torques
 
-    r = plane.r_obj if r is None else r
+    r = plane.r_obj if trajectory == "cylinder" else 0.0
     lat = coulomb_lattice(plane, k, theta2_range=theta2_range, n_steps=n_steps)
     lo, hi = lat.theta2[0], lat.theta2[-1]
     out = np.full(t.size, OUTSIDE, dtype=np.int8)
@@ -639,8 +642,8 @@ def coulomb_motion(plane: PlaneSetup, t: NDArray[np.float64], p: NDArray[np.floa
     res[ok & (F2 > 0) & (sgn == 0)] = STUCK if metric == "coulomb" else STABLE
     move = np.flatnonzero(ok & (F2 > 0) & (sgn != 0))
     Cr = _trajectory_invariant(ti[move], pi[move], plane.L1, r)
-    res[move], _ = walk(lat, plane.L1, plane.L2, np.zeros(move.size, np.intp), ti[move], Cr, sgn[move], r=r,
-                        release=True, rule=metric, tip=tip)
+    res[move], _ = walk(lat, plane.L1, plane.L2, np.zeros(move.size, np.intp), ti[move], Cr, sgn[move], r_obj=r,
+                        release=True, metric=metric, tip=tip)
     out[inside] = res
     return out
 

@@ -1,5 +1,7 @@
-"""Result types of the stability analysis: the outcome codes of the motion
-(method b) and the stability region with its Eq. (63) decomposition."""
+"""Result types of the stability analysis: the outcomes of the motion (their
+codes and names, the one vocabulary of the library; the table "Outcomes of the
+motion" of the book's nomenclature) and the stability region with its Eq. (63)
+decomposition."""
 from __future__ import annotations
 
 from dataclasses import dataclass
@@ -7,19 +9,46 @@ from dataclasses import dataclass
 import numpy as np
 from numpy.typing import NDArray
 
-__all__ = ["STABLE", "TIP", "BASE", "LIMIT_LOW", "LIMIT_HIGH", "OUTSIDE", "OUTCOME_NAMES", "StabilityRegion",
-           "CurveSegments"]
+__all__ = ["STABLE", "TIP", "BASE", "LIMIT_LOW", "LIMIT_HIGH", "OUTSIDE", "STUCK", "RELEASE", "SINGULAR",
+           "OUTCOME_NAMES", "OUTCOME_MEANINGS", "MOTION_OUTCOMES", "outcome_names", "StabilityRegion", "CurveSegments"]
 
-#: Outcome codes of :func:`springgrasp.stability.motion.classify`.
-STABLE, TIP, BASE, LIMIT_LOW, LIMIT_HIGH, OUTSIDE = 0, 1, 2, 3, 4, 5
-OUTCOME_NAMES = {
+#: Outcome codes of the motion (:mod:`springgrasp.stability.motion`).
+STABLE, TIP, BASE, LIMIT_LOW, LIMIT_HIGH, OUTSIDE, STUCK, RELEASE, SINGULAR = range(9)
+#: Name of each outcome code: the names every motion of the library reports
+#: (:func:`springgrasp.sim.analytic.follow`, :func:`springgrasp.sim.analytic.coulomb_outcomes`).
+OUTCOME_NAMES = {STABLE: "stable", STUCK: "stuck", BASE: "joint", TIP: "tip", LIMIT_LOW: "limit",
+                 LIMIT_HIGH: "limit", RELEASE: "release", SINGULAR: "singular", OUTSIDE: "outside"}
+#: The outcome names; ``"stall"`` (no code): :func:`springgrasp.sim.analytic.follow` gave up.
+MOTION_OUTCOMES = ("stable", "stuck", "joint", "tip", "limit", "release", "singular", "stall", "outside")
+#: What each outcome code means.
+OUTCOME_MEANINGS = {
     STABLE: "stable (reaches the equilibrium)",
+    STUCK: "held where it is by static friction (Coulomb rule)",
     TIP: "ejection: contact leaves the distal phalanx at the tip (p2 = L2)",
     BASE: "contact reaches the distal joint (p2 = 0)",
     LIMIT_LOW: "lower joint limit of theta2 reached",
     LIMIT_HIGH: "upper joint limit of theta2 reached",
+    RELEASE: "released: the distal contact force F2 = T2 / p2 is not positive (Eq. 10)",
+    SINGULAR: "the residual is not finite",
     OUTSIDE: "initial state not in the grasp-state domain",
 }
+_NAME_OF_CODE = np.array([OUTCOME_NAMES[c] for c in range(9)])
+
+
+def outcome_names(codes: NDArray[np.integer]) -> NDArray[np.str_]:
+    """The names (:data:`OUTCOME_NAMES`) of an array of outcome codes.
+
+    Parameters
+    ----------
+    codes : ndarray of int
+        Outcome codes.
+
+    Returns
+    -------
+    ndarray of str
+        Same shape.
+    """
+    return _NAME_OF_CODE[np.asarray(codes, dtype=np.intp)]
 
 
 @dataclass(frozen=True)

@@ -5,6 +5,7 @@ import numpy as np
 
 from ..drawing import GRASP_COLORS, GripperArtists, finger_points
 from ..geometry import FingerGeometry, load_geometry
+from ..equilibrium import EQUILIBRIUM_GRASP_TYPES
 from ..grasptypes import GRASP_TYPES
 from .framework import _Cache, _Explorer, _nice_limits, _slider, _toggle
 
@@ -86,7 +87,7 @@ class _KBars:
         from matplotlib.patches import Rectangle
 
         self.ax = ax
-        self.types = ("5-point", "4-point", "3-point")
+        self.types = GRASP_TYPES[:3]
         self.bars = []
         self.labels = []
         for i, gt in enumerate(self.types):
@@ -136,7 +137,7 @@ class _StaticsExplorer(_Explorer):
 
     def _controls(self, w):
         return dict(
-            grasp_type=_toggle(w, ("5-point", "4-point", "3-point", "2-point"), "5-point", "grasp"),
+            grasp_type=_toggle(w, GRASP_TYPES, "5-point", "grasp"),
             bound=_toggle(w, ("max", "min"), "max", "R bound"),
             Ta=_slider(w, 1.0, 0.1, 2.0, 0.1, "Ta [N m]"),
             mu=_slider(w, 0.5, 0.0, 1.0, 0.05, "mu"),
@@ -362,7 +363,7 @@ class _StabilityExplorer(_Explorer):
             Ta=_slider(w, 1.0, 0.1, 2.0, 0.1, "Ta [N m]"),
             mu=_slider(w, 0.5, 0.0, 1.0, 0.05, "mu"),
             r_obj=_slider(w, 1.5, 0.8, 2.0, 0.05, "r_obj [L]"),
-            grasp_type=_toggle(w, ("3-point", "4-point", "5-point"), "3-point", "grasp"),
+            grasp_type=_toggle(w, EQUILIBRIUM_GRASP_TYPES, "3-point", "grasp"),
         )
 
     def _build(self):

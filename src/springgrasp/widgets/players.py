@@ -6,6 +6,7 @@ import numpy as np
 
 from .._validation import choice_arg, real_array, real_scalar
 from ..drawing import offline_jshtml
+from ..equilibrium import EQUILIBRIUM_GRASP_TYPES
 from ..geometry import TABLE1, FingerGeometry, load_geometry
 from .explorers import _RegionArtists
 from .framework import DPI
@@ -50,7 +51,7 @@ def stability_animation(
     from ..stability import GraspPlane
 
     g = load_geometry(geometry)
-    grasp_type = choice_arg("grasp_type", grasp_type, ("3-point", "4-point", "5-point"))
+    grasp_type = choice_arg("grasp_type", grasp_type, EQUILIBRIUM_GRASP_TYPES)
     Ks = real_array("K_values", K_values, positive=True).ravel()
     Ta = real_scalar("Ta", Ta, positive=True)
     mu = real_scalar("mu", mu)
