@@ -26,6 +26,7 @@ from pathlib import Path
 
 
 from springgrasp import replication as rp
+from springgrasp._json import write as write_json
 
 DATA = Path(__file__).resolve().parents[1] / "src" / "springgrasp" / "data"
 
@@ -105,7 +106,7 @@ def main(argv=None) -> int:
         "part5_input_scan": scan,
     }
     args.out.mkdir(parents=True, exist_ok=True)
-    (args.out / "convention_search.json").write_text(json.dumps(clean(search_out), separators=(",", ":")) + "\n")
+    write_json(args.out / "convention_search.json", clean(search_out))
     (args.out / "reproduction.json").write_text(json.dumps(clean(table), indent=1) + "\n")
     print(f"wrote {args.out / 'reproduction.json'} and convention_search.json in {time.time() - t0:.1f} s",
           file=sys.stderr)

@@ -79,8 +79,9 @@ def recompute_curves(path):
 
 
 def write_document(doc, path):
-    with open(path, "w", encoding="utf-8") as fh:
-        json.dump(doc, fh, indent=None, separators=(",", ":"))
+    from springgrasp._json import write
+
+    write(path, doc)
 
 
 def analyse(records, runs, out_path, bench=(), rerun=None):

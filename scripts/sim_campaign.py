@@ -7,9 +7,8 @@ Usage::
                                    [--out src/springgrasp/data/sim_campaign.json]
                                    [--no-halving] [--quick]
 
-Writes the campaign document (read by ``book/simulation.ipynb``) and, beside
-it, ``sim_campaign_summary.json`` with the figures only.  A progress bar is
-drawn on stderr when it is a terminal.  Needs the ``sim`` extra (mujoco).
+Writes the campaign document (read by ``book/simulation.ipynb``).  A progress
+bar is drawn on stderr when it is a terminal.  Needs the ``sim`` extra (mujoco).
 """
 from __future__ import annotations
 
@@ -63,9 +62,9 @@ def main(argv: list[str] | None = None) -> int:
     except InvalidParameterError as exc:
         print(f"error: {exc}", file=sys.stderr)
         return 2
-    path, spath = save_campaign(doc, a.out)
+    path = save_campaign(doc, a.out)
     s = doc["summary"]
-    print(f"wrote {path} and {spath}")
+    print(f"wrote {path}")
     print(f"total {s['total_wall_time_s']:.1f} s; time per simulation: mean {s['time_per_sim']['mean_s']:.3f} s, "
           f"max {s['time_per_sim']['max_s']:.3f} s")
     for mode, byK in s["agreement"].items():

@@ -162,8 +162,7 @@ def test_tiny_campaign_roundtrip_and_figures(tmp_path):
 
     doc = run_campaign([K3], theta2_deg=[math.degrees(T3), 100.0], p2_frac=[Q3], object_modes=("free",),
                        halving=False, fine_shape=(7, 6))
-    path, spath = save_campaign(doc, tmp_path / "c.json")
-    assert spath.exists()
+    path = save_campaign(doc, tmp_path / "c.json")
     back = load_campaign(path)
     ag = back["summary"]["agreement"]["free"][f"{K3:g}"]
     assert ag["cylinder_coulomb"]["n_feasible"] == 1

@@ -23,7 +23,6 @@ then proximal contact (enveloping), then distal-only (distal).
 """
 from __future__ import annotations
 
-import json
 import math
 import time
 from os import PathLike
@@ -544,9 +543,9 @@ def summarize(doc: dict[str, Any]) -> dict[str, Any]:
     return out
 
 
-def save_campaign(doc: dict[str, Any], path: str | PathLike[str] | None = None) -> tuple[Path, Path]:
-    """Write the campaign document (floats to 7 significant digits) and, beside
-    it, ``*_summary.json`` (the figures only).
+def save_campaign(doc: dict[str, Any], path: str | PathLike[str] | None = None) -> Path:
+    """Write the campaign document (floats to 7 significant digits; reviewable
+    JSON, one member per line).
 
     Parameters
     ----------
@@ -557,18 +556,14 @@ def save_campaign(doc: dict[str, Any], path: str | PathLike[str] | None = None) 
 
     Returns
     -------
-    (Path, Path)
-        The document and the summary file.
+    Path
+        The document.
     """
+    from .._json import write
+
     path = default_data_path() if path is None else Path(path)
     path.parent.mkdir(parents=True, exist_ok=True)
-    with open(path, "w", encoding="utf-8") as fh:
-        json.dump(_jsonable(doc, 7), fh, separators=(",", ":"))
-    spath = path.with_name(path.stem + "_summary.json")
-    with open(spath, "w", encoding="utf-8") as fh:
-        json.dump(_jsonable({"config": {k: v for k, v in doc["config"].items() if k != "geometry"},
-                             "k_ranges": doc.get("k_ranges"), "summary": doc["summary"]}), fh, indent=1)
-    return path, spath
+    return write(path, _jsonable(doc, 7))
 
 
 def load_campaign(path: str | PathLike[str] | None = None) -> dict[str, Any]:
