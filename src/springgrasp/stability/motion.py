@@ -243,18 +243,13 @@ def _interp_rows(x: NDArray, th: NDArray, F: NDArray, rows: NDArray) -> NDArray:
 
 def _tip_theta(L1: float, L2: float, r: float, C: NDArray, ta: NDArray, tb: NDArray) -> NDArray:
     """``theta2`` where the trajectory ``C_r`` reaches ``p2 = L2`` between ``ta`` and
-    ``tb`` (bisection on ``L2^2 + 2 L1 L2 cos t - 2 L1 r sin t = C``)."""
-    f = lambda t: _trajectory_invariant(t, L2, L1, r) - C  # noqa: E731
-    a, b = np.minimum(ta, tb), np.maximum(ta, tb)
-    fa = f(a)
-    for _ in range(60):
-        mid = 0.5 * (a + b)
-        fm = f(mid)
-        left = np.sign(fm) == np.sign(fa)
-        a = np.where(left, mid, a)
-        fa = np.where(left, fm, fa)
-        b = np.where(left, b, mid)
-    return 0.5 * (a + b)
+    ``tb``: the root of ``L2^2 + 2 L1 L2 cos t - 2 L1 r sin t = C`` there, i.e.
+    ``2 L1 sqrt(L2^2 + r^2) cos(t + phi) = C - L2^2`` with ``phi = atan2(r, L2)``
+    (the root in ``[0, pi]`` of ``t + phi``, clipped to the interval)."""
+    phi = np.arctan2(r, L2)
+    c = np.clip((C - L2 * L2) / (2.0 * L1 * np.hypot(L2, r)), -1.0, 1.0)
+    t = np.arccos(c) - phi
+    return np.clip(t, np.minimum(ta, tb), np.maximum(ta, tb))
 
 
 # --------------------------------------------------------------------------- first sign change along a trajectory
@@ -297,6 +292,24 @@ def _first_at_least(T: list[NDArray], Tb: list[NDArray], slab: NDArray[np.intp],
     jc = np.clip(j, 0, n - 1)
     valid = (j >= 0) & (j < n) & (flat[0][slab, jc] >= q)
     return np.where(valid, j, np.where(forward, n, -1))
+
+
+def _first_along(rows: list[NDArray], j0: NDArray[np.intp], q: NDArray[np.float64], forward: bool) -> NDArray[np.intp]:
+    """:func:`_first_at_least` for one key row and one direction: the first index
+    from ``j0`` on (forward: increasing) whose key is ``>= q``; ``n`` (forward)
+    or ``-1`` (backward) if none.  ``rows[k]``: the sparse table of level ``k``
+    (forward: maxima over ``[j, j + 2^k)``, backward: over ``(j - 2^k, j]``)."""
+    n = rows[0].size
+    j = j0.copy()
+    for k in range(len(rows) - 1, -1, -1):
+        w = 1 << k
+        inside = (j >= 0) & (j + w <= n) if forward else (j - w + 1 >= 0) & (j < n)
+        m = rows[k][np.minimum(np.maximum(j, 0), n - 1)]
+        step = inside & (m < q)
+        j = j + w * step if forward else j - w * step
+    jc = np.minimum(np.maximum(j, 0), n - 1)
+    valid = (j >= 0) & (j < n) & (rows[0][jc] >= q)
+    return np.where(valid, j, n if forward else -1)
 
 
 def _walk_paper(lat: Lattice, L1: float, L2: float, row: NDArray[np.intp], theta0: NDArray[np.float64],
@@ -404,6 +417,127 @@ def _walk_paper(lat: Lattice, L1: float, L2: float, row: NDArray[np.intp], theta
         final[o] = tx
     outcome[is_base] = BASE
     return outcome, final
+
+
+def _next_flag(flag: NDArray[np.bool_]) -> tuple[NDArray[np.intp], NDArray[np.intp]]:
+    """For every lattice index ``j``: the first ``i >= j`` with ``flag[i]`` (``n`` if
+    none) and the last ``i <= j`` with ``flag[i]`` (``-1`` if none)."""
+    n = flag.size
+    ar = np.arange(n)
+    nxt = np.minimum.accumulate(np.where(flag, ar, n)[::-1])[::-1]
+    prv = np.maximum.accumulate(np.where(flag, ar, -1))
+    return nxt, prv
+
+
+def _walk_fast(lat: Lattice, L1: float, L2: float, theta0: NDArray[np.float64], C: NDArray[np.float64],
+               sgn: NDArray[np.float64], *, r_obj: float = 0.0, metric: str = "coulomb",
+               tip: str = "sign") -> NDArray[np.int8]:
+    """:func:`walk` with the release test on a one-row lattice, without visiting
+    every lattice point (the outcomes only).
+
+    The generalisation of :func:`_walk_paper` to the trajectories ``C_r``, the
+    two residuals of the Coulomb rule and the release test: on column ``j`` the
+    height ``p2`` of trajectory ``C_r`` increases with ``C_r``, so the residual
+    changes sign where ``C_r`` crosses ``v_j`` (the ``C_r`` of the zero of the
+    residual there), the contact reaches the joint where ``C_r <= -2 L1 r sin
+    theta_j`` (``cos theta_j >= 0``; past the fold, no real ``p2``, where ``C_r <
+    -L1^2 cos^2 theta_j - 2 L1 r sin theta_j`` otherwise) and passes the tip
+    where ``C_r > L2^2 + 2 L1 L2 cos theta_j - 2 L1 r sin theta_j``; the first such column along a walk is found by a search
+    over sparse tables of running maxima, the first column with ``F2 <= 0``
+    (release) or a residual that is not finite (singular) from prefix scans.
+    The ends and their priorities are those of :func:`walk`; the outcome agrees
+    with stepping through the lattice up to rounding at exact ties (tested).
+    """
+    th = lat.theta2
+    nl = th.size
+    n_last = nl - 1
+    h = (th[-1] - th[0]) / n_last
+    cos_l, sin_l = np.cos(th), np.sin(th)
+    Ac, Bc = lat.A[0], lat.B[0]
+    Ao, Bo = (lat.A_open[0], lat.B_open[0]) if metric == "coulomb" and lat.A_open is not None else (Ac, Bc)
+    shift = 2.0 * L1 * r_obj * sin_l  # C_r = C - shift on column j
+
+    def crossing(A, B):
+        with np.errstate(divide="ignore", invalid="ignore", over="ignore"):
+            e = B / A
+            v = e * e + 2 * L1 * e * cos_l - shift
+            below = ~(e >= -L1 * cos_l)
+        v = np.where(below | (A == 0), -np.inf, v)
+        sig = np.where(A != 0, np.sign(A), -np.sign(B))
+        finite = np.isfinite(A) & np.isfinite(B)
+        return v, finite & (sig == 0), finite & (sig > 0), finite & (sig < 0), ~finite
+
+    vc, zc, pc, nc, sing_c = crossing(Ac, Bc)
+    vo, zo, po, no, sing_o = crossing(Ao, Bo)
+    ninf = -np.inf
+    keys = np.stack([np.where(zc, np.inf, np.where(pc, vc, ninf)),  # closing: Q(+mu) <= 0
+                     np.where(nc, -vc, ninf),
+                     np.where(zo, np.inf, np.where(no, vo, ninf)),  # opening: Q(-mu) >= 0
+                     np.where(po, -vo, ninf),
+                     np.where(cos_l >= 0, -shift, ninf),  # joint (cos >= 0): p2 <= 0 where C_r <= -2 L1 r sin
+                     -(L2 * L2 + 2 * L1 * L2 * cos_l - shift),  # tip: C_r > t_j, as -t_j > -C_r
+                     np.where(cos_l < 0, -(L1 * cos_l) ** 2 - shift, ninf)])  # fold (cos < 0): no real p2
+    T = _sparse_max(keys)
+    Tb = [np.ascontiguousarray(t[..., ::-1]) for t in _sparse_max(keys[..., ::-1])]
+    step = np.where(sgn > 0, -1, 1)
+    forward = step > 0
+    pos0 = (theta0 - th[0]) / h
+    j0 = np.where(forward, np.floor(pos0).astype(np.intp) + 1, np.ceil(pos0).astype(np.intp) - 1)
+    closing = ~forward
+    fw, bw = np.flatnonzero(forward), np.flatnonzero(closing)
+
+    def first(k, q, part=None):
+        """First column from j0 along the walk whose key k reaches q (of the states ``part``)."""
+        out = np.full(C.shape, -1, np.intp)
+        for sel, fwd in ((fw, True), (bw, False)):
+            if part is not None and part is not sel:
+                continue
+            if sel.size:
+                out[sel] = _first_along([t[k] for t in (T if fwd else Tb)], j0[sel], q[sel], fwd)
+        return out
+
+    near = lambda a, b: np.where(forward, np.minimum(a, b), np.maximum(a, b))  # noqa: E731
+    j_flip = np.where(closing, np.maximum(first(0, C, bw), first(1, -C, bw)),
+                      np.minimum(first(2, C, fw), first(3, -C, fw)))
+    j_base = near(first(4, C), first(6, np.nextafter(C, np.inf)))
+    j_tip = first(5, np.nextafter(-C, np.inf), fw)
+    big = nl + 1
+    dist = lambda jj: np.where(forward, jj - j0, j0 - jj)  # noqa: E731
+    inside = lambda jj: (jj >= 0) & (jj < nl)  # noqa: E731
+
+    def flagged(flag):
+        nxt, prv = _next_flag(flag)
+        jc = np.clip(j0, 0, n_last)
+        jj = np.where(forward, np.where(j0 < 0, nxt[0], np.where(j0 > n_last, nl, nxt[jc])),
+                      np.where(j0 > n_last, prv[-1], np.where(j0 < 0, -1, prv[jc])))
+        return jj
+
+    j_rel = flagged(~(lat.F2[0] > 0)) if lat.F2 is not None else np.full(C.shape, -1)
+    j_sing = np.where(closing, flagged(sing_c), flagged(sing_o))
+    d = {name: np.where(inside(jj), dist(jj), big + 1) for name, jj in
+         (("tip", j_tip), ("base", j_base), ("release", j_rel), ("singular", j_sing), ("flip", j_flip))}
+    d_lim = dist(np.where(forward, np.maximum(j0, nl), np.minimum(j0, -1)))
+    d_min = np.minimum.reduce([d_lim, *d.values()])
+    outcome = np.full(C.shape, STABLE, dtype=np.int8)
+    done = d_lim == d_min
+    outcome[done & forward] = LIMIT_HIGH
+    outcome[done & ~forward] = LIMIT_LOW
+    for name, code in (("tip", TIP), ("base", BASE), ("release", RELEASE), ("singular", SINGULAR), ("flip", STABLE)):
+        hit = ~done & (d[name] == d_min)
+        if name == "tip" and hit.any():
+            o = np.flatnonzero(hit)
+            Co = C[o]
+            jt = j_tip[o]
+            if r_obj == 0.0:
+                tx = np.arccos(np.clip((Co - L2 * L2) / (2 * L1 * L2), -1.0, 1.0))
+            else:
+                tx = _tip_theta(L1, L2, r_obj, Co, th[np.clip(jt - 1, 0, n_last)], th[jt])
+            Qx = np.interp(tx, th, Ao) * L2 - np.interp(tx, th, Bo)
+            outcome[o] = np.where(Qx * sgn[o] <= 0, STABLE, TIP) if tip == "sign" else TIP
+        elif name != "tip":
+            outcome[hit] = code
+        done |= hit
+    return outcome
 
 
 # --------------------------------------------------------------------------- stability (method b)
@@ -548,10 +682,15 @@ def coulomb_lattice(plane: PlaneSetup, k: float, *, theta2_range: tuple[float, f
     from ..equilibrium import _transmission_torques
 
     lo, hi = (plane.theta_lo, plane.theta_top) if theta2_range is None else theta2_range
-    th = np.linspace(lo, hi, n_steps + 1)
-    cc, co = _signed_planes(plane)
-    c, o = cc.coefficients(th), co.coefficients(th)
-    _, _, m21, m22, dg, _ = _transmission_torques(c.theta1, th, plane.geometry)
+    cache = plane.__dict__.setdefault("_coulomb_lattices", {})
+    key = (float(lo), float(hi), int(n_steps))
+    if key not in cache:  # nothing here depends on K
+        th = np.linspace(lo, hi, n_steps + 1)
+        cc, co = _signed_planes(plane)
+        c, o = cc.coefficients(th), co.coefficients(th)
+        _, _, m21, m22, dg, _ = _transmission_torques(c.theta1, th, plane.geometry)
+        cache[key] = (th, c, o, m21, m22, dg)
+    th, c, o, m21, m22, dg = cache[key]
     return Lattice(th, (c.A0 + c.A1 * k)[None, :], (c.B0 + c.B1 * k)[None, :],
                    (o.A0 + o.A1 * k)[None, :], (o.B0 + o.B1 * k)[None, :], (m21 + m22 * k * dg)[None, :])
 
@@ -580,7 +719,8 @@ def coulomb_motion(plane: PlaneSetup, t: NDArray[np.float64], p: NDArray[np.floa
     by static friction (:data:`STUCK`); with ``metric="paper"`` the sign of
     the residual with ``+mu`` alone decides (Eq. 2).  A state where ``F2 <=
     0`` is released at once (:data:`RELEASE`); the others follow the
-    trajectory ``C_r`` with :func:`walk` (release test on).
+    trajectory ``C_r`` as :func:`walk` with the release test walks them (by
+    its exact shortcut :func:`_walk_fast`).
 
     Parameters
     ----------
@@ -642,8 +782,7 @@ def coulomb_motion(plane: PlaneSetup, t: NDArray[np.float64], p: NDArray[np.floa
     res[ok & (F2 > 0) & (sgn == 0)] = STUCK if metric == "coulomb" else STABLE
     move = np.flatnonzero(ok & (F2 > 0) & (sgn != 0))
     Cr = _trajectory_invariant(ti[move], pi[move], plane.L1, r)
-    res[move], _ = walk(lat, plane.L1, plane.L2, np.zeros(move.size, np.intp), ti[move], Cr, sgn[move], r_obj=r,
-                        release=True, metric=metric, tip=tip)
+    res[move] = _walk_fast(lat, plane.L1, plane.L2, ti[move], Cr, sgn[move], r_obj=r, metric=metric, tip=tip)
     out[inside] = res
     return out
 
