@@ -294,21 +294,22 @@ def _first_at_least(T: list[NDArray], Tb: list[NDArray], slab: NDArray[np.intp],
     return np.where(valid, j, np.where(forward, n, -1))
 
 
-def _first_along(rows: list[NDArray], j0: NDArray[np.intp], q: NDArray[np.float64], forward: bool) -> NDArray[np.intp]:
-    """:func:`_first_at_least` for one key row and one direction: the first index
-    from ``j0`` on (forward: increasing) whose key is ``>= q``; ``n`` (forward)
-    or ``-1`` (backward) if none.  ``rows[k]``: the sparse table of level ``k``
-    (forward: maxima over ``[j, j + 2^k)``, backward: over ``(j - 2^k, j]``)."""
-    n = rows[0].size
+def _first_along(table: list[NDArray], base: NDArray[np.intp], n: int, j0: NDArray[np.intp], q: NDArray[np.float64],
+                 forward: bool) -> NDArray[np.intp]:
+    """:func:`_first_at_least` for one direction: the first index from ``j0`` on
+    (forward: increasing) whose key is ``>= q``; ``n`` (forward) or ``-1``
+    (backward) if none.  ``table[k]``: the flattened sparse tables of level
+    ``k`` (forward: maxima over ``[j, j + 2^k)``, backward: over ``(j - 2^k,
+    j]``); a state's key row starts at ``base``."""
     j = j0.copy()
-    for k in range(len(rows) - 1, -1, -1):
+    for k in range(len(table) - 1, -1, -1):
         w = 1 << k
         inside = (j >= 0) & (j + w <= n) if forward else (j - w + 1 >= 0) & (j < n)
-        m = rows[k][np.minimum(np.maximum(j, 0), n - 1)]
+        m = table[k][base + np.minimum(np.maximum(j, 0), n - 1)]
         step = inside & (m < q)
         j = j + w * step if forward else j - w * step
     jc = np.minimum(np.maximum(j, 0), n - 1)
-    valid = (j >= 0) & (j < n) & (rows[0][jc] >= q)
+    valid = (j >= 0) & (j < n) & (table[0][base + jc] >= q)
     return np.where(valid, j, n if forward else -1)
 
 
@@ -419,21 +420,11 @@ def _walk_paper(lat: Lattice, L1: float, L2: float, row: NDArray[np.intp], theta
     return outcome, final
 
 
-def _next_flag(flag: NDArray[np.bool_]) -> tuple[NDArray[np.intp], NDArray[np.intp]]:
-    """For every lattice index ``j``: the first ``i >= j`` with ``flag[i]`` (``n`` if
-    none) and the last ``i <= j`` with ``flag[i]`` (``-1`` if none)."""
-    n = flag.size
-    ar = np.arange(n)
-    nxt = np.minimum.accumulate(np.where(flag, ar, n)[::-1])[::-1]
-    prv = np.maximum.accumulate(np.where(flag, ar, -1))
-    return nxt, prv
-
-
-def _walk_fast(lat: Lattice, L1: float, L2: float, theta0: NDArray[np.float64], C: NDArray[np.float64],
-               sgn: NDArray[np.float64], *, r_obj: float = 0.0, metric: str = "coulomb",
+def _walk_fast(lat: Lattice, L1: float, L2: float, row: NDArray[np.intp], theta0: NDArray[np.float64],
+               C: NDArray[np.float64], sgn: NDArray[np.float64], *, r_obj: float = 0.0, metric: str = "coulomb",
                tip: str = "sign") -> NDArray[np.int8]:
-    """:func:`walk` with the release test on a one-row lattice, without visiting
-    every lattice point (the outcomes only).
+    """:func:`walk` with the release test, without visiting every lattice point
+    (the outcomes only; vectorised over the rows of ``lat``, one per ``K``).
 
     The generalisation of :func:`_walk_paper` to the trajectories ``C_r``, the
     two residuals of the Coulomb rule and the release test: on column ``j`` the
@@ -442,19 +433,21 @@ def _walk_fast(lat: Lattice, L1: float, L2: float, theta0: NDArray[np.float64], 
     residual there), the contact reaches the joint where ``C_r <= -2 L1 r sin
     theta_j`` (``cos theta_j >= 0``; past the fold, no real ``p2``, where ``C_r <
     -L1^2 cos^2 theta_j - 2 L1 r sin theta_j`` otherwise) and passes the tip
-    where ``C_r > L2^2 + 2 L1 L2 cos theta_j - 2 L1 r sin theta_j``; the first such column along a walk is found by a search
-    over sparse tables of running maxima, the first column with ``F2 <= 0``
-    (release) or a residual that is not finite (singular) from prefix scans.
-    The ends and their priorities are those of :func:`walk`; the outcome agrees
-    with stepping through the lattice up to rounding at exact ties (tested).
+    where ``C_r > L2^2 + 2 L1 L2 cos theta_j - 2 L1 r sin theta_j``; the first
+    such column along a walk is found by a search over sparse tables of running
+    maxima, the first column with ``F2 <= 0`` (release) or a residual that is
+    not finite (singular) from prefix scans.  The ends and their priorities are
+    those of :func:`walk`; the outcome agrees with stepping through the lattice
+    up to rounding at exact ties (tested).
     """
     th = lat.theta2
     nl = th.size
     n_last = nl - 1
     h = (th[-1] - th[0]) / n_last
     cos_l, sin_l = np.cos(th), np.sin(th)
-    Ac, Bc = lat.A[0], lat.B[0]
-    Ao, Bo = (lat.A_open[0], lat.B_open[0]) if metric == "coulomb" and lat.A_open is not None else (Ac, Bc)
+    Ac, Bc = lat.A, lat.B
+    Ao, Bo = (lat.A_open, lat.B_open) if metric == "coulomb" and lat.A_open is not None else (Ac, Bc)
+    nr = Ac.shape[0]
     shift = 2.0 * L1 * r_obj * sin_l  # C_r = C - shift on column j
 
     def crossing(A, B):
@@ -470,21 +463,23 @@ def _walk_fast(lat: Lattice, L1: float, L2: float, theta0: NDArray[np.float64], 
     vc, zc, pc, nc, sing_c = crossing(Ac, Bc)
     vo, zo, po, no, sing_o = crossing(Ao, Bo)
     ninf = -np.inf
+    fixed = lambda x: np.broadcast_to(x, (nr, nl))  # noqa: E731  (the same for every row)
     keys = np.stack([np.where(zc, np.inf, np.where(pc, vc, ninf)),  # closing: Q(+mu) <= 0
                      np.where(nc, -vc, ninf),
                      np.where(zo, np.inf, np.where(no, vo, ninf)),  # opening: Q(-mu) >= 0
                      np.where(po, -vo, ninf),
-                     np.where(cos_l >= 0, -shift, ninf),  # joint (cos >= 0): p2 <= 0 where C_r <= -2 L1 r sin
-                     -(L2 * L2 + 2 * L1 * L2 * cos_l - shift),  # tip: C_r > t_j, as -t_j > -C_r
-                     np.where(cos_l < 0, -(L1 * cos_l) ** 2 - shift, ninf)])  # fold (cos < 0): no real p2
-    T = _sparse_max(keys)
-    Tb = [np.ascontiguousarray(t[..., ::-1]) for t in _sparse_max(keys[..., ::-1])]
+                     fixed(np.where(cos_l >= 0, -shift, ninf)),  # joint (cos >= 0): p2 <= 0 where C_r <= -2 L1 r sin
+                     fixed(-(L2 * L2 + 2 * L1 * L2 * cos_l - shift)),  # tip: C_r > t_j, as -t_j > -C_r
+                     fixed(np.where(cos_l < 0, -(L1 * cos_l) ** 2 - shift, ninf))], axis=1)  # fold: no real p2
+    T = [t.ravel() for t in _sparse_max(keys)]
+    Tb = [np.ascontiguousarray(t[..., ::-1]).ravel() for t in _sparse_max(keys[..., ::-1])]
     step = np.where(sgn > 0, -1, 1)
     forward = step > 0
     pos0 = (theta0 - th[0]) / h
     j0 = np.where(forward, np.floor(pos0).astype(np.intp) + 1, np.ceil(pos0).astype(np.intp) - 1)
     closing = ~forward
     fw, bw = np.flatnonzero(forward), np.flatnonzero(closing)
+    nkeys = keys.shape[1]
 
     def first(k, q, part=None):
         """First column from j0 along the walk whose key k reaches q (of the states ``part``)."""
@@ -493,7 +488,7 @@ def _walk_fast(lat: Lattice, L1: float, L2: float, theta0: NDArray[np.float64], 
             if part is not None and part is not sel:
                 continue
             if sel.size:
-                out[sel] = _first_along([t[k] for t in (T if fwd else Tb)], j0[sel], q[sel], fwd)
+                out[sel] = _first_along(T if fwd else Tb, (row[sel] * nkeys + k) * nl, nl, j0[sel], q[sel], fwd)
         return out
 
     near = lambda a, b: np.where(forward, np.minimum(a, b), np.maximum(a, b))  # noqa: E731
@@ -504,15 +499,17 @@ def _walk_fast(lat: Lattice, L1: float, L2: float, theta0: NDArray[np.float64], 
     big = nl + 1
     dist = lambda jj: np.where(forward, jj - j0, j0 - jj)  # noqa: E731
     inside = lambda jj: (jj >= 0) & (jj < nl)  # noqa: E731
+    jc = np.minimum(np.maximum(j0, 0), n_last)
+    at = row * nl + jc
 
     def flagged(flag):
-        nxt, prv = _next_flag(flag)
-        jc = np.clip(j0, 0, n_last)
-        jj = np.where(forward, np.where(j0 < 0, nxt[0], np.where(j0 > n_last, nl, nxt[jc])),
-                      np.where(j0 > n_last, prv[-1], np.where(j0 < 0, -1, prv[jc])))
-        return jj
+        """First column from j0 along the walk where ``flag`` (rows x columns) holds."""
+        ar = np.arange(nl)
+        nxt = np.minimum.accumulate(np.where(flag, ar, nl)[:, ::-1], axis=1)[:, ::-1].ravel()
+        prv = np.maximum.accumulate(np.where(flag, ar, -1), axis=1).ravel()
+        return np.where(forward, np.where(j0 > n_last, nl, nxt[at]), np.where(j0 < 0, -1, prv[at]))
 
-    j_rel = flagged(~(lat.F2[0] > 0)) if lat.F2 is not None else np.full(C.shape, -1)
+    j_rel = flagged(~(lat.F2 > 0)) if lat.F2 is not None else np.full(C.shape, -1)
     j_sing = np.where(closing, flagged(sing_c), flagged(sing_o))
     d = {name: np.where(inside(jj), dist(jj), big + 1) for name, jj in
          (("tip", j_tip), ("base", j_base), ("release", j_rel), ("singular", j_sing), ("flip", j_flip))}
@@ -532,7 +529,7 @@ def _walk_fast(lat: Lattice, L1: float, L2: float, theta0: NDArray[np.float64], 
                 tx = np.arccos(np.clip((Co - L2 * L2) / (2 * L1 * L2), -1.0, 1.0))
             else:
                 tx = _tip_theta(L1, L2, r_obj, Co, th[np.clip(jt - 1, 0, n_last)], th[jt])
-            Qx = np.interp(tx, th, Ao) * L2 - np.interp(tx, th, Bo)
+            Qx = _interp_rows(tx, th, Ao, row[o]) * L2 - _interp_rows(tx, th, Bo, row[o])
             outcome[o] = np.where(Qx * sgn[o] <= 0, STABLE, TIP) if tip == "sign" else TIP
         elif name != "tip":
             outcome[hit] = code
@@ -657,14 +654,14 @@ def area_grid(plane: PlaneSetup, k: NDArray[np.float64], n_theta: int = 400, n_p
 
 def coulomb_lattice(plane: PlaneSetup, k: float, *, theta2_range: tuple[float, float] | None = None,
                     n_steps: int = 1600) -> Lattice:
-    """The residuals of the Coulomb-aware motion tabulated on a ``theta2`` lattice
-    for one ``k = K / Ta`` (trusted input; 3- and 4-point planes).
+    """The residuals of the Coulomb-aware motion tabulated on a ``theta2`` lattice,
+    one row per ``k = K / Ta`` (trusted input; 3- and 4-point planes).
 
     Parameters
     ----------
     plane : PlaneSetup
         A 3- or 4-point plane; ``|mu|`` is the friction coefficient.
-    k : float
+    k : float or ndarray
         ``K / Ta`` [1/rad].
     theta2_range : (float, float), optional
         Ends of the lattice [rad]; default the plane's ``[theta_lo, theta_top]``.
@@ -691,8 +688,8 @@ def coulomb_lattice(plane: PlaneSetup, k: float, *, theta2_range: tuple[float, f
         _, _, m21, m22, dg, _ = _transmission_torques(c.theta1, th, plane.geometry)
         cache[key] = (th, c, o, m21, m22, dg)
     th, c, o, m21, m22, dg = cache[key]
-    return Lattice(th, (c.A0 + c.A1 * k)[None, :], (c.B0 + c.B1 * k)[None, :],
-                   (o.A0 + o.A1 * k)[None, :], (o.B0 + o.B1 * k)[None, :], (m21 + m22 * k * dg)[None, :])
+    k = np.atleast_1d(np.asarray(k, dtype=float))[:, None]
+    return Lattice(th, c.A0 + c.A1 * k, c.B0 + c.B1 * k, o.A0 + o.A1 * k, o.B0 + o.B1 * k, m21 + m22 * k * dg)
 
 
 def _signed_planes(plane: PlaneSetup) -> tuple[PlaneSetup, PlaneSetup]:
@@ -728,7 +725,7 @@ def coulomb_motion(plane: PlaneSetup, t: NDArray[np.float64], p: NDArray[np.floa
         A 3- or 4-point plane.
     t, p : ndarray (n,)
         Initial states [rad], [L].
-    k : float
+    k : float or ndarray (nk,)
         ``K / Ta`` [1/rad].
     metric : {"coulomb", "paper"}
         Sign rule of the friction.
@@ -748,7 +745,7 @@ def coulomb_motion(plane: PlaneSetup, t: NDArray[np.float64], p: NDArray[np.floa
 
     Returns
     -------
-    ndarray of int8 (n,)
+    ndarray of int8 (n,), or (nk, n) for an array ``k``
         :data:`STABLE`, :data:`STUCK`, :data:`TIP`, :data:`BASE`,
         :data:`LIMIT_LOW`, :data:`LIMIT_HIGH`, :data:`RELEASE`,
         :data:`SINGULAR` or :data:`OUTSIDE`.
@@ -756,35 +753,37 @@ def coulomb_motion(plane: PlaneSetup, t: NDArray[np.float64], p: NDArray[np.floa
     from ..equilibrium import _transmission_torques
 
     r = plane.r_obj if trajectory == "cylinder" else 0.0
-    lat = coulomb_lattice(plane, k, theta2_range=theta2_range, n_steps=n_steps)
+    scalar = np.ndim(k) == 0
+    ks = np.atleast_1d(np.asarray(k, dtype=float))
+    lat = coulomb_lattice(plane, ks, theta2_range=theta2_range, n_steps=n_steps)
     lo, hi = lat.theta2[0], lat.theta2[-1]
-    out = np.full(t.size, OUTSIDE, dtype=np.int8)
+    out = np.full((ks.size, t.size), OUTSIDE, dtype=np.int8)
     inside = np.flatnonzero((t >= lo) & (t <= hi))
-    if inside.size == 0:
-        return out
-    ti, pi = t[inside], p[inside]
-    if start is None:
-        cc, co = _signed_planes(plane)
-        c0, o0 = cc.coefficients(ti), co.coefficients(ti)
-        _, _, n21, n22, ndg, _ = _transmission_torques(c0.theta1, ti, plane.geometry)
-    else:
-        c0, o0, (n21, n22, ndg) = start
-    Qc = (c0.A0 + c0.A1 * k) * pi - (c0.B0 + c0.B1 * k)
-    Qo = (o0.A0 + o0.A1 * k) * pi - (o0.B0 + o0.B1 * k)
-    F2 = n21 + n22 * k * ndg  # T2 per unit Ta, the sign of F2 (Eq. 10)
-    if metric == "coulomb":
-        sgn = np.where(Qc > 0, 1.0, np.where(Qo < 0, -1.0, 0.0))
-    else:
-        sgn = np.sign(Qc)
-    ok = np.isfinite(Qc) & np.isfinite(Qo) & np.isfinite(F2)
-    res = np.full(ti.size, SINGULAR, dtype=np.int8)
-    res[ok & ~(F2 > 0)] = RELEASE
-    res[ok & (F2 > 0) & (sgn == 0)] = STUCK if metric == "coulomb" else STABLE
-    move = np.flatnonzero(ok & (F2 > 0) & (sgn != 0))
-    Cr = _trajectory_invariant(ti[move], pi[move], plane.L1, r)
-    res[move] = _walk_fast(lat, plane.L1, plane.L2, ti[move], Cr, sgn[move], r_obj=r, metric=metric, tip=tip)
-    out[inside] = res
-    return out
+    if inside.size:
+        ti, pi = t[inside], p[inside]
+        if start is None:
+            cc, co = _signed_planes(plane)
+            c0, o0 = cc.coefficients(ti), co.coefficients(ti)
+            _, _, n21, n22, ndg, _ = _transmission_torques(c0.theta1, ti, plane.geometry)
+        else:
+            c0, o0, (n21, n22, ndg) = start
+        kk = ks[:, None]
+        Qc = (c0.A0 + c0.A1 * kk) * pi - (c0.B0 + c0.B1 * kk)
+        Qo = (o0.A0 + o0.A1 * kk) * pi - (o0.B0 + o0.B1 * kk)
+        F2 = n21 + n22 * kk * ndg  # T2 per unit Ta, the sign of F2 (Eq. 10)
+        if metric == "coulomb":
+            sgn = np.where(Qc > 0, 1.0, np.where(Qo < 0, -1.0, 0.0))
+        else:
+            sgn = np.sign(Qc)
+        ok = np.isfinite(Qc) & np.isfinite(Qo) & np.isfinite(F2)
+        res = np.full(Qc.shape, SINGULAR, dtype=np.int8)
+        res[ok & ~(F2 > 0)] = RELEASE
+        res[ok & (F2 > 0) & (sgn == 0)] = STUCK if metric == "coulomb" else STABLE
+        rk, cs = np.nonzero(ok & (F2 > 0) & (sgn != 0))
+        Cr = _trajectory_invariant(ti[cs], pi[cs], plane.L1, r)
+        res[rk, cs] = _walk_fast(lat, plane.L1, plane.L2, rk, ti[cs], Cr, sgn[rk, cs], r_obj=r, metric=metric, tip=tip)
+        out[:, inside] = res
+    return out[0] if scalar else out
 
 
 def area_grid_coulomb(plane: PlaneSetup, k: NDArray[np.float64], Ta: float, n_theta: int = 400, n_p: int = 400,
@@ -825,8 +824,10 @@ def area_grid_coulomb(plane: PlaneSetup, k: NDArray[np.float64], Ta: float, n_th
     c0, o0 = cc.coefficients(t[idx]), co.coefficients(t[idx])
     _, _, n21, n22, ndg, _ = _transmission_torques(c0.theta1, t[idx], plane.geometry)
     start = (c0, o0, (n21, n22, ndg))
-    out = np.empty(k.shape)
-    for i, kk in np.ndenumerate(k):
-        res = coulomb_motion(plane, t[idx], p[idx], float(kk), n_steps=n_steps, start=start)
-        out[i] = np.count_nonzero((res == STABLE) | (res == STUCK)) * cell
-    return out
+    flat = k.ravel()
+    out = np.empty(flat.size)
+    chunk = max(1, 100_000 // max(1, idx.size))  # K per call (rows of the lattice)
+    for a in range(0, flat.size, chunk):
+        res = coulomb_motion(plane, t[idx], p[idx], flat[a:a + chunk], n_steps=n_steps, start=start)
+        out[a:a + chunk] = np.count_nonzero((res == STABLE) | (res == STUCK), axis=1) * cell
+    return out.reshape(k.shape)
