@@ -93,3 +93,42 @@ def test_one_outcome_vocabulary():
     P = np.array([[plane.centre(0, i, j)[1] for j in range(12)] for i in range(12)])
     for gt in ("3-point", "4-point"):
         assert set(np.unique(coulomb_outcomes(T, P, None, gt, 6.0))) <= set(MOTION_OUTCOMES)
+
+
+@pytest.mark.parametrize("grasp_type", ["3-point", "4-point"])
+def test_fast_walk_ends_every_state_as_the_stepping_walk(grasp_type):
+    """motion._walk_fast (sparse tables, all K at once) against motion.walk
+    (lattice point by lattice point), states inside and outside D, both
+    trajectories, both metrics, both tip rules."""
+    from springgrasp.equilibrium import _trajectory_invariant
+    from springgrasp.geometry import TABLE1
+    from springgrasp.stability import motion
+    from springgrasp.stability.plane import PlaneSetup
+
+    plane = PlaneSetup._trusted(TABLE1, grasp_type, 0.5, 1.5)
+    T, P, _ = plane._grid(40, 40)
+    t, p = T.ravel(), P.ravel()
+    ks = np.array([2.0, 6.0, 15.0])
+    lat = motion.coulomb_lattice(plane, ks, n_steps=240)
+    cc, co = motion._signed_planes(plane)
+    c0, o0 = cc.coefficients(t), co.coefficients(t)
+    n = 0
+    for traj, r in (("cylinder", plane.r_obj), ("fixed_point", 0.0)):
+        for metric in ("coulomb", "paper"):
+            rows, Cs, sgs, ts = [], [], [], []
+            for i, k in enumerate(ks):
+                Qc = (c0.A0 + c0.A1 * k) * p - (c0.B0 + c0.B1 * k)
+                Qo = (o0.A0 + o0.A1 * k) * p - (o0.B0 + o0.B1 * k)
+                sg = np.where(Qc > 0, 1.0, np.where(Qo < 0, -1.0, 0.0)) if metric == "coulomb" else np.sign(Qc)
+                m = np.isfinite(Qc) & np.isfinite(Qo) & (sg != 0)
+                rows.append(np.full(m.sum(), i))
+                Cs.append(_trajectory_invariant(t[m], p[m], plane.L1, r))
+                sgs.append(sg[m])
+                ts.append(t[m])
+            row, C, sg, th = (np.concatenate(x) for x in (rows, Cs, sgs, ts))
+            for tip in ("sign", "eject"):
+                a, _ = motion.walk(lat, plane.L1, plane.L2, row, th, C, sg, r_obj=r, release=True, metric=metric, tip=tip)
+                b = motion._walk_fast(lat, plane.L1, plane.L2, row, th, C, sg, r_obj=r, metric=metric, tip=tip)
+                assert np.array_equal(a, b), (traj, metric, tip, int(np.sum(a != b)))
+                n += a.size
+    assert n > 10_000
