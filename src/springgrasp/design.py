@@ -105,7 +105,7 @@ def _area(plane: GraspPlane, K: NDArray[np.float64], Ta: float, metric: str = "p
         from .stability import motion as _motion
 
         n = COULOMB_CELLS
-        return _motion.area_grid_coulomb(plane, np.asarray(K, dtype=float) / Ta, Ta, n, n, 4 * n)
+        return _motion.area_grid_coulomb(plane, np.asarray(K, dtype=float) / Ta, n, n, 4 * n)
     return _boundary.area(plane, np.asarray(K, dtype=float) / Ta)
 
 

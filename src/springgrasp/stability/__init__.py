@@ -308,7 +308,7 @@ def stability_area(
     n_p = n_theta if n_p is None else int_arg("n_p", n_p, 2)
     n_steps = 4 * n_theta if n_steps is None else int_arg("n_steps", n_steps, 4)
     if metric == "coulomb":
-        return motion.area_grid_coulomb(plane, k, Ta, n_theta, n_p, n_steps)
+        return motion.area_grid_coulomb(plane, k, n_theta, n_p, n_steps)
     return motion.area_grid(plane, k, n_theta, n_p, n_steps)
 
 

@@ -786,7 +786,7 @@ def coulomb_motion(plane: PlaneSetup, t: NDArray[np.float64], p: NDArray[np.floa
     return out[0] if scalar else out
 
 
-def area_grid_coulomb(plane: PlaneSetup, k: NDArray[np.float64], Ta: float, n_theta: int = 400, n_p: int = 400,
+def area_grid_coulomb(plane: PlaneSetup, k: NDArray[np.float64], n_theta: int = 400, n_p: int = 400,
                       n_steps: int = 1600) -> NDArray[np.float64]:
     """Area of the region that ends at rest under the Coulomb sign rule [rad]
     (3- and 4-point planes; trusted input; vectorised over ``k``).
@@ -804,9 +804,7 @@ def area_grid_coulomb(plane: PlaneSetup, k: NDArray[np.float64], Ta: float, n_th
     plane : PlaneSetup
         A 3- or 4-point plane; its ``mu`` is the friction coefficient.
     k : ndarray
-        ``K / Ta`` [1/rad].
-    Ta : float
-        Motor torque [N m] (only ``K / Ta`` matters; kept for the signature).
+        ``K / Ta`` [1/rad] (the area depends on ``K`` only through it).
     n_theta, n_p, n_steps : int
         Grid cells and lattice steps.
     """
