@@ -29,7 +29,7 @@ from pathlib import Path
 import numpy as np
 
 from springgrasp.sim.regeneration import PERTURBATION, check_sample, perturbed_range, regenerate_sample
-from springgrasp.sim.study import read_records
+from springgrasp.sim.area_campaign import read_records
 
 ROOT = Path(__file__).resolve().parents[1]
 DATA = ROOT / "src" / "springgrasp" / "data"

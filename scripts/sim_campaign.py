@@ -7,9 +7,8 @@ Usage::
                                    [--out src/springgrasp/data/sim_campaign.json]
                                    [--no-halving] [--quick]
 
-Writes the campaign document (read by ``book/simulation.ipynb``) and, beside
-it, ``sim_campaign_summary.json`` with the figures only.  A progress bar is
-drawn on stderr when it is a terminal.  Needs the ``sim`` extra (mujoco).
+Writes the campaign document (read by ``book/simulation.ipynb``).  A progress
+bar is drawn on stderr when it is a terminal.  Needs the ``sim`` extra (mujoco).
 """
 from __future__ import annotations
 
@@ -21,7 +20,7 @@ import numpy as np
 
 
 def _bar():
-    from springgrasp.sim.campaign import terminal_progress
+    from springgrasp.sim.documents import terminal_progress
 
     return terminal_progress()
 
@@ -44,7 +43,7 @@ def main(argv: list[str] | None = None) -> int:
     a = ap.parse_args(argv)
     try:
         from springgrasp.errors import InvalidParameterError
-        from springgrasp.sim.campaign import run_campaign, save_campaign
+        from springgrasp.sim.outcome_map import run_campaign, save_campaign
     except ImportError as exc:  # pragma: no cover
         print(f"error: {exc} (install the 'sim' extra: pip install springgrasp[sim])", file=sys.stderr)
         return 2
@@ -63,9 +62,9 @@ def main(argv: list[str] | None = None) -> int:
     except InvalidParameterError as exc:
         print(f"error: {exc}", file=sys.stderr)
         return 2
-    path, spath = save_campaign(doc, a.out)
+    path = save_campaign(doc, a.out)
     s = doc["summary"]
-    print(f"wrote {path} and {spath}")
+    print(f"wrote {path}")
     print(f"total {s['total_wall_time_s']:.1f} s; time per simulation: mean {s['time_per_sim']['mean_s']:.3f} s, "
           f"max {s['time_per_sim']['max_s']:.3f} s")
     for mode, byK in s["agreement"].items():

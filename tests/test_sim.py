@@ -16,7 +16,7 @@ except ModuleNotFoundError:  # the tests that simulate are skipped (requires_muj
 from springgrasp import TABLE1, InvalidParameterError  # noqa: E402
 from springgrasp.sim import SimParams, build_mjcf, initial_state, simulate, spring_reference, theta2_limits  # noqa: E402
 from springgrasp.sim.analytic import distal_force_sign, equilibrium_3pt, follow, proximal_force_sign  # noqa: E402
-from springgrasp.sim.campaign import (  # noqa: E402
+from springgrasp.sim.outcome_map import (  # noqa: E402
     analytic_category, default_data_path, load_campaign, run_campaign, save_campaign, sim_category,
 )
 
@@ -100,7 +100,7 @@ def test_infeasible_states_are_reported():
         (lambda: initial_state(float("nan"), 1.0, None, 1.5), "theta2"),
         (lambda: simulate(1.0, 1.0, None, K=1.0, Ta=0.0), "Ta"),
         (lambda: simulate(1.0, 1.0, None, K=1.0, record_every=0), "record_every"),
-        (lambda: follow(1.0, 1.0, K=1.0, friction="viscous"), "friction"),
+        (lambda: follow(1.0, 1.0, K=1.0, metric="viscous"), "metric"),
         (lambda: run_campaign([], object_modes=("free",)), "K_values"),
         (lambda: run_campaign([1.0], object_modes=("floating",)), "object_modes"),
     ],
@@ -123,7 +123,7 @@ def test_analytic_equilibrium_is_the_zero_of_F1():
     # on the falling side of the hump (theta2 = 105 deg) the equilibrium attracts:
     # a state just above it closes onto it and stops there
     for f in (1.05, 0.95):
-        out = follow(th[5], e[5] * f, K=2.0, r_contact=0.0)
+        out = follow(th[5], e[5] * f, K=2.0, trajectory="fixed_point")
         assert str(out["outcome"]) == "stable"
         assert float(out["p2"]) == pytest.approx(float(equilibrium_3pt(out["theta2"], 2.0, 1.0, 0.5)), abs=0.01)
     # on the rising side (theta2 = 90 deg) it repels: above it the state closes until F2 = 0 (release)
@@ -143,7 +143,7 @@ def test_three_point_grasp_and_halving():
     em = float(equilibrium_3pt(base.theta2, K3, 1.0, -0.5))
     assert min(ep, em) - 0.02 <= base.p2 <= max(ep, em) + 0.02 or ep > TABLE1.L2
     # the Coulomb variant of the analytic model predicts a distal equilibrium there
-    a = follow(T3, Q3 * 2.0, K=K3, r_contact=1.5, friction="coulomb", theta2_range=theta2_limits())
+    a = follow(T3, Q3 * 2.0, K=K3, trajectory="cylinder", metric="coulomb", theta2_range=theta2_limits())
     assert analytic_category(str(a["outcome"])) == "distal"
     p = SimParams()
     for change in ({"timestep": p.timestep / 2}, {"damping": p.damping / 2}, {"ramp": p.ramp * 2}):
@@ -173,8 +173,7 @@ def test_tiny_campaign_roundtrip_and_figures(tmp_path):
 
     doc = run_campaign([K3], theta2_deg=[math.degrees(T3), 100.0], p2_frac=[Q3], object_modes=("free",),
                        halving=False, fine_shape=(7, 6))
-    path, spath = save_campaign(doc, tmp_path / "c.json")
-    assert spath.exists()
+    path = save_campaign(doc, tmp_path / "c.json")
     back = load_campaign(path)
     ag = back["summary"]["agreement"]["free"][f"{K3:g}"]
     assert ag["cylinder_coulomb"]["n_feasible"] == 1
@@ -220,7 +219,8 @@ def test_public_functions_document_every_parameter():
         return names
 
     missing = []
-    for modname in ("model", "run", "analytic", "campaign", "plotting", "study", "regeneration"):
+    for modname in ("model", "run", "analytic", "outcome_map", "plotting", "area", "area_campaign", "compare", "documents",
+                    "regeneration"):
         mod = importlib.import_module(f"springgrasp.sim.{modname}")
         for name in mod.__all__:
             obj = getattr(mod, name)

@@ -1,4 +1,4 @@
-"""Tests of springgrasp.sim.study: the adaptive area, the Coulomb walker, the
+"""Tests of springgrasp.sim.area, .area_campaign and .compare: the adaptive area, the Coulomb walker, the
 campaign's determinism and resuming, and the stored records (re-simulated)."""
 from __future__ import annotations
 
@@ -18,10 +18,10 @@ except ModuleNotFoundError:  # the tests that simulate are skipped (requires_muj
 
 from springgrasp import InvalidParameterError  # noqa: E402
 from springgrasp.sim import SimParams, simulate, theta2_limits  # noqa: E402
-from springgrasp.sim.analytic import follow  # noqa: E402
-from springgrasp.sim.study import (  # noqa: E402
-    BIT, STUDY_PARAMS, Case, adaptive_area, coulomb_labeler, coulomb_outcomes, default_records_path, plane_grid,
-    read_records, record_key, record_label, run_area_campaign, sim_label,
+from springgrasp.sim.analytic import coulomb_outcomes, follow  # noqa: E402
+from springgrasp.sim.area import BIT, adaptive_area, coulomb_labeler, plane_grid, record_label, sim_label  # noqa: E402
+from springgrasp.sim.area_campaign import (  # noqa: E402
+    STUDY_PARAMS, Case, default_records_path, read_records, record_key, run_area_campaign,
 )
 
 
@@ -55,10 +55,11 @@ def test_coulomb_walker_agrees_with_follow_on_the_3point_plane():
     P = np.array([[plane.centre(0, i, j)[1] for j in range(40)] for i in range(40)])
     inD = P**2 + 2 * 1.5 * P * np.cos(T) >= 0
     for K in (2.0, 6.0):
-        for friction, rc in (("coulomb", 1.5), ("paper", 0.0)):
-            a = coulomb_outcomes(T, P, None, "3-point", K, r_contact=rc, friction=friction)
-            b = follow(T, P, K=K, r_contact=rc, friction=friction, theta2_range=theta2_limits())["outcome"]
-            assert np.mean((a == b)[inD]) > 0.995, (K, friction)
+        for metric, traj in (("coulomb", "cylinder"), ("paper", "fixed_point")):
+            a = coulomb_outcomes(T, P, None, "3-point", K, trajectory=traj, metric=metric,
+                                 theta2_range=theta2_limits(), tip="eject", n_steps=2000)
+            b = follow(T, P, K=K, trajectory=traj, metric=metric, theta2_range=theta2_limits())["outcome"]
+            assert np.mean((a == b)[inD]) > 0.995, (K, metric)
 
 
 @pytest.mark.parametrize("grasp_type", ["3-point", "4-point"])
@@ -88,7 +89,7 @@ def test_coulomb_walker_stuck_band():
 @pytest.mark.parametrize("call, name", [
     (lambda: coulomb_outcomes(1.0, 1.0, None, "5-point", 2.0), "grasp_type"),
     (lambda: coulomb_outcomes(1.0, 1.0, None, "3-point", -2.0), "K"),
-    (lambda: coulomb_outcomes(1.0, 1.0, None, "3-point", 2.0, friction="viscous"), "friction"),
+    (lambda: coulomb_outcomes(1.0, 1.0, None, "3-point", 2.0, metric="viscous"), "metric"),
     (lambda: plane_grid(n_theta=1), "n_theta"),
     (lambda: SimParams(decide=-1.0), "decide"),
 ])
@@ -239,7 +240,7 @@ def test_end_state_spread_measures_a_perturbed_start():
 
 def test_decided_records_are_away_from_the_label_thresholds():
     from springgrasp.sim.regeneration import DECISION_MARGIN, is_decided
-    from springgrasp.sim.study import TIP_FRACTION
+    from springgrasp.sim.area import TIP_FRACTION
 
     lim = (0.0, 2.5)
     base = {"key": "k", "o": "3-point", "t1": 0.5, "t2": 1.0, "p2": 1.0, "y": 2.0, "s": True}
@@ -285,7 +286,7 @@ def test_record_key_roundtrip():
 
 
 def _tiny_study():
-    from springgrasp.sim.study import compare_curves
+    from springgrasp.sim.compare import compare_curves
 
     K = [1.0, 2.0, 3.0]
     sim = {"3-point": [0.0, 0.1, 0.2], "3-point_se": [0.0, 0.01, 0.01], "3-point_bound": [0.0, 0.02, 0.02],
@@ -297,7 +298,7 @@ def _tiny_study():
 
 
 def test_compare_curves_and_verdict():
-    from springgrasp.sim.study import verdict
+    from springgrasp.sim.compare import verdict
 
     st = _tiny_study()
     c = st["sweeps"]["main"]["compare"]["3-point"]
@@ -318,12 +319,12 @@ def test_area_figure_and_offline_animation():
     import matplotlib
 
     matplotlib.use("Agg")
-    from springgrasp.sim.plotting import animate_closing, plot_area_curves
+    from springgrasp.sim.plotting import animate_closing, plot_simulated_areas
 
-    fig = plot_area_curves(_tiny_study(), "3-point")
+    fig = plot_simulated_areas(_tiny_study(), "3-point")
     assert len(fig.axes) == 1
     with pytest.raises(InvalidParameterError):
-        plot_area_curves(_tiny_study(), "3-point", "nope")
+        plot_simulated_areas(_tiny_study(), "3-point", "nope")
     r = simulate(math.radians(85.0), 1.7, None, K=6.0, params=STUDY_PARAMS, record_every=25)
     html = animate_closing({"history": {k: v.tolist() for k, v in r.history.items()}, "title": "t"}, frames=4)
     assert "<img" in html and "http" not in html.replace("http://www.w3.org", "")
@@ -334,7 +335,8 @@ def test_area_figure_and_offline_animation():
 def test_stored_study_areas_follow_from_the_stored_records():
     """The areas of the stored study (sim_area.json) are those the stored
     records give (no simulation: every cell needed is in the file)."""
-    from springgrasp.sim.study import campaign_areas, load_study
+    from springgrasp.sim.area_campaign import campaign_areas
+    from springgrasp.sim.compare import default_study_path, load_study
 
     study = load_study()
     sw = study["sweeps"]["main"]

@@ -229,8 +229,12 @@ SPECS: list[Spec] = [
     Spec("springgrasp.sim.analytic.distal_force_sign", G | {"K": 1.0, "Ta": 1.0, "theta2": 0.5},
          {"K": "nonneg", "Ta": "positive", "theta2": "real"}),
     Spec("springgrasp.sim.analytic.follow", G | {"K": 1.0, "Ta": 1.0, "mu": 0.5, "theta2": 0.5, "p2": 1.0},
-         {"K": "nonneg", "Ta": "positive", "mu": "real", "theta2": "real", "p2": "real", "r_contact": "nonneg",
+         {"K": "nonneg", "Ta": "positive", "mu": "real", "r_obj": "positive", "theta2": "real", "p2": "real",
           "theta2_range": "range", "step": "positive", "max_steps": "int>=1"}),
+    Spec("springgrasp.sim.analytic.coulomb_outcomes",
+         G | {"grasp_type": "3-point", "K": 1.0, "Ta": 1.0, "mu": 0.5, "r_obj": 1.5, "theta2": 0.5, "p2": 1.0},
+         {"K": "nonneg", "Ta": "positive", "mu": "nonneg", "r_obj": "positive", "theta2": "real", "p2": "real",
+          "theta2_range": "range|None", "n_steps": "int>=4"}),
     # input classes of the stability engine
     *[Spec(f"springgrasp.stability.{c}", {"mu": 0.5, "r_obj": 1.5},
            {"mu": "real", "r_obj": "positive", "n_table": "int>=17", "theta2_limits": "real"})
@@ -250,46 +254,39 @@ SPECS: list[Spec] = [
     Spec("springgrasp.sim.run.simulate", G | {"theta2": 0.5, "p2": 0.1, "K": 1.0, "Ta": 1.0, "mu": 0.5, "r_obj": 1.5},
          {"theta2": "real", "p2": "real", "K": "nonneg", "Ta": "positive", "mu": "nonneg", "r_obj": "positive",
           "record_every": "int>=1"}),
-    Spec("springgrasp.sim.campaign.sim_category", {"outcome": "3-point", "theta2": 0.5, "theta2_range": (0.0, 3.0)},
+    Spec("springgrasp.sim.outcome_map.sim_category", {"outcome": "3-point", "theta2": 0.5, "theta2_range": (0.0, 3.0)},
          {"theta2": "pose", "theta2_range": "range"}),
-    Spec("springgrasp.sim.campaign.equilibrium_4pt", G | {"theta1": 1.2, "theta2": 0.5, "K": 1.0, "Ta": 1.0, "mu": 0.5},
-         {"theta1": "real", "theta2": "real", "K": "nonneg", "Ta": "positive", "mu": "real"}),
-    Spec("springgrasp.sim.campaign.setup_bound", G | {"theta2": 0.5, "r_obj": 1.5, "tol": 1e-3},
+    Spec("springgrasp.sim.outcome_map.setup_bound", G | {"theta2": 0.5, "r_obj": 1.5, "tol": 1e-3},
          {"theta2": "real", "r_obj": "positive", "tol": "positive"}),
-    Spec("springgrasp.sim.campaign.run_campaign",
+    Spec("springgrasp.sim.outcome_map.run_campaign",
          G | {"K_values": [1.0], "theta2_deg": [30.0], "p2_frac": [0.5], "Ta": 1.0, "mu": 0.5, "r_obj": 1.5,
               "halving": False, "object_modes": ("fixed",), "fine_shape": (2, 2)},
          {"K_values": "nonneg", "theta2_deg": "real", "p2_frac": "real", "Ta": "positive", "mu": "nonneg",
           "r_obj": "positive", "halving_stride": "int>=1", "workers": "int>=1"}),
-    Spec("springgrasp.sim.study.PlaneGrid",
+    Spec("springgrasp.sim.area.PlaneGrid",
          {"theta_lo": 0.0, "theta_top": 2.0, "L1": 1.0, "L2": 1.0, "n_theta": 2, "n_p": 2},
          {"theta_lo": "real", "theta_top": "real", "L1": "positive", "L2": "positive", "n_theta": "int>=1",
           "n_p": "int>=1"}),
-    Spec("springgrasp.sim.study.Case", {"mu": 0.5, "Ta": 1.0, "K": 1.0},
+    Spec("springgrasp.sim.area_campaign.Case", {"mu": 0.5, "Ta": 1.0, "K": 1.0},
          {"mu": "nonneg", "Ta": "positive", "K": "nonneg", "levels": "int>=0"}),
-    Spec("springgrasp.sim.study.plane_grid", G | {"mu": 0.5, "r_obj": 1.5, "n_theta": 2, "n_p": 2},
+    Spec("springgrasp.sim.area.plane_grid", G | {"mu": 0.5, "r_obj": 1.5, "n_theta": 2, "n_p": 2},
          {"mu": "real", "r_obj": "positive", "n_theta": "int>=2", "n_p": "int>=2"}),
-    Spec("springgrasp.sim.study.sim_label", {"outcome": "3-point", "theta2": 0.5, "theta2_range": (0.0, 3.0)},
+    Spec("springgrasp.sim.area.sim_label", {"outcome": "3-point", "theta2": 0.5, "theta2_range": (0.0, 3.0)},
          {"theta2": "pose", "theta2_range": "range", "p2_over_L2": "pose"}),
-    Spec("springgrasp.sim.study.record_label",
+    Spec("springgrasp.sim.area.record_label",
          {"record": {"o": "3-point", "t2": 0.5, "p2": 1.0}, "theta2_range": (0.0, 3.0), "L2": 2.0},
          {"theta2_range": "range", "L2": "positive"}),
-    Spec("springgrasp.sim.study.adaptive_area", {"label_fn": lambda cells: [0] * len(cells), "levels": 0},
+    Spec("springgrasp.sim.area.adaptive_area", {"label_fn": lambda cells: [0] * len(cells), "levels": 0},
          {"levels": "int>=0"}, lazy=lambda: {"plane": _plane()}),
-    Spec("springgrasp.sim.study.coulomb_outcomes",
-         G | {"theta2": [0.5], "p2": [1.0], "grasp_type": "3-point", "K": 1.0, "Ta": 1.0, "mu": 0.5, "r_obj": 1.5,
-              "n_steps": 8},
-         {"theta2": "real", "p2": "real", "K": "nonneg", "Ta": "positive", "mu": "nonneg", "r_obj": "positive",
-          "r_contact": "nonneg|None", "n_steps": "int>=4"}),
-    Spec("springgrasp.sim.study.coulomb_labeler", G | {"grasp_type": "3-point", "K": 1.0, "Ta": 1.0, "mu": 0.5, "r_obj": 1.5},
-         {"K": "nonneg", "Ta": "positive", "mu": "nonneg", "r_obj": "positive", "r_contact": "nonneg|None"}),
-    Spec("springgrasp.sim.study.run_area_campaign", G | {"cases": [], "path": os.devnull, "r_obj": 1.5, "n_theta": 2, "n_p": 2},
+    Spec("springgrasp.sim.area.coulomb_labeler", G | {"grasp_type": "3-point", "K": 1.0, "Ta": 1.0, "mu": 0.5, "r_obj": 1.5},
+         {"K": "nonneg", "Ta": "positive", "mu": "nonneg", "r_obj": "positive"}),
+    Spec("springgrasp.sim.area_campaign.run_area_campaign", G | {"cases": [], "path": os.devnull, "r_obj": 1.5, "n_theta": 2, "n_p": 2},
          {"r_obj": "positive", "n_theta": "int>=2", "n_p": "int>=2", "workers": "int>=1", "max_new": "int>=0|None"}),
-    Spec("springgrasp.sim.study.analytic_curves", G | {"K_values": [1.0], "Ta": 1.0, "mu": 0.5, "r_obj": 1.5, "levels": 0},
+    Spec("springgrasp.sim.compare.analytic_curves", G | {"K_values": [1.0], "Ta": 1.0, "mu": 0.5, "r_obj": 1.5, "levels": 0},
          {"K_values": "nonneg", "Ta": "positive", "mu": "nonneg", "r_obj": "positive", "levels": "int>=0"}),
-    Spec("springgrasp.sim.study.compare_curves", {"K_values": [1.0, 2.0], "S_sim": [0.1, 0.2], "curves": {"paper": [0.1, 0.3]}},
+    Spec("springgrasp.sim.compare.compare_curves", {"K_values": [1.0, 2.0], "S_sim": [0.1, 0.2], "curves": {"paper": [0.1, 0.3]}},
          {"K_values": "real", "S_sim": "real"}),
-    Spec("springgrasp.sim.study.verdict", {"S_sim_se": [0.01, 0.01], "K_values": [1.0, 2.0], "metric": "paper"},
+    Spec("springgrasp.sim.compare.verdict", {"S_sim_se": [0.01, 0.01], "K_values": [1.0, 2.0], "metric": "paper"},
          {"S_sim_se": "nonneg", "K_values": "real"},
          lazy=lambda: {"compare": {"K_opt_sim": 2.0, "S_sim_max": 0.2, "metrics": {  # as compare_curves gives it
              "paper": {"K_opt": 2.0, "S_sim_at_K_opt": 0.2, "regret": 1.0, "spearman": 1.0}}}}),
@@ -301,7 +298,7 @@ SPECS: list[Spec] = [
          lazy=lambda: _stored_record()),
     Spec("springgrasp.sim.regeneration.stored_resolution", {"x": 1.0}, {"x": "real"}),
     Spec("springgrasp.sim.regeneration.check_sample", {"limit": 3}, {"limit": "int>=1"},
-         lazy=lambda: dict(zip(("header", "records"), __import__("springgrasp.sim.study", fromlist=["x"]).read_records()))),
+         lazy=lambda: dict(zip(("header", "records"), __import__("springgrasp.sim.area_campaign", fromlist=["x"]).read_records()))),
     Spec("springgrasp.sim.regeneration.regenerate_sample", {"n": 1, "seed": 0},
          {"n": "int>=1", "seed": "int>=0", "tolerance": "positive", "perturbation": "nonneg"}),
     # drawing: the axes are not touched before the numbers are checked
@@ -313,14 +310,14 @@ SPECS: list[Spec] = [
 
 
 def _stored_record():
-    from springgrasp.sim.study import read_records
+    from springgrasp.sim.area_campaign import read_records
 
     header, recs = read_records()
     return {"record": recs[min(recs)], "header": header}
 
 
 def _plane():
-    from springgrasp.sim.study import PlaneGrid
+    from springgrasp.sim.area import PlaneGrid
 
     return PlaneGrid(0.0, 2.0, 1.0, 1.0, 2, 2)
 
@@ -362,7 +359,7 @@ NOT_NUMERIC = {
     "safe_render": "a callable and its keyword arguments", "offline_jshtml": "an HTML string",
     "plot_design": "a design result", "plot_design_ranges": "a design result",
     "plot_stability_regions": "(K, mu) panels of a figure of the paper", "paper_figure": "a figure number of the paper",
-    "eq15_5point": "geometry only", "Theta1Rule": "a type alias", "area_sweep": "removed (the same as stability.stability_area)",
+    "eq15_5point": "geometry only", "Theta1Rule": "a type alias", "outcome_names": "outcome codes (results of the motion)", "area_sweep": "removed (the same as stability.stability_area)",
     # springgrasp.sim: stored documents and their figures, labels, file paths
     "spring_reference": "geometry only", "analytic_category": "an outcome label (str)",
     "default_data_path": "no parameters", "default_records_path": "no parameters", "default_study_path": "no parameters",
@@ -373,12 +370,18 @@ NOT_NUMERIC = {
     "is_decided": "a stored record, and the joint limits and L2 of its file",
     "default_regeneration_path": "no parameters", "load_regeneration": "a file path", "record_key": "a Case and the cell indices of adaptive_area",
     "plot_outcome_maps": "a campaign document and labels", "plot_agreement": "a campaign document",
-    "plot_history": "a stored closing", "plot_area_curves": "a study document and labels",
+    "plot_history": "a stored closing", "plot_simulated_areas": "a study document and labels",
     # springgrasp.stability's method modules: kernels that take a PlaneSetup/GraspPlane (validated there)
     "area_rows": "kernel of method (a) on validated planes", "area": "kernel of method (a) on a validated plane",
     "curve_segments": "kernel of method (a) on a validated plane", "basins": "kernel of method (a) on a validated plane",
     "in_region": "kernel of method (a) on a validated plane", "region": "kernel of method (a) on a validated plane",
-    "walk": "kernel of method (b) on a Lattice", "classify": "kernel of method (b) on a validated plane",
+    "walk": "kernel of method (b) on a Lattice",
+    "coulomb_lattice": "kernel of the Coulomb-aware motion on a validated plane (trusted input)",
+    "coulomb_motion": "kernel of the Coulomb-aware motion on a validated plane (trusted input)",
+    "area_grid_coulomb": "kernel of the Coulomb-aware area on a validated plane (trusted input)",
+    # springgrasp.drawing: the shared figure elements, called by the figure functions after they validated
+    "axes": "matplotlib axes or pyplot keywords", "finger_points": "kernel of the drawings (trusted pose and finger)",
+    "GripperArtists": "a drawing of trusted poses (the figure functions validate)", "classify": "kernel of method (b) on a validated plane",
     "area_grid": "kernel of method (b) on a validated plane", "trajectory_ends": "kernel on a validated plane",
 }
 
@@ -467,8 +470,9 @@ def test_specs_cover_every_public_function():
 def test_walk_finds_the_simulation_and_every_module_declares_all():
     """The walk reaches ``springgrasp.sim.*`` (the guard is not vacuous there), and every
     public module says what it exports."""
-    assert {"springgrasp.sim", "springgrasp.sim.model", "springgrasp.sim.run", "springgrasp.sim.campaign",
-            "springgrasp.sim.study", "springgrasp.sim.analytic", "springgrasp.sim.plotting"} <= set(MODULES)
+    assert {"springgrasp.sim", "springgrasp.sim.model", "springgrasp.sim.run", "springgrasp.sim.outcome_map",
+            "springgrasp.sim.area", "springgrasp.sim.area_campaign", "springgrasp.sim.compare",
+            "springgrasp.sim.regeneration", "springgrasp.sim.analytic", "springgrasp.sim.plotting"} <= set(MODULES)
     assert not [m for m in MODULES if not hasattr(importlib.import_module(m), "__all__")]
     assert not [k for k in RESULT_TYPES if k in {s.qualname.rsplit(".", 1)[1] for s in SPECS}]
 

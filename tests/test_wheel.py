@@ -36,8 +36,9 @@ LOAD = r'''
 import hashlib, json, sys
 import springgrasp
 from springgrasp.replication import paper_values, read_data, stored_design_table, stored_table
-from springgrasp.sim.campaign import load_campaign
-from springgrasp.sim.study import load_study, read_records
+from springgrasp.sim.outcome_map import load_campaign
+from springgrasp.sim.compare import load_study
+from springgrasp.sim.area_campaign import read_records
 from springgrasp.sim.regeneration import load_regeneration
 
 def digest(obj):
@@ -65,8 +66,9 @@ import json, os, sys
 import springgrasp
 from springgrasp._stored import DATA_DIR
 from springgrasp.replication import read_data
-from springgrasp.sim.campaign import load_campaign
-from springgrasp.sim.study import load_study, read_records
+from springgrasp.sim.outcome_map import load_campaign
+from springgrasp.sim.compare import load_study
+from springgrasp.sim.area_campaign import read_records
 from springgrasp.sim.regeneration import load_regeneration
 
 calls = {"sim_area_records.jsonl": read_records, "sim_campaign.json": load_campaign, "sim_area.json": load_study,
@@ -169,7 +171,7 @@ def test_installed_loaders_name_a_missing_file_and_its_command(installed, tmp_pa
 def test_a_missing_records_file_is_an_error_not_an_empty_campaign(tmp_path):
     """Only the campaign itself starts from a missing records file; a reader refuses it."""
     from springgrasp.errors import InvalidParameterError
-    from springgrasp.sim.study import read_records
+    from springgrasp.sim.area_campaign import read_records
 
     with pytest.raises(InvalidParameterError, match="no such file") as exc:
         read_records(tmp_path / "none.jsonl")

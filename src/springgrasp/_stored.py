@@ -23,7 +23,6 @@ STORED = {
     "convention_search.json": "python scripts/search_conventions.py",
     "reproduction_design.json": "python scripts/make_design_table.py",
     "sim_campaign.json": "python scripts/sim_campaign.py",
-    "sim_campaign_summary.json": "python scripts/sim_campaign.py",
     "sim_area_records.jsonl": "python scripts/sim_area_campaign.py",
     "sim_regeneration.json": "python scripts/regenerate_records.py --sample 500 --store",
     "sim_area.json": "python scripts/sim_area_campaign.py --analyse src/springgrasp/data/sim_area.json "

@@ -26,50 +26,48 @@ given by the sign of ``F1`` until
   spring opens the distal phalanx (``T2 < 0``) would be followed along a
   contact that physically does not exist.
 
-Friction: with ``friction="paper"`` the friction term of Eq. (2) always has
-the paper's sign (``G = cos theta2 + mu sin theta2``, the friction of a closing
-motion).  With ``friction="coulomb"`` the sign follows the motion: the
-state closes if ``F1(+mu) > 0``, opens if ``F1(-mu) < 0`` and otherwise sticks
-where it is (``"stuck"``: static friction holds it; a band of equilibria
-between ``e(+mu)`` and ``e(-mu)`` rather than one curve).
+Friction: ``metric="paper"`` is Eq. (2) as printed (``G = cos theta2 + mu sin
+theta2``, the friction of a closing motion); ``metric="coulomb"`` is the
+book's rule (C1) (the simulation chapter), with ``"stuck"`` where static
+friction holds the state.  The outcome names are the library's one vocabulary
+(:data:`springgrasp.stability.MOTION_OUTCOMES`).
 
 With ``d = 0`` (Table 1 default) nothing here depends on ``theta1``.
 
-Relation to the walker of the stability metric
-----------------------------------------------
-:func:`follow` and :func:`springgrasp.stability.motion.walk` follow the same
-motion (same trajectories, friction rules and release test) but are kept
-apart on purpose.  :func:`follow` is the prediction the MuJoCo simulation is
-scored against: it starts from arbitrary simulated states, evaluates the
-printed kinematics (Eqs. 3b, 5) afresh at every step of a continuous walk
-along the trajectory (Newton-projected), reports the poses where Eq. (3b) is
-0/0 as ``"singular"`` and ends at the tip without testing whether ``F1``
-changes sign there, exactly as the stored campaign outcomes were produced.
-The stability walker works on a lattice of the residual tabulated once per
-stiffness (by virtual work, regular where Eq. 3b is 0/0), counts a sign change
-reached by the tip as a stable end, and is what the area of the stability
-region is computed with, including the Coulomb-aware variant
-(``springgrasp.stability.stability_area(..., method="grid", metric="coulomb")``).
-Making :func:`follow` use the lattice would change the campaign's outcomes at
-the lattice resolution and its singular set, so the two stay separate.
+Why :func:`follow` has a walker of its own
+------------------------------------------
+It is the prediction the stored outcome-map campaign
+(:mod:`springgrasp.sim.outcome_map`) was scored with: a continuous walk along
+the trajectory that evaluates the printed kinematics (Eqs. 3b, 5) afresh at
+every step and reports the poses where Eq. (3b) is 0/0 as ``"singular"``.
+Every other motion of the library ends on the lattice of
+:func:`springgrasp.stability.motion.walk` (the residual tabulated by virtual
+work, regular there); moving :func:`follow` onto it would change the stored
+outcomes at the lattice resolution and their singular set.
 """
 from __future__ import annotations
 
 import math
 
-from typing import Any
+from typing import Any, Sequence
 
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
 from .._validation import choice_arg, int_arg, range_arg, real_array, real_scalar
+from ..equilibrium import _trajectory_invariant
+from ..errors import InvalidParameterError
 from ..geometry import FingerGeometry, load_geometry
 from ..kinematics import j2_entries, solve_linkage
 from ..statics import _friction_lever, spring_torque
 
-__all__ = ["equilibrium_3pt", "proximal_force_sign", "distal_force_sign", "follow", "ANALYTIC_OUTCOMES"]
+__all__ = ["equilibrium_3pt", "proximal_force_sign", "distal_force_sign", "follow", "coulomb_outcomes"]
 
-ANALYTIC_OUTCOMES = ("stable", "stuck", "joint", "tip", "limit", "release", "singular", "stall")
+
+def _trajectories() -> tuple[str, ...]:
+    from ..stability.motion import TRAJECTORIES
+
+    return TRAJECTORIES
 
 
 def _terms(theta2: NDArray, K: float, Ta: float, g: FingerGeometry):
@@ -87,10 +85,10 @@ def _terms(theta2: NDArray, K: float, Ta: float, g: FingerGeometry):
 
 def equilibrium_3pt(theta2: ArrayLike, K: float, Ta: float = 1.0, mu: float = 0.5,
                     geometry: FingerGeometry | None = None) -> NDArray[np.float64]:
-    """Equilibrium contact point of the 3-point grasp, Eq. (17) [length].
-
-    ``e = -L1 G [Y1 Ta + (X1 + Y1) Tk] / [Y2 Ta + (X2 + Y2) Tk]`` with
-    ``G = cos theta2 + mu sin theta2``.  NaN where the linkage does not close.
+    """Equilibrium contact point of the 3-point grasp, Eq. (17) [length]:
+    :func:`springgrasp.equilibrium.eq17_3point` at ``theta1 = 0`` (with ``d = 0``
+    the printed Eq. 17 does not depend on ``theta1``).  NaN where the linkage
+    does not close.
 
     Parameters
     ----------
@@ -111,16 +109,11 @@ def equilibrium_3pt(theta2: ArrayLike, K: float, Ta: float = 1.0, mu: float = 0.
     ndarray
         ``e`` [length].
     """
+    from ..equilibrium import _eq17_3point
+
     g = load_geometry(geometry)
-    return _equilibrium_3pt(real_array("theta2", theta2), _K(K), _Ta(Ta), real_scalar("mu", mu), g)
-
-
-def _equilibrium_3pt(th: NDArray, K: float, Ta: float, mu: float, g: FingerGeometry) -> NDArray[np.float64]:
-    """Kernel of :func:`equilibrium_3pt` (trusts its input)."""
-    num1, num2, _ = _terms(th, K, Ta, g)
-    G = _friction_lever(th, mu)  # below Eq. 5
-    with np.errstate(divide="ignore", invalid="ignore"):
-        return -g.L1 * G * num1 / num2  # Eq. 17
+    th = real_array("theta2", theta2)
+    return _eq17_3point(np.zeros_like(th), th, _K(K), _Ta(Ta), real_scalar("mu", mu), g)
 
 
 def proximal_force_sign(theta2: ArrayLike, p2: ArrayLike, K: float, Ta: float = 1.0, mu: float = 0.5,
@@ -206,10 +199,11 @@ def follow(
     K: float,
     Ta: float = 1.0,
     mu: float = 0.5,
-    r_contact: float = 0.0,
+    r_obj: float = 1.5,
+    trajectory: str = "fixed_point",
     geometry: FingerGeometry | None = None,
     theta2_range: tuple[float, float] = (0.0, math.radians(178.0)),
-    friction: str = "paper",
+    metric: str = "paper",
     step: float = 2e-3,
     max_steps: int = 4000,
 ) -> dict[str, NDArray]:
@@ -221,15 +215,17 @@ def follow(
         Initial states [rad], [length] (broadcast together).
     K, Ta, mu : float
         Stiffness [N m/rad] (>= 0), motor torque [N m] (> 0), friction (>= 0).
-    r_contact : float
-        Radius of the contact trajectory: 0 for Eq. (18), ``r_obj`` for a
-        fixed cylinder (see the module docstring).
+    r_obj : float
+        Object radius [L] (> 0; the cylinder of ``trajectory="cylinder"``).
+    trajectory : {"fixed_point", "cylinder"}
+        The contact point fixed in space (Eq. 18) or the distal phalanx
+        sliding on the fixed cylinder of radius ``r_obj`` (module docstring).
     geometry : FingerGeometry, optional
         Finger geometry; default :data:`springgrasp.TABLE1`.
     theta2_range : (float, float)
         Joint limits of ``theta2`` [rad].
-    friction : {"paper", "coulomb"}
-        Friction sign rule (module docstring).
+    metric : {"paper", "coulomb"}
+        Sign rule of the friction (module docstring).
     step : float
         Step along the trajectory in the plane ``(theta2 [rad], p2 / L2)``.
     max_steps : int
@@ -238,18 +234,19 @@ def follow(
     Returns
     -------
     dict
-        ``outcome`` (array of str, :data:`ANALYTIC_OUTCOMES`), ``theta2`` and
+        ``outcome`` (array of str, :data:`springgrasp.stability.MOTION_OUTCOMES`), ``theta2`` and
         ``p2`` (final state; at ``"stable"`` the equilibrium point).
     """
     g = load_geometry(geometry)
     K = _K(K)
     Ta = _Ta(Ta)
     mu = real_scalar("mu", mu, nonnegative=True)
-    r = real_scalar("r_contact", r_contact, nonnegative=True)
+    r_obj = real_scalar("r_obj", r_obj, positive=True)
+    metric = choice_arg("metric", metric, ("paper", "coulomb"))
+    r = r_obj if choice_arg("trajectory", trajectory, _trajectories()) == "cylinder" else 0.0
     theta2_range = range_arg("theta2_range", theta2_range)
     step = real_scalar("step", step, positive=True)
     max_steps = int_arg("max_steps", max_steps, 1)
-    friction = choice_arg("friction", friction, ("paper", "coulomb"))
     th, pp = np.broadcast_arrays(real_array("theta2", theta2), real_array("p2", p2))
     th = th.ravel().copy()
     pp = pp.ravel().copy()
@@ -257,7 +254,7 @@ def follow(
     n = th.size
     out = np.full(n, "", dtype=object)
     s_close = _proximal_force_sign(th, pp, K, Ta, mu, g)
-    if friction == "paper":
+    if metric == "paper":
         direction = s_close.copy()  # +1 close, -1 open
         mu_run = np.full(n, mu)
     else:
@@ -272,7 +269,7 @@ def follow(
     out[active & (pp <= 0)] = "joint"
     out[active & (pp >= L2)] = "tip"
     active = out == ""
-    C0 = pp**2 + 2 * L1 * pp * np.cos(th) - 2 * L1 * r * np.sin(th)
+    C0 = _trajectory_invariant(th, pp, L1, r)
     for _ in range(max_steps):
         if not active.any():
             break
@@ -297,7 +294,7 @@ def follow(
         p_new = p + sgn * vq * step * L2
         # project back onto the level curve C = C0 (Newton along p2)
         for _k in range(2):
-            Cn = p_new**2 + 2 * L1 * p_new * np.cos(t_new) - 2 * L1 * r * np.sin(t_new) - C0[i]
+            Cn = _trajectory_invariant(t_new, p_new, L1, r) - C0[i]
             dcp = 2 * p_new + 2 * L1 * np.cos(t_new)
             ok = np.abs(dcp) > 1e-9
             p_new = np.where(ok, p_new - Cn / np.where(ok, dcp, 1.0), p_new)
@@ -315,3 +312,77 @@ def follow(
     out[active] = "stall"
     shape = np.broadcast_shapes(np.shape(theta2), np.shape(p2))
     return {"outcome": out.reshape(shape).astype(str), "theta2": th.reshape(shape), "p2": pp.reshape(shape)}
+
+
+def coulomb_outcomes(theta2: Any, p2: Any, geometry: FingerGeometry | None, grasp_type: str, K: float, Ta: float = 1.0,
+                     mu: float = 0.5, r_obj: float = 1.5, *, trajectory: str = "cylinder",
+                     metric: str = "coulomb", theta2_range: Sequence[float] | None = None, tip: str = "sign",
+                     n_steps: int = 1600) -> np.ndarray:
+    """End of the self-adaptive motion with Coulomb friction, for the 3- or
+    4-point plane (vectorised over the states): the names of the outcomes of
+    :func:`springgrasp.stability.motion.coulomb_motion`, the motion of the
+    Coulomb-aware metric (``stability_area(..., method="grid", metric="coulomb")``;
+    the book's rules (C1)-(C3)).
+
+    With the defaults (the plane's ``theta2`` range, the tip rule ``"sign"``,
+    1600 lattice steps) the states of a 400 x 400 grid of the plane end
+    exactly as in that metric (tested).
+
+    Parameters
+    ----------
+    theta2, p2 : array_like
+        Initial states [rad], [L].
+    geometry : FingerGeometry or None
+        ``None`` takes Table 1.
+    grasp_type : {"3-point", "4-point"}
+        Plane.
+    K : float
+        Spring stiffness [N m/rad].
+    Ta : float
+        Motor torque [N m].
+    mu : float
+        Friction coefficient (>= 0).
+    r_obj : float
+        Object radius [L].
+    trajectory : {"cylinder", "fixed_point"}
+        The distal phalanx sliding on the fixed cylinder of radius ``r_obj``
+        (C2), or the contact point fixed in space (Eq. 18).
+    metric : {"coulomb", "paper"}
+        Sign rule of the friction.
+    theta2_range : (float, float), optional
+        Lattice of the motion [rad]; default the plane's ``[theta_lo,
+        theta_top]``; :func:`springgrasp.sim.model.theta2_limits` gives the
+        simulated finger's joint limits.  States with ``theta2`` outside are ``"outside"``.
+    tip : {"sign", "eject"}
+        At the tip the walk ends stable if the residual has changed sign there
+        (``"sign"``, the metric's rule), else, or always (``"eject"``), ``"tip"``.
+    n_steps : int
+        Lattice steps over ``theta2_range``.
+
+    Returns
+    -------
+    ndarray of str
+        One of :data:`springgrasp.stability.MOTION_OUTCOMES` per state (not ``"stall"``).
+    """
+    from ..stability.motion import COULOMB_GRASP_TYPES, TIP_RULES, coulomb_motion
+    from ..stability.plane import PlaneSetup
+    from ..stability.results import outcome_names
+
+    grasp_type = choice_arg("grasp_type", grasp_type, COULOMB_GRASP_TYPES)
+    metric = choice_arg("metric", metric, ("coulomb", "paper"))
+    trajectory = choice_arg("trajectory", trajectory, _trajectories())
+    tip = choice_arg("tip", tip, TIP_RULES)
+    g = load_geometry(geometry)
+    K = real_scalar("K", K, nonnegative=True)
+    Ta = real_scalar("Ta", Ta, positive=True)
+    mu = real_scalar("mu", mu, nonnegative=True)
+    r_obj = real_scalar("r_obj", r_obj, positive=True)
+    n_steps = int_arg("n_steps", n_steps, 4)
+    rng = None if theta2_range is None else range_arg("theta2_range", theta2_range)
+    if rng is not None and not rng[0] < rng[1]:
+        raise InvalidParameterError("theta2_range", "must be two angles [rad] lo < hi")
+    t0, q0 = np.broadcast_arrays(real_array("theta2", theta2), real_array("p2", p2))
+    plane = PlaneSetup._trusted(g, grasp_type, mu, r_obj)
+    codes = coulomb_motion(plane, t0.ravel(), q0.ravel(), K / Ta, metric=metric, trajectory=trajectory,
+                           theta2_range=rng, tip=tip, n_steps=n_steps)
+    return outcome_names(codes).reshape(t0.shape)

@@ -1,7 +1,7 @@
 """Regeneration of the stored simulation records on the machine at hand.
 
 A stored record (``data/sim_area_records.jsonl``, written by
-:func:`springgrasp.sim.study.run_area_campaign`) is one simulated closing:
+:func:`springgrasp.sim.area_campaign.run_area_campaign`) is one simulated closing:
 its outcome, its end state and whether it had settled.  Run again on another
 CPU, the same closing differs at the ulp level from the first step on (BLAS
 kernels, fused multiply-adds, vectorised transcendental functions), and the
@@ -32,8 +32,8 @@ from .._stored import missing_file, stored_path
 from .._validation import int_arg, real_scalar
 from ..errors import InvalidParameterError
 from .run import SimParams, theta2_limits
-from .study import (_LIMIT_TOL, TIP_FRACTION, VARIANTS, PlaneGrid, _sim_task, default_records_path, read_records,
-                    record_label)
+from .area import _LIMIT_TOL, TIP_FRACTION, PlaneGrid, record_label
+from .area_campaign import VARIANTS, _sim_task, default_records_path, read_records
 
 __all__ = ["DECISION_MARGIN", "THETA_MARGIN", "PERTURBATION", "END_STATE_FIELDS", "END_STATE_FLOOR",
            "stored_resolution", "is_decided", "resimulate", "end_state_spread", "perturbed_range", "check_sample",
@@ -41,7 +41,7 @@ __all__ = ["DECISION_MARGIN", "THETA_MARGIN", "PERTURBATION", "END_STATE_FIELDS"
            "default_regeneration_path", "load_regeneration"]
 
 #: Margin of ``p2 / L2`` about every label threshold of the distal contact (the fingertip
-#: fraction :data:`~springgrasp.sim.study.TIP_FRACTION` and the tip ``p2 = L2``) inside which
+#: fraction :data:`~springgrasp.sim.area.TIP_FRACTION` and the tip ``p2 = L2``) inside which
 #: a record's outcome is not compared exactly [dimensionless].  A chosen margin, checked by the
 #: stored measurement (``data/sim_regeneration.json``): every decided record of a 500-record
 #: sample keeps its outcome from starts :data:`PERTURBATION` away (a test asserts it).
@@ -90,7 +90,7 @@ def is_decided(record: dict[str, Any], theta2_range: tuple[float, float], L2: fl
     Parameters
     ----------
     record : dict
-        A record of :func:`~springgrasp.sim.study.read_records`.
+        A record of :func:`~springgrasp.sim.area_campaign.read_records`.
     theta2_range : (float, float)
         Joint limits [rad].
     L2 : float
@@ -133,7 +133,7 @@ def resimulate(record: dict[str, Any], header: dict[str, Any], *, dtheta2: float
     Parameters
     ----------
     record : dict
-        A record of :func:`~springgrasp.sim.study.read_records`.
+        A record of :func:`~springgrasp.sim.area_campaign.read_records`.
     header : dict
         The header of its file.
     dtheta2, dp2 : float
@@ -234,7 +234,7 @@ def check_sample(records: dict[str, dict[str, Any]], header: dict[str, Any], lim
     Parameters
     ----------
     records : dict
-        Records by key (:func:`~springgrasp.sim.study.read_records`).
+        Records by key (:func:`~springgrasp.sim.area_campaign.read_records`).
     header : dict
         Their file's header.
     limit : int
@@ -326,7 +326,7 @@ def regenerate_sample(n: int, *, seed: int = 0, path: str | PathLike[str] | None
     seed : int
         Seed of the sample (:class:`random.Random`, over the sorted keys).
     path : path-like, optional
-        Records file; default :func:`~springgrasp.sim.study.default_records_path`.
+        Records file; default :func:`~springgrasp.sim.area_campaign.default_records_path`.
     tolerance : float
         End-state tolerance [rad, L].
     perturbation : float

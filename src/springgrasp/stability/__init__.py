@@ -106,12 +106,18 @@ from .results import (
     BASE,
     LIMIT_HIGH,
     LIMIT_LOW,
+    MOTION_OUTCOMES,
+    OUTCOME_MEANINGS,
     OUTCOME_NAMES,
     OUTSIDE,
+    RELEASE,
+    SINGULAR,
     STABLE,
+    STUCK,
     TIP,
     CurveSegments,
     StabilityRegion,
+    outcome_names,
 )
 
 __all__ = [
@@ -121,7 +127,13 @@ __all__ = [
     "LIMIT_LOW",
     "LIMIT_HIGH",
     "OUTSIDE",
+    "STUCK",
+    "RELEASE",
+    "SINGULAR",
     "OUTCOME_NAMES",
+    "OUTCOME_MEANINGS",
+    "MOTION_OUTCOMES",
+    "outcome_names",
     "STABILITY_GRASP_TYPES",
     "METRICS",
     "GraspPlane",
@@ -296,7 +308,7 @@ def stability_area(
     n_p = n_theta if n_p is None else int_arg("n_p", n_p, 2)
     n_steps = 4 * n_theta if n_steps is None else int_arg("n_steps", n_steps, 4)
     if metric == "coulomb":
-        return motion.area_grid_coulomb(plane, k, Ta, n_theta, n_p, n_steps)
+        return motion.area_grid_coulomb(plane, k, n_theta, n_p, n_steps)
     return motion.area_grid(plane, k, n_theta, n_p, n_steps)
 
 

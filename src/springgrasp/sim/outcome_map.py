@@ -1,5 +1,6 @@
-"""The simulation campaign: outcome maps of the grasp-state plane against the
-analytic prediction, the equilibrium-point error and the halving check.
+"""The outcome maps: where simulated closings from a grid of the grasp-state
+plane end, against the analytic prediction, with the equilibrium-point error
+and the halving check.
 
 :func:`run_campaign` returns (and :func:`save_campaign` writes) one JSON
 document; the book chapter reads it back with :func:`load_campaign` and never
@@ -22,7 +23,6 @@ then proximal contact (enveloping), then distal-only (distal).
 """
 from __future__ import annotations
 
-import json
 import math
 import time
 from os import PathLike
@@ -31,28 +31,32 @@ from typing import Any, Callable, Iterable
 
 import numpy as np
 
-from .._stored import is_stored, missing_file
 from .._validation import choice_arg, int_arg, range_arg, real_list, real_scalar
 from ..errors import InvalidParameterError
 from ..geometry import FingerGeometry, load_geometry
-from .analytic import _equilibrium_3pt, equilibrium_3pt, follow
+from ..equilibrium import _eq16_4point, _eq17_3point
+from .analytic import equilibrium_3pt, follow
+from .documents import read_document
 from .model import SimParams, theta2_limits
 from .run import initial_state, simulate
 
 __all__ = [
-    "CATEGORIES", "ANALYTIC_VARIANTS", "setup_bound", "sim_category", "analytic_category", "equilibrium_4pt",
-    "run_campaign", "save_campaign", "load_campaign", "default_data_path", "summarize", "read_document",
-    "terminal_progress",
+    "CATEGORIES", "CATEGORY_OF_OUTCOME", "ANALYTIC_VARIANTS", "setup_bound", "sim_category", "analytic_category",
+    "run_campaign", "save_campaign", "load_campaign", "default_data_path", "summarize",
 ]
 
 CATEGORIES = ("distal", "enveloping", "ejection", "limit")
+#: Category of each outcome name of the motion (the table of the book's nomenclature).
+CATEGORY_OF_OUTCOME = {"stable": "distal", "stuck": "distal", "joint": "enveloping", "tip": "ejection",
+                       "release": "limit", "limit": "limit"}
 
-#: Analytic variants: (r_contact multiplier of r_obj, friction rule).
+#: Analytic variants: (trajectory, metric) of :func:`springgrasp.sim.analytic.follow`.
 #: ``paper`` is the paper's model (Eq. 18: contact point fixed in space, friction
 #: of a closing motion); ``cylinder`` follows the exact trajectory on a fixed
 #: cylinder; ``cylinder_coulomb`` also lets the friction sign follow the motion
 #: (static friction can hold a state).
-ANALYTIC_VARIANTS = {"paper": (0.0, "paper"), "cylinder": (1.0, "paper"), "cylinder_coulomb": (1.0, "coulomb")}
+ANALYTIC_VARIANTS = {"paper": ("fixed_point", "paper"), "cylinder": ("cylinder", "paper"),
+                     "cylinder_coulomb": ("cylinder", "coulomb")}
 
 _LIMIT_TOL = math.radians(1.0)
 
@@ -101,56 +105,14 @@ def analytic_category(outcome: str) -> str | None:
     Parameters
     ----------
     outcome : str
-        One of :data:`springgrasp.sim.analytic.ANALYTIC_OUTCOMES`.
+        One of :data:`springgrasp.stability.MOTION_OUTCOMES`.
 
     Returns
     -------
     str or None
         None for ``singular`` and ``stall``.
     """
-    return {"stable": "distal", "stuck": "distal", "joint": "enveloping", "tip": "ejection",
-            "release": "limit", "limit": "limit"}.get(outcome)
-
-
-def equilibrium_4pt(theta1: float, theta2: float, K: float, Ta: float, mu: float,
-                    geometry: FingerGeometry | None = None) -> float:
-    """Equilibrium distal contact point of the 4-point grasp, Eq. (16) [length]
-    (``C_F1``, ``C_F2`` of Eqs. 13-14 at the given ``theta1``).
-
-    Parameters
-    ----------
-    theta1, theta2 : float
-        Finger pose [rad].
-    K : float
-        Spring stiffness [N m / rad].
-    Ta : float
-        Motor torque [N m].
-    mu : float
-        Friction coefficient.
-    geometry : FingerGeometry, optional
-        Finger geometry; default :data:`springgrasp.TABLE1`.
-
-    Returns
-    -------
-    float
-        ``e`` [length]; NaN where the denominator vanishes.
-    """
-    from ..kinematics import j2_entries, solve_linkage
-    from ..statics import spring_torque
-
-    g = load_geometry(geometry)
-    theta1, theta2 = real_scalar("theta1", theta1), real_scalar("theta2", theta2)
-    K, Ta = real_scalar("K", K, nonnegative=True), real_scalar("Ta", Ta, positive=True)
-    mu = real_scalar("mu", mu)
-    pose = solve_linkage(theta1, theta2, g, strict=False)
-    X1, Y1, X2, Y2 = (float(v) for v in j2_entries(pose, g))
-    Tk = float(spring_torque(K, pose.gamma, g))
-    G = math.cos(theta2) + mu * math.sin(theta2)
-    cf1 = math.cos(theta1) + mu * math.sin(theta1)
-    cf2 = math.cos(theta1 + theta2) - mu * math.sin(theta1 + theta2)
-    num = g.L1 * (cf2 - cf1 * G) * (Y1 * Ta + (X1 + Y1) * Tk)
-    den = (Y2 * cf1 + Y1 * cf2) * Ta + ((X2 + Y2) * cf1 + (X1 + Y1) * cf2) * Tk
-    return num / den if den != 0 else math.nan  # Eq. 16
+    return CATEGORY_OF_OUTCOME.get(outcome)
 
 
 def setup_bound(theta2: float, r_obj: float, geometry: FingerGeometry | None = None, *, tol: float = 1e-4) -> float:
@@ -388,13 +350,15 @@ def run_campaign(
     codes = {"stable": 0, "stuck": 1, "joint": 2, "tip": 3, "limit": 4, "release": 5, "singular": 6, "stall": 7}
     feas_fine = np.array([[initial_state(a, b, g, r_obj).feasible for b in fq * g.L2] for a in ft])
     doc["fine"] = {"theta2_deg": np.degrees(ft), "p2_frac": fq, "codes": codes, "feasible_free": feas_fine}
-    for name, (rm, fr) in ANALYTIC_VARIANTS.items():
+    for name, (traj, metric) in ANALYTIC_VARIANTS.items():
         doc["analytic"][name] = {}
         doc["fine"][name] = {}
         for K in Ks:
-            a = follow(T, P, K=K, Ta=Ta, mu=mu, r_contact=rm * r_obj, geometry=g, theta2_range=lim, friction=fr)
+            a = follow(T, P, K=K, Ta=Ta, mu=mu, r_obj=r_obj, trajectory=traj, geometry=g, theta2_range=lim,
+                       metric=metric)
             doc["analytic"][name][f"{K:g}"] = {"outcome": a["outcome"], "theta2": a["theta2"], "p2": a["p2"]}
-            fa = follow(FT, FP, K=K, Ta=Ta, mu=mu, r_contact=rm * r_obj, geometry=g, theta2_range=lim, friction=fr)
+            fa = follow(FT, FP, K=K, Ta=Ta, mu=mu, r_obj=r_obj, trajectory=traj, geometry=g, theta2_range=lim,
+                        metric=metric)
             doc["fine"][name][f"{K:g}"] = np.vectorize(codes.get)(fa["outcome"]).astype(int)
     # the library's own 3-point stability region (springgrasp.stability), when available
     try:
@@ -533,8 +497,8 @@ def summarize(doc: dict[str, Any]) -> dict[str, Any]:
             # equilibrium-point errors of the distal equilibria (settled runs only)
             settled = np.asarray(s["settled"], dtype=bool)
             dmask = np.isin(oc, ["3-point", "2-point"]) & np.isfinite(pp) & (cat_s == "distal") & settled
-            e_p = _equilibrium_3pt(th, K, Ta, mu, g)  # final states, NaN where infeasible
-            e_m = _equilibrium_3pt(th, K, Ta, -mu, g)
+            e_p = _eq17_3point(np.zeros_like(th), th, K, Ta, mu, g)  # final states, NaN where infeasible
+            e_m = _eq17_3point(np.zeros_like(th), th, K, Ta, -mu, g)
             err = np.abs(pp - e_p)[dmask] / L2
             lo, hi = np.minimum(e_p, e_m), np.maximum(e_p, e_m)
             inband = ((pp >= lo - 0.01 * L2) & (pp <= hi + 0.01 * L2))[dmask]
@@ -549,7 +513,7 @@ def summarize(doc: dict[str, Any]) -> dict[str, Any]:
             dist_band = np.maximum(0.0, np.maximum(lo - pp, pp - hi))[dmask] / L2
             e5 = np.abs(pp - (g.L1 - g.L0))[(oc == "5-point") & np.isfinite(pp) & settled] / L2
             m4 = (oc == "4-point") & np.isfinite(pp) & np.isfinite(th1) & settled
-            e4 = np.array([abs(pp[i, j] - equilibrium_4pt(th1[i, j], th[i, j], K, Ta, mu, g)) / L2 for i, j in zip(*np.nonzero(m4))])
+            e4 = np.abs(pp[m4] - _eq16_4point(th1[m4], th[m4], K, Ta, mu, g)) / L2
             stat = lambda x: {"n": int(x.size), "median": float(np.median(x)) if x.size else None,
                               "max": float(np.max(x)) if x.size else None}
             out["equilibrium_error"][object_mode][Kk] = {
@@ -586,9 +550,9 @@ def summarize(doc: dict[str, Any]) -> dict[str, Any]:
     return out
 
 
-def save_campaign(doc: dict[str, Any], path: str | PathLike[str] | None = None) -> tuple[Path, Path]:
-    """Write the campaign document (floats to 7 significant digits) and, beside
-    it, ``*_summary.json`` (the figures only).
+def save_campaign(doc: dict[str, Any], path: str | PathLike[str] | None = None) -> Path:
+    """Write the campaign document (floats to 7 significant digits; reviewable
+    JSON, one member per line).
 
     Parameters
     ----------
@@ -599,18 +563,14 @@ def save_campaign(doc: dict[str, Any], path: str | PathLike[str] | None = None) 
 
     Returns
     -------
-    (Path, Path)
-        The document and the summary file.
+    Path
+        The document.
     """
+    from .._json import write
+
     path = default_data_path() if path is None else Path(path)
     path.parent.mkdir(parents=True, exist_ok=True)
-    with open(path, "w", encoding="utf-8") as fh:
-        json.dump(_jsonable(doc, 7), fh, separators=(",", ":"))
-    spath = path.with_name(path.stem + "_summary.json")
-    with open(spath, "w", encoding="utf-8") as fh:
-        json.dump(_jsonable({"config": {k: v for k, v in doc["config"].items() if k != "geometry"},
-                             "k_ranges": doc.get("k_ranges"), "summary": doc["summary"]}), fh, indent=1)
-    return path, spath
+    return write(path, _jsonable(doc, 7))
 
 
 def load_campaign(path: str | PathLike[str] | None = None) -> dict[str, Any]:
@@ -632,79 +592,3 @@ def load_campaign(path: str | PathLike[str] | None = None) -> dict[str, Any]:
     """
     return read_document(default_data_path() if path is None else path, ("sim", "config"),
                          "a simulation campaign document")
-
-
-def read_document(path: str | PathLike[str], keys: tuple[str, ...], what: str) -> dict[str, Any]:
-    """Read a JSON document that must be an object with ``keys``.
-
-    Parameters
-    ----------
-    path : path-like
-        The file.
-    keys : tuple of str
-        Keys the document must have.
-    what : str
-        What it is, for the error message.
-
-    Returns
-    -------
-    dict
-
-    Raises
-    ------
-    InvalidParameterError
-        (``path``) if the file cannot be read, is not JSON or lacks a key.
-    FileNotFoundError
-        If ``path`` is a file stored with the package and is missing (the
-        message names the command that regenerates it).
-    """
-    path = Path(path)
-    try:
-        with open(path, encoding="utf-8") as fh:
-            doc = json.load(fh)
-    except FileNotFoundError as exc:
-        if is_stored(path):
-            raise missing_file(path) from None
-        raise InvalidParameterError("path", f"cannot read {str(path)!r}: {exc.strerror}") from None
-    except OSError as exc:
-        raise InvalidParameterError("path", f"cannot read {str(path)!r}: {exc.strerror}") from None
-    except json.JSONDecodeError as exc:
-        raise InvalidParameterError("path", f"{str(path)!r} is not valid JSON: {exc.msg}") from None
-    if not isinstance(doc, dict) or any(k not in doc for k in keys):
-        raise InvalidParameterError("path", f"{str(path)!r} is not {what}")
-    return doc
-
-
-def terminal_progress(stream=None) -> Callable[[int, int, str], None]:
-    """A ``progress(done, total, label)`` callback that draws a bar on
-    ``stream`` (default ``sys.stderr``) when it is a terminal, and does
-    nothing otherwise.
-
-    Parameters
-    ----------
-    stream : file-like, optional
-        Where to draw.
-
-    Returns
-    -------
-    callable
-    """
-    import sys
-
-    out = sys.stderr if stream is None else stream
-    tty = hasattr(out, "isatty") and out.isatty()
-    t0 = time.perf_counter()
-
-    def progress(done: int, total: int, label: str) -> None:
-        if not tty:
-            return
-        frac = done / total if total else 1.0
-        n = int(30 * frac)
-        el = time.perf_counter() - t0
-        eta = el / frac - el if frac > 0 else 0.0
-        out.write(f"\r[{'#' * n}{'.' * (30 - n)}] {done}/{total} {label:<28s} {el:6.0f} s, ETA {eta:5.0f} s")
-        out.flush()
-        if done >= total:
-            out.write("\n")
-
-    return progress
