@@ -1,0 +1,347 @@
+"""The replication at a glance: the numbers the book's introduction quotes.
+
+:func:`at_a_glance` computes (with the library) or reads (from the stored data)
+every number of the introduction's summary, by name; the introduction glues
+them into its prose with :func:`springgrasp.tables.quote`.  Nothing here is
+typed: the paper's values come from ``data/paper_values.json``, the model's
+from :func:`springgrasp.k_ranges` and :func:`springgrasp.design.design`, the
+search from ``data/reproduction.json``, the simulation from the stored study
+(``data/sim_area.json``).
+"""
+from __future__ import annotations
+
+import math
+from typing import Any
+
+__all__ = ["at_a_glance", "GLANCE_FORMATS", "example_quotes", "replication_quotes", "simulation_quotes"]
+
+#: Fixed formats of the listing (the drift gate's reference).
+GLANCE_FORMATS = {
+    "k5_min": ".4f", "k5_max": ".4f", "paper_k5_min": ".4f", "paper_k5_max": ".4f",
+    "n_conventions": "d", "n_readings": ",d", "n_within_factor_2": "d", "best_worst_factor": ".3f",
+    "paper_ratio": ".4f", "model_ratio": ".4f", "n_kopt4_inside": "d", "n_Ta": "d",
+    "kopt3_above_min": ".4f", "kopt3_above_max": ".4f", "k4min_model": ".4f",
+    "sim_mu": ".2f", "sim_r_obj": ".2f", "sim_Ta": ".2f", "sim_K_paper": ".2f", "sim_S_paper": ".4f",
+    "sim_K_coulomb": ".2f", "sim_regret_coulomb": ".4f", "sim_K_best": ".2f", "sim_S_best": ".4f",
+    "sim_n_K": "d", "sim_n_sims": "d", "design_K_coulomb": ".4f", "design_K_paper": ".4f",
+}
+
+
+def at_a_glance(mu: float = 0.5, r_obj: float = 1.5) -> dict[str, Any]:
+    """Every number of the introduction's summary, by name (see :data:`GLANCE_FORMATS`).
+
+    Parameters
+    ----------
+    mu : float
+        Friction coefficient of Section 5.
+    r_obj : float
+        Object radius of Section 5 [L].
+
+    Returns
+    -------
+    dict
+        ``k5_min``, ``k5_max``: this model's 5-point K range at Ta = 1 N m [N m/rad], with
+        ``paper_k5_min``, ``paper_k5_max`` the paper's; ``k4min_model``: the model's K(R4min);
+        ``n_conventions``, ``n_readings``: the d = 0 conventions and the readings searched,
+        ``n_within_factor_2``: readings within a factor 2 of all four numbers,
+        ``best_worst_factor``: the best reading's worst factor; ``paper_ratio``,
+        ``model_ratio``: K(R5min)/K(R5max); ``n_kopt4_inside`` of ``n_Ta`` motor torques
+        with the 4-point optimum inside the paper's range; ``kopt3_above_min``,
+        ``kopt3_above_max``: how far above the paper's range the 3-point optimum lies
+        (fractions); the simulation (3-point plane of the main sweep): ``sim_mu``,
+        ``sim_r_obj``, ``sim_Ta``, ``sim_n_K`` stiffnesses, ``sim_n_sims`` simulations,
+        ``sim_K_paper`` / ``sim_S_paper`` (the paper's metric's spring and its simulated
+        area), ``sim_K_coulomb`` / ``sim_regret_coulomb`` (the Coulomb-aware metric's spring
+        and its fraction of the best area), ``sim_K_best`` / ``sim_S_best``; the design
+        tool's 3-point optimum with each metric, ``design_K_paper``, ``design_K_coulomb``.
+    """
+    from .design import design
+    from .geometry import TABLE1
+    from .replication import paper_value, range_deviation, stored_design_table, stored_table
+    from .sim.study import load_study
+    from .stiffness import k_ranges
+
+    kr = k_ranges(TABLE1, Ta=1.0, mu=mu, r_obj=r_obj)
+    table = stored_table()
+    s = table["search_summary"]
+    designs = {Ta: design(Ta=Ta, mu=mu, r_obj=r_obj, n_k=201) for Ta in (0.5, 1.0, 1.5)}
+    inside4, above3 = 0, []
+    for row in stored_design_table()["rows"]:
+        dev = range_deviation(designs[row["Ta"]].grasp_types[row["grasp_type"]].K_opt, *row["paper"])
+        if row["grasp_type"] == "4-point":
+            inside4 += dev == 0
+        else:
+            above3.append(dev)
+    study = load_study()
+    main = study["sweeps"]["main"]
+    cmp3 = main["compare"]["3-point"]
+    coulomb = design(Ta=1.0, mu=mu, r_obj=r_obj, metric="coulomb").grasp_types["3-point"]
+    return {
+        "k5_min": float(kr["5-point"].K_at_R_min), "k5_max": float(kr["5-point"].K_at_R_max),
+        "paper_k5_min": paper_value("K5_min_Ta1"), "paper_k5_max": paper_value("K5_max_Ta1"),
+        "k4min_model": float(kr["4-point"].K_at_R_min),
+        "n_conventions": s["conventions_d0"]["n_readings"],
+        "n_readings": s["conventions_and_readings_d0"]["n_readings"],
+        "n_within_factor_2": s["conventions_and_readings_d0"]["n_all_four_within_factor_2"],
+        "best_worst_factor": s["best_joint_readings_d0"]["worst_factor"],
+        "paper_ratio": table["ratio_test"]["paper_ratio"]["value"],
+        "model_ratio": table["ratio_test"]["model_ratio_default"],
+        "n_kopt4_inside": int(inside4), "n_Ta": len(designs),
+        "kopt3_above_min": min(above3), "kopt3_above_max": max(above3),
+        "sim_mu": main["mu"], "sim_r_obj": study["config"]["r_obj"], "sim_Ta": main["Ta"],
+        "sim_n_K": len(main["K"]), "sim_n_sims": int(sum(main["n_sims"])),
+        "sim_K_paper": cmp3["metrics"]["paper"]["K_opt"], "sim_S_paper": cmp3["metrics"]["paper"]["S_sim_at_K_opt"],
+        "sim_K_coulomb": cmp3["metrics"]["coulomb"]["K_opt"], "sim_regret_coulomb": cmp3["metrics"]["coulomb"]["regret"],
+        "sim_K_best": cmp3["K_opt_sim"], "sim_S_best": cmp3["S_sim_max"],
+        "design_K_paper": designs[1.0].grasp_types["3-point"].K_opt, "design_K_coulomb": coulomb.K_opt,
+    }
+
+
+def example_quotes(designs: dict[float, Any]) -> dict[str, Any]:
+    """The numbers the Section 5 chapter quotes, by name.
+
+    Parameters
+    ----------
+    designs : dict
+        ``Ta -> springgrasp.design.design(Ta=Ta, mu=0.5, r_obj=1.5)`` for Ta = 0.5, 1, 1.5 N m.
+
+    Returns
+    -------
+    dict
+        ``kopt3_above_min``, ``kopt3_above_max``: how far above the paper's ranges the 3-point
+        optima lie (fractions); ``kopt4_rule_min``, ``kopt4_rule_max``: the 4-point optimum over
+        the theta1 rules [N m/rad at Ta = 1]; ``fit2_d`` (the second-best fit's d [L]) with
+        ``fit2_kopt4_min/max`` and ``fit2_kopt3_min/max`` over the theta1 rules; ``fit1_d``;
+        ``plateau_lo``, ``plateau_hi``: the K interval with S >= 0.99 S_max (3-point, Ta = 1);
+        ``k_touch3``: the K at which the 3-point curve first touches p2 = L2 (Ta = 1);
+        ``paper_opt3_hi_scaled``: 1.5 times the upper end of the paper's 3-point range at
+        Ta = 1, with ``paper_opt3_hi_Ta1p5`` the upper end it prints at Ta = 1.5 N m.
+    """
+    from .replication import paper_optimum_ranges, range_deviation, stored_design_table
+
+    st = stored_design_table()
+    above3 = [range_deviation(designs[r["Ta"]].grasp_types[r["grasp_type"]].K_opt, *r["paper"])
+              for r in st["rows"] if r["grasp_type"] == "3-point"]
+    rules4 = st["sensitivity_of_K_opt_over_Ta"]["theta1_rule_d0"]["4-point"].values()
+    fit1, fit2 = st["sensitivity_of_K_opt_over_Ta"]["best_fits"][:2]
+    row3 = next(r for r in st["rows"] if r["id"] == "Kopt3_Ta1")
+    lo, hi = row3["near_optimal_S_ge_0.99_S_max"]
+    p1, p15 = paper_optimum_ranges(Ta=1.0), paper_optimum_ranges(Ta=1.5)
+    return {
+        "kopt3_above_min": min(above3), "kopt3_above_max": max(above3),
+        "kopt4_rule_min": min(rules4), "kopt4_rule_max": max(rules4),
+        "fit1_d": fit1["d"], "fit2_d": fit2["d"],
+        "fit2_kopt4_min": min(fit2["K_opt_over_Ta"]["4-point"].values()),
+        "fit2_kopt4_max": max(fit2["K_opt_over_Ta"]["4-point"].values()),
+        "fit2_kopt3_min": min(fit2["K_opt_over_Ta"]["3-point"].values()),
+        "fit2_kopt3_max": max(fit2["K_opt_over_Ta"]["3-point"].values()),
+        "plateau_lo": lo, "plateau_hi": hi, "k_touch3": row3["K_touch"],
+        "paper_opt3_hi_scaled": 1.5 * p1["3-point"][1], "paper_opt3_hi_Ta1p5": p15["3-point"][1],
+    }
+
+
+def _eq14_consistent_r5_min(mu: float, r_obj: float) -> float:
+    """R5min of Eq. (37) with C_F2 of Eq. (14) given the friction direction of Eq. (2)."""
+    from . import grasptypes, statics
+    from .geometry import TABLE1
+
+    g = TABLE1
+    pose = grasptypes.five_point_pose(g, r_obj=r_obj)
+    t1, t2 = float(pose.theta1), float(pose.theta2)
+    cf1 = statics.c_f1(t1, mu)
+    cf2 = statics.c_f2(t1, t2, -mu)  # cos(t1 + t2) + mu sin(t1 + t2)
+    p2 = g.L1 - g.L0
+    return float(p2 * cf1 / ((p2 + g.L1 * statics.friction_lever(t2, mu)) * cf1 - g.L0 * cf2))
+
+
+def replication_quotes(mu: float = 0.5, r_obj: float = 1.5) -> dict[str, Any]:
+    """The numbers the replication report quotes, by name (stored search and fits, computed bounds).
+
+    Parameters
+    ----------
+    mu : float
+        Friction coefficient of Section 5.
+    r_obj : float
+        Object radius of Section 5 [L].
+
+    Returns
+    -------
+    dict
+        The search (``n_conventions``, ``n_readings``), the ratio test (``paper_ratio``;
+        ``off_b1``, ``off_bm1``: the phi3 offsets [deg] that would give the paper's ratio with
+        J2 as printed and mu > 0 on branch +1 / -1, ``psi_b1``, ``psi_bm1`` the psi they imply;
+        ``off_neg_b1``, ``off_neg_bm1`` with mu < 0; ``n_offsets`` over all readings;
+        ``off_near``, ``psi_near``: the one near a plausible value (branch -1, J2 transposed);
+        ``ratio_near_at_120``, ``ratio_near_rel``: that reading's ratio at psi = 120 deg and its
+        relative difference, ``ratio_near_slope`` that difference per degree of psi), the two best fits (``fit1_d``, ``fit1_alpha``, ``fit1_offset``,
+        ``fit2_*``; ``fit_r4r3_err``: their largest error on K(R4min), K(R3max);
+        ``fit_r5_err_min/max``: their errors on the 5-point pair), the paper's optimal ranges
+        scaled to Ta = 1.5 N m (``scaled3_lo/hi``, ``scaled4_lo/hi``) against those printed
+        (``printed3_lo/hi``, ``printed4_lo/hi``), the misprints (``r4_limit_printed``,
+        ``r4_limit_derived``, ``r4min_printed``, ``r4min_derived``, ``r4min_rel``,
+        ``k4min_rel``), ``r5min_consistent`` and ``r5max`` (Eq. 14 with the friction of
+        Eq. 2), and ``k4min_model`` (K(R4min), default conventions) [N m/rad].
+    """
+    from . import grasptypes, rbounds
+    from .geometry import TABLE1
+    from .replication import paper_optimum_ranges, read_data, stored_table
+
+    table = stored_table()
+    search = read_data("convention_search")
+    offs = search["part3_ratio_test"]["offsets_giving_paper_ratio"]
+
+    def off(branch: int, j2: str, mu_sign: int) -> dict[str, Any]:
+        return next(o for o in offs if o["branch"] == branch and o["j2_order"] == j2 and o["mu_sign"] == mu_sign)
+
+    near = min((o for o in offs if o["j2_order"] != "printed"),
+               key=lambda o: abs(o["psi_deg_if_psi_sign_plus"] - TABLE1.psi_deg))
+    conv_near = next(c for c in search["part3_ratio_test"]["conventions"]
+                     if c["branch"] == near["branch"] and c["j2_order"] == near["j2_order"]
+                     and c["mu_sign"] == near["mu_sign"] and c["phi3_offset_deg"] == TABLE1.psi_deg - 180.0)
+    fits = search["part4_fits"]["best_distinct"][:2]
+    r4r3 = max(abs(f["rel_errors"][q]) for f in fits for q in ("K(R4min)", "K(R3max)"))
+    r5 = [abs(f["rel_errors"][q]) for f in fits for q in ("K(R5min)", "K(R5max)")]
+    p1, p15 = paper_optimum_ranges(Ta=1.0), paper_optimum_ranges(Ta=1.5)
+    lim = {v: grasptypes.object_size_limits(TABLE1, v)["4-point"].r_max for v in ("derived", "printed")}
+    r4 = table["r4min_printed_vs_derived"]
+    out = {
+        "n_conventions": table["search_summary"]["conventions_d0"]["n_readings"],
+        "n_readings": table["search_summary"]["conventions_and_readings_d0"]["n_readings"],
+        "paper_ratio": table["ratio_test"]["paper_ratio"]["value"],
+        "n_offsets": len(offs),
+        "off_near": near["phi3_offset_deg"], "psi_near": near["psi_deg_if_psi_sign_plus"],
+        "ratio_near_at_120": conv_near["ratio"], "ratio_near_rel": conv_near["rel_error"],
+        "ratio_near_slope": conv_near["rel_error"] / abs(near["phi3_offset_deg"] - conv_near["phi3_offset_deg"]),
+        "fit_r4r3_err": r4r3, "fit_r5_err_min": min(r5), "fit_r5_err_max": max(r5),
+        "scaled3_lo": 1.5 * p1["3-point"][0], "scaled3_hi": 1.5 * p1["3-point"][1],
+        "scaled4_lo": 1.5 * p1["4-point"][0], "scaled4_hi": 1.5 * p1["4-point"][1],
+        "printed3_lo": p15["3-point"][0], "printed3_hi": p15["3-point"][1],
+        "printed4_lo": p15["4-point"][0], "printed4_hi": p15["4-point"][1],
+        "r4_limit_printed": float(lim["printed"]), "r4_limit_derived": float(lim["derived"]),
+        "r4min_printed": r4["printed"]["R4min"], "r4min_derived": r4["derived"]["R4min"],
+        "r4min_rel": r4["R4min_rel_difference_printed_vs_derived"],
+        "k4min_rel": r4["printed"]["K(R4min)_default_conventions"] / r4["derived"]["K(R4min)_default_conventions"] - 1,
+        "r5min_consistent": _eq14_consistent_r5_min(mu, r_obj),
+        "r5max": float(rbounds.r5_max(TABLE1, mu, r_obj).R),
+        "k4min_model": r4["derived"]["K(R4min)_default_conventions"],
+    }
+    for name, (b, j2, s) in {"b1": (1, "printed", 1), "bm1": (-1, "printed", 1),
+                             "neg_b1": (1, "printed", -1), "neg_bm1": (-1, "printed", -1)}.items():
+        o = off(b, j2, s)
+        out[f"off_{name}"] = o["phi3_offset_deg"]
+        out[f"psi_{name}"] = o["psi_deg_if_psi_sign_plus"]
+    for i, f in enumerate(fits, 1):
+        out[f"fit{i}_d"], out[f"fit{i}_alpha"], out[f"fit{i}_offset"] = f["d"], f["alpha_deg"], f["phi3_offset_deg"]
+    return out
+
+
+def _t2_at_five_point(K: float, Ta: float, r_obj: float) -> float:
+    """T2 [N m] of Eq. (10) at the 5-point pose of Table 1 for a spring K."""
+    from . import grasptypes, kinematics, statics
+    from .geometry import TABLE1
+
+    pose5 = grasptypes.five_point_pose(TABLE1, r_obj=r_obj)
+    pose = kinematics.solve_linkage(float(pose5.theta1), float(pose5.theta2), TABLE1)
+    X1, Y1, X2, Y2 = kinematics.j2_entries(pose, TABLE1)
+    _, T2 = statics.joint_torques(Ta, statics.spring_torque(K, pose.gamma, TABLE1), X1, Y1, X2, Y2)
+    return float(T2)
+
+
+def simulation_quotes(doc: dict[str, Any], study: dict[str, Any]) -> dict[str, Any]:
+    """The numbers the simulation chapter quotes, by name, from the stored campaign and study.
+
+    Parameters
+    ----------
+    doc : dict
+        :func:`springgrasp.sim.campaign.load_campaign`.
+    study : dict
+        :func:`springgrasp.sim.study.load_study`.
+
+    Returns
+    -------
+    dict
+        Settings of the closing (``settle_speed`` [1/tau], ``hold``, ``lost`` [tau], ``object_mass``),
+        the campaign (``campaign_wall`` [s], ``closing_median``, ``closing_max`` [s], ``theta2_grid_max``
+        [deg], ``unsettled_max`` of ``unsettled_n`` closings of one K, ``unsettled_frac``), geometry
+        (``clear_frac90``: the smallest p2/L2 at which the cylinder clears the proximal phalanx at
+        theta2 = 90 deg, roughly; ``theta2_5pt`` [deg]; ``K_t2_neg``: the largest campaign K with
+        T2 < 0 at the 5-point pose, ``t2_at_k6`` [N m] at the next), agreements (``coul_agree_a``,
+        ``coul_agree_b`` at the two stiffest campaign K, ``fixed_err_max``, ``eq16_lo``, ``eq16_hi``), the
+        study (``n_theta``, ``n_refined``, ``closing_mean`` [s]; ``K_paper``, ``K_coulomb``, ``K_best``,
+        ``regret_coulomb``, ``sp_coulomb``, ``sp_paper``, ``sp_fixed``; ``K_collapse_lo``/``hi``: where
+        the face-contact area collapses; ``K_last``; ``s4_max`` [rad]; the Ta check ``z_tip_max``,
+        ``K_face_ok``, the two K/Ta beyond it ``z_bad1_K``, ``z_bad2_K`` with their ``z_bad1``, ``z_bad2``; the mu sweep ``mu_K_best``, ``mu_K_coulomb``,
+        ``mu_regret_coulomb``, ``mu_K_paper``, ``mu_regret_paper``, ``mu_sp_paper``, ``mu_sp_coulomb``;
+        halving: ``h_K1`` .. ``h_K4``, ``h_rate_K``, ``h_damp_max``, ``h_damp_base8``,
+        ``h_damp_var8``), and the Coulomb metric's sampling (``coulomb_cells``, ``coulomb_n_k``,
+        ``coulomb_n_k_robust``).
+    """
+    from .design import COULOMB_CELLS, COULOMB_N_K
+    from .geometry import TABLE1
+
+    cfg, S = doc["config"], doc["summary"]
+    p = cfg["params"]
+    Ks = [float(k) for k in cfg["K_values"]]
+    t2 = {K: _t2_at_five_point(K, cfg["Ta"], cfg["r_obj"]) for K in Ks}
+    k_neg = max(K for K in Ks if t2[K] < 0)
+    k_next = min(K for K in Ks if K > k_neg)
+    counts = S["counts"]["free"]
+    n_grid = len(cfg["theta2_deg"]) * len(cfg["p2_frac"])
+    unsettled = max(n_grid - c["settled"] for c in counts.values())
+    agree = S["agreement"]["free"]
+    ka, kb = sorted(agree, key=float)[-2:]
+    eqe = S["equilibrium_error"]["fixed"]
+    e16 = [v for e in eqe.values() for v in (e["eq16_4point_abs_over_L2"]["median"],) if v is not None]
+    from . import grasptypes
+
+    main, mu, fixed = (study["sweeps"][k] for k in ("main", "mu", "fixed"))
+    c3, m3 = main["compare"]["3-point"], mu["compare"]["3-point"]
+    K = main["K"]
+    s3 = main["sim"]["3-point"]
+    i_best = max(range(len(K)), key=lambda i: s3[i])
+    i_coll = next(i for i in range(i_best + 1, len(K)) if s3[i] < 0.5 * s3[i_best])
+    z = {r["K_over_Ta"]: r for r in study["k_over_ta"]}
+    zf = lambda r, gt: abs(r[gt]["diff"] / r[gt]["se"]) if r[gt]["se"] > 0 else 0.0
+    bad = sorted(k for k, r in z.items() if zf(r, "3-point") >= 1)
+    face_ok = max(k for k, r in z.items() if all(zf(z[j], "3-point") < 1 for j in z if j <= k))
+    hk = study["config"]["halving_K"]
+    h = study["halving"]
+    rate_changed = [float(k) for k, x in h["closing_rate/2"].items() if x["n"] != x["same_label"]]
+    damp8 = h["damping/2"][next(k for k in h["damping/2"] if float(k) == c3["K_opt_sim"])]["area_checker"]
+    out = {
+        "settle_speed": p["settle_speed"], "hold": p["hold"], "lost": p["lost"], "object_mass": p["object_mass"],
+        "campaign_wall": S["total_wall_time_s"], "closing_median": S["time_per_sim"]["median_s"],
+        "closing_max": S["time_per_sim"]["max_s"], "theta2_grid_max": max(cfg["theta2_deg"]),
+        "unsettled_max": unsettled, "unsettled_n": n_grid, "unsettled_frac": unsettled / n_grid,
+        "clear_frac90": cfg["r_obj"] * math.tan(math.radians(45.0)) / TABLE1.L2,
+        "theta2_5pt": math.degrees(float(grasptypes.five_point_pose(TABLE1, r_obj=cfg["r_obj"]).theta2)),
+        "K_t2_neg": k_neg, "K_t2_next": k_next, "t2_at_k6": t2[k_next],
+        "coul_agree_a": agree[ka]["cylinder_coulomb"]["stability_agreement"],
+        "coul_agree_b": agree[kb]["cylinder_coulomb"]["stability_agreement"],
+        "fixed_err_max": max(e["vs_coulomb_final_p2_over_L2"]["max"] for e in eqe.values()
+                             if e["vs_coulomb_final_p2_over_L2"]["max"] is not None),
+        "eq16_lo": min(e16), "eq16_hi": max(e16),
+        "n_theta": study["config"]["plane"]["n_theta"],
+        "n_refined": study["config"]["plane"]["n_theta"] * 2 ** study["config"]["sweeps"]["main"]["levels"],
+        "closing_mean": study["records"]["sim_cpu_s"] / study["records"]["n_records"],
+        "K_paper": c3["metrics"]["paper"]["K_opt"], "K_coulomb": c3["metrics"]["coulomb"]["K_opt"],
+        "K_best": c3["K_opt_sim"], "regret_coulomb": c3["metrics"]["coulomb"]["regret"],
+        "sp_coulomb": c3["metrics"]["coulomb"]["spearman"], "sp_paper": c3["metrics"]["paper"]["spearman"],
+        "sp_fixed": fixed["compare"]["3-point"]["metrics"]["coulomb_feasible"]["spearman"],
+        "K_collapse_lo": K[i_coll - 1], "K_collapse_hi": K[i_coll], "K_last": K[-1],
+        "s4_max": max(main["sim"]["4-point"]),
+        "z_tip_max": max(zf(r, "3-point+tip") for r in z.values()), "K_face_ok": face_ok,
+        "z_bad1_K": bad[0], "z_bad1": zf(z[bad[0]], "3-point"),
+        "z_bad2_K": bad[1], "z_bad2": zf(z[bad[1]], "3-point"),
+        "mu_K_best": m3["K_opt_sim"], "mu_K_coulomb": m3["metrics"]["coulomb"]["K_opt"],
+        "mu_regret_coulomb": m3["metrics"]["coulomb"]["regret"], "mu_K_paper": m3["metrics"]["paper"]["K_opt"],
+        "mu_regret_paper": m3["metrics"]["paper"]["regret"], "mu_sp_paper": m3["metrics"]["paper"]["spearman"],
+        "mu_sp_coulomb": m3["metrics"]["coulomb"]["spearman"],
+        "h_rate_K": rate_changed[0] if len(rate_changed) == 1 else None, "h_n_rate": len(rate_changed),
+        "h_damp_max": max(x["n"] - x["same_label"] for x in h["damping/2"].values()),
+        "h_damp_base8": damp8["base"]["3-point"], "h_damp_var8": damp8["variant"]["3-point"],
+        "coulomb_cells": COULOMB_CELLS, "coulomb_n_k": COULOMB_N_K[0], "coulomb_n_k_robust": COULOMB_N_K[1],
+    }
+    for i, k in enumerate(hk, 1):
+        out[f"h_K{i}"] = k
+    return out
