@@ -95,6 +95,10 @@ sphinx:
       requirejs/require.js: {}
       html-manager/require-config.js: {}
       html-manager/embed-amd.js: {}
+    # Tables of results (springgrasp.tables) carry a MyST pipe table as text/markdown, which
+    # the LaTeX builder prefers to text/plain (it cannot use text/html); myst-nb renders
+    # text/markdown as CommonMark (no tables) unless told otherwise.
+    nb_render_markdown_format: myst
     bibtex_reference_style: author_year
     bibtex_default_style: plain
     nb_execution_show_tb: true
