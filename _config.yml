@@ -86,6 +86,8 @@ sphinx:
       - book/_assets
     html_css_files:
       - book.css
+    html_js_files:
+      - book.js
     mathjax_path: mathjax/tex-chtml.js
     # Loaded by myst-nb only on pages that contain saved ipywidgets state.
     # Replaces the defaults (require.js and html-manager from public CDNs).

@@ -32,10 +32,11 @@ find "$hm" -maxdepth 1 -type f \( -name '*.woff' -o -name '*.woff2' -o -name '*.
   -exec cp {} "$dest/html-manager/" \;
 cp tools/assets/require-config.js "$dest/html-manager/require-config.js"
 
-# The book's own stylesheet (committed in tools/assets/).
+# The book's own stylesheet and script (committed in tools/assets/).
 cp tools/assets/book.css "$dest/book.css"
+cp tools/assets/book.js "$dest/book.js"
 
-for f in book.css mathjax/tex-chtml.js requirejs/require.js html-manager/require-config.js html-manager/embed-amd.js; do
+for f in book.css book.js mathjax/tex-chtml.js requirejs/require.js html-manager/require-config.js html-manager/embed-amd.js; do
   [[ -s "$dest/$f" ]] || { echo "fetch_assets: missing $dest/$f" >&2; exit 1; }
 done
 echo "fetch_assets: offline assets in $dest ($(du -sh "$dest" | cut -f1))"
