@@ -93,6 +93,12 @@ SPECS: list[Spec] = [
     Spec("springgrasp.geometry.FingerGeometry", {},
          {n: "positive" for n in ("L0", "L1", "L2", "a", "b", "c")} | {"d": "nonneg"}
          | {n: "real" for n in ("psi_deg", "alpha_deg", "gamma0_deg", "gamma_offset_deg")}),
+    Spec("springgrasp.fingers.FourBarFinger", {},
+         {n: "positive" for n in ("L0", "L1", "L2", "a", "b", "c")} | {"psi_deg": "real", "theta2_rest_deg": "real"}),
+    Spec("springgrasp.fingers.TendonFinger", {"r1": 0.3, "r2": 0.15},
+         {n: "positive" for n in ("r1", "r2", "L0", "L1", "L2")} | {"theta2_rest_deg": "real"}),
+    Spec("springgrasp.fingers.NumericFinger", {"input_angle": lambda t1, t2: t1, "deflection": lambda t1, t2: t2},
+         {n: "positive" for n in ("L0", "L1", "L2", "step")}),
     Spec("springgrasp.kinematics.solve_linkage", {"theta1": 1.2, "theta2": 0.5}, {"theta1": "real", "theta2": "real"}),
     Spec("springgrasp.kinematics.f3", {"phi1": 0.1, "phi2": 0.2, "phi3": 0.3}, {p: "real" for p in ("phi1", "phi2", "phi3")}),
     Spec("springgrasp.kinematics.f4", {"phi1": 0.1, "phi2": 0.2, "phi4": 0.3}, {p: "real" for p in ("phi1", "phi2", "phi4")}),
@@ -115,6 +121,9 @@ SPECS: list[Spec] = [
          {"Ta": "real", "Tk": "real", "p1": "real", "p2": "real", "theta2": "real", "mu": "nonneg", "J2": "pose"}),
     Spec("springgrasp.statics.stiffness_for_ratio", {"R": 0.3, "Ta": 1.0, "gamma": 1.0} | POSE,
          {"R": "real", "Ta": "real", "gamma": "pose"} | {p: "pose" for p in POSE}),
+    Spec("springgrasp.statics.stiffness_for_transmission",
+         {"R": 0.3, "Ta": 1.0, "dgamma": 0.5, "m11": 1.0, "m12": 0.0, "m21": 0.5, "m22": -1.0},
+         {"R": "real", "Ta": "real"} | {p: "pose" for p in ("dgamma", "m11", "m12", "m21", "m22")}),
     Spec("springgrasp.statics.finger_statics",
          {"theta1": 1.2, "theta2": 0.5, "Ta": 1.0, "K": 1.0, "p1": 0.5, "p2": 1.0, "mu": 0.5},
          {"theta1": "real", "theta2": "real", "Ta": "real", "K": "real", "p1": "real", "p2": "real", "mu": "nonneg"}),
@@ -339,6 +348,7 @@ RESULT_TYPES = {
 #: Public functions whose parameters are not numbers (or are results of other
 #: functions, not user input), with the reason.
 NOT_NUMERIC = {
+    "Finger": "the base class of the finger kinds (no parameters; the kinds have specs)",
     "load_geometry": "a geometry source (FingerGeometry, mapping or path); its values go through FingerGeometry",
     "loop_closure_residual": "takes a LinkagePose (a result of solve_linkage)",
     "j2_entries": "takes a LinkagePose (a result of solve_linkage)",

@@ -5,6 +5,9 @@ The public API, by the paper's concepts:
 
 * geometry: :class:`FingerGeometry`, :data:`TABLE1` (Table 1 + documented
   defaults for what the paper leaves unstated), :func:`load_geometry`;
+* other fingers (any transmission, the same metric): :class:`Finger`,
+  :class:`FourBarFinger`, :class:`TendonFinger`, :class:`NumericFinger`
+  (:mod:`springgrasp.fingers`);
 * kinematics (Eqs. 3-4): :func:`solve_linkage`, :func:`j2_entries`;
 * statics (Eqs. 1-14): :func:`friction_lever`, :func:`c_f1`, :func:`c_f2`,
   :func:`contact_forces`, :func:`joint_torques`, :func:`stiffness_for_ratio`,
@@ -36,7 +39,8 @@ naming the parameter, with the same message for the same fault at every
 public function.
 """
 from .errors import InvalidParameterError, LinkageError
-from .geometry import TABLE1, FingerGeometry, load_geometry
+from .geometry import TABLE1, Finger, FingerGeometry, load_geometry
+from .fingers import FourBarFinger, NumericFinger, TendonFinger
 from .grasptypes import grasp_feasibility, object_size_limits
 from .kinematics import j2_entries, solve_linkage
 from .rbounds import r_bounds
@@ -46,7 +50,11 @@ from .stiffness import k_ranges
 __all__ = [
     "InvalidParameterError",
     "LinkageError",
+    "Finger",
     "FingerGeometry",
+    "FourBarFinger",
+    "TendonFinger",
+    "NumericFinger",
     "TABLE1",
     "load_geometry",
     "solve_linkage",

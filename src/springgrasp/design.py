@@ -676,14 +676,14 @@ def _robust_design(g: FingerGeometry, Ta: float, mu: float, r_obj: float, mus: N
             Klo, Khi = 0.0, 0.0
         Kc = np.linspace(Klo, Khi, n_k) if Khi > Klo else np.array([Klo])
         # one plane per distinct sample; the 3-point residual does not depend on
-        # theta1 when d = 0 (T1 = Ta), hence not on r_obj
+        # theta1 when the transmission does not (the paper's with d = 0, T1 = Ta), hence not on r_obj
         planes: dict[tuple, GraspPlane] = {}
         keys = []
         for idx, (feas, _, _) in zip(np.ndindex(M.shape), samples):
             mu_s, r_s = float(M[idx]), float(Rr[idx])
             if gt == "5-point":
                 key: tuple = ("5",)
-            elif gt == "3-point" and g.d == 0 and theta1_rule in (None, "palm", "tangent"):
+            elif gt == "3-point" and g._theta1_free and theta1_rule in (None, "palm", "tangent"):
                 key = (mu_s,)
             else:
                 key = (mu_s, r_s)

@@ -63,7 +63,7 @@ from numpy.typing import ArrayLike, NDArray
 from ._validation import choice_arg, real_array
 from .errors import InvalidParameterError, LinkageError
 from .statics import _c_f1, _c_f2, _friction_lever
-from .geometry import FingerGeometry, load_geometry
+from .geometry import Finger, FingerGeometry, load_geometry
 from .grasptypes import GRASP_TYPES
 from .kinematics import _j2_entries, _solve_linkage, wrap_angle
 
@@ -287,28 +287,39 @@ def transmission_torques(
     singularity left is the genuine one of the input dyad (links a and b
     parallel).
 
+    Any other finger (:mod:`springgrasp.fingers`) gives its own transmission
+    (Eqs. T1-T3 of the book's chapter on other fingers).
+
     Parameters
     ----------
     theta1, theta2 : array_like
         Finger pose [rad].
-    geometry : FingerGeometry, optional
-        Default :data:`springgrasp.TABLE1`.
+    geometry : Finger, optional
+        Any finger (:class:`springgrasp.geometry.Finger`); default :data:`springgrasp.TABLE1`.
 
     Returns
     -------
     m11, m12, m21, m22 : ndarray
         [dimensionless].
     dgamma : ndarray
-        ``gamma - gamma0`` wrapped to ``(-pi, pi]`` [rad] (Eq. 6).
+        Spring deflection: ``gamma - gamma0`` wrapped to ``(-pi, pi]`` [rad] (Eq. 6);
+        ``theta2 - theta2_rest`` for a spring at the distal joint.
     ok : ndarray of bool
-        The linkage closes and links a and b are not parallel.  Elsewhere the
-        other outputs are NaN.
+        The transmission is regular (the paper's: the linkage closes and links a
+        and b are not parallel).  Elsewhere the other outputs are NaN.
     """
     return _transmission_torques(_arr("theta1", theta1), _arr("theta2", theta2), load_geometry(geometry))
 
 
-def _transmission_torques(t1: NDArray[np.float64], t2: NDArray[np.float64], g: FingerGeometry):
-    """Kernel of :func:`transmission_torques` (trusts its input)."""
+def _transmission_torques(t1: NDArray[np.float64], t2: NDArray[np.float64], g: Finger):
+    """Kernel of :func:`transmission_torques` (trusts its input): the finger's transmission."""
+    if type(g) is FingerGeometry:
+        return _linkage_transmission(t1, t2, g)
+    return g._transmission(*np.broadcast_arrays(t1, t2))
+
+
+def _linkage_transmission(t1: NDArray[np.float64], t2: NDArray[np.float64], g: FingerGeometry):
+    """The transmission of the paper's linkage (see :func:`transmission_torques`; trusts its input)."""
     t1, t2 = np.broadcast_arrays(t1, t2)
     pose = _solve_linkage(t1, t2, g, strict=False)
     closes = np.asarray(pose.closes)
@@ -583,6 +594,9 @@ def eq15_5point(geometry: FingerGeometry | None = None) -> float:
 
 
 def _xy_tk(theta1, theta2, K, Ta, g):
+    if not isinstance(g, FingerGeometry):
+        raise InvalidParameterError("geometry", "Eqs. (16)-(17) as printed need the paper's linkage (J2 of Eq. 3b); "
+                                                "use equilibrium_curve for any finger")
     pose = _solve_linkage(theta1, theta2, g, strict=False)
     X1, Y1, X2, Y2 = _j2_entries(pose, g)
     Tk = K * wrap_angle(pose.gamma - g.gamma0)  # Eq. 6

@@ -43,16 +43,57 @@ from typing import Any, Mapping
 from ._validation import real_scalar
 from .errors import InvalidParameterError
 
-__all__ = ["FingerGeometry", "TABLE1", "load_geometry"]
+__all__ = ["Finger", "FingerGeometry", "TABLE1", "load_geometry"]
 
 _LENGTHS = ("L0", "L1", "L2", "a", "b", "c")
+
+
+class Finger:
+    """A two-phalanx underactuated finger: phalanges, transmission and spring.
+
+    Everything downstream of the joint torques (the R bounds, the equilibrium
+    residuals of Eqs. 15-17, the stability area of Eq. 63, the design) needs
+    of a finger only its phalanges ``L0, L1, L2`` [L] and its transmission:
+    the joint torques per unit input at a pose,
+
+    ``T1 = m11 Ta + m12 Tk``, ``T2 = m21 Ta + m22 Tk`` with ``Tk = K Delta``,
+
+    ``Delta`` the spring deflection [rad] (Eq. 6 for the paper's finger).  By
+    virtual work ``m_1j = dq1/dtheta_j`` for the input coordinate ``q1``
+    conjugate to ``Ta`` and ``m_2j = -dDelta/dtheta_j`` (the spring torque
+    ``Tk`` opposes the deflection).  Subclasses implement
+    :meth:`_transmission`; the kinds are :class:`FingerGeometry` (the paper's),
+    :class:`springgrasp.fingers.FourBarFinger`,
+    :class:`springgrasp.fingers.TendonFinger` and
+    :class:`springgrasp.fingers.NumericFinger`.
+    """
+
+    #: Name of the kind in a geometry file (``"type"`` key).
+    kind: str = ""
+    L0: float
+    L1: float
+    L2: float
+
+    def _transmission(self, t1: Any, t2: Any) -> tuple:
+        """``m11, m12, m21, m22, dgamma, ok`` at the poses ``(t1, t2)`` [rad] (float arrays,
+        broadcast together; trusted input): the joint torques per unit input [1], the
+        spring deflection ``Delta`` [rad] and where the transmission is regular (NaN elsewhere)."""
+        raise NotImplementedError
+
+    @property
+    def _theta1_free(self) -> bool:
+        """The transmission does not depend on ``theta1`` (then neither does the 3-point residual)."""
+        return False
 _ANGLES = ("psi_deg", "alpha_deg", "gamma0_deg", "gamma_offset_deg")
 _SIGNS = ("branch", "psi_sign", "gamma_sign")
 
 
 @dataclass(frozen=True)
-class FingerGeometry:
-    """Immutable, validated geometry of one finger of the symmetric gripper.
+class FingerGeometry(Finger):
+    """Immutable, validated geometry of the paper's finger (Fig. 1, Table 1).
+
+    The spring sits between links a and b (Eq. 6); its transmission is
+    :func:`springgrasp.equilibrium.transmission_torques`.
 
     Parameters
     ----------
@@ -131,6 +172,17 @@ class FingerGeometry:
                 raise InvalidParameterError(name, f"must be +1 or -1, got {v!r}")
             object.__setattr__(self, name, int(v))
 
+    kind = "paper"
+
+    def _transmission(self, t1: Any, t2: Any) -> tuple:
+        from .equilibrium import _linkage_transmission
+
+        return _linkage_transmission(t1, t2, self)
+
+    @property
+    def _theta1_free(self) -> bool:
+        return self.d == 0
+
     # ------------------------------------------------------------------ angles
     @property
     def psi(self) -> float:
@@ -199,47 +251,81 @@ class FingerGeometry:
         InvalidParameterError
             If the file cannot be read, is not valid JSON, or holds invalid values.
         """
-        try:
-            with open(path, encoding="utf-8") as fh:
-                data = json.load(fh)
-        except OSError as exc:
-            raise InvalidParameterError("geometry", f"cannot read file {str(path)!r}: {exc.strerror}") from None
-        except json.JSONDecodeError as exc:
-            raise InvalidParameterError("geometry", f"file {str(path)!r} is not valid JSON: {exc.msg} (line {exc.lineno})") from None
-        return cls.from_dict(data)
+        return cls.from_dict(_read_json(path))
+
+
+def _read_json(path: "str | PathLike[str]") -> Any:
+    """The JSON value in the file ``path``; an unreadable or invalid file names ``geometry``."""
+    try:
+        with open(path, encoding="utf-8") as fh:
+            return json.load(fh)
+    except OSError as exc:
+        raise InvalidParameterError("geometry", f"cannot read file {str(path)!r}: {exc.strerror}") from None
+    except json.JSONDecodeError as exc:
+        raise InvalidParameterError("geometry", f"file {str(path)!r} is not valid JSON: {exc.msg} (line {exc.lineno})") from None
 
 
 #: Table 1 of the paper with the documented defaults for the unstated parameters.
 TABLE1 = FingerGeometry()
 
 
-def load_geometry(source: "FingerGeometry | Mapping[str, Any] | str | PathLike[str] | None" = None) -> FingerGeometry:
-    """Coerce ``source`` to a :class:`FingerGeometry`.
+#: Finger kinds of a geometry file's ``"type"`` key (no key: the paper's finger).
+FINGER_TYPES = ("paper", "four-bar", "tendon")
 
-    ``None`` gives :data:`TABLE1`; a mapping goes through
-    :meth:`FingerGeometry.from_dict`; a path through :meth:`FingerGeometry.from_json`.
+
+def _finger_class(kind: Any) -> type:
+    if kind == "paper":
+        return FingerGeometry
+    from . import fingers
+
+    classes = {"four-bar": fingers.FourBarFinger, "tendon": fingers.TendonFinger}
+    if kind not in classes:
+        raise InvalidParameterError("type", f"unknown finger type {kind!r} (known: {', '.join(FINGER_TYPES)})")
+    return classes[kind]
+
+
+def _from_mapping(data: Mapping[str, Any]) -> Finger:
+    data = dict(data)
+    kind = data.pop("type", "paper")
+    return _finger_class(kind).from_dict(data)
+
+
+def load_geometry(source: "Finger | Mapping[str, Any] | str | PathLike[str] | None" = None) -> Finger:
+    """Coerce ``source`` to a finger (:class:`Finger`).
+
+    ``None`` gives :data:`TABLE1`; a finger is returned as it is; a mapping (or
+    the JSON object of a file) is built by its ``"type"``: ``"paper"`` (the
+    default when there is no ``"type"``) through :meth:`FingerGeometry.from_dict`,
+    ``"four-bar"`` through :meth:`springgrasp.fingers.FourBarFinger.from_dict`,
+    ``"tendon"`` through :meth:`springgrasp.fingers.TendonFinger.from_dict`.
 
     Parameters
     ----------
-    source : FingerGeometry, mapping, str, path-like or None, optional
-        Geometry itself, a mapping of its fields (lengths [L], angles
-        [deg]), or the path of a JSON file with those keys; None gives :data:`TABLE1`.
+    source : Finger, mapping, str, path-like or None, optional
+        A finger itself, a mapping of its fields (lengths [L], angles [deg],
+        optionally ``"type"``), or the path of a JSON file with those keys;
+        None gives :data:`TABLE1`.
 
     Returns
     -------
-    FingerGeometry
+    Finger
 
     Raises
     ------
     InvalidParameterError
-        If ``source`` has another type or holds invalid values.
+        If ``source`` has another type, names an unknown finger ``"type"`` or
+        holds invalid values.
     """
     if source is None:
         return TABLE1
-    if isinstance(source, FingerGeometry):
+    if isinstance(source, Finger):
         return source
     if isinstance(source, Mapping):
-        return FingerGeometry.from_dict(source)
+        return _from_mapping(source)
     if isinstance(source, (str, PathLike)):
-        return FingerGeometry.from_json(source)
-    raise InvalidParameterError("geometry", f"must be a FingerGeometry, a mapping or a JSON path, got {type(source).__name__}")
+        data = _read_json(source)
+        if not isinstance(data, Mapping):
+            raise InvalidParameterError("geometry", "must be a JSON object (mapping of names to numbers)")
+        return _from_mapping(data)
+    raise InvalidParameterError("geometry", f"must be a finger (FingerGeometry, FourBarFinger, TendonFinger, ...), "
+                                            f"a mapping or a JSON path, got {type(source).__name__}")

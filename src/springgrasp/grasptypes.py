@@ -52,7 +52,7 @@ from numpy.typing import ArrayLike, NDArray
 
 from ._validation import real_array
 from .errors import InvalidParameterError
-from .geometry import FingerGeometry, load_geometry
+from .geometry import Finger, FingerGeometry, load_geometry
 
 __all__ = [
     "GRASP_TYPES",
@@ -82,13 +82,14 @@ TOL = 1e-9
 
 
 # --------------------------------------------------------------------------- inputs
-def _geometry(geometry: Any) -> FingerGeometry:
-    if isinstance(geometry, FingerGeometry):
+def _geometry(geometry: Any) -> Finger:
+    if isinstance(geometry, Finger):
         return geometry
     if geometry is None or isinstance(geometry, (Mapping, str, PathLike)):
         return load_geometry(geometry)
     raise InvalidParameterError(
-        "geometry", f"must be None, a FingerGeometry or a mapping of its fields, got {type(geometry).__name__}"
+        "geometry", f"must be None, a finger (FingerGeometry, FourBarFinger, ...) or a mapping of its fields, "
+                    f"got {type(geometry).__name__}"
     )
 
 

@@ -28,7 +28,7 @@ import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
 from ._validation import real_array
-from .errors import LinkageError
+from .errors import InvalidParameterError, LinkageError
 from .geometry import FingerGeometry, load_geometry
 
 __all__ = [
@@ -133,8 +133,18 @@ def solve_linkage(
     theta1 + theta2 + psi_sign psi - pi``, B = O2 - c e^{i phi3}; A solves the
     a-b dyad.  ``gamma = gamma_sign (phi2 - phi1) + gamma_offset`` (Eq. 6).
     """
-    g = load_geometry(geometry)
+    g = _linkage_of(load_geometry(geometry))
     return _solve_linkage(real_array("theta1", theta1), real_array("theta2", theta2), g, strict=bool(strict))
+
+
+def _linkage_of(finger) -> FingerGeometry:
+    """The linkage of a finger: the paper's itself, a four-bar finger's ``linkage`` (``d = 0``)."""
+    if isinstance(finger, FingerGeometry):
+        return finger
+    linkage = getattr(finger, "linkage", None)
+    if not isinstance(linkage, FingerGeometry):
+        raise InvalidParameterError("geometry", f"a {finger.kind} finger has no a-b-c linkage")
+    return linkage
 
 
 def _solve_linkage(t1: NDArray[np.float64], t2: NDArray[np.float64], g: FingerGeometry, *, strict: bool = True) -> LinkagePose:

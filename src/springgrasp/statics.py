@@ -35,6 +35,7 @@ __all__ = [
     "contact_forces",
     "contact_forces_chain",
     "stiffness_for_ratio",
+    "stiffness_for_transmission",
     "finger_statics",
 ]
 
@@ -213,7 +214,7 @@ def joint_torques(
 
 #: Quantities the library computes that are NaN or infinite by definition at some poses
 #: (linkage not closing, pole of J2): the type rule applies, NaN and infinities pass.
-POSE_QUANTITIES = frozenset({"gamma", "X1", "Y1", "X2", "Y2", "J2", "T1", "T2"})
+POSE_QUANTITIES = frozenset({"gamma", "X1", "Y1", "X2", "Y2", "J2", "T1", "T2", "m11", "m12", "m21", "m22", "dgamma"})
 
 
 def _reals(**values: ArrayLike) -> list[NDArray[np.float64]]:
@@ -397,6 +398,50 @@ def _stiffness_for_ratio(R, Ta, dgamma, X1, Y1, X2, Y2) -> NDArray[np.float64]:
         return -(R * (Y2 - Y1) + Y1) * Ta / ((R * (X2 + Y2 - X1 - Y1) + X1 + Y1) * dgamma)  # Eq. 11
 
 
+def stiffness_for_transmission(
+    R: ArrayLike,
+    Ta: ArrayLike,
+    dgamma: ArrayLike,
+    m11: ArrayLike,
+    m12: ArrayLike,
+    m21: ArrayLike,
+    m22: ArrayLike,
+) -> NDArray[np.float64]:
+    """Spring stiffness that realises the torque ratio ``R`` with any transmission:
+    Eq. (11) generalised (Eq. T4) [N m / rad].
+
+    With ``T1 = m11 Ta + m12 K Delta`` and ``T2 = m21 Ta + m22 K Delta`` (Eq. 6),
+    ``R = T2 / T1`` (Eq. 7) gives ``K = Ta (m21 - R m11) / (Delta (R m12 - m22))``.
+    For the paper's linkage it is Eq. (11) (tested); infinite or NaN where the
+    denominator vanishes (``Delta = 0`` or a singular transmission).
+
+    Parameters
+    ----------
+    R : array_like
+        Torque ratio ``T2 / T1`` to realise (Eq. 7) [dimensionless].
+    Ta : array_like
+        Motor torque [N m].
+    dgamma : array_like
+        Spring deflection ``Delta`` at the pose [rad] (Eq. 6: ``gamma - gamma0``).
+    m11, m12, m21, m22 : array_like
+        Joint torques per unit input [dimensionless], e.g. from
+        :func:`springgrasp.equilibrium.transmission_torques`.
+
+    Returns
+    -------
+    ndarray
+        Spring stiffness ``K`` (Eq. T4) [N m / rad].
+    """
+    R, Ta, dgamma, m11, m12, m21, m22 = _reals(R=R, Ta=Ta, dgamma=dgamma, m11=m11, m12=m12, m21=m21, m22=m22)
+    return _stiffness_for_transmission(R, Ta, dgamma, m11, m12, m21, m22)
+
+
+def _stiffness_for_transmission(R, Ta, dgamma, m11, m12, m21, m22) -> NDArray[np.float64]:
+    """Kernel of :func:`stiffness_for_transmission`: trusts its input."""
+    with np.errstate(divide="ignore", invalid="ignore"):
+        return Ta * (m21 - R * m11) / (dgamma * (R * m12 - m22))  # Eq. T4 (Eq. 11 generalised)
+
+
 def finger_statics(
     theta1: ArrayLike,
     theta2: ArrayLike,
@@ -425,14 +470,16 @@ def finger_statics(
         Contact locations on the proximal and distal phalanx [L].
     mu : array_like
         Static friction coefficient [dimensionless], >= 0.
-    geometry : FingerGeometry, optional
-        Finger geometry; default :data:`springgrasp.TABLE1`.
+    geometry : Finger, optional
+        Any finger (:class:`springgrasp.geometry.Finger`); default :data:`springgrasp.TABLE1`.
 
     Returns
     -------
     dict of str to ndarray
         Linkage (Eqs. 3b, 4, 6), joint torques (Eqs. 9-10), ``R`` (Eq. 7) and
-        contact forces (Eq. 5), keyed as above.
+        contact forces (Eq. 5), keyed as above.  For a finger other than the
+        paper's (:mod:`springgrasp.fingers`) ``X1 .. Y2`` are replaced by the
+        transmission ``m11, m12, m21, m22`` and ``gamma`` is the spring angle.
 
     Raises
     ------
@@ -442,6 +489,8 @@ def finger_statics(
     g = load_geometry(geometry)
     Ta, K, p1, p2 = _reals(Ta=Ta, K=K, p1=p1, p2=p2)
     mu = real_array("mu", mu, nonnegative=True)
+    if not isinstance(g, FingerGeometry):
+        return _transmission_statics(real_array("theta1", theta1), real_array("theta2", theta2), p1, p2, g, K, Ta, mu)
     pose = _solve_linkage(real_array("theta1", theta1), real_array("theta2", theta2), g)
     X1, Y1, X2, Y2 = _j2_entries(pose, g)
     Tk = _spring_torque(K, pose.gamma, g)
@@ -451,3 +500,23 @@ def finger_statics(
         "gamma": pose.gamma, "X1": X1, "Y1": Y1, "X2": X2, "Y2": Y2,
         "Tk": Tk, "T1": T1, "T2": T2, "R": _torque_ratio(T1, T2), "F1": F1, "F2": F2,
     }
+
+
+def _transmission_statics(t1, t2, p1, p2, g, K, Ta, mu) -> dict[str, NDArray[np.float64]]:
+    """:func:`finger_statics` of a finger given by its transmission (trusts its input)."""
+    from .equilibrium import _transmission_torques
+
+    m11, m12, m21, m22, dgamma, ok = _transmission_torques(t1, t2, g)
+    if not np.all(ok):
+        from .errors import LinkageError
+
+        raise LinkageError("theta1, theta2", "the transmission is singular or cannot be assembled at some pose")
+    Tk = K * dgamma  # Eq. 6
+    T1 = m11 * Ta + m12 * Tk  # Eq. T1-T3
+    T2 = m21 * Ta + m22 * Tk
+    G = _friction_lever(t2, mu)
+    with np.errstate(divide="ignore", invalid="ignore"):
+        F2 = T2 / p2  # Eq. 8
+        F1 = (p2 * (T1 - T2) - g.L1 * G * T2) / (p1 * p2)  # [T1, T2] = J0^T f (Eq. 2)
+    return {"gamma": dgamma + g.gamma0, "m11": m11, "m12": m12, "m21": m21, "m22": m22,
+            "Tk": Tk, "T1": T1, "T2": T2, "R": _torque_ratio(T1, T2), "F1": F1, "F2": F2}

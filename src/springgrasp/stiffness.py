@@ -21,13 +21,18 @@ import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
 from ._validation import real_array
-from .geometry import FingerGeometry, load_geometry
+from .geometry import Finger, FingerGeometry, load_geometry
 from .kinematics import _j2_entries, _solve_linkage, wrap_angle
 from .grasptypes import GRASP_TYPES
 from .rbounds import _r_bounds, _variant
-from .statics import _stiffness_for_ratio
+from .statics import _stiffness_for_ratio, _stiffness_for_transmission
 
 __all__ = ["KRange", "k_ranges", "k_at_bound"]
+
+
+def _is_linkage(g: Finger) -> bool:
+    """The paper's finger: Eq. (11) with J2 of Eq. (3b), exactly as the paper computes it."""
+    return type(g) is FingerGeometry
 
 
 _MSG_NO_CLOSE = "the a-b-c linkage cannot close at the pose of this bound"
@@ -103,7 +108,13 @@ class _LinkageCache:
 
     def _solve(self, t1: NDArray, t2: NDArray):
         finite = np.isfinite(t1) & np.isfinite(t2)
-        pose = _solve_linkage(np.where(finite, t1, 0.0), np.where(finite, t2, 0.0), self.g, strict=False)
+        t1, t2 = np.where(finite, t1, 0.0), np.where(finite, t2, 0.0)
+        if not _is_linkage(self.g):  # any finger: its transmission (Eq. T4)
+            from .equilibrium import _transmission_torques
+
+            m11, m12, m21, m22, dgamma, ok = _transmission_torques(t1, t2, self.g)
+            return (dgamma + self.g.gamma0, ok & finite, m11, m12, m21, m22, dgamma)
+        pose = _solve_linkage(t1, t2, self.g, strict=False)
         closes = np.asarray(pose.closes) & finite
         return (pose.gamma, closes, *_j2_entries(pose, self.g))
 
@@ -126,7 +137,8 @@ class _LinkageCache:
                 t1, t2 = _reduce_constant_axes(T1, T2)
                 vals = tuple(np.broadcast_to(v, shape) for v in self._solve(t1, t2))
             else:
-                vals = tuple(np.empty(shape, dtype=bool if k == 1 else float) for k in range(6))
+                n = 6 if _is_linkage(self.g) else 7
+                vals = tuple(np.empty(shape, dtype=bool if k == 1 else float) for k in range(n))
                 for m, res in parts:
                     for out, v in zip(vals, res):
                         out[m] = v[m]
@@ -185,9 +197,13 @@ def _k_at_bound(bound, Ta: NDArray, g: FingerGeometry, cache: _LinkageCache):
     ok_b = np.asarray(bound.feasible, dtype=bool)
     th1 = np.asarray(bound.theta1, dtype=float)
     th2 = np.asarray(bound.theta2, dtype=float)
-    gamma, closes, (X1, Y1, X2, Y2) = cache(th1, th2)
+    gamma, closes, coeffs = cache(th1, th2)
     with np.errstate(invalid="ignore", divide="ignore", over="ignore"):
-        K = _stiffness_for_ratio(np.where(ok_b, R, 0.0), Ta, wrap_angle(gamma - g.gamma0), X1, Y1, X2, Y2)
+        if _is_linkage(g):
+            K = _stiffness_for_ratio(np.where(ok_b, R, 0.0), Ta, wrap_angle(gamma - g.gamma0), *coeffs)  # Eq. 11
+        else:
+            m11, m12, m21, m22, dgamma = coeffs
+            K = _stiffness_for_transmission(np.where(ok_b, R, 0.0), Ta, dgamma, m11, m12, m21, m22)  # Eq. T4
     finite = np.isfinite(K)
     ok = ok_b & closes & finite
     code = np.where(ok_b, np.where(closes, np.where(finite, 0, 3), 2), 1).astype(np.int8)
