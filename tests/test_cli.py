@@ -116,3 +116,28 @@ def test_grasp_types_key_and_its_copy(capsys):
     code, out, _ = run(["ranges", "--json"], capsys)
     res = json.loads(out)
     assert code == 0 and res["grasp_types"] == res["modes"] and set(res["grasp_types"]) == set(MODES)
+
+
+@pytest.mark.parametrize("finger", [{"type": "paper", "L1": 1.6}, {"type": "four-bar", "theta2_rest_deg": 150},
+                                    {"type": "tendon", "r1": 0.3, "r2": 0.15}])
+def test_geometry_file_of_each_finger_type(finger, tmp_path, capsys):
+    import springgrasp as sg
+
+    path = tmp_path / "g.json"
+    path.write_text(json.dumps(finger))
+    code, out, _ = run(["ranges", "--geometry", str(path), "--json"], capsys)
+    assert code == 0
+    got = json.loads(out)
+    want = sg.k_ranges(sg.load_geometry(finger))
+    for gt in MODES:
+        if want[gt].feasible:
+            assert got["grasp_types"][gt]["K_min"] == float(want[gt].K_min)
+    assert got["geometry"].get("type", "paper") == finger["type"]
+
+
+@pytest.mark.parametrize("command", ["ranges", "design"])
+def test_unknown_finger_type_exit_2_one_line(command, tmp_path, capsys):
+    path = tmp_path / "g.json"
+    path.write_text(json.dumps({"type": "cable-car", "r1": 0.3}))
+    code, out, err = run([command, "--geometry", str(path)], capsys)
+    assert code == 2 and out == "" and err.count("\n") == 1 and "'cable-car'" in err and "type" in err

@@ -77,7 +77,9 @@ def add_common_arguments(p: argparse.ArgumentParser) -> None:
     p.add_argument("--mu", type=number("--mu"), default=0.5, help="static friction coefficient (default 0.5)")
     p.add_argument("--r-obj", dest="r_obj", type=number("--r-obj"), default=1.5, help="object radius (default 1.5)")
     p.add_argument("--geometry", metavar="FILE.json", default=None,
-                   help="finger geometry as JSON (keys L0, L1, L2, a, b, c, d, psi_deg, alpha_deg, gamma0_deg, ...); default Table 1")
+                   help="finger as JSON: \"type\" paper (default; keys L0, L1, L2, a, b, c, d, psi_deg, alpha_deg, "
+                        "gamma0_deg, ...), four-bar (L0, L1, L2, a, b, c, psi_deg, theta2_rest_deg, ...) or tendon "
+                        "(r1, r2, L0, L1, L2, theta2_rest_deg); default Table 1")
     p.add_argument("--json", action="store_true", help="print one JSON object instead of a table")
 
 
