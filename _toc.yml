@@ -10,6 +10,7 @@ parts:
       - file: book/bifurcations
       - file: book/metric
       - file: book/example
+      - file: book/fingers
   - caption: Beyond the paper
     chapters:
       - file: book/replication
