@@ -311,3 +311,14 @@ def test_design_of_each_kind_runs_and_the_range_is_respected():
             if gd.feasible:
                 assert gd.K_search[0] - 1e-12 <= gd.K_opt <= gd.K_search[1] + 1e-12
                 assert gd.S_max >= np.max(gd.S) - 1e-12
+
+
+@pytest.mark.parametrize("finger, Ks", [(FourBarFinger(), [0.40, 0.45]), (TENDON, [0.0, 0.1, 0.3])],
+                         ids=["four-bar", "tendon"])
+@pytest.mark.parametrize("gt", ["3-point", "4-point"])
+def test_area_boundary_integral_agrees_with_following_the_motion(finger, Ks, gt):
+    """Method (a), the boundary integral of Eq. (63), against method (b), the grid classified by
+    following each state's motion, for fingers whose equilibrium curves are not the paper's."""
+    a = stability_area(finger, gt, K=Ks)
+    b = stability_area(finger, gt, K=Ks, method="grid", n_theta=200)
+    np.testing.assert_allclose(a, b, rtol=0, atol=2e-3)
