@@ -13,7 +13,7 @@ MODULES = [
     "springgrasp.rbounds", "springgrasp.stiffness", "springgrasp.plotting", "springgrasp.plotting_stability",
     "springgrasp.widgets", "springgrasp.replication.paper", "springgrasp.replication.conventions",
     "springgrasp.replication.fits", "springgrasp.replication.report", "springgrasp.cli",
-    "springgrasp.cli.ranges", "springgrasp.cli.design",
+    "springgrasp.cli.ranges", "springgrasp.cli.design", "springgrasp.finger_drawing", "springgrasp.widgets_fingers",
 ]
 for optional in ("springgrasp.equilibrium", "springgrasp.stability", "springgrasp.design"):
     if importlib.util.find_spec(optional) is not None:

@@ -313,7 +313,7 @@ def transmission_torques(
 
 def _transmission_torques(t1: NDArray[np.float64], t2: NDArray[np.float64], g: Finger):
     """Kernel of :func:`transmission_torques` (trusts its input): the finger's transmission."""
-    if type(g) is FingerGeometry:
+    if isinstance(g, FingerGeometry):
         return _linkage_transmission(t1, t2, g)
     return g._transmission(*np.broadcast_arrays(t1, t2))
 

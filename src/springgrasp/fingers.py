@@ -158,6 +158,7 @@ class FourBarFinger(_Record):
     theta2_rest_deg: float = 180.0
 
     kind = "four-bar"
+    loadable = True
 
     def __post_init__(self) -> None:
         _phalanges(self)
@@ -214,6 +215,7 @@ class TendonFinger(_Record):
     theta2_rest_deg: float = 0.0
 
     kind = "tendon"
+    loadable = True
 
     def __post_init__(self) -> None:
         for name in ("r1", "r2"):

@@ -48,6 +48,10 @@ __all__ = ["Finger", "FingerGeometry", "TABLE1", "load_geometry"]
 _LENGTHS = ("L0", "L1", "L2", "a", "b", "c")
 
 
+#: Finger kinds that a geometry file names by its ``"type"``, registered by their classes.
+_KINDS: dict[str, type] = {}
+
+
 class Finger:
     """A two-phalanx underactuated finger: phalanges, transmission and spring.
 
@@ -74,10 +78,16 @@ class Finger:
     L1: float
     L2: float
 
+    def __init_subclass__(cls, **kwargs: Any) -> None:
+        super().__init_subclass__(**kwargs)
+        if cls.__dict__.get("loadable", False):  # a kind that a geometry file can name by "type"
+            _KINDS[cls.kind] = cls
+
     def _transmission(self, t1: Any, t2: Any) -> tuple:
         """``m11, m12, m21, m22, dgamma, ok`` at the poses ``(t1, t2)`` [rad] (float arrays,
         broadcast together; trusted input): the joint torques per unit input [1], the
-        spring deflection ``Delta`` [rad] and where the transmission is regular (NaN elsewhere)."""
+        spring deflection ``Delta`` [rad] and where the transmission is regular (NaN elsewhere).
+        The paper's finger's is :func:`springgrasp.equilibrium.transmission_torques`."""
         raise NotImplementedError
 
     @property
@@ -173,11 +183,7 @@ class FingerGeometry(Finger):
             object.__setattr__(self, name, int(v))
 
     kind = "paper"
-
-    def _transmission(self, t1: Any, t2: Any) -> tuple:
-        from .equilibrium import _linkage_transmission
-
-        return _linkage_transmission(t1, t2, self)
+    loadable = True
 
     @property
     def _theta1_free(self) -> bool:
@@ -269,19 +275,10 @@ def _read_json(path: "str | PathLike[str]") -> Any:
 TABLE1 = FingerGeometry()
 
 
-#: Finger kinds of a geometry file's ``"type"`` key (no key: the paper's finger).
-FINGER_TYPES = ("paper", "four-bar", "tendon")
-
-
 def _finger_class(kind: Any) -> type:
-    if kind == "paper":
-        return FingerGeometry
-    from . import fingers
-
-    classes = {"four-bar": fingers.FourBarFinger, "tendon": fingers.TendonFinger}
-    if kind not in classes:
-        raise InvalidParameterError("type", f"unknown finger type {kind!r} (known: {', '.join(FINGER_TYPES)})")
-    return classes[kind]
+    if kind not in _KINDS:
+        raise InvalidParameterError("type", f"unknown finger type {kind!r} (known: {', '.join(_KINDS)})")
+    return _KINDS[kind]
 
 
 def _from_mapping(data: Mapping[str, Any]) -> Finger:

@@ -504,9 +504,7 @@ def finger_statics(
 
 def _transmission_statics(t1, t2, p1, p2, g, K, Ta, mu) -> dict[str, NDArray[np.float64]]:
     """:func:`finger_statics` of a finger given by its transmission (trusts its input)."""
-    from .equilibrium import _transmission_torques
-
-    m11, m12, m21, m22, dgamma, ok = _transmission_torques(t1, t2, g)
+    m11, m12, m21, m22, dgamma, ok = g._transmission(*np.broadcast_arrays(t1, t2))
     if not np.all(ok):
         from .errors import LinkageError
 

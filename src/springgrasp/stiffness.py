@@ -32,7 +32,7 @@ __all__ = ["KRange", "k_ranges", "k_at_bound"]
 
 def _is_linkage(g: Finger) -> bool:
     """The paper's finger: Eq. (11) with J2 of Eq. (3b), exactly as the paper computes it."""
-    return type(g) is FingerGeometry
+    return isinstance(g, FingerGeometry)
 
 
 _MSG_NO_CLOSE = "the a-b-c linkage cannot close at the pose of this bound"
@@ -110,9 +110,7 @@ class _LinkageCache:
         finite = np.isfinite(t1) & np.isfinite(t2)
         t1, t2 = np.where(finite, t1, 0.0), np.where(finite, t2, 0.0)
         if not _is_linkage(self.g):  # any finger: its transmission (Eq. T4)
-            from .equilibrium import _transmission_torques
-
-            m11, m12, m21, m22, dgamma, ok = _transmission_torques(t1, t2, self.g)
+            m11, m12, m21, m22, dgamma, ok = self.g._transmission(t1, t2)
             return (dgamma + self.g.gamma0, ok & finite, m11, m12, m21, m22, dgamma)
         pose = _solve_linkage(t1, t2, self.g, strict=False)
         closes = np.asarray(pose.closes) & finite

@@ -1,0 +1,68 @@
+"""The finger explorer and the drawing of any finger: they build, every control redraws the
+figure or shows a one-line message, and the drawing shows each finger's transmission."""
+from __future__ import annotations
+
+import io
+
+import matplotlib
+
+matplotlib.use("Agg")
+
+import numpy as np  # noqa: E402
+import pytest  # noqa: E402
+
+import springgrasp as sg  # noqa: E402
+from springgrasp.finger_drawing import draw_any_finger  # noqa: E402
+
+pytest.importorskip("ipywidgets")
+
+
+def _pixels(data: bytes) -> np.ndarray:
+    from PIL import Image
+
+    return np.asarray(Image.open(io.BytesIO(data)).convert("RGB"))
+
+
+@pytest.mark.parametrize("finger, n_links, n_pulleys", [(sg.TABLE1, 1, 0), (sg.FourBarFinger(), 1, 0),
+                                                         (sg.TendonFinger(0.3, 0.15), 2, 2)])
+def test_drawing_shows_the_transmission_and_the_spring(finger, n_links, n_pulleys):
+    art = draw_any_finger(1.2, 1.0, finger, mirror=False)
+    assert len(art["phalanges"]) == 1 and len(art["transmission"]) == n_links
+    assert len(art["pulleys"]) == n_pulleys and len(art["spring"]) == 1
+    x, y = art["phalanges"][0].get_data()
+    np.testing.assert_allclose([x[1], y[1]], [finger.L0 + finger.L1 * np.cos(1.2), finger.L1 * np.sin(1.2)])
+    spring = art["spring"][0].get_xydata()
+    centre = (np.array([x[1], y[1]]) if not isinstance(finger, sg.FingerGeometry)
+              else art["transmission"][0].get_xydata()[2])  # the paper's spring sits at the a-b joint A
+    assert np.max(np.hypot(*(spring - centre).T)) < 0.5 * finger.L1
+
+
+def test_explorer_switches_finger_and_reports_impossible_combinations():
+    from springgrasp.widgets_fingers import finger_explorer
+
+    ex = finger_explorer().explorer
+    assert ex.msg.value == "" and ex.image.value
+    first = _pixels(ex.image.value)
+    ex.controls["kind"].value = "four-bar"
+    assert ex.msg.value == "" and not np.array_equal(_pixels(ex.image.value), first)
+    ex.controls["theta2_rest_deg"].value = 0.0  # a spring that resists flexion: no positive K (test_fingers)
+    assert "K <= 0" in ex.refresh() and ex.image.layout.display == "none"
+    ex.controls["theta2_rest_deg"].value = 180.0
+    assert ex.msg.value == "" and ex.image.layout.display is None
+    ex.controls["kind"].value = "tendon"
+    ex.controls["theta2_rest_deg"].value = 0.0
+    assert ex.msg.value == "" and not ex.controls["ratio"].disabled
+    ex.controls["grasp_type"].value = "4-point"
+    assert ex.msg.value == ""
+    ex.controls["r_obj"].value = 3.0  # larger than the enveloping grasp allows (Eq. 40)
+    assert "no enveloping pose" in ex.refresh() and ex.image.layout.display == "none"
+    assert ex.controls["theta2_rest_deg"].disabled is False
+    ex.controls["kind"].value = "paper"
+    assert ex.controls["theta2_rest_deg"].disabled and ex.controls["ratio"].disabled
+
+
+def test_explorer_offers_a_given_finger():
+    from springgrasp.widgets_fingers import finger_explorer
+
+    ex = finger_explorer(sg.TendonFinger(0.3, 0.15)).explorer
+    assert ex.controls["kind"].value == "given" and ex.msg.value == ""
