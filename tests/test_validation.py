@@ -363,7 +363,7 @@ NOT_NUMERIC = {
     "stored_design_table": "no parameters", "build_table": "results of the search and the fits",
     "main": "command-line words (str)", "build_parser": "no parameters",
     "add_parser": "an argparse subparsers object", "run": "parsed command-line arguments (validated by the parser)",
-    "ranges_explorer": "geometry only", "finger_explorer": "geometry only", "stability_explorer": "geometry only", "statics_explorer": "geometry only",
+    "ranges_explorer": "geometry only", "finger_explorer": "geometry only", "has_linkage": "geometry only", "spring_joint": "geometry only", "stability_explorer": "geometry only", "statics_explorer": "geometry only",
     "bounds_explorer": "geometry only", "design_explorer": "geometry only", "simulation_explorer": "geometry only",
     "safe_render": "a callable and its keyword arguments", "offline_jshtml": "an HTML string",
     "plot_design": "a design result", "plot_design_ranges": "a design result",

@@ -195,7 +195,7 @@ def setup_bound(theta2: float, r_obj: float, geometry: FingerGeometry | None = N
 def _one(args):
     """Worker: one simulation -> the numbers the campaign keeps."""
     t, q, K, Ta, mu, r_obj, gdict, pdict = args
-    r = simulate(t, q, FingerGeometry.from_dict(gdict), K=K, Ta=Ta, mu=mu, r_obj=r_obj,
+    r = simulate(t, q, load_geometry(gdict), K=K, Ta=Ta, mu=mu, r_obj=r_obj,
                  params=SimParams(**pdict), record_every=10)
     return {"outcome": r.outcome, "settled": bool(r.settled), "theta1": r.theta1, "theta2": r.theta2, "p1": r.p1,
             "p2": r.p2, "y_obj": r.y_obj, "F_palm": r.contacts["palm"], "F_prox": r.contacts["proximal"],
@@ -480,7 +480,7 @@ def summarize(doc: dict[str, Any]) -> dict[str, Any]:
     dict
     """
     cfg = doc["config"]
-    g = FingerGeometry.from_dict(cfg["geometry"])
+    g = load_geometry(cfg["geometry"])
     lim = tuple(math.radians(v) for v in cfg["theta2_limits_deg"])
     Ta, mu = cfg["Ta"], cfg["mu"]
     L2 = g.L2

@@ -35,7 +35,8 @@ object-phalanx and object-palm contacts are simulated (the links and the two
 fingers never collide).  The object is a cylinder (axis z) of radius
 ``r_obj`` on the symmetry line, free to slide along y and to roll about z
 (optionally also to slide along x), or fixed in space (``fixed_object``).
-Gravity is off (the paper balances forces without weight).  Contacts use
+Gravity is off (the paper balances forces without weight).  The four-bar and the tendon
+finger (:mod:`springgrasp.fingers`) are built by :mod:`springgrasp.sim.finger_models`.  Contacts use
 elliptic friction cones with ``impratio`` 10; MuJoCo's stiff frictional
 contacts chatter (the normal force switches on and off with a period of
 about four steps), so :mod:`springgrasp.sim.run` averages contact forces
@@ -184,6 +185,8 @@ def spring_reference(geometry: FingerGeometry | None = None) -> float:
     float
     """
     g = load_geometry(geometry)
+    if not isinstance(g, FingerGeometry):
+        return g.theta2_rest
     return g.gamma_sign * (g.gamma0 - g.gamma_offset)
 
 
@@ -217,8 +220,12 @@ def theta2_limits(geometry: FingerGeometry | None = None, *, lower: float = 0.0)
 
     from ..kinematics import solve_linkage
 
+    from .finger_models import has_linkage
+
     g = load_geometry(geometry)
     lower = real_scalar("lower", lower)
+    if not has_linkage(g):  # a tendon finger: regular at every pose
+        return lower, math.radians(178.0)
     th = np.linspace(-math.pi, math.pi, 3601)
     ok = solve_linkage(0.0, th, g, strict=False).closes
     idx = np.flatnonzero(ok)
@@ -338,10 +345,16 @@ def build_mjcf(
                f'<joint name="obj_y" type="slide" axis="0 1 0" damping="{_f(p.damping)}"/>'
                f'<joint name="obj_rot" type="hinge" axis="0 0 1" damping="{_f(0.1 * p.damping)}"/>'
                f'<geom name="object_geom" type="{shape}" size="{osize}" class="object"/></body>')
+    from .finger_models import _finger_parts  # the paper's finger, the four-bar or the tendon finger
+
+    R = _finger_parts("R", g, K, p, th2, _finger_xml)
+    L = ({"bodies": "", "equality": "", "tendon": "", "actuator": ""} if p.fixed_object
+         else _finger_parts("L", g, K, p, th2, _finger_xml))
     left = "" if p.fixed_object else (
-        f'<body name="L_base" pos="{_f(-g.L0)} 0 0" quat="0 0 1 0">{_finger_xml("L", g, K, p, th2)}\n    </body>')
-    left_eq = "" if p.fixed_object else '<connect name="L_loop" site1="L_Bb" site2="L_Bc"/>'
-    left_act = "" if p.fixed_object else '<motor name="L_motor" joint="L_phi1" gear="1"/>'
+        f'<body name="L_base" pos="{_f(-g.L0)} 0 0" quat="0 0 1 0">{L["bodies"]}\n    </body>')
+    left_eq = L["equality"]
+    left_act = L["actuator"]
+    tendons = f'\n  <tendon>\n    {R["tendon"]}\n    {L["tendon"]}\n  </tendon>' if R["tendon"] else ""
     palm = "" if p.fixed_object else (
         f'<geom name="palm" type="box" pos="0 {_f(-t / 2)} 0" size="{_f(g.L0)} {_f(t / 2)} 0.5" class="finger"/>')
     return f"""<mujoco model="springgrasp_gripper">
@@ -356,17 +369,17 @@ def build_mjcf(
   </default>
   <worldbody>
     {palm}
-    <body name="R_base" pos="{_f(g.L0)} 0 0">{_finger_xml("R", g, K, p, th2)}
+    <body name="R_base" pos="{_f(g.L0)} 0 0">{R["bodies"]}
     </body>
     {left}
     {obj}
   </worldbody>
   <equality>
-    <connect name="R_loop" site1="R_Bb" site2="R_Bc"/>
+    {R["equality"]}
     {left_eq}
-  </equality>
+  </equality>{tendons}
   <actuator>
-    <motor name="R_motor" joint="R_phi1" gear="1"/>
+    {R["actuator"]}
     {left_act}
   </actuator>
 </mujoco>

@@ -27,6 +27,7 @@ from .._validation import int_arg, real_scalar
 from ..errors import InvalidParameterError
 from ..geometry import FingerGeometry, load_geometry
 from ..kinematics import solve_linkage
+from .finger_models import has_linkage, spring_joint
 from .model import SimParams, build_mjcf, spring_reference, theta2_limits
 
 __all__ = ["InitialState", "SimResult", "initial_state", "simulate", "OUTCOMES"]
@@ -150,10 +151,11 @@ def _initial_state(theta2: float, p2: float, g: FingerGeometry, r: float, fixed_
         y = g.L1 * math.sin(t1) + p2 * math.sin(phi) + r * math.cos(phi)
         best = (t1, y)
     t1, y = best
-    pose = solve_linkage(t1, theta2, g, strict=False)
-    phi1 = float(pose.phi1)
-    gamma = float(pose.gamma)
-    if not bool(pose.closes):
+    closes, phi1, gamma = True, math.nan, math.nan  # a finger without linkage (the tendon finger)
+    if has_linkage(g):
+        pose = solve_linkage(t1, theta2, g, strict=False)
+        phi1, gamma, closes = float(pose.phi1), float(pose.gamma), bool(pose.closes)
+    if not closes:
         reason = "the a-b-c linkage cannot close"
     elif not fixed_object and y < r - 1e-9:
         reason = f"the object would penetrate the palm (Y_obj = {y:.4g} < r_obj)"
@@ -242,8 +244,9 @@ class _Gripper:
         gid = lambda n: mujoco.mj_name2id(m, mujoco.mjtObj.mjOBJ_GEOM, n)
         bid = lambda n: mujoco.mj_name2id(m, mujoco.mjtObj.mjOBJ_BODY, n)
         self.sides = ("R",) if p.fixed_object else ("R", "L")
-        self.qadr = {f"{s}_{j}": m.jnt_qposadr[jid(f"{s}_{j}")] for s in self.sides for j in ("theta1", "theta2", "phi1", "gamma")}
-        self.spring_jnt = [jid(f"{s}_gamma") for s in self.sides]
+        joints = ("theta1", "theta2", "phi1", "gamma") if has_linkage(g) else ("theta1", "theta2")
+        self.qadr = {f"{s}_{j}": m.jnt_qposadr[jid(f"{s}_{j}")] for s in self.sides for j in joints}
+        self.spring_jnt = [jid(f"{s}_{spring_joint(g)}") for s in self.sides]
         self.obj_y = None if p.fixed_object else m.jnt_qposadr[jid("obj_y")]
         self.g_obj = gid("object_geom")
         self.g_palm = -1 if p.fixed_object else gid("palm")
@@ -373,14 +376,17 @@ def simulate(
         obj_pos = (ox, oy)
     grip = _Gripper(g, K, mu, r_obj, p, obj_pos)
     mj, m, d = grip.mj, grip.model, grip.data
-    ref = spring_reference(g)
-    q_gamma = g.gamma_sign * (init.gamma - g.gamma_offset)
-    q_gamma = ref + math.remainder(q_gamma - ref, 2 * math.pi)
+    lk = getattr(g, "linkage", g)  # the bodies a, b of the paper's or the four-bar finger
+    if has_linkage(g):
+        ref = spring_reference(lk)
+        q_gamma = lk.gamma_sign * (init.gamma - lk.gamma_offset)
+        q_gamma = ref + math.remainder(q_gamma - ref, 2 * math.pi)
     for s in grip.sides:
         d.qpos[grip.qadr[f"{s}_theta1"]] = t1
         d.qpos[grip.qadr[f"{s}_theta2"]] = theta2
-        d.qpos[grip.qadr[f"{s}_phi1"]] = init.phi1
-        d.qpos[grip.qadr[f"{s}_gamma"]] = q_gamma
+        if has_linkage(g):
+            d.qpos[grip.qadr[f"{s}_phi1"]] = init.phi1
+            d.qpos[grip.qadr[f"{s}_gamma"]] = q_gamma
     if grip.obj_y is not None:
         d.qpos[grip.obj_y] = init.y_obj
     mj.mj_forward(m, d)

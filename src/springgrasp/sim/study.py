@@ -586,7 +586,7 @@ def coulomb_outcomes(theta2: Any, p2: Any, geometry: FingerGeometry | None, gras
 
 @functools.lru_cache(maxsize=200_000)
 def _feasible(theta2: float, p2: float, r_obj: float, gkey: tuple, fixed: bool = False) -> bool:
-    return initial_state(theta2, p2, FingerGeometry.from_dict(dict(gkey)), r_obj, fixed_object=fixed).feasible
+    return initial_state(theta2, p2, load_geometry(dict(gkey)), r_obj, fixed_object=fixed).feasible
 
 
 def coulomb_labeler(geometry: FingerGeometry | None, grasp_type: str, K: float, Ta: float = 1.0, mu: float = 0.5,
@@ -705,7 +705,7 @@ def record_key(case: Case, level: int, i: int, j: int) -> str:
 
 def _sim_task(args):
     key, t, p, K, Ta, mu, r_obj, gdict, pdict = args
-    r = simulate(t, p, FingerGeometry.from_dict(gdict), K=K, Ta=Ta, mu=mu, r_obj=r_obj,
+    r = simulate(t, p, load_geometry(gdict), K=K, Ta=Ta, mu=mu, r_obj=r_obj,
                  params=SimParams(**pdict), record_every=10)
     f = lambda x: None if not math.isfinite(x) else float(f"{x:.9g}")  # noqa: E731
     return {"key": key, "o": r.outcome, "t1": f(r.theta1), "t2": f(r.theta2), "p2": f(r.p2), "y": f(r.y_obj),
