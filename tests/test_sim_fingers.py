@@ -78,3 +78,20 @@ def test_closing_and_area_campaign_run_for_any_finger(finger, K, tmp_path):
     assert res["n_new"] > 0
     (area,) = res["areas"].values()
     assert all(0.0 <= v <= math.pi for v in area.area.values())
+
+
+@pytest.mark.parametrize("finger, K", [(sg.FourBarFinger(), 0.42), (TENDON, 0.05)], ids=["four-bar", "tendon"])
+def test_analytic_model_of_the_simulation_uses_the_transmission(finger, K):
+    """``sim.analytic``'s Eq. (17) and force signs for a finger other than the paper's are those of
+    :mod:`springgrasp.equilibrium` (the transmission does not depend on theta1)."""
+    from springgrasp.equilibrium import equilibrium_curve
+    from springgrasp.sim.analytic import distal_force_sign, equilibrium_3pt, proximal_force_sign
+
+    th = np.radians(np.linspace(10.0, 150.0, 29))
+    e = equilibrium_curve(th, finger, "3-point", K=K, mu=0.3, strict=False)
+    np.testing.assert_allclose(equilibrium_3pt(th, K, 1.0, 0.3, finger), e, rtol=1e-12)
+    m11, m12, m21, m22, dg, _ = transmission_torques(0.0, th, finger)
+    np.testing.assert_array_equal(distal_force_sign(th, K, 1.0, finger), np.sign(m21 + m22 * K * dg))
+    p2 = 0.5 * finger.L2
+    want = np.sign(p2 - e) * np.sign((m11 - m21) + (m12 - m22) * K * dg)  # F1 p1 p2 = (T1 - T2)(p2 - e)
+    np.testing.assert_array_equal(proximal_force_sign(th, p2, K, 1.0, 0.3, finger), want)

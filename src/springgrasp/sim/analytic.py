@@ -75,6 +75,11 @@ ANALYTIC_OUTCOMES = ("stable", "stuck", "joint", "tip", "limit", "release", "sin
 def _terms(theta2: NDArray, K: float, Ta: float, g: FingerGeometry):
     bad = ~np.isfinite(theta2)
     th = np.where(bad, 0.0, theta2)
+    if not isinstance(g, FingerGeometry):  # any other finger: its transmission (Eqs. T0-T3), det -> 1
+        m11, m12, m21, m22, dg, ok = g._transmission(np.zeros_like(th), th)
+        T1, T2 = m11 * Ta + m12 * K * dg, m21 * Ta + m22 * K * dg
+        nan = np.where(bad | ~ok, np.nan, 1.0)
+        return -T2 * nan, (T1 - T2) * nan, nan  # num1 = -T2 det, num2 = (T1 - T2) det (Eqs. 9-10)
     pose = solve_linkage(np.zeros_like(th), th, g, strict=False)
     X1, Y1, X2, Y2 = j2_entries(pose, g)
     Tk = spring_torque(K, pose.gamma, g)
