@@ -322,3 +322,11 @@ def test_area_boundary_integral_agrees_with_following_the_motion(finger, Ks, gt)
     a = stability_area(finger, gt, K=Ks)
     b = stability_area(finger, gt, K=Ks, method="grid", n_theta=200)
     np.testing.assert_allclose(a, b, rtol=0, atol=2e-3)
+
+
+def test_rest_angle_at_a_bound_pose_is_reported_singular():
+    """Delta = 0 at the pose of a bound: Eq. (T4) has no finite K there, and the reason says why."""
+    t2 = float(k_ranges(TENDON)["5-point"].poses["R_min"]["theta2"])
+    kr = k_ranges(TendonFinger(0.3, 0.15, theta2_rest_deg=math.degrees(t2)))
+    assert not kr["5-point"].feasible
+    assert "generalised is singular" in str(kr["5-point"].reason)

@@ -37,6 +37,7 @@ def _is_linkage(g: Finger) -> bool:
 
 _MSG_NO_CLOSE = "the a-b-c linkage cannot close at the pose of this bound"
 _MSG_SINGULAR = "Eq. (11) is singular at this pose (gamma = gamma0 or a dead point of the linkage)"
+_MSG_SINGULAR_T = "Eq. (11) generalised is singular at this pose (no spring deflection or a singular transmission)"
 
 
 @dataclass(frozen=True)
@@ -63,7 +64,8 @@ class KRange:
         negative stiffness, which no spring provides.
     poses : dict
         ``{"R_min": {...}, "R_max": {...}}`` with ``theta1``, ``theta2`` [rad],
-        ``p1``, ``p2`` [L] and ``gamma`` [rad] at each bound.
+        ``p1``, ``p2`` [L] and ``gamma`` [rad] at each bound (the spring angle:
+        ``theta2`` for a spring at the distal joint, :mod:`springgrasp.fingers`).
     reason : ndarray of str
         Empty where feasible; otherwise why not (built on first access).
     """
@@ -90,7 +92,8 @@ class KRange:
             todo = (out == "") & (code > 0)
             if not todo.any():
                 continue
-            msgs = np.where(code == 1, bound_reason, np.where(code == 2, _MSG_NO_CLOSE, _MSG_SINGULAR))
+            msgs = np.where(code == 1, bound_reason, np.where(code == 2, _MSG_NO_CLOSE,
+                                                              np.where(code == 3, _MSG_SINGULAR, _MSG_SINGULAR_T)))
             out[todo] = [f"{label}: {m}" for m in msgs[todo]]
         return out.astype(str)
 
@@ -183,7 +186,8 @@ def k_at_bound(bound, Ta: ArrayLike, geometry: FingerGeometry | None = None):
         The bound is feasible, the linkage closes and Eq. (11) is finite.
     code : ndarray of int8
         0 feasible, 1 the bound itself is infeasible (see ``bound.reason``),
-        2 the linkage cannot close, 3 Eq. (11) is singular.
+        2 the linkage cannot close, 3 Eq. (11) is singular, 4 Eq. (11) generalised (Eq. T4, a
+        finger other than the paper's) is singular.
     """
     g = load_geometry(geometry)
     return _k_at_bound(bound, real_array("Ta", Ta, positive=True), g, _LinkageCache(g))
@@ -204,7 +208,7 @@ def _k_at_bound(bound, Ta: NDArray, g: FingerGeometry, cache: _LinkageCache):
             K = _stiffness_for_transmission(np.where(ok_b, R, 0.0), Ta, dgamma, m11, m12, m21, m22)  # Eq. T4
     finite = np.isfinite(K)
     ok = ok_b & closes & finite
-    code = np.where(ok_b, np.where(closes, np.where(finite, 0, 3), 2), 1).astype(np.int8)
+    code = np.where(ok_b, np.where(closes, np.where(finite, 0, 3 if _is_linkage(g) else 4), 2), 1).astype(np.int8)
     return np.where(ok, K, np.nan), np.where(ok, gamma, np.nan), ok, code
 
 
