@@ -119,7 +119,7 @@ def test_the_book_shows_at_least_twenty_tables_of_results():
 
 
 def test_the_results_chapters_fold_their_code_and_the_guide_does_not():
-    folded = {"intro", "statics", "bifurcations", "metric", "example", "replication", "simulation"}
+    folded = {"intro", "statics", "bifurcations", "metric", "example", "fingers", "replication", "simulation"}
     for path in sorted((ROOT / "book").glob("*.ipynb")):
         nb = nbformat.read(path, as_version=4)
         for i, cell in enumerate(nb.cells):

@@ -93,6 +93,12 @@ SPECS: list[Spec] = [
     Spec("springgrasp.geometry.FingerGeometry", {},
          {n: "positive" for n in ("L0", "L1", "L2", "a", "b", "c")} | {"d": "nonneg"}
          | {n: "real" for n in ("psi_deg", "alpha_deg", "gamma0_deg", "gamma_offset_deg")}),
+    Spec("springgrasp.fingers.FourBarFinger", {},
+         {n: "positive" for n in ("L0", "L1", "L2", "a", "b", "c")} | {"psi_deg": "real", "theta2_rest_deg": "real"}),
+    Spec("springgrasp.fingers.TendonFinger", {"r1": 0.3, "r2": 0.15},
+         {n: "positive" for n in ("r1", "r2", "L0", "L1", "L2")} | {"theta2_rest_deg": "real"}),
+    Spec("springgrasp.fingers.NumericFinger", {"input_angle": lambda t1, t2: t1, "deflection": lambda t1, t2: t2},
+         {n: "positive" for n in ("L0", "L1", "L2", "step")}),
     Spec("springgrasp.kinematics.solve_linkage", {"theta1": 1.2, "theta2": 0.5}, {"theta1": "real", "theta2": "real"}),
     Spec("springgrasp.kinematics.f3", {"phi1": 0.1, "phi2": 0.2, "phi3": 0.3}, {p: "real" for p in ("phi1", "phi2", "phi3")}),
     Spec("springgrasp.kinematics.f4", {"phi1": 0.1, "phi2": 0.2, "phi4": 0.3}, {p: "real" for p in ("phi1", "phi2", "phi4")}),
@@ -115,6 +121,9 @@ SPECS: list[Spec] = [
          {"Ta": "real", "Tk": "real", "p1": "real", "p2": "real", "theta2": "real", "mu": "nonneg", "J2": "pose"}),
     Spec("springgrasp.statics.stiffness_for_ratio", {"R": 0.3, "Ta": 1.0, "gamma": 1.0} | POSE,
          {"R": "real", "Ta": "real", "gamma": "pose"} | {p: "pose" for p in POSE}),
+    Spec("springgrasp.statics.stiffness_for_transmission",
+         {"R": 0.3, "Ta": 1.0, "dgamma": 0.5, "m11": 1.0, "m12": 0.0, "m21": 0.5, "m22": -1.0},
+         {"R": "real", "Ta": "real"} | {p: "pose" for p in ("dgamma", "m11", "m12", "m21", "m22")}),
     Spec("springgrasp.statics.finger_statics",
          {"theta1": 1.2, "theta2": 0.5, "Ta": 1.0, "K": 1.0, "p1": 0.5, "p2": 1.0, "mu": 0.5},
          {"theta1": "real", "theta2": "real", "Ta": "real", "K": "real", "p1": "real", "p2": "real", "mu": "nonneg"}),
@@ -154,6 +163,7 @@ SPECS: list[Spec] = [
          {"Ta": "positive", "mu": "nonneg", "r_obj": "positive", "mu_range": "range>=0|None",
           "r_obj_range": "range>0|None", "n_k": "int>=2|None", "samples": "int>=1"}),
     Spec("springgrasp.plotting.draw_finger", {"theta1": 1.2, "theta2": 0.5}, {"theta1": "real", "theta2": "real"}),
+    Spec("springgrasp.finger_drawing.draw_any_finger", {"theta1": 1.2, "theta2": 0.5}, {"theta1": "real", "theta2": "real"}),
     Spec("springgrasp.plotting.plot_mechanism", {"theta1": 1.2, "theta2": 0.5, "r_obj": 1.5},
          {"theta1": "real|None", "theta2": "real|None", "r_obj": "positive"}),
     Spec("springgrasp.plotting.draw_grasp", {"grasp_type": "4-point", "mu": 0.5, "r_obj": 1.5, "Ta": 1.0, "K": 1.0,
@@ -301,6 +311,9 @@ SPECS: list[Spec] = [
          lazy=lambda: dict(zip(("header", "records"), __import__("springgrasp.sim.area_campaign", fromlist=["x"]).read_records()))),
     Spec("springgrasp.sim.regeneration.regenerate_sample", {"n": 1, "seed": 0},
          {"n": "int>=1", "seed": "int>=0", "tolerance": "positive", "perturbation": "nonneg"}),
+    # the book's quoted numbers for another friction or object
+    *[Spec(f"springgrasp.summary.{f}", {"mu": 0.5, "r_obj": 1.5}, {"mu": "nonneg", "r_obj": "positive"})
+      for f in ("at_a_glance", "replication_quotes")],
     # drawing: the axes are not touched before the numbers are checked
     Spec("springgrasp.sim.plotting.draw_gripper", {"theta1": 1.2, "theta2": 0.5, "y_obj": 2.0, "r_obj": 1.5},
          {"theta1": "real", "theta2": "real", "y_obj": "real", "r_obj": "positive"}, args=(None,)),
@@ -325,7 +338,8 @@ def _plane():
 #: Public functions that run simulations or long computations with valid arguments, or need a drawing surface:
 #: their rejections are tested, their valid arguments are not run here (tests/test_sim*.py run them).
 EXPENSIVE = ("run_campaign", "run_area_campaign", "analytic_curves", "draw_gripper", "animate_closing", "setup_bound",
-             "resimulate", "end_state_spread", "regenerate_sample", "perturbed_range")
+             "resimulate", "end_state_spread", "regenerate_sample", "perturbed_range", "at_a_glance",
+             "replication_quotes")
 
 #: Public classes that are results of the library (records it returns), not input, with what makes them.
 RESULT_TYPES = {
@@ -341,6 +355,7 @@ RESULT_TYPES = {
 #: Public functions whose parameters are not numbers (or are results of other
 #: functions, not user input), with the reason.
 NOT_NUMERIC = {
+    "Finger": "the base class of the finger kinds (no parameters; the kinds have specs)",
     "load_geometry": "a geometry source (FingerGeometry, mapping or path); its values go through FingerGeometry",
     "loop_closure_residual": "takes a LinkagePose (a result of solve_linkage)",
     "j2_entries": "takes a LinkagePose (a result of solve_linkage)",
@@ -354,7 +369,7 @@ NOT_NUMERIC = {
     "stored_design_table": "no parameters", "build_table": "results of the search and the fits",
     "main": "command-line words (str)", "build_parser": "no parameters",
     "add_parser": "an argparse subparsers object", "run": "parsed command-line arguments (validated by the parser)",
-    "ranges_explorer": "geometry only", "stability_explorer": "geometry only", "statics_explorer": "geometry only",
+    "ranges_explorer": "geometry only", "finger_explorer": "geometry only", "has_linkage": "geometry only", "spring_joint": "geometry only", "stability_explorer": "geometry only", "statics_explorer": "geometry only",
     "bounds_explorer": "geometry only", "design_explorer": "geometry only", "simulation_explorer": "geometry only",
     "safe_render": "a callable and its keyword arguments", "offline_jshtml": "an HTML string",
     "plot_design": "a design result", "plot_design_ranges": "a design result",
@@ -450,15 +465,27 @@ def test_uniform_rejection(spec: Spec, name: str, rule: str, value: Any, no_mujo
     assert str(exc.value) == _expected(name, rule, value)
 
 
+#: Modules that present the library's results in the book (tables, glued numbers): their functions take
+#: results of the library or its stored documents; those that take user numbers have a spec in SPECS.
+PRESENTATION = {
+    "springgrasp.book_tables": "a table of the book from results of the library or its stored documents",
+    "springgrasp.tables": "formatting of computed values (tables, glued numbers)",
+    "springgrasp.summary": "the numbers the book's prose quotes, from results of the library",
+}
+
+
 def test_specs_cover_every_public_function():
     """Every function or class in the ``__all__`` of a public module is in :data:`SPECS`, or in
-    :data:`NOT_NUMERIC` with a reason, or is an exception or a result type (:data:`RESULT_TYPES`)."""
+    :data:`NOT_NUMERIC` with a reason, or is an exception or a result type (:data:`RESULT_TYPES`),
+    or presents results (:data:`PRESENTATION`)."""
     listed = {s.qualname.rsplit(".", 1)[1] for s in SPECS}
     missing = []
     for modname in MODULES:
         mod = importlib.import_module(modname)
         for name in getattr(mod, "__all__", []):
             obj = getattr(mod, name)
+            if modname in PRESENTATION and f"{modname}.{name}" not in {s.qualname for s in SPECS}:
+                continue
             if not callable(obj) or name in listed or name in NOT_NUMERIC:
                 continue
             if inspect.isclass(obj) and (issubclass(obj, Exception) or name in RESULT_TYPES):

@@ -21,17 +21,23 @@ import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
 from ._validation import real_array
-from .geometry import FingerGeometry, load_geometry
+from .geometry import Finger, FingerGeometry, load_geometry
 from .kinematics import _j2_entries, _solve_linkage, wrap_angle
 from .grasptypes import GRASP_TYPES
 from .rbounds import _r_bounds, _variant
-from .statics import _stiffness_for_ratio
+from .statics import _stiffness_for_ratio, _stiffness_for_transmission
 
 __all__ = ["KRange", "k_ranges", "k_at_bound"]
 
 
+def _is_linkage(g: Finger) -> bool:
+    """The paper's finger: Eq. (11) with J2 of Eq. (3b), exactly as the paper computes it."""
+    return isinstance(g, FingerGeometry)
+
+
 _MSG_NO_CLOSE = "the a-b-c linkage cannot close at the pose of this bound"
 _MSG_SINGULAR = "Eq. (11) is singular at this pose (gamma = gamma0 or a dead point of the linkage)"
+_MSG_SINGULAR_T = "Eq. (11) generalised is singular at this pose (no spring deflection or a singular transmission)"
 
 
 @dataclass(frozen=True)
@@ -58,7 +64,8 @@ class KRange:
         negative stiffness, which no spring provides.
     poses : dict
         ``{"R_min": {...}, "R_max": {...}}`` with ``theta1``, ``theta2`` [rad],
-        ``p1``, ``p2`` [L] and ``gamma`` [rad] at each bound.
+        ``p1``, ``p2`` [L] and ``gamma`` [rad] at each bound (the spring angle:
+        ``theta2`` for a spring at the distal joint, :mod:`springgrasp.fingers`).
     reason : ndarray of str
         Empty where feasible; otherwise why not (built on first access).
     """
@@ -85,7 +92,8 @@ class KRange:
             todo = (out == "") & (code > 0)
             if not todo.any():
                 continue
-            msgs = np.where(code == 1, bound_reason, np.where(code == 2, _MSG_NO_CLOSE, _MSG_SINGULAR))
+            msgs = np.where(code == 1, bound_reason, np.where(code == 2, _MSG_NO_CLOSE,
+                                                              np.where(code == 3, _MSG_SINGULAR, _MSG_SINGULAR_T)))
             out[todo] = [f"{label}: {m}" for m in msgs[todo]]
         return out.astype(str)
 
@@ -103,7 +111,11 @@ class _LinkageCache:
 
     def _solve(self, t1: NDArray, t2: NDArray):
         finite = np.isfinite(t1) & np.isfinite(t2)
-        pose = _solve_linkage(np.where(finite, t1, 0.0), np.where(finite, t2, 0.0), self.g, strict=False)
+        t1, t2 = np.where(finite, t1, 0.0), np.where(finite, t2, 0.0)
+        if not _is_linkage(self.g):  # any finger: its transmission (Eq. T4)
+            m11, m12, m21, m22, dgamma, ok = self.g._transmission(t1, t2)
+            return (dgamma + self.g.gamma0, ok & finite, m11, m12, m21, m22, dgamma)
+        pose = _solve_linkage(t1, t2, self.g, strict=False)
         closes = np.asarray(pose.closes) & finite
         return (pose.gamma, closes, *_j2_entries(pose, self.g))
 
@@ -126,7 +138,8 @@ class _LinkageCache:
                 t1, t2 = _reduce_constant_axes(T1, T2)
                 vals = tuple(np.broadcast_to(v, shape) for v in self._solve(t1, t2))
             else:
-                vals = tuple(np.empty(shape, dtype=bool if k == 1 else float) for k in range(6))
+                n = 6 if _is_linkage(self.g) else 7
+                vals = tuple(np.empty(shape, dtype=bool if k == 1 else float) for k in range(n))
                 for m, res in parts:
                     for out, v in zip(vals, res):
                         out[m] = v[m]
@@ -173,7 +186,8 @@ def k_at_bound(bound, Ta: ArrayLike, geometry: FingerGeometry | None = None):
         The bound is feasible, the linkage closes and Eq. (11) is finite.
     code : ndarray of int8
         0 feasible, 1 the bound itself is infeasible (see ``bound.reason``),
-        2 the linkage cannot close, 3 Eq. (11) is singular.
+        2 the linkage cannot close, 3 Eq. (11) is singular, 4 Eq. (11) generalised (Eq. T4, a
+        finger other than the paper's) is singular.
     """
     g = load_geometry(geometry)
     return _k_at_bound(bound, real_array("Ta", Ta, positive=True), g, _LinkageCache(g))
@@ -185,12 +199,16 @@ def _k_at_bound(bound, Ta: NDArray, g: FingerGeometry, cache: _LinkageCache):
     ok_b = np.asarray(bound.feasible, dtype=bool)
     th1 = np.asarray(bound.theta1, dtype=float)
     th2 = np.asarray(bound.theta2, dtype=float)
-    gamma, closes, (X1, Y1, X2, Y2) = cache(th1, th2)
+    gamma, closes, coeffs = cache(th1, th2)
     with np.errstate(invalid="ignore", divide="ignore", over="ignore"):
-        K = _stiffness_for_ratio(np.where(ok_b, R, 0.0), Ta, wrap_angle(gamma - g.gamma0), X1, Y1, X2, Y2)
+        if _is_linkage(g):
+            K = _stiffness_for_ratio(np.where(ok_b, R, 0.0), Ta, wrap_angle(gamma - g.gamma0), *coeffs)  # Eq. 11
+        else:
+            m11, m12, m21, m22, dgamma = coeffs
+            K = _stiffness_for_transmission(np.where(ok_b, R, 0.0), Ta, dgamma, m11, m12, m21, m22)  # Eq. T4
     finite = np.isfinite(K)
     ok = ok_b & closes & finite
-    code = np.where(ok_b, np.where(closes, np.where(finite, 0, 3), 2), 1).astype(np.int8)
+    code = np.where(ok_b, np.where(closes, np.where(finite, 0, 3 if _is_linkage(g) else 4), 2), 1).astype(np.int8)
     return np.where(ok, K, np.nan), np.where(ok, gamma, np.nan), ok, code
 
 

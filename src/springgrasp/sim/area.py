@@ -352,7 +352,7 @@ def adaptive_area(plane: PlaneGrid, label_fn: Callable[[list[tuple[int, int, int
 
 @functools.lru_cache(maxsize=200_000)
 def _feasible(theta2: float, p2: float, r_obj: float, gkey: tuple, fixed: bool = False) -> bool:
-    return initial_state(theta2, p2, FingerGeometry.from_dict(dict(gkey)), r_obj, fixed_object=fixed).feasible
+    return initial_state(theta2, p2, load_geometry(dict(gkey)), r_obj, fixed_object=fixed).feasible
 
 
 def coulomb_labeler(geometry: FingerGeometry | None, grasp_type: str, K: float, Ta: float = 1.0, mu: float = 0.5,

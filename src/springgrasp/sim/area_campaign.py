@@ -112,7 +112,7 @@ def record_key(case: Case, level: int, i: int, j: int) -> str:
 
 def _sim_task(args):
     key, t, p, K, Ta, mu, r_obj, gdict, pdict = args
-    r = simulate(t, p, FingerGeometry.from_dict(gdict), K=K, Ta=Ta, mu=mu, r_obj=r_obj,
+    r = simulate(t, p, load_geometry(gdict), K=K, Ta=Ta, mu=mu, r_obj=r_obj,
                  params=SimParams(**pdict), record_every=10)
     f = lambda x: None if not math.isfinite(x) else float(f"{x:.9g}")  # noqa: E731
     return {"key": key, "o": r.outcome, "t1": f(r.theta1), "t2": f(r.theta2), "p2": f(r.p2), "y": f(r.y_obj),
