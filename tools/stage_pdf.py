@@ -71,7 +71,19 @@ def stale_reasons(notebooks: list[Path]) -> list[str]:
             reasons.append(f"{rel}: cells differ from its executed copy")
         elif done.stat().st_mtime < max(nb.stat().st_mtime, lib):
             reasons.append(f"{rel}: executed copy is older than the notebook or the library")
+        elif _uses_glue(_read(nb)) and not _has_glue(_read(done)):
+            # myst-nb takes the glued values out of the notebooks it writes after executing them
+            reasons.append(f"{rel}: its executed copy has lost the glued values its pages quote")
     return reasons
+
+
+def _uses_glue(nb: dict) -> bool:
+    return any(c["cell_type"] == "markdown" and "{glue" in "".join(c["source"]) for c in nb["cells"])
+
+
+def _has_glue(nb: dict) -> bool:
+    return any("scrapbook" in o.get("metadata", {}) for c in nb["cells"] if c["cell_type"] == "code"
+               for o in c.get("outputs", []))
 
 
 def _printable(output: dict) -> bool:
