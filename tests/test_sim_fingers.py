@@ -95,3 +95,39 @@ def test_analytic_model_of_the_simulation_uses_the_transmission(finger, K):
     p2 = 0.5 * finger.L2
     want = np.sign(p2 - e) * np.sign((m11 - m21) + (m12 - m22) * K * dg)  # F1 p1 p2 = (T1 - T2)(p2 - e)
     np.testing.assert_array_equal(proximal_force_sign(th, p2, K, 1.0, 0.3, finger), want)
+
+
+def test_stored_fourbar_areas_follow_from_the_stored_records():
+    """sim_area_fourbar.json (scripts/fingers_sim_area.py --analyse) holds the areas its records give
+    (no simulation: every cell is in the records file), and the paper's S(K) of the four-bar now."""
+    import springgrasp as sg
+    from springgrasp._stored import stored_path
+    from springgrasp.sim.area_campaign import Case, campaign_areas
+    from springgrasp.sim.compare import load_finger_study
+    from springgrasp.stability import stability_area
+
+    doc = load_finger_study()
+    f = sg.FourBarFinger()
+    assert doc["finger"] == f.to_dict()
+    cases = [Case(doc["mu"], doc["Ta"], K, "base", doc["levels"]) for K in doc["K"]]
+    areas = campaign_areas(stored_path("sim_area_fourbar_records.jsonl"), cases, geometry=f, r_obj=doc["r_obj"])
+    for c, i in zip(cases, range(len(cases))):
+        for gt in ("3-point", "4-point"):
+            assert areas[c.tag()].area[gt] == pytest.approx(doc["sim"][gt][i], abs=1e-12)
+            assert areas[c.tag()].std_error[gt] == pytest.approx(doc["sim"][gt + "_se"][i], abs=1e-12)
+    for gt in ("3-point", "4-point"):
+        np.testing.assert_allclose(stability_area(f, gt, doc["K"], doc["Ta"], doc["mu"], doc["r_obj"]),
+                                   doc["analytic"][gt]["paper"], rtol=0, atol=1e-9)
+
+
+def test_finger_sim_quotes_follow_from_the_document():
+    from springgrasp.sim.compare import load_finger_study
+    from springgrasp.summary import finger_sim_quotes
+
+    doc = load_finger_study()
+    q = finger_sim_quotes(doc)
+    s3 = doc["sim"]["3-point"]
+    assert q["fb_S_sim"] == max(s3) and q["fb_S_next"] <= q["fb_S_sim"]
+    assert q["fb_K_paper"] == doc["K"][int(np.argmax(doc["analytic"]["3-point"]["paper"]))]
+    assert q["fb_K_lo"] <= q["fb_K_sim"] <= q["fb_K_hi"]
+    assert q["fb_ratio"] == pytest.approx(q["fb_K_sim"] / q["fb_K_paper"])

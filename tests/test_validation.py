@@ -378,7 +378,7 @@ NOT_NUMERIC = {
     # springgrasp.sim: stored documents and their figures, labels, file paths
     "spring_reference": "geometry only", "analytic_category": "an outcome label (str)",
     "default_data_path": "no parameters", "default_records_path": "no parameters", "default_study_path": "no parameters",
-    "load_campaign": "a file path", "load_study": "a file path", "read_records": "a file path",
+    "load_campaign": "a file path", "load_study": "a file path", "load_finger_study": "a file path", "read_records": "a file path",
     "read_document": "a file path, keys and a description (str)", "save_campaign": "a campaign document and a file path",
     "summarize": "a campaign document (run_campaign)", "terminal_progress": "a stream",
     "campaign_areas": "a records file and Cases (validated by Case); its keywords go through run_area_campaign",

@@ -24,6 +24,8 @@ STORED = {
     "reproduction_design.json": "python scripts/make_design_table.py",
     "sim_campaign.json": "python scripts/sim_campaign.py",
     "sim_area_records.jsonl": "python scripts/sim_area_campaign.py",
+    "sim_area_fourbar_records.jsonl": "python scripts/fingers_sim_area.py",
+    "sim_area_fourbar.json": "python scripts/fingers_sim_area.py --analyse",
     "sim_regeneration.json": "python scripts/regenerate_records.py --sample 500 --store",
     "sim_area.json": "python scripts/sim_area_campaign.py --analyse src/springgrasp/data/sim_area.json "
                      "--runs SUMMARIES (after the campaign, python scripts/sim_area_campaign.py --summary SUMMARY)",

@@ -16,6 +16,7 @@ import numpy as np
 from .tables import Column, Table
 
 __all__ = [
+    "finger_sim_table",
     "geometry_table", "table1", "linkage_at_pose", "statics_at_pose",
     "size_limits", "r_bounds_table", "k_ranges_table", "area_methods", "qualitative_claims",
     "design_table", "optimum_vs_paper", "optimum_scaling",
@@ -847,3 +848,24 @@ def metric_designs(designs: dict[str, Any]) -> Table:
                   Column("S_max, paper", "rad", ".4f"), Column("K_opt, Coulomb", _K, ".3f"),
                   Column("S_max, Coulomb", "rad", ".4f")], rows,
                  notes="Each metric's own area at its own optimum.")
+
+
+def finger_sim_table(doc: dict[str, Any], grasp_type: str = "3-point") -> Table:
+    """S_sim(K) of one plane of a finger with its standard error, against the paper's S(K) and the
+    Coulomb-aware area of the same finger.
+
+    Parameters
+    ----------
+    doc : dict
+        :func:`springgrasp.sim.compare.load_finger_study`.
+    grasp_type : {"3-point", "4-point"}
+        Plane.
+    """
+    an = doc["analytic"][grasp_type]
+    rows = [[K, doc["sim"][grasp_type][i], doc["sim"][grasp_type + "_se"][i], an["paper"][i], an["coulomb"][i]]
+            for i, K in enumerate(doc["K"])]
+    return Table([Column("K", _K, ".2f"), Column("S_sim", "rad", ".4f"), Column("s.e.", "rad", ".4f"),
+                  Column("paper, Eq. 63", "rad", ".4f"), Column("Coulomb-aware", "rad", ".4f")], rows,
+                 notes=f"{grasp_type} plane; {doc['n_records']} simulated closings in all (mu = {doc['mu']:g}, "
+                       f"Ta = {doc['Ta']:g} N m, r_obj = {doc['r_obj']:g}, object free, {doc['levels']} refinement "
+                       f"of the 24 x 24 grid).")

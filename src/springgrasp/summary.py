@@ -14,7 +14,7 @@ import math
 from typing import Any
 
 __all__ = ["at_a_glance", "GLANCE_FORMATS", "example_quotes", "replication_quotes", "simulation_quotes",
-           "regeneration_quotes"]
+           "regeneration_quotes", "finger_sim_quotes"]
 
 #: Fixed formats of the listing (the drift gate's reference).
 GLANCE_FORMATS = {
@@ -377,3 +377,37 @@ def regeneration_quotes(doc: dict[str, Any] | None = None) -> dict[str, Any]:
             "regp_diff": len(pert["differing"]), "regp_diff_unsettled": sum(not d["settled"] for d in pert["differing"]),
             "regp_state": pert["n_same_end_state"], "regp_settled": pert["n_settled"],
             "regp_settled_state": pert["n_settled_same_end_state"]}
+
+
+def finger_sim_quotes(doc: dict[str, Any] | None = None) -> dict[str, Any]:
+    """The numbers the chapter on other fingers quotes from the four-bar finger's S_sim(K).
+
+    Parameters
+    ----------
+    doc : dict, optional
+        :func:`springgrasp.sim.compare.load_finger_study` (default: the stored document).
+
+    Returns
+    -------
+    dict
+        3-point plane: ``fb_K_sim`` and ``fb_S_sim`` (the simulated optimum on the K grid [N m/rad],
+        its S_sim [rad]), ``fb_K_next`` and ``fb_S_next`` (the runner-up), ``fb_se_max`` (the larger
+        standard error of the two [rad]), ``fb_K_paper`` and ``fb_K_coulomb`` (each metric's best K on
+        the grid), ``fb_S_at_paper`` (S_sim there), ``fb_sp_paper``, ``fb_sp_coulomb`` (rank
+        correlations with S_sim), ``fb_K_lo``, ``fb_K_hi`` (the K range with S_sim > 0), ``fb_S4_max``
+        (the largest S_sim of the 4-point plane); ``fb_n`` closings; ``fb_ratio`` = ``fb_K_sim / fb_K_paper``.
+    """
+    from .sim.compare import load_finger_study
+
+    doc = load_finger_study() if doc is None else doc
+    Ks, s3, se3 = doc["K"], doc["sim"]["3-point"], doc["sim"]["3-point_se"]
+    c = doc["compare"]["3-point"]
+    order = sorted(range(len(Ks)), key=lambda i: (-s3[i], Ks[i]))
+    i, j = order[0], order[1]
+    pos = [K for K, s in zip(Ks, s3) if s > 0]
+    return {"fb_K_sim": Ks[i], "fb_S_sim": s3[i], "fb_K_next": Ks[j], "fb_S_next": s3[j],
+            "fb_se_max": max(se3[i], se3[j]), "fb_K_paper": c["metrics"]["paper"]["K_opt"],
+            "fb_K_coulomb": c["metrics"]["coulomb"]["K_opt"], "fb_S_at_paper": c["metrics"]["paper"]["S_sim_at_K_opt"],
+            "fb_sp_paper": c["metrics"]["paper"]["spearman"], "fb_sp_coulomb": c["metrics"]["coulomb"]["spearman"],
+            "fb_K_lo": min(pos), "fb_K_hi": max(pos), "fb_S4_max": max(doc["sim"]["4-point"]), "fb_n": doc["n_records"],
+            "fb_ratio": Ks[i] / c["metrics"]["paper"]["K_opt"]}

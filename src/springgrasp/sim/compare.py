@@ -23,7 +23,8 @@ from ..geometry import FingerGeometry, load_geometry
 from .area import BIT, adaptive_area, coulomb_labeler, plane_grid
 from .documents import read_document
 
-__all__ = ["METRICS", "analytic_curves", "compare_curves", "verdict", "default_study_path", "load_study"]
+__all__ = ["METRICS", "analytic_curves", "compare_curves", "verdict", "default_study_path", "load_study",
+           "load_finger_study"]
 
 def default_study_path() -> Path:
     """``springgrasp/data/sim_area.json`` inside the package (the analysed campaign)."""
@@ -48,6 +49,28 @@ def load_study(path: str | PathLike[str] | None = None) -> dict[str, Any]:
         If the file cannot be read or is not a study document.
     """
     return read_document(default_study_path() if path is None else path, ("sweeps", "config"), "a study document")
+
+
+def load_finger_study(path: str | PathLike[str] | None = None) -> dict[str, Any]:
+    """Read S_sim(K) of the classic four-bar finger against its metrics (``scripts/fingers_sim_area.py --analyse``).
+
+    Parameters
+    ----------
+    path : path-like, optional
+        Default ``springgrasp/data/sim_area_fourbar.json``.
+
+    Returns
+    -------
+    dict
+        ``finger``, ``mu``, ``Ta``, ``r_obj``, ``levels``, ``K`` [N m/rad], ``sim`` (grasp type and
+        grasp type + ``"_se"`` -> areas [rad] per K), ``analytic`` (grasp type -> ``paper``,
+        ``coulomb`` -> areas [rad] per K), ``compare`` (grasp type -> :func:`compare_curves`),
+        ``n_records``, ``sim_cpu_s``.
+    """
+    from .._stored import stored_path
+
+    return read_document(stored_path("sim_area_fourbar.json") if path is None else path,
+                         ("K", "sim", "analytic", "compare"), "a finger's simulated-area document")
 
 
 def verdict(compare: dict[str, Any], S_sim_se: Sequence[float], K_values: Sequence[float], metric: str) -> str:
