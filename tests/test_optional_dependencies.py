@@ -15,7 +15,7 @@ def test_without_mujoco_only_the_simulating_tests_skip(tmp_path):
     (tmp_path / "hide_mujoco.py").write_text('import sys\nsys.modules["mujoco"] = None  # import mujoco fails\n')
     env = dict(os.environ, PYTHONPATH=os.pathsep.join([str(tmp_path), os.environ.get("PYTHONPATH", "")]))
     files = ["tests/test_sim.py", "tests/test_sim_study.py"]
-    # the slow analytic tests (fine grids, walker against walker) run in the main session already
+    # the slow analytic tests (fine grids, walker against walker) run in the main pytest run already
     slow = "not fine_uniform_grid and not agrees_with_follow and not stored_study_areas"
     run = subprocess.run([sys.executable, "-m", "pytest", "-p", "hide_mujoco", "-p", "no:cacheprovider", "-q", "-rs",
                           "-k", slow, *files], cwd=ROOT, env=env, capture_output=True, text=True, timeout=300)
