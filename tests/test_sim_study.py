@@ -222,20 +222,22 @@ def test_stored_resolution():
 
 
 @requires_mujoco
-def test_end_state_spread_measures_a_perturbed_start():
-    """The spread is 0 for identical starts and is what the perturbed runs give."""
-    from springgrasp.sim.regeneration import end_state_spread, resimulate
+def test_perturbed_range_holds_the_closing_from_its_own_start():
+    """The range covers the run from the stored start, counts every run, and is 0 wide where
+    the closing does not depend on the start at the 1e-12 level (a record stored with width 0)."""
+    from springgrasp.sim.regeneration import END_STATE_FIELDS, perturbed_range, resimulate
 
     header, recs = read_records()
     rec = recs[next(iter(CHECK["records"]))]
-    sp = end_state_spread(rec, header, eps=1e-12, n=2)
-    strip = lambda r: {k: v for k, v in r.items() if k != "w"}  # noqa: E731  (w: wall time)
-    assert strip(sp["runs"][0]) == strip(resimulate(rec, header))
-    a, b = resimulate(rec, header, dtheta2=1e-12), resimulate(rec, header, dp2=-1e-12)
-    assert strip(sp["runs"][1]) == strip(a) and strip(sp["runs"][2]) == strip(b)
-    assert sp["spread"]["p2"] == max(r["p2"] for r in sp["runs"]) - min(r["p2"] for r in sp["runs"])
+    pr = perturbed_range(rec, header, n=2)
+    assert pr["runs"] == 2 + 3  # the start, n perturbed starts, K (1 +- 4 ulp)
+    new = resimulate(rec, header)
+    assert new["o"] in pr["outcomes"]
+    for f in END_STATE_FIELDS:
+        if pr["min"][f] is not None:
+            assert pr["min"][f] <= new[f] <= pr["max"][f]
     with pytest.raises(InvalidParameterError, match="n"):
-        end_state_spread(rec, header, n=5)
+        perturbed_range(rec, header, n=0)
 
 
 def test_decided_records_are_away_from_the_label_thresholds():

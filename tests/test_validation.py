@@ -302,8 +302,6 @@ SPECS: list[Spec] = [
              "paper": {"K_opt": 2.0, "S_sim_at_K_opt": 0.2, "regret": 1.0, "spearman": 1.0}}}}),
     Spec("springgrasp.sim.regeneration.resimulate", {"dtheta2": 0.0, "dp2": 0.0}, {"dtheta2": "real", "dp2": "real"},
          lazy=lambda: _stored_record()),
-    Spec("springgrasp.sim.regeneration.end_state_spread", {"eps": 1e-12, "n": 1}, {"eps": "positive", "n": "int>=1"},
-         lazy=lambda: _stored_record()),
     Spec("springgrasp.sim.regeneration.perturbed_range", {"n": 1, "eps": 1e-12}, {"n": "int>=1", "eps": "positive"},
          lazy=lambda: _stored_record()),
     Spec("springgrasp.sim.regeneration.stored_resolution", {"x": 1.0}, {"x": "real"}),
@@ -338,7 +336,7 @@ def _plane():
 #: Public functions that run simulations or long computations with valid arguments, or need a drawing surface:
 #: their rejections are tested, their valid arguments are not run here (tests/test_sim*.py run them).
 EXPENSIVE = ("run_campaign", "run_area_campaign", "analytic_curves", "draw_gripper", "animate_closing", "setup_bound",
-             "resimulate", "end_state_spread", "regenerate_sample", "perturbed_range", "at_a_glance",
+             "resimulate", "regenerate_sample", "perturbed_range", "at_a_glance",
              "replication_quotes")
 
 #: Public classes that are results of the library (records it returns), not input, with what makes them.

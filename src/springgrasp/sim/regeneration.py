@@ -30,13 +30,12 @@ from typing import Any, Sequence
 
 from .._stored import missing_file, stored_path
 from .._validation import int_arg, real_scalar
-from ..errors import InvalidParameterError
 from .run import SimParams, theta2_limits
 from .area import _LIMIT_TOL, TIP_FRACTION, PlaneGrid, record_label
 from .area_campaign import VARIANTS, _sim_task, default_records_path, read_records
 
 __all__ = ["DECISION_MARGIN", "THETA_MARGIN", "PERTURBATION", "END_STATE_FIELDS", "END_STATE_FLOOR",
-           "stored_resolution", "is_decided", "resimulate", "end_state_spread", "perturbed_range", "check_sample",
+           "stored_resolution", "is_decided", "resimulate", "perturbed_range", "check_sample",
            "RegenerationReport", "regenerate_sample",
            "default_regeneration_path", "load_regeneration"]
 
@@ -147,40 +146,6 @@ def resimulate(record: dict[str, Any], header: dict[str, Any], *, dtheta2: float
     dtheta2 = real_scalar("dtheta2", dtheta2)
     dp2 = real_scalar("dp2", dp2)
     return _sim_task(_task(record, header, dtheta2, dp2))
-
-
-def end_state_spread(record: dict[str, Any], header: dict[str, Any], *,
-                     eps: float = PERTURBATION, n: int = 4) -> dict[str, Any]:
-    """The record's closing from its start and from ``n`` starts ``eps`` away.
-
-    Parameters
-    ----------
-    record, header : dict
-        As for :func:`resimulate`.
-    eps : float
-        Perturbation of ``theta2`` [rad] and ``p2`` [L].
-    n : int
-        Number of perturbed starts, 1 to 4: ``theta2 + eps``, ``p2 - eps``,
-        ``theta2 - eps``, ``p2 + eps``, in this order.
-
-    Returns
-    -------
-    dict
-        ``runs`` (the ``n + 1`` records, the unperturbed first), ``outcomes`` (the set of their outcomes)
-        and ``spread`` (field -> max - min over the five end states, ``None``
-        where an end state is undefined).
-    """
-    eps = real_scalar("eps", eps, positive=True)
-    n = int_arg("n", n, 1)
-    if n > 4:
-        raise InvalidParameterError("n", f"must be at most 4, got {n}")
-    starts = ((0.0, 0.0), (eps, 0.0), (0.0, -eps), (-eps, 0.0), (0.0, eps))[:n + 1]
-    runs = [_sim_task(_task(record, header, dt, dp)) for dt, dp in starts]
-    spread: dict[str, float | None] = {}
-    for f in END_STATE_FIELDS:
-        v = [r[f] for r in runs]
-        spread[f] = None if any(x is None for x in v) else max(v) - min(v)
-    return {"runs": runs, "outcomes": {r["o"] for r in runs}, "spread": spread}
 
 
 def perturbed_range(record: dict[str, Any], header: dict[str, Any], *, n: int = 32,
