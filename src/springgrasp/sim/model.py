@@ -52,7 +52,14 @@ from .._validation import choice_arg, int_arg, range_arg, real_array, real_scala
 from ..errors import InvalidParameterError
 from ..geometry import FingerGeometry, load_geometry
 
-__all__ = ["SimParams", "build_mjcf", "spring_reference", "theta2_limits"]
+__all__ = ["SimParams", "LOADS", "ENGINES", "build_mjcf", "spring_reference", "theta2_limits"]
+
+#: Load protocols of :class:`SimParams` (``load``).
+LOADS = ("ramp", "ta_ramp", "step")
+#: Physics engines of :class:`SimParams` (``engine``).
+ENGINES = ("mujoco", "pymunk")
+#: Fields of :class:`SimParams` that :meth:`SimParams.to_dict` leaves out at these defaults.
+LATER_FIELDS = {"load": "ramp", "engine": "mujoco"}
 
 
 @dataclass(frozen=True)
@@ -127,6 +134,16 @@ class SimParams:
         Hold the object fixed in space (the assumption behind Eq. 18 that the
         contact location is fixed); only the right finger is built.  Default
         False.
+    load : {"ramp", "ta_ramp", "step"}
+        Load protocol.  ``"ramp"``: motor torque and spring stiffness rise
+        together over ``ramp tau`` (``K / Ta`` constant); ``"ta_ramp"``: the
+        spring is at its full stiffness from the start and only the motor
+        torque is ramped; ``"step"``: both at full value from the start
+        (the hold then starts at once).  Default "ramp".
+    engine : {"mujoco", "pymunk"}
+        Physics engine of the closing: MuJoCo (soft convex contacts, the
+        linkage as bodies with an equality constraint) or pymunk (2-D rigid
+        bodies, hard contacts, an impulse solver).  Default "mujoco".
     """
 
     timestep: float = 2e-3
@@ -146,6 +163,8 @@ class SimParams:
     object_shape: str = "cylinder"
     object_free_x: bool = False
     fixed_object: bool = False
+    load: str = "ramp"
+    engine: str = "mujoco"
 
     def __post_init__(self) -> None:
         for name in ("timestep", "damping", "ramp", "settle_speed", "settle_window", "lost", "thickness", "density", "object_mass",
@@ -155,6 +174,8 @@ class SimParams:
             object.__setattr__(self, name, real_scalar(name, getattr(self, name), nonnegative=True))
         object.__setattr__(self, "substeps", int_arg("substeps", self.substeps, 1))
         choice_arg("object_shape", self.object_shape, ("cylinder", "sphere"))
+        choice_arg("load", self.load, LOADS)
+        choice_arg("engine", self.engine, ENGINES)
         for name in ("object_free_x", "fixed_object"):
             if not isinstance(getattr(self, name), bool):
                 raise InvalidParameterError(name, f"must be True or False, got {getattr(self, name)!r}")
@@ -167,8 +188,16 @@ class SimParams:
         return replace(self, **changes)
 
     def to_dict(self) -> dict[str, Any]:
-        """The fields as a JSON-serialisable dict."""
-        return asdict(self)
+        """The fields as a JSON-serialisable dict.
+
+        The fields added after the stored campaigns were written (:data:`LATER_FIELDS`)
+        are left out at their default, so a stored header still describes the
+        settings it was run with."""
+        d = asdict(self)
+        for name, default in LATER_FIELDS.items():
+            if d[name] == default:
+                del d[name]
+        return d
 
 
 def spring_reference(geometry: FingerGeometry | None = None) -> float:

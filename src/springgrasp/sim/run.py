@@ -8,7 +8,9 @@ of the object above the palm (its y row); see :func:`initial_state`.
 
 The closing (:func:`simulate`) ramps the load: motor torque and spring
 stiffness rise together as ``s(t) Ta`` and ``s(t) K`` with ``s = min(1,
-t / (ramp tau))``, ``tau = damping / Ta``, so ``K / Ta`` is constant, and then
+t / (ramp tau))``, ``tau = damping / Ta``, so ``K / Ta`` is constant (the
+other protocols of :attr:`SimParams.load <springgrasp.sim.model.SimParams>`:
+the spring at full stiffness with only ``Ta`` ramped, or both as steps), and then
 hold until every speed is below ``settle_speed / tau`` (or ``hold tau`` has
 passed).  All times scale with ``tau``, so in the quasi-static limit the
 outcome does not depend on the damping.  The outcome is read
@@ -392,7 +394,7 @@ def simulate(
     mj.mj_forward(m, d)
     dt = p.timestep
     tau = p.damping / Ta
-    n_ramp = int(round(p.ramp * tau / dt))
+    n_ramp = 0 if p.load == "step" else int(round(p.ramp * tau / dt))
     n_total = n_ramp + int(round(p.hold * tau / dt))
     n_quiet_need = max(1, int(round(p.settle_window * tau / dt)))
     v_settle = p.settle_speed / tau
@@ -412,7 +414,7 @@ def simulate(
     sub = max(1, int(p.substeps))
     while step < n_total:
         sfac = min(1.0, (step + sub) / max(n_ramp, 1))
-        m.jnt_stiffness[grip.spring_jnt] = K * sfac
+        m.jnt_stiffness[grip.spring_jnt] = K * (sfac if p.load == "ramp" else 1.0)
         d.ctrl[:] = Ta * sfac
         mj.mj_step(m, d, sub)
         step += sub
