@@ -56,7 +56,7 @@ from .analytic import coulomb_outcomes
 from .run import initial_state
 
 __all__ = ["BIT", "TIP_BIT", "AREA_MASKS", "TIP_FRACTION", "PlaneGrid", "plane_grid", "sim_label", "record_label",
-           "AreaResult", "adaptive_area", "coulomb_labeler"]
+           "AreaResult", "adaptive_area", "seed_points", "coulomb_labeler"]
 
 #: Label bit of each grasp type of the stability planes.
 BIT = {"3-point": 1, "4-point": 2}
@@ -82,6 +82,12 @@ class PlaneGrid:
         Phalanx lengths [L].
     n_theta, n_p : int
         Cells of level 0 along ``theta2`` and ``p2``.
+    shift : float
+        Offset of every cell along both axes, as a fraction of a level-0 cell
+        (``0.5``: the half-cell-shifted grid, an independent sampling of the
+        same plane).  Centres that fall outside the rectangle lie outside the
+        plane and count for nothing, like those outside the paper's domain.
+        Default 0.
     """
 
     theta_lo: float
@@ -90,6 +96,7 @@ class PlaneGrid:
     L2: float
     n_theta: int
     n_p: int
+    shift: float = 0.0
 
     def __post_init__(self) -> None:
         for name in ("theta_lo", "theta_top"):
@@ -100,6 +107,9 @@ class PlaneGrid:
             object.__setattr__(self, name, int_arg(name, getattr(self, name), 1))
         if not self.theta_lo < self.theta_top:
             raise InvalidParameterError("theta_top", f"must exceed theta_lo = {self.theta_lo:g}, got {self.theta_top:g}")
+        object.__setattr__(self, "shift", real_scalar("shift", self.shift, nonnegative=True))
+        if not self.shift < 1.0:
+            raise InvalidParameterError("shift", f"must lie in [0, 1), got {self.shift!r}")
 
     def shape(self, level: int) -> tuple[int, int]:
         """Cells ``(n_theta, n_p)`` at ``level``."""
@@ -113,20 +123,33 @@ class PlaneGrid:
     def centre(self, level: int, i: int, j: int) -> tuple[float, float]:
         """``(theta2 [rad], p2 [L])`` of the centre of cell ``(i, j)`` at ``level``."""
         nt, npp = self.shape(level)
-        return (self.theta_lo + (i + 0.5) * (self.theta_top - self.theta_lo) / nt, (j + 0.5) * self.L2 / npp)
+        s = self.shift * (1 << level)
+        return (self.theta_lo + (i + 0.5 + s) * (self.theta_top - self.theta_lo) / nt, (j + 0.5 + s) * self.L2 / npp)
+
+    def cell_of(self, level: int, theta2: float, p2: float) -> tuple[int, int]:
+        """``(i, j)`` of the cell at ``level`` that holds the state ``(theta2 [rad], p2 [L])``."""
+        nt, npp = self.shape(level)
+        s = self.shift * (1 << level)
+        return (math.floor((theta2 - self.theta_lo) / (self.theta_top - self.theta_lo) * nt - s),
+                math.floor(p2 / self.L2 * npp - s))
 
     def in_domain(self, theta2: float, p2: float) -> bool:
-        """Whether the state lies in the paper's domain (``C >= 0``)."""
+        """Whether the state lies in the plane's rectangle and the paper's domain (``C >= 0``)."""
+        if self.shift and not (theta2 <= self.theta_top and 0.0 < p2 < self.L2):
+            return False
         return p2 * p2 + 2.0 * self.L1 * p2 * math.cos(theta2) >= 0.0
 
     def to_dict(self) -> dict[str, Any]:
-        """The fields as a JSON-serialisable dict."""
-        return {"theta_lo": self.theta_lo, "theta_top": self.theta_top, "L1": self.L1, "L2": self.L2,
-                "n_theta": self.n_theta, "n_p": self.n_p}
+        """The fields as a JSON-serialisable dict (``shift`` only when not 0)."""
+        d = {"theta_lo": self.theta_lo, "theta_top": self.theta_top, "L1": self.L1, "L2": self.L2,
+             "n_theta": self.n_theta, "n_p": self.n_p}
+        if self.shift:
+            d["shift"] = self.shift
+        return d
 
 
 def plane_grid(geometry: FingerGeometry | None = None, mu: float = 0.5, r_obj: float = 1.5, *,
-               n_theta: int = 24, n_p: int = 24) -> PlaneGrid:
+               n_theta: int = 24, n_p: int = 24, shift: float = 0.0) -> PlaneGrid:
     """The plane of :class:`springgrasp.stability.GraspPlane` (3-point grasp) cut into cells.
 
     Parameters
@@ -139,6 +162,8 @@ def plane_grid(geometry: FingerGeometry | None = None, mu: float = 0.5, r_obj: f
         Object radius [L], > 0.
     n_theta, n_p : int
         Cells of level 0 (>= 2 each).
+    shift : float
+        :attr:`PlaneGrid.shift` (fraction of a level-0 cell, in [0, 1)).
 
     Returns
     -------
@@ -151,11 +176,11 @@ def plane_grid(geometry: FingerGeometry | None = None, mu: float = 0.5, r_obj: f
     n_theta = int_arg("n_theta", n_theta, 2)
     n_p = int_arg("n_p", n_p, 2)
     pl = GraspPlane(g, "3-point", mu, r_obj)
-    return PlaneGrid(float(pl.theta_lo), float(pl.theta_top), g.L1, g.L2, n_theta, n_p)
+    return PlaneGrid(float(pl.theta_lo), float(pl.theta_top), g.L1, g.L2, n_theta, n_p, shift)
 
 
 def sim_label(outcome: str, theta2: float, theta2_range: tuple[float, float], object_mode: str = "free",
-              p2_over_L2: float = 0.5) -> int:
+              p2_over_L2: float = 0.5, *, tip_fraction: float = TIP_FRACTION) -> int:
     """Label bits of a simulated end state (module docstring).
 
     Parameters
@@ -172,8 +197,10 @@ def sim_label(outcome: str, theta2: float, theta2_range: tuple[float, float], ob
         3-point plane (Eq. 17, ``F1 = 0``), both phalanges (``"4-point"``) that
         of the 4-point plane.
     p2_over_L2 : float
-        Final distal contact ``p2 / L2``; from :data:`TIP_FRACTION` on the
+        Final distal contact ``p2 / L2``; from ``tip_fraction`` on the
         object is held by the fingertip (:data:`TIP_BIT`).
+    tip_fraction : float
+        Fingertip threshold, in (0, 1]; default :data:`TIP_FRACTION`.
 
     Returns
     -------
@@ -184,17 +211,26 @@ def sim_label(outcome: str, theta2: float, theta2_range: tuple[float, float], ob
     theta2 = real_scalar("theta2", theta2, finite=False)
     theta2_range = range_arg("theta2_range", theta2_range)
     p2_over_L2 = real_scalar("p2_over_L2", p2_over_L2, finite=False)
+    tip_fraction = _tip_fraction(tip_fraction)
     gt = {"2-point": "3-point"}.get(outcome, outcome) if object_mode == "fixed" else outcome
     if gt not in BIT or not math.isfinite(theta2):
         return 0
     if theta2 - theta2_range[0] < _LIMIT_TOL or theta2_range[1] - theta2 < _LIMIT_TOL:
         return 0
-    if math.isfinite(p2_over_L2) and p2_over_L2 >= TIP_FRACTION:
+    if math.isfinite(p2_over_L2) and p2_over_L2 >= tip_fraction:
         return TIP_BIT[gt]
     return BIT[gt]
 
 
-def record_label(record: dict[str, Any], theta2_range: tuple[float, float], L2: float, object_mode: str = "free") -> int:
+def _tip_fraction(x: Any, name: str = "tip_fraction") -> float:
+    x = real_scalar(name, x, positive=True)
+    if x > 1.0:
+        raise InvalidParameterError(name, f"must lie in (0, 1], got {x!r}")
+    return x
+
+
+def record_label(record: dict[str, Any], theta2_range: tuple[float, float], L2: float, object_mode: str = "free", *,
+                 tip_fraction: float = TIP_FRACTION) -> int:
     """:func:`sim_label` of a stored record.
 
     Parameters
@@ -207,6 +243,8 @@ def record_label(record: dict[str, Any], theta2_range: tuple[float, float], L2: 
         Distal phalanx length [L].
     object_mode : {"free", "fixed"}
         See :func:`sim_label`.
+    tip_fraction : float
+        See :func:`sim_label`.
 
     Returns
     -------
@@ -216,7 +254,7 @@ def record_label(record: dict[str, Any], theta2_range: tuple[float, float], L2: 
     nan = math.nan
     t2 = nan if record["t2"] is None else record["t2"]
     q = nan if record["p2"] is None else record["p2"] / L2
-    return sim_label(record["o"], t2, theta2_range, object_mode, q)
+    return sim_label(record["o"], t2, theta2_range, object_mode, q, tip_fraction=tip_fraction)
 
 
 @dataclass
@@ -273,18 +311,41 @@ def _differs(labels, plane, l, i, j, mask=None):
     return False
 
 
-def _adaptive(plane: PlaneGrid, specs: dict[str, tuple[int, bool]], label_fn) -> dict[str, AreaResult] | None:
+def seed_points(plane: PlaneGrid, n: int) -> list[tuple[float, float]]:
+    """``n`` random states ``(theta2 [rad], p2 [L])`` of the plane's rectangle
+    (uniform, numpy's PCG64 with seed :data:`SEED_STREAM`; the first ``m`` of
+    ``n`` are those of ``m``).
+
+    A *seed* is labelled beside the level-0 cells; a cell whose label differs
+    from that of a seed inside it is refined down to the finest level, so an
+    island of the region smaller than a cell, missed by the centres, is found
+    where a seed falls into it (:func:`adaptive_area`).
+    """
+    n = int_arg("n", n, 0)
+    u = np.random.default_rng(SEED_STREAM).random((n, 2))
+    return [(plane.theta_lo + float(a) * (plane.theta_top - plane.theta_lo), float(b) * plane.L2) for a, b in u]
+
+
+#: Seed of the random stream of :func:`seed_points`.
+SEED_STREAM = 20261217
+
+
+def _adaptive(plane: PlaneGrid, specs: dict[str, tuple], label_fn) -> dict[str, AreaResult] | None:
     """Level-by-level refinement of several label maps at once.
 
-    ``specs``: id -> (levels, checker); ``label_fn(batch)`` labels a list of
-    ``(id, (level, i, j), theta2, p2)`` (all ids of one level together) and
-    returns a list of ints, or None to stop (then None is returned).
+    ``specs``: id -> (levels, checker) or (levels, checker, n_seeds);
+    ``label_fn(batch)`` labels a list of ``(id, key, theta2, p2)`` (all ids of
+    one level together; ``key`` is ``(level, i, j)``, or ``(-1, k, 0)`` for the
+    seed ``k`` of :func:`seed_points`) and returns a list of ints, or None to
+    stop (then None is returned).
     """
     nt, npp = plane.shape(0)
     st = {}
-    for sid, (lev, checker) in specs.items():
+    for sid, (lev, checker, *more) in specs.items():
         todo = [(0, i, j) for i in range(nt) for j in range(npp) if not checker or (i + j) % 2 == 0]
-        st[sid] = {"labels": {}, "refined": set(), "todo": todo, "n": 0, "levels": 0 if checker else lev}
+        seeds = seed_points(plane, more[0]) if more and more[0] else []
+        st[sid] = {"labels": {}, "refined": set(), "todo": todo, "n": 0, "levels": 0 if checker else lev,
+                   "seeds": seeds, "seed_labels": {}}
     for l in range(max((s["levels"] for s in st.values()), default=0) + 1):
         batch = []
         for sid, s in st.items():
@@ -294,17 +355,31 @@ def _adaptive(plane: PlaneGrid, specs: dict[str, tuple[int, bool]], label_fn) ->
                     batch.append((sid, key, t, p))
                 else:
                     s["labels"][key] = 0
+            if l == 0:
+                for k, (t, p) in enumerate(s["seeds"]):
+                    if plane.in_domain(t, p):
+                        batch.append((sid, (-1, k, 0), t, p))
+                    else:
+                        s["seed_labels"][k] = 0
         labs = label_fn(batch) if batch else []
         if labs is None:
             return None
         for (sid, key, _t, _p), lab in zip(batch, labs):
-            st[sid]["labels"][key] = int(lab)
+            if key[0] < 0:
+                st[sid]["seed_labels"][key[1]] = int(lab)
+            else:
+                st[sid]["labels"][key] = int(lab)
             st[sid]["n"] += 1
         for s in st.values():
             nxt = []
             if l < s["levels"]:
+                odd = {}  # cells at this level holding a seed of another label
+                for k, (t, p) in enumerate(s["seeds"]):
+                    key = (l, *plane.cell_of(l, t, p))
+                    if key in s["labels"] and s["labels"][key] != s["seed_labels"][k]:
+                        odd[key] = True
                 for key in s["todo"]:
-                    if _differs(s["labels"], plane, *key):
+                    if key in odd or _differs(s["labels"], plane, *key):
                         s["refined"].add(key)
                         _, i, j = key
                         nxt += [(l + 1, 2 * i + a, 2 * j + b) for a in (0, 1) for b in (0, 1)]
@@ -327,7 +402,7 @@ def _areas_from(plane, labels, refined, levels, n_eval, checker=False):
 
 
 def adaptive_area(plane: PlaneGrid, label_fn: Callable[[list[tuple[int, int, int, float, float]]], list[int]],
-                  levels: int = 2) -> AreaResult:
+                  levels: int = 2, *, seeds: int = 0) -> AreaResult:
     """Areas of the labelled regions by adaptive refinement (module docstring).
 
     Parameters
@@ -340,13 +415,18 @@ def adaptive_area(plane: PlaneGrid, label_fn: Callable[[list[tuple[int, int, int
         label per cell.  Called once per level.
     levels : int
         Refinements (>= 0).
+    seeds : int
+        Random states labelled beside the level-0 cells (:func:`seed_points`;
+        their cells are refined where they disagree); they are passed to
+        ``label_fn`` with ``level = -1``.  Default 0.
 
     Returns
     -------
     AreaResult
     """
     levels = int_arg("levels", levels, 0)
-    out = _adaptive(plane, {"": (levels, False)}, lambda batch: label_fn([(*k, t, p) for _s, k, t, p in batch]))
+    seeds = int_arg("seeds", seeds, 0)
+    out = _adaptive(plane, {"": (levels, False, seeds)}, lambda batch: label_fn([(*k, t, p) for _s, k, t, p in batch]))
     return out[""]
 
 

@@ -15,6 +15,7 @@ from __future__ import annotations
 import json
 import math
 import time
+from concurrent.futures import Executor
 from dataclasses import dataclass
 from os import PathLike
 from pathlib import Path
@@ -24,21 +25,27 @@ from .._stored import is_stored, missing_file, stored_path
 from .._validation import choice_arg, int_arg, real_scalar
 from ..errors import InvalidParameterError
 from ..geometry import FingerGeometry, load_geometry
-from .area import AreaResult, PlaneGrid, _adaptive, plane_grid, record_label
+from .area import TIP_FRACTION, AreaResult, PlaneGrid, _adaptive, _tip_fraction, plane_grid, record_label
 from .model import SimParams, theta2_limits
 from .run import initial_state, simulate
 
 __all__ = ["VARIANTS", "STUDY_PARAMS", "Case", "record_key", "run_area_campaign", "read_records", "campaign_areas",
            "default_records_path"]
 
-#: Changes of the settings: the halving checks (one at a time) and the object
-#: held fixed in space (one finger, no palm: the assumption of Eq. 18).
+#: Changes of the settings: the halving checks (one at a time), the object
+#: held fixed in space (one finger, no palm: the assumption of Eq. 18), every
+#: closing run to rest (no early decision), the load protocols of
+#: :attr:`SimParams.load <springgrasp.sim.model.SimParams>` and the second engine.
 VARIANTS = {
     "base": {},
     "timestep/2": {"timestep": 1e-3},
     "damping/2": {"damping": 0.5},
     "closing_rate/2": {"ramp": 4.0},
     "fixed_object": {"fixed_object": True},
+    "to_rest": {"decide": 0.0},
+    "ta_ramp": {"load": "ta_ramp"},
+    "step": {"load": "step"},
+    "pymunk": {"engine": "pymunk"},
 }
 
 #: Settings of the campaign: the defaults, and the run ends once the outcome is
@@ -71,6 +78,12 @@ class Case:
     subset : str
         ``"all"`` or ``"checker"`` (level-0 cells with ``i + j`` even only,
         no refinement: the halving checks).
+    tip : float
+        Fingertip threshold of the labels (:func:`springgrasp.sim.area.sim_label`);
+        a label setting only: cases that differ in it share their simulations.
+    seeds : int
+        Random states labelled beside the level-0 cells, whose cells are
+        refined where they disagree (:func:`springgrasp.sim.area.seed_points`).
     """
 
     mu: float
@@ -79,6 +92,8 @@ class Case:
     variant: str = "base"
     levels: int = 2
     subset: str = "all"
+    tip: float = TIP_FRACTION
+    seeds: int = 0
 
     def __post_init__(self) -> None:
         object.__setattr__(self, "mu", real_scalar("mu", self.mu, nonnegative=True))
@@ -87,10 +102,17 @@ class Case:
         choice_arg("variant", self.variant, tuple(VARIANTS))
         object.__setattr__(self, "levels", int_arg("levels", self.levels, 0))
         choice_arg("subset", self.subset, ("all", "checker"))
+        object.__setattr__(self, "tip", _tip_fraction(self.tip, "tip"))
+        object.__setattr__(self, "seeds", int_arg("seeds", self.seeds, 0))
+
+    def sim_tag(self) -> str:
+        """Case part of the record keys (what is simulated)."""
+        return f"mu={self.mu!r}|Ta={self.Ta!r}|K={self.K!r}|{self.variant}"
 
     def tag(self) -> str:
-        """Case part of the record keys."""
-        return f"mu={self.mu!r}|Ta={self.Ta!r}|K={self.K!r}|{self.variant}"
+        """Name of the case: :meth:`sim_tag` and the label settings that differ from the defaults."""
+        return (self.sim_tag() + ("" if self.tip == TIP_FRACTION else f"|tip={self.tip!r}")
+                + (f"|seeds={self.seeds}" if self.seeds else ""))
 
 
 def record_key(case: Case, level: int, i: int, j: int) -> str:
@@ -101,13 +123,14 @@ def record_key(case: Case, level: int, i: int, j: int) -> str:
     case : Case
         The case.
     level, i, j : int
-        The cell.
+        The cell (``level = -1``: the seed ``i`` of
+        :func:`springgrasp.sim.area.seed_points`, ``j = 0``).
 
     Returns
     -------
     str
     """
-    return f"{case.tag()}|{level}|{i}|{j}"
+    return f"{case.sim_tag()}|{level}|{i}|{j}"
 
 
 def _sim_task(args):
@@ -166,7 +189,11 @@ def _header(plane: PlaneGrid, g: FingerGeometry, r_obj: float, params: SimParams
             "params": params.to_dict(), "variants": VARIANTS}
 
 
-def _pool_map(tasks, workers, on_result):
+def _pool_map(tasks, workers, on_result, executor=None):
+    if executor is not None:
+        for res in executor.map(_sim_task, tasks):
+            on_result(res)
+        return
     if workers <= 1 or len(tasks) < 2:
         for tk in tasks:
             on_result(_sim_task(tk))
@@ -186,8 +213,10 @@ def run_area_campaign(
     r_obj: float = 1.5,
     n_theta: int = 24,
     n_p: int = 24,
+    shift: float = 0.0,
     params: SimParams | None = None,
     workers: int = 1,
+    executor: Executor | None = None,
     progress: Callable[[int, int, str], None] | None = None,
     max_new: int | None = None,
 ) -> dict[str, Any]:
@@ -206,10 +235,18 @@ def run_area_campaign(
         Object radius [L].
     n_theta, n_p : int
         Cells of level 0.
+    shift : float
+        :attr:`PlaneGrid.shift <springgrasp.sim.area.PlaneGrid>` (0.5: the half-cell-shifted grid).
     params : SimParams, optional
         Baseline settings (default :data:`STUDY_PARAMS`); the variants change them.
     workers : int
-        Worker processes (1: in this process).
+        Worker processes of the local process pool (1: in this process).
+    executor : concurrent.futures.Executor, optional
+        Run the simulations on this executor instead (any
+        ``concurrent.futures.Executor``: a process pool, or a Dask cluster's
+        ``distributed.Client(...).get_executor()``); ``workers`` is then
+        ignored.  Each simulation is deterministic, so the records do not
+        depend on where they ran (tested on a Dask ``LocalCluster``).
     progress : callable, optional
         ``progress(done, total, label)`` after each simulation of a level.
     max_new : int, optional
@@ -239,7 +276,9 @@ def run_area_campaign(
         if not isinstance(c, Case):
             raise InvalidParameterError("cases", f"must hold Case objects, got {type(c).__name__}")
     mu0 = cases[0].mu if cases else 0.5
-    plane = plane_grid(g, mu0, r_obj, n_theta=n_theta, n_p=n_p)
+    plane = plane_grid(g, mu0, r_obj, n_theta=n_theta, n_p=n_p, shift=shift)
+    if executor is not None and not isinstance(executor, Executor):
+        raise InvalidParameterError("executor", f"must be a concurrent.futures.Executor, got {type(executor).__name__}")
     path = Path(path)
     head = _header(plane, g, r_obj, p0)
     old_head, done = read_records(path) if path.exists() else (None, {})
@@ -264,7 +303,7 @@ def run_area_campaign(
     fixed = {c.tag(): bool(pdicts[c.tag()]["fixed_object"]) for c in cases}
 
     def label_fn(batch):
-        tasks, keys = [], []
+        tasks, keys, queued = [], [], set()  # cases that differ only in label settings share a simulation
         for tag, key, t, pp in batch:
             fk = (key, fixed[tag])
             if fk not in feas_cache:
@@ -275,9 +314,10 @@ def run_area_campaign(
             c = by_tag[tag]
             rk = record_key(c, *key)
             keys.append(rk)
-            if rk in done:
+            if rk in done or rk in queued:
                 stats["reused"] += 1
             else:
+                queued.add(rk)
                 tasks.append((rk, t, pp, c.K, c.Ta, c.mu, r_obj, gd, pdicts[tag]))
         stop = False
         if max_new is not None and len(tasks) > max_new - stats["new"]:
@@ -295,15 +335,16 @@ def run_area_campaign(
             if progress is not None:
                 progress(cnt[0], n_tasks, label)
 
-        _pool_map(tasks, workers, on_result)
+        _pool_map(tasks, workers, on_result, executor)
         stats["level"] += 1
         if stop:
             return None
-        return [0 if rk is None else record_label(done[rk], lim, g.L2, "fixed" if fixed[tag] else "free")
+        return [0 if rk is None else record_label(done[rk], lim, g.L2, "fixed" if fixed[tag] else "free",
+                                                  tip_fraction=by_tag[tag].tip)
                 for rk, (tag, *_rest) in zip(keys, batch)]
 
     try:
-        areas = _adaptive(plane, {c.tag(): (c.levels, c.subset == "checker") for c in cases}, label_fn)
+        areas = _adaptive(plane, {c.tag(): (c.levels, c.subset == "checker", c.seeds) for c in cases}, label_fn)
     finally:
         fh.close()
     return {"areas": areas or {}, "n_new": stats["new"], "n_reused": stats["reused"],
