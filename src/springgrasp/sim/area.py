@@ -83,11 +83,14 @@ class PlaneGrid:
     n_theta, n_p : int
         Cells of level 0 along ``theta2`` and ``p2``.
     shift : float
-        Offset of every cell along both axes, as a fraction of a level-0 cell
+        Offset of every cell along ``theta2``, as a fraction of a level-0 cell
         (``0.5``: the half-cell-shifted grid, an independent sampling of the
-        same plane).  Centres that fall outside the rectangle lie outside the
-        plane and count for nothing, like those outside the paper's domain.
-        Default 0.
+        same plane).  Centres beyond ``theta_top`` lie outside the plane and
+        count for nothing, like those outside the paper's domain, and the
+        strip ``theta2 < theta_lo + shift`` cells is not sampled: the grid is
+        for regions away from the edges ``theta_lo``, ``theta_top``.  (Along
+        ``p2`` the regions of stable grasps reach the edge ``p2 = L2``, so the
+        grid is not shifted there.)  Default 0.
     """
 
     theta_lo: float
@@ -124,18 +127,18 @@ class PlaneGrid:
         """``(theta2 [rad], p2 [L])`` of the centre of cell ``(i, j)`` at ``level``."""
         nt, npp = self.shape(level)
         s = self.shift * (1 << level)
-        return (self.theta_lo + (i + 0.5 + s) * (self.theta_top - self.theta_lo) / nt, (j + 0.5 + s) * self.L2 / npp)
+        return (self.theta_lo + (i + 0.5 + s) * (self.theta_top - self.theta_lo) / nt, (j + 0.5) * self.L2 / npp)
 
     def cell_of(self, level: int, theta2: float, p2: float) -> tuple[int, int]:
         """``(i, j)`` of the cell at ``level`` that holds the state ``(theta2 [rad], p2 [L])``."""
         nt, npp = self.shape(level)
         s = self.shift * (1 << level)
         return (math.floor((theta2 - self.theta_lo) / (self.theta_top - self.theta_lo) * nt - s),
-                math.floor(p2 / self.L2 * npp - s))
+                math.floor(p2 / self.L2 * npp))
 
     def in_domain(self, theta2: float, p2: float) -> bool:
         """Whether the state lies in the plane's rectangle and the paper's domain (``C >= 0``)."""
-        if self.shift and not (theta2 <= self.theta_top and 0.0 < p2 < self.L2):
+        if self.shift and theta2 > self.theta_top:
             return False
         return p2 * p2 + 2.0 * self.L1 * p2 * math.cos(theta2) >= 0.0
 

@@ -1,0 +1,117 @@
+"""The design of experiments of the simulated areas: the campaign on any
+executor (a Dask cluster gives the process pool's records), the seeds that
+find islands, the shifted grid and the label settings."""
+from __future__ import annotations
+
+import math
+
+import pytest
+
+from markers import requires_mujoco
+from springgrasp.errors import InvalidParameterError
+from springgrasp.sim.area import AREA_MASKS, PlaneGrid, adaptive_area, plane_grid, seed_points, sim_label
+from springgrasp.sim.area_campaign import Case, read_records, record_key, run_area_campaign
+from springgrasp.sim.conditions import GROUPS, condition_cases, conditions
+
+
+def _strip(recs):
+    return {k: {f: v for f, v in r.items() if f != "w"} for k, r in recs.items()}
+
+
+@requires_mujoco
+def test_dask_cluster_gives_the_records_of_the_process_pool(tmp_path):
+    """A campaign on a Dask LocalCluster (two worker processes) writes the same
+    records, and the same areas, as on the local process pool; it resumes the same way."""
+    distributed = pytest.importorskip("distributed")
+    cases = [Case(0.5, 1.0, 6.0, "base", 1), Case(0.5, 1.0, 6.0, "base", 1, tip=0.97)]
+    kw = {"n_theta": 4, "n_p": 4}
+    pool = run_area_campaign(cases, tmp_path / "pool.jsonl", workers=2, **kw)
+    with distributed.LocalCluster(n_workers=2, threads_per_worker=1, processes=True, dashboard_address=None) as cl, \
+            distributed.Client(cl) as client:
+        ex = client.get_executor()
+        part = run_area_campaign(cases, tmp_path / "dask.jsonl", executor=ex, max_new=3, **kw)
+        assert not part["complete"] and part["n_new"] == 3
+        rest = run_area_campaign(cases, tmp_path / "dask.jsonl", executor=ex, **kw)
+    assert rest["complete"] and rest["n_reused"] >= 3 and rest["n_new"] == pool["n_new"] - 3
+    h1, r1 = read_records(tmp_path / "pool.jsonl")
+    h2, r2 = read_records(tmp_path / "dask.jsonl")
+    assert h1 == h2 and _strip(r1) == _strip(r2)
+    for c in cases:
+        assert rest["areas"][c.tag()].area == pool["areas"][c.tag()].area
+    with pytest.raises(InvalidParameterError, match="executor"):
+        run_area_campaign(cases, tmp_path / "x.jsonl", executor=object(), **kw)
+
+
+def test_label_settings_share_the_simulations():
+    """Cases that differ only in the fingertip threshold or the seeds have one record key per closing."""
+    a, b, c = Case(0.5, 1.0, 3.0), Case(0.5, 1.0, 3.0, tip=0.97), Case(0.5, 1.0, 3.0, seeds=8)
+    assert len({a.tag(), b.tag(), c.tag()}) == 3
+    assert record_key(a, 0, 1, 2) == record_key(b, 0, 1, 2) == record_key(c, 0, 1, 2)
+    # the threshold moves a hold at p2 = 0.98 L2 between the phalanx and the fingertip
+    lim = (0.0, 3.0)
+    assert sim_label("3-point", 1.0, lim, p2_over_L2=0.98) == 1
+    assert sim_label("3-point", 1.0, lim, p2_over_L2=0.98, tip_fraction=0.97) == 4
+    with pytest.raises(InvalidParameterError, match="tip"):
+        Case(0.5, 1.0, 3.0, tip=1.5)
+
+
+def test_seeds_find_an_island_the_centres_miss():
+    """An island smaller than a level-0 cell, between the centres, is invisible to the
+    plain refinement and found (and resolved) once a seed falls into it."""
+    plane = plane_grid(n_theta=6, n_p=6)
+    pts = seed_points(plane, 200)
+    assert pts[:50] == seed_points(plane, 50)  # a prefix of the same stream
+    r = 0.2 * min((plane.theta_top - plane.theta_lo) / 6, plane.L2 / 6)
+
+    def centre_of(t, p):
+        return plane.centre(0, *plane.cell_of(0, t, p))
+
+    # the first seed inside the domain whose cell's centre lies outside an island of radius r around it
+    t0, p0 = next((t, p) for t, p in pts if plane.in_domain(t, p) and math.dist(centre_of(t, p), (t, p)) > 1.5 * r)
+
+    def label(cells):
+        return [int(math.hypot(t - t0, p - p0) < r) for *_k, t, p in cells]
+
+    plain = adaptive_area(plane, label, levels=4)
+    seeded = adaptive_area(plane, label, levels=4, seeds=200)
+    assert plain.area["3-point"] == 0.0
+    exact = math.pi * r * r / plane.L2
+    assert seeded.area["3-point"] > 0.0
+    assert abs(seeded.area["3-point"] - exact) < 0.5 * exact
+
+
+def test_shifted_grid_samples_the_same_plane():
+    """The half-cell-shifted grid puts its centres between those of the plain one along
+    theta2; centres beyond theta_top count for nothing; a region away from the theta2
+    edges has the same area."""
+    plain = plane_grid(n_theta=8, n_p=8)
+    shifted = plane_grid(n_theta=8, n_p=8, shift=0.5)
+    t, p = shifted.centre(0, 0, 0)
+    dt, dp = (plain.theta_top - plain.theta_lo) / 8, plain.L2 / 8
+    assert t == pytest.approx(plain.theta_lo + dt) and p == pytest.approx(0.5 * dp)
+    assert shifted.in_domain(*shifted.centre(0, 1, 7))
+    assert not shifted.in_domain(*shifted.centre(2, 31, 3))  # beyond theta_top
+    assert shifted.cell_of(0, t, p) == (0, 0) and shifted.cell_of(2, *shifted.centre(2, 5, 9)) == (5, 9)
+    disc = lambda cells: [int(math.hypot(t - 1.1, p - 1.0) < 0.45) for *_k, t, p in cells]  # noqa: E731
+    a = adaptive_area(plain, disc, levels=3)
+    b = adaptive_area(shifted, disc, levels=3)
+    exact = math.pi * 0.45 ** 2 / plain.L2
+    for res in (a, b):
+        assert abs(res.area["3-point"] - exact) <= 2.0 * res.error["3-point"]
+    assert PlaneGrid(**plain.to_dict()) == plain and "shift" not in plain.to_dict()
+    assert PlaneGrid(**shifted.to_dict()) == shifted
+    with pytest.raises(InvalidParameterError, match="shift"):
+        plane_grid(shift=1.0)
+
+
+def test_conditions_are_one_change_each():
+    """Every condition names its records group, and the reference's closings are the stored campaign's."""
+    conds = conditions()
+    assert set(AREA_MASKS) >= {"3-point", "4-point"}
+    for name, c in conds.items():
+        grp, cases = condition_cases(name)
+        assert grp is GROUPS[c.group] and len(cases) == len(c.K)
+    ref = conds["reference"]
+    assert ref.variant == "base" and GROUPS[ref.group].r_obj == 1.5 and GROUPS[ref.group].shift == 0.0
+    with pytest.raises(InvalidParameterError, match="name"):
+        condition_cases("nonsense")
