@@ -29,7 +29,22 @@ def main(argv=None) -> int:
     ap.add_argument("--scheduler", default=None, metavar="ADDRESS",
                     help="run on the Dask cluster at ADDRESS (e.g. tcp://127.0.0.1:8786)")
     ap.add_argument("--log", default=None, help="append the run's figures (JSON lines) to this file")
+    ap.add_argument("--analyse", metavar="OUT", default=None,
+                    help="do not simulate: write the curves, error bars and verdicts of the stored records to OUT")
+    ap.add_argument("--runs", default=None, help="with --analyse: the --log file of the campaign, stored with it")
     a = ap.parse_args(argv)
+    if a.analyse:
+        from springgrasp._json import write
+        from springgrasp.sim.verdict import analyse_conditions
+
+        runs = []
+        if a.runs:
+            with open(a.runs, encoding="utf-8") as fh:
+                runs = [json.loads(line) for line in fh if line.strip()]
+        doc = analyse_conditions(a.conditions, runs=runs)
+        write(a.analyse, doc)
+        print(f"wrote {a.analyse}; missing: {sorted(doc['missing'])}", file=sys.stderr)
+        return 0
     names = a.conditions or list(conditions())
     load0, t0 = os.getloadavg(), time.perf_counter()
     client = None

@@ -294,6 +294,16 @@ SPECS: list[Spec] = [
     Spec("springgrasp.sim.conditions.Condition", {"name": "c", "factor": "f", "group": "reference", "K": (1.0,)},
          {"K": "nonneg", "levels": "int>=0", "tip": "positive", "seeds": "int>=0", "mu": "nonneg", "Ta": "positive"}),
     Spec("springgrasp.sim.conditions.run_conditions", {"names": ["reference"]}, {"workers": "int>=1"}),
+    Spec("springgrasp.sim.start_curves.start_curve", G | {"setup": "four_point", "r_obj": 1.5, "n": 4},
+         {"r_obj": "positive", "n": "int>=2"}),
+    Spec("springgrasp.sim.start_curves.run_start_curves",
+         G | {"setups": ["four_point"], "cases": [], "path": os.devnull, "r_obj": 1.5, "n": 4},
+         {"r_obj": "positive", "n": "int>=2", "workers": "int>=1"}),
+    Spec("springgrasp.sim.start_curves.metric_curve_measure",
+         G | {"setup": "four_point", "grasp_type": "4-point", "K": 1.0, "Ta": 1.0, "mu": 0.5, "r_obj": 1.5, "n": 4},
+         {"K": "nonneg", "Ta": "positive", "mu": "nonneg", "r_obj": "positive", "n": "int>=2"}),
+    Spec("springgrasp.sim.verdict.settable_release", G | {"K": 1.0, "Ta": 1.0, "mu": 0.5, "r_obj": 1.5, "levels": 0},
+         {"K": "nonneg", "Ta": "positive", "mu": "real", "r_obj": "positive", "levels": "int>=0"}),
     Spec("springgrasp.sim.area.coulomb_labeler", G | {"grasp_type": "3-point", "K": 1.0, "Ta": 1.0, "mu": 0.5, "r_obj": 1.5},
          {"K": "nonneg", "Ta": "positive", "mu": "nonneg", "r_obj": "positive"}),
     Spec("springgrasp.sim.area_campaign.run_area_campaign", G | {"cases": [], "path": os.devnull, "r_obj": 1.5, "n_theta": 2, "n_p": 2},
@@ -342,7 +352,7 @@ def _plane():
 
 #: Public functions that run simulations or long computations with valid arguments, or need a drawing surface:
 #: their rejections are tested, their valid arguments are not run here (tests/test_sim*.py run them).
-EXPENSIVE = ("run_campaign", "run_area_campaign", "run_conditions", "analytic_curves", "draw_gripper", "animate_closing", "setup_bound",
+EXPENSIVE = ("run_campaign", "run_area_campaign", "run_conditions", "run_start_curves", "analytic_curves", "draw_gripper", "animate_closing", "setup_bound",
              "resimulate", "regenerate_sample", "perturbed_range", "at_a_glance",
              "replication_quotes")
 
@@ -354,7 +364,7 @@ RESULT_TYPES = {
     "KRange": "k_ranges", "Reading": "a convention reading of the replication (its fields are labels)",
     "FitSpec": "fit_specs", "StabilityRegion": "stability_region", "CurveSegments": "the equilibrium curve",
     "Lattice": "the residual tabulated by a GraspPlane", "InitialState": "initial_state", "SimResult": "simulate",
-    "AreaResult": "adaptive_area", "RegenerationReport": "regenerate_sample",
+    "AreaResult": "adaptive_area", "RegenerationReport": "regenerate_sample", "StartCurve": "start_curve",
 }
 
 #: Public functions whose parameters are not numbers (or are results of other
@@ -372,7 +382,11 @@ NOT_NUMERIC = {
     "readings_searched": "no parameters", "discrete_readings": "a flag", "fit_specs": "no parameters",
     "pose_diagnostics": "a Reading", "read_data": "a file name (str)", "stored_table": "no parameters",
     "stored_design_table": "no parameters", "build_table": "results of the search and the fits",
-    "main": "command-line words (str)", "condition_cases": "a condition name (str)", "build_parser": "no parameters",
+    "main": "command-line words (str)", "condition_cases": "a condition name (str)",
+    "curve_measure": "a set-up name, a Case (validated) and a records path",
+    "condition_curves": "a condition name (str)", "systematic_spread": "results of condition_curves",
+    "judge": "results of condition_curves and systematic_spread", "analyse_conditions": "condition names (str)",
+    "load_conditions": "a path", "build_parser": "no parameters",
     "add_parser": "an argparse subparsers object", "run": "parsed command-line arguments (validated by the parser)",
     "ranges_explorer": "geometry only", "finger_explorer": "geometry only", "has_linkage": "geometry only", "spring_joint": "geometry only", "stability_explorer": "geometry only", "statics_explorer": "geometry only",
     "bounds_explorer": "geometry only", "design_explorer": "geometry only", "simulation_explorer": "geometry only",

@@ -27,7 +27,9 @@ STORED = {
     "sim_area_fourbar_records.jsonl": "python scripts/fingers_sim_area.py",
     "sim_area_fourbar.json": "python scripts/fingers_sim_area.py --analyse",
     "sim_regeneration.json": "python scripts/regenerate_records.py --sample 500 --store",
-    **{f"sim_conditions_{g}.jsonl": "python scripts/sim_conditions.py" for g in ("r1.0", "r1.2", "r1.8", "shifted")},
+    **{f"sim_conditions_{g}.jsonl": "python scripts/sim_conditions.py" for g in ("r1.0", "r1.2", "r1.8", "shifted", "setups", "branch", "psi60")},
+    "sim_conditions.json": "python scripts/sim_conditions.py --analyse src/springgrasp/data/sim_conditions.json "
+                           "--runs LOG (after the campaign, python scripts/sim_conditions.py --log LOG)",
     "sim_area.json": "python scripts/sim_area_campaign.py --analyse src/springgrasp/data/sim_area.json "
                      "--runs SUMMARIES (after the campaign, python scripts/sim_area_campaign.py --summary SUMMARY)",
 }

@@ -26,6 +26,7 @@ __all__ = [
     "own_design", "robust_table",
     "campaign_setup", "agreement", "per_category", "equilibrium_error", "halving_campaign",
     "settable", "study_setup", "area_curve", "verdicts", "k_over_ta", "halving_study", "metric_designs",
+    "conditions_table", "onset_table", "systematic_table",
 ]
 
 _GT3 = ("5-point", "4-point", "3-point")
@@ -962,3 +963,81 @@ def finger_designs(designs: dict[str, Any]) -> Table:
     return Table(["finger", "grasp type", Column("K_min", _K, ".4f"), Column("K_max", _K, ".4f"),
                   Column("K_opt", _K, ".4f"), Column("S_max", "rad", ".4f"), "note"], rows,
                  notes="best: the grasp type with the largest area.")
+
+
+# ---------------------------------------------------------------------------------- conditions of the simulation
+_VERDICT_TEXT = {"holds": "holds", "fails": "fails", "untestable": "untestable", "no choice": "no K (Eq. 11)"}
+
+
+def conditions_table(doc: dict[str, Any], metric: str = "paper", grasp_type: str = "3-point") -> Table:
+    """One row per condition of the design: the simulated optimum and ``metric``'s choice, with error bars.
+
+    Parameters
+    ----------
+    doc : dict
+        :func:`springgrasp.sim.verdict.load_conditions`.
+    metric : {"paper", "coulomb"}
+        The metric whose choice is judged.
+    grasp_type : {"3-point", "4-point"}
+        The plane.
+    """
+    rows = []
+    for name, c in doc["conditions"].items():
+        j = c["judged"][grasp_type]
+        m = j["metrics"][metric]
+        i_max = c["K"].index(j["K_opt_sim"]) if j["K_opt_sim"] is not None else None
+        rows.append([name, c["factor"], j["K_opt_sim"], j["S_sim_max"], None if i_max is None else j["error"][i_max],
+                     m["K_opt"], m["fraction"], m["spearman"], m["spearman_band"], _VERDICT_TEXT[m["verdict"]]])
+    lo, hi = doc["K_band"]
+    return Table([Column("condition", align="left"), Column("changes", align="left"),
+                  Column("best K (sim)", _K, ".4g"), Column("max S_sim", "rad", ".3f"), Column("±", "rad", ".3f"),
+                  Column("K_opt", _K, ".4g"), Column("S_sim there / max", fmt=".2f"), Column("ρ, all K", fmt="+.2f"),
+                  Column(f"ρ, K {lo:g}–{hi:g}", fmt="+.2f"), Column("verdict", align="left")], rows,
+                 caption=f"{_METRIC_NAMES.get(metric, metric)}, {grasp_type} plane; ± combines the sampling standard "
+                         "error with the systematic spread (two of them decide a verdict)")
+
+
+def onset_table(doc: dict[str, Any], name: str = "onset", grasp_type: str = "3-point") -> Table:
+    """``S_sim`` and both metrics' ``S`` per K of one condition (the onset of grasps near the paper's spring).
+
+    Parameters
+    ----------
+    doc : dict
+        :func:`springgrasp.sim.verdict.load_conditions`.
+    name : str
+        Condition.
+    grasp_type : {"3-point", "4-point"}
+        The plane.
+    """
+    c = doc["conditions"][name]
+    j = c["judged"][grasp_type]
+    rows = [[K, s, e, n, c["metrics"][grasp_type]["paper"][i], c["metrics"][grasp_type]["coulomb"][i]]
+            for i, (K, s, e, n) in enumerate(zip(c["K"], c["sim"][grasp_type], j["error"], c["n_sims"]))]
+    return Table([Column("K", _K, ".4g"), Column("S_sim", "rad", ".4f"), Column("±", "rad", ".4f"),
+                  Column("closings", fmt="d"), Column("paper's S", "rad", ".4f"), Column("Coulomb-aware S", "rad", ".4f")],
+                 rows, caption=f"{name}: {c['label']}; {grasp_type} plane")
+
+
+def systematic_table(doc: dict[str, Any], grasp_type: str = "3-point") -> Table:
+    """``S_sim`` of the reference and its variants per K, and the systematic spread (half their range).
+
+    Parameters
+    ----------
+    doc : dict
+        :func:`springgrasp.sim.verdict.load_conditions`.
+    grasp_type : {"3-point", "4-point"}
+        The plane.
+    """
+    ref = doc["conditions"]["reference"]
+    sp = doc["systematic"][grasp_type]
+    names = [v for v in doc["variant_conditions"] if v in doc["conditions"]]
+    rows = []
+    for i, K in enumerate(ref["K"]):
+        row = [K, ref["sim"][grasp_type][i]]
+        for v in names:
+            cv = doc["conditions"][v]
+            row.append(cv["sim"][grasp_type][cv["K"].index(K)] if K in cv["K"] else None)
+        rows.append(row + [sp["spread"][i]])
+    return Table([Column("K", _K, ".4g"), Column("reference", "rad", ".3f")]
+                 + [Column(v, "rad", ".3f") for v in names] + [Column("spread", "rad", ".3f")], rows,
+                 caption=f"{grasp_type} plane: S_sim of the reference and of its variants of labels, settling and load")

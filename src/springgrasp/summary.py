@@ -14,7 +14,7 @@ import math
 from typing import Any
 
 __all__ = ["at_a_glance", "GLANCE_FORMATS", "example_quotes", "replication_quotes", "simulation_quotes",
-           "regeneration_quotes", "finger_sim_quotes"]
+           "regeneration_quotes", "finger_sim_quotes", "condition_quotes"]
 
 #: Fixed formats of the listing (the drift gate's reference).
 GLANCE_FORMATS = {
@@ -411,3 +411,67 @@ def finger_sim_quotes(doc: dict[str, Any] | None = None) -> dict[str, Any]:
             "fb_sp_paper": c["metrics"]["paper"]["spearman"], "fb_sp_coulomb": c["metrics"]["coulomb"]["spearman"],
             "fb_K_lo": min(pos), "fb_K_hi": max(pos), "fb_S4_max": max(doc["sim"]["4-point"]), "fb_n": doc["n_records"],
             "fb_ratio": Ks[i] / c["metrics"]["paper"]["K_opt"]}
+
+
+def condition_quotes(doc: dict[str, Any] | None = None) -> dict[str, Any]:
+    """The numbers the simulation chapter quotes from the design of experiments.
+
+    Parameters
+    ----------
+    doc : dict, optional
+        :func:`springgrasp.sim.verdict.load_conditions` (default: the stored document).
+
+    Returns
+    -------
+    dict
+        ``c_n`` conditions judged; per metric ``m`` in ``paper``, ``coulomb`` and verdict ``v`` in
+        ``holds``, ``fails``, ``untestable``, ``nochoice``: ``c_{m}_{v}`` (3-point plane) and
+        ``c4_{m}_{v}`` (4-point plane) counts; the reference (``ref_K_best``, ``ref_S_max``, ``ref_err``
+        [rad] there, ``ref_paper_K``, ``ref_paper_frac``, ``ref_coulomb_K``, ``ref_coulomb_frac``,
+        ``ref_coulomb_regret`` and ``ref_coulomb_regret_err`` [rad], the rank correlations
+        ``ref_sp_paper``, ``ref_sp_paper_band``, ``ref_sp_coulomb``, ``ref_sp_coulomb_band``); the onset
+        (``onset_K_first``: the smallest K with S_sim > 0, ``onset_K_last0``: the largest K below it,
+        ``onset_K_lib``: the library's K_opt, ``onset_S_lib`` [rad] S_sim there, ``onset_S_3``
+        [rad] at K = 3, ``onset_paper_flat``: the paper's S at K = 3 over its largest on the onset sweep);
+        the pinch at K = 2.5 of the reference (``pinch_n`` of ``pinch_total`` closings end as a 2-point
+        hold with the distal joints on their stops); ``sys_max`` [rad] the largest systematic spread
+        and the K where it is (``sys_max_K``); the campaign (``camp_closings``, ``camp_wall_min``,
+        ``camp_cpu_h``).
+    """
+    from .sim.verdict import load_conditions
+
+    doc = load_conditions() if doc is None else doc
+    conds = doc["conditions"]
+    q: dict[str, Any] = {"c_n": len(conds)}
+    for pre, gt in (("c", "3-point"), ("c4", "4-point")):
+        for m in ("paper", "coulomb"):
+            for v in ("holds", "fails", "untestable", "no choice"):
+                q[f"{pre}_{m}_{v.replace(' ', '')}"] = sum(c["judged"][gt]["metrics"][m]["verdict"] == v
+                                                          for c in conds.values())
+    ref = conds["reference"]
+    j = ref["judged"]["3-point"]
+    i_best = ref["K"].index(j["K_opt_sim"])
+    q.update({"ref_K_best": j["K_opt_sim"], "ref_S_max": j["S_sim_max"], "ref_err": j["error"][i_best]})
+    for m in ("paper", "coulomb"):
+        x = j["metrics"][m]
+        q.update({f"ref_{m}_K": x["K_opt"], f"ref_{m}_frac": x["fraction"], f"ref_{m}_regret": x["regret"],
+                  f"ref_{m}_regret_err": x["regret_error"], f"ref_sp_{m}": x["spearman"],
+                  f"ref_sp_{m}_band": x["spearman_band"]})
+    on = conds["onset"]
+    s = on["sim"]["3-point"]
+    first = next(i for i, v in enumerate(s) if v > 0)
+    K_lib = next(K for K in on["K"] if round(K, 2) != K)
+    paper = on["metrics"]["3-point"]["paper"]
+    q.update({"onset_K_first": on["K"][first], "onset_K_last0": on["K"][first - 1] if first else None,
+              "onset_K_lib": K_lib, "onset_S_lib": s[on["K"].index(K_lib)], "onset_S_3": s[on["K"].index(3.0)],
+              "onset_paper_flat": paper[on["K"].index(3.0)] / max(paper)})
+    out25 = ref["outcomes"][ref["K"].index(2.5)]
+    q.update({"pinch_n": out25.get("2-point (on stop)", 0), "pinch_total": sum(out25.values())})
+    sp = doc["systematic"]["3-point"]
+    k = max(range(len(sp["spread"])), key=lambda i: sp["spread"][i])
+    q.update({"sys_max": sp["spread"][k], "sys_max_K": sp["K"][k]})
+    runs = doc.get("runs", [])
+    q.update({"camp_closings": sum(r.get("n_new", 0) for r in runs),
+              "camp_wall_min": sum(r.get("wall_time_s", 0.0) for r in runs) / 60.0,
+              "camp_cpu_h": sum(r.get("sim_cpu_s", 0.0) for r in runs) / 3600.0})
+    return q

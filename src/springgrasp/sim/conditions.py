@@ -31,6 +31,10 @@ from ..geometry import FingerGeometry, load_geometry
 from .area import TIP_FRACTION
 from .area_campaign import STUDY_PARAMS, Case, run_area_campaign
 from .model import SimParams
+from .start_curves import SETUPS, run_start_curves
+
+#: Starts per curve of the set-ups on curves.
+N_CURVE = 64
 
 __all__ = ["Group", "Condition", "GROUPS", "CONDITIONS", "REFERENCE", "K_ONSET", "run_conditions",
            "condition_cases"]
@@ -41,6 +45,8 @@ __all__ = ["Group", "Condition", "GROUPS", "CONDITIONS", "REFERENCE", "K_ONSET",
 K_ONSET = tuple(round(2.40 + 0.05 * k, 2) for k in range(13))
 #: The stiffnesses of the conditions that change one setting of the reference.
 K_CONDITION = (1.0, 2.0, 2.5, 3.0, 4.0, 6.0, 8.0, 10.0)
+#: The stiffnesses of the set-ups on curves.
+K_SETUP = (0.5, 1.0, 1.5, 2.0, 2.5, 3.0, 4.0, 5.0, 6.0, 8.0, 10.0, 12.0, 15.0)
 
 
 @dataclass(frozen=True)
@@ -93,6 +99,11 @@ GROUPS = {
     "r_obj=1.2": Group("r_obj=1.2", "sim_conditions_r1.2.jsonl", r_obj=1.2),
     "r_obj=1.8": Group("r_obj=1.8", "sim_conditions_r1.8.jsonl", r_obj=1.8),
     "shifted": Group("shifted", "sim_conditions_shifted.jsonl", shift=0.5),
+    "set-ups": Group("set-ups", "sim_conditions_setups.jsonl"),
+    # two readings of the linkage that the text allows and under which it closes on the whole plane
+    # (springgrasp.replication.conventions.READING_REASONS: "branch" and "phi3_offset_deg")
+    "branch=-1": Group("branch=-1", "sim_conditions_branch.jsonl", geometry={"branch": -1}),
+    "psi=60": Group("psi=60", "sim_conditions_psi60.jsonl", geometry={"psi_deg": 60.0}),
 }
 
 
@@ -122,6 +133,11 @@ class Condition:
         Random states beside the level-0 cells (islands smaller than a cell).
     mu, Ta : float
         Friction coefficient and motor torque [N m].
+    setup : str
+        ``"plane"`` (the grasp-state plane, object free on the symmetry line
+        where Eq. 20 puts it, or fixed with the ``fixed_object`` variant), or
+        a set-up of :data:`springgrasp.sim.start_curves.SETUPS` (starts on a
+        curve: the object on the palm, or touching both phalanges).
     """
 
     name: str
@@ -134,10 +150,12 @@ class Condition:
     seeds: int = 0
     mu: float = 0.5
     Ta: float = 1.0
+    setup: str = "plane"
     label: str = field(default="", compare=False)
 
     def __post_init__(self) -> None:
         object.__setattr__(self, "K", tuple(real_list("K", self.K, nonnegative=True).tolist()))
+        choice_arg("setup", self.setup, ("plane",) + SETUPS)
         # the cases validate variant, levels, tip, seeds, mu and Ta
         self.cases()
 
@@ -169,6 +187,10 @@ def _conditions() -> dict[str, Condition]:
         Condition("fixed object", "set-up", "reference",
                   (1.0, 2.0, 2.5, 3.0, 4.0, 5.0, 6.0, 7.0, 8.0, 10.0, 12.0, 15.0), variant="fixed_object",
                   label="object held fixed in space (Eq. 18's assumption)"),
+        Condition("on the palm", "set-up", "set-ups", K_SETUP, setup="palm",
+                  label="object resting on the palm, distal phalanx touching (3-point start)"),
+        Condition("both phalanges", "set-up", "set-ups", K_SETUP, setup="four_point",
+                  label="object touching both phalanges (4-point start)"),
         Condition("to rest", "settling", "reference", (7.0, 7.5, 8.0, 8.5, 9.0, 9.5), variant="to_rest", levels=2,
                   label="every closing run to rest (no early decision)"),
         Condition("Ta ramp", "protocol", "reference", K_CONDITION, variant="ta_ramp",
@@ -179,6 +201,10 @@ def _conditions() -> dict[str, Condition]:
         Condition("threshold 0.999", "threshold", "reference", main_K, levels=2, tip=0.999,
                   label="fingertip threshold 0.999 L2"),
     ]
+    c.append(Condition("a-b branch -1", "reading", "branch=-1", K_CONDITION,
+                       label="the other assembly branch of the a-b dyad"))
+    c.append(Condition("psi 60 deg", "reading", "psi=60", K_CONDITION,
+                       label="psi measured from the other end of link c (phi3 offset -120 deg)"))
     for r in (1.0, 1.2, 1.8):
         ks = tuple(sorted(set(K_CONDITION + _k_opt_3pt(r))))
         c.append(Condition(f"r_obj {r:g}", "r_obj", f"r_obj={r:.1f}", ks, label=f"object radius {r:g} L"))
@@ -246,6 +272,10 @@ def run_conditions(names: Iterable[str] | None = None, *, workers: int = 1, exec
         cond = allc[n]
         grp = GROUPS[cond.group]
         path = records.get(grp.name, grp.path())
+        if cond.setup != "plane":
+            out[n] = run_start_curves([cond.setup], cond.cases(), path, geometry=grp.finger(), r_obj=grp.r_obj, n=N_CURVE,
+                                      params=grp.params, workers=workers, executor=executor, progress=progress)
+            continue
         res = run_area_campaign(cond.cases(), path, geometry=grp.finger(), r_obj=grp.r_obj, shift=grp.shift,
                                 params=grp.params, workers=workers, executor=executor,
                                 progress=None if progress is None else (lambda d, t, lab, n=n: progress(d, t, f"{n}: {lab}")))
