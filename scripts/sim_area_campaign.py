@@ -220,7 +220,10 @@ def _bar():
 
 def main(argv=None) -> int:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    ap.add_argument("--workers", type=int, default=2)
+    ap.add_argument("--workers", type=int, default=2, help="processes of the local pool (the default executor)")
+    ap.add_argument("--scheduler", default=None, metavar="ADDRESS",
+                    help="run the closings on the Dask cluster at ADDRESS (e.g. tcp://127.0.0.1:8786; "
+                         "the records are the same as the local pool's)")
     ap.add_argument("--sweeps", nargs="+", default=["main", "mu", "ta", "fixed", "halving"],
                     choices=["main", "mu", "ta", "halving", "fixed"])
     ap.add_argument("--records", default=None, help="records file (default: the package data file)")
@@ -289,15 +292,24 @@ def main(argv=None) -> int:
     else:
         cases = cases_for(a.sweeps)
     load0 = os.getloadavg()
+    client = None
+    if a.scheduler:
+        from distributed import Client
+
+        client = Client(a.scheduler)
+        kw["executor"] = client.get_executor()
     try:
         out = run_area_campaign(cases, path, workers=a.workers, progress=_bar(), **kw)
     except InvalidParameterError as exc:
         print(f"error: {exc}", file=sys.stderr)
         return 2
+    finally:
+        if client is not None:
+            client.close()
     load1 = os.getloadavg()
     wall = out["wall_time_s"]
     rep = {"n_cases": len(cases), "n_new": out["n_new"], "n_reused": out["n_reused"], "wall_time_s": wall,
-           "sim_cpu_s": out["sim_cpu_s"], "workers": a.workers,
+           "sim_cpu_s": out["sim_cpu_s"], "workers": a.workers, "scheduler": a.scheduler,
            "sims_per_s_per_core": out["n_new"] / wall / a.workers if wall > 0 and out["n_new"] else None,
            "loadavg_start": load0, "loadavg_end": load1,
            "areas": {tag: {"area": r.area, "std_error": r.std_error, "bound": r.error, "n": r.n_evaluated}

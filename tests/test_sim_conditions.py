@@ -42,6 +42,25 @@ def test_dask_cluster_gives_the_records_of_the_process_pool(tmp_path):
         run_area_campaign(cases, tmp_path / "x.jsonl", executor=object(), **kw)
 
 
+@requires_mujoco
+def test_campaign_script_runs_on_a_dask_scheduler(tmp_path):
+    """``scripts/sim_area_campaign.py --scheduler ADDRESS`` gives the records of the local pool."""
+    distributed = pytest.importorskip("distributed")
+    import importlib.util
+    from pathlib import Path
+
+    spec = importlib.util.spec_from_file_location(
+        "sim_area_campaign", Path(__file__).resolve().parent.parent / "scripts" / "sim_area_campaign.py")
+    script = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(script)
+    assert script.main(["--quick", "--workers", "2", "--records", str(tmp_path / "pool.jsonl")]) == 0
+    with distributed.LocalCluster(n_workers=2, threads_per_worker=1, processes=True, dashboard_address=None) as cl:
+        assert script.main(["--quick", "--scheduler", cl.scheduler_address, "--records", str(tmp_path / "dask.jsonl")]) == 0
+    h1, r1 = read_records(tmp_path / "pool.jsonl")
+    h2, r2 = read_records(tmp_path / "dask.jsonl")
+    assert h1 == h2 and len(r1) > 10 and _strip(r1) == _strip(r2)
+
+
 def test_label_settings_share_the_simulations():
     """Cases that differ only in the fingertip threshold or the seeds have one record key per closing."""
     a, b, c = Case(0.5, 1.0, 3.0), Case(0.5, 1.0, 3.0, tip=0.97), Case(0.5, 1.0, 3.0, seeds=8)
