@@ -986,15 +986,18 @@ def conditions_table(doc: dict[str, Any], metric: str = "paper", grasp_type: str
         j = c["judged"][grasp_type]
         m = j["metrics"][metric]
         i_max = c["K"].index(j["K_opt_sim"]) if j["K_opt_sim"] is not None else None
-        rows.append([name, c["factor"], j["K_opt_sim"], j["S_sim_max"], None if i_max is None else j["error"][i_max],
-                     m["K_opt"], m["fraction"], m["spearman"], m["spearman_band"], _VERDICT_TEXT[m["verdict"]]])
+        rows.append([name, j["K_opt_sim"], j["S_sim_max"], None if i_max is None else j["error"][i_max],
+                     m["K_opt"], m["fraction"], _VERDICT_TEXT[m["verdict"]], m["K_opt_area"], m["fraction_area"],
+                     m["spearman"], m["spearman_band"]])
     lo, hi = doc["K_band"]
-    return Table([Column("condition", align="left"), Column("changes", align="left"),
-                  Column("best K (sim)", _K, ".4g"), Column("max S_sim", "rad", ".3f"), Column("±", "rad", ".3f"),
-                  Column("K_opt", _K, ".4g"), Column("S_sim there / max", fmt=".2f"), Column("ρ, all K", fmt="+.2f"),
-                  Column(f"ρ, K {lo:g}–{hi:g}", fmt="+.2f"), Column("verdict", align="left")], rows,
-                 caption=f"{_METRIC_NAMES.get(metric, metric)}, {grasp_type} plane; ± combines the sampling standard "
-                         "error with the systematic spread (two of them decide a verdict)")
+    return Table([Column("condition", align="left"), Column("best K (sim)", _K, ".4g"),
+                  Column("max S_sim", "rad", ".3f"), Column("±", "rad", ".3f"),
+                  Column("K_opt", _K, ".4g"), Column("there / max", fmt=".2f"), Column("verdict", align="left"),
+                  Column("K_opt, area alone", _K, ".4g"), Column("there / max", fmt=".2f"),
+                  Column("ρ, all K", fmt="+.2f"), Column(f"ρ, K {lo:g}–{hi:g}", fmt="+.2f")], rows,
+                 caption=f"{_METRIC_NAMES.get(metric, metric)}, {grasp_type} plane. K_opt: the design's choice "
+                         "(within the range of Eq. 11); area alone: the largest S on every simulated K; ± combines "
+                         "the sampling standard error with the systematic spread (two of them decide a verdict)")
 
 
 def onset_table(doc: dict[str, Any], name: str = "onset", grasp_type: str = "3-point") -> Table:

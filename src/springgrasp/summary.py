@@ -426,7 +426,8 @@ def condition_quotes(doc: dict[str, Any] | None = None) -> dict[str, Any]:
     dict
         ``c_n`` conditions judged; per metric ``m`` in ``paper``, ``coulomb`` and verdict ``v`` in
         ``holds``, ``fails``, ``untestable``, ``nochoice``: ``c_{m}_{v}`` (3-point plane) and
-        ``c4_{m}_{v}`` (4-point plane) counts; the reference (``ref_K_best``, ``ref_S_max``, ``ref_err``
+        ``c4_{m}_{v}`` (4-point plane) counts of the design's choice, ``ca_{m}_{v}`` and ``c4a_{m}_{v}`` of
+        the area's maximiser on every simulated K; the reference (``ref_K_best``, ``ref_S_max``, ``ref_err``
         [rad] there, ``ref_paper_K``, ``ref_paper_frac``, ``ref_coulomb_K``, ``ref_coulomb_frac``,
         ``ref_coulomb_regret`` and ``ref_coulomb_regret_err`` [rad], the rank correlations
         ``ref_sp_paper``, ``ref_sp_paper_band``, ``ref_sp_coulomb``, ``ref_sp_coulomb_band``); the onset
@@ -446,8 +447,9 @@ def condition_quotes(doc: dict[str, Any] | None = None) -> dict[str, Any]:
     for pre, gt in (("c", "3-point"), ("c4", "4-point")):
         for m in ("paper", "coulomb"):
             for v in ("holds", "fails", "untestable", "no choice"):
-                q[f"{pre}_{m}_{v.replace(' ', '')}"] = sum(c["judged"][gt]["metrics"][m]["verdict"] == v
-                                                          for c in conds.values())
+                for suffix, key in (("", "verdict"), ("a", "verdict_area")):
+                    q[f"{pre}{suffix}_{m}_{v.replace(' ', '')}"] = sum(c["judged"][gt]["metrics"][m][key] == v
+                                                                      for c in conds.values())
     ref = conds["reference"]
     j = ref["judged"]["3-point"]
     i_best = ref["K"].index(j["K_opt_sim"])

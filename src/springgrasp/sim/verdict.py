@@ -25,8 +25,10 @@ the regret ``max S_sim - S_sim(K_opt)`` [rad], the rank correlation with
 ``"holds"`` if the regret is within two combined errors, ``"fails"`` if not,
 ``"untestable"`` if no K gives a simulated area above two errors, ``"no
 choice"`` if Eq. (11) admits no K for the grasp type under the condition.
-A metric's choice is its largest ``S`` on the sampled K that lie in Eq.
-(11)'s range (all sampled K if none does); a tie goes to the smallest K.
+The method's choice is the metric's largest ``S`` on the sampled K that lie
+in Eq. (11)'s range (all sampled K if none does), as the design tool
+chooses; the area's own maximiser on every sampled K is judged beside it.
+A tie goes to the smallest K.
 """
 from __future__ import annotations
 
@@ -46,7 +48,7 @@ from .conditions import GROUPS, N_CURVE, REFERENCE, conditions
 from .documents import read_document
 
 __all__ = ["VARIANT_CONDITIONS", "K_BAND", "condition_curves", "systematic_spread", "judge", "analyse_conditions",
-           "load_conditions", "settable_release"]
+           "load_conditions", "settable_release", "label_changes"]
 
 #: The conditions whose spread about the reference is the systematic error.
 VARIANT_CONDITIONS = ("threshold 0.97", "threshold 0.999", "to rest", "Ta ramp", "step")
@@ -287,8 +289,10 @@ def judge(curve: dict[str, Any], spread: dict[str, list[float]], grasp_type: str
         ``K_opt_sim``, ``S_sim_max``, ``error`` (combined error per K [rad]),
         and per metric (``paper``, ``coulomb``): ``K_opt``, ``S_sim_at_K_opt``,
         ``fraction`` (of the best; None if ``S_sim`` is 0 everywhere),
-        ``regret`` [rad], ``regret_error`` [rad], ``spearman``,
-        ``spearman_band`` (``K`` in :data:`K_BAND`) and ``verdict``.
+        ``regret`` [rad], ``regret_error`` [rad] and ``verdict`` of the
+        method's choice (within Eq. 11's range), the same with the suffix
+        ``_area`` for the area's maximiser on every sampled K, ``spearman``
+        and ``spearman_band`` (``K`` in :data:`K_BAND`).
     """
     grasp_type = choice_arg("grasp_type", grasp_type, JUDGED)
     Ks = real_list("K", curve["K"]).tolist()
@@ -303,23 +307,83 @@ def judge(curve: dict[str, Any], spread: dict[str, list[float]], grasp_type: str
     rng = curve.get("K_range", {}).get(grasp_type)
     inside = [] if rng is None else [i for i, K in enumerate(Ks) if rng[0] - 1e-9 <= K <= rng[1] + 1e-9]
     out["K_range"] = rng
-    for m, cur in curve["metrics"][grasp_type].items():
-        c = np.asarray(cur, dtype=float)
-        # the metric's choice: its largest S on the sampled K inside Eq. (11)'s range; ties: the smallest K
-        cand = inside or list(range(len(Ks)))
-        i = cand[int(np.argmax(c[cand]))]
+    def pick(c, cand, in_range):
+        i = cand[int(np.argmax(c[cand]))]  # ties: the smallest K
         regret = smax - float(ss[i])
         r_err = math.hypot(err[i], err[i_max]) if i != i_max else 0.0
         if not smax > 2.0 * err[i_max]:
             v = "untestable"
-        elif rng is None or c[i] <= 0:
+        elif not in_range or c[i] <= 0:
             v = "no choice"
         else:
             v = "holds" if regret <= 2.0 * r_err else "fails"
+        return i, regret, r_err, v
+
+    for m, cur in curve["metrics"][grasp_type].items():
+        c = np.asarray(cur, dtype=float)
+        # the method's choice: the largest S on the sampled K inside Eq. (11)'s range
+        i, regret, r_err, v = pick(c, inside or list(range(len(Ks))), rng is not None)
+        # the area alone: the largest S on every sampled K
+        i_a, regret_a, r_err_a, v_a = pick(c, list(range(len(Ks))), True)
         out["metrics"][m] = {
             "K_opt": Ks[i] if c[i] > 0 else None, "S_sim_at_K_opt": float(ss[i]),
             "fraction": float(ss[i] / smax) if smax > 0 else None, "regret": regret, "regret_error": r_err,
-            "spearman": _spearman(c, ss), "spearman_band": _spearman(c[band], ss[band]), "verdict": v}
+            "verdict": v,
+            "K_opt_area": Ks[i_a] if c[i_a] > 0 else None,
+            "fraction_area": float(ss[i_a] / smax) if smax > 0 else None, "regret_area": regret_a,
+            "regret_area_error": r_err_a, "verdict_area": v_a,
+            "spearman": _spearman(c, ss), "spearman_band": _spearman(c[band], ss[band])}
+    return out
+
+
+def label_changes(name: str, base: str = REFERENCE) -> dict[str, Any]:
+    """Cell by cell, the labels of a condition against those of ``base`` on the cells both simulated.
+
+    Parameters
+    ----------
+    name, base : str
+        Conditions of the same records group (e.g. ``"to rest"`` against the
+        reference: does the early decision change a label where contacts creep?).
+
+    Returns
+    -------
+    dict
+        Per K (str): ``n`` cells, ``same_label``, ``same_outcome``, ``changed``
+        (``[cell, base outcome, outcome]`` of every changed label).
+    """
+    from .area import record_label
+    from .model import theta2_limits
+
+    allc = conditions()
+    a, b = allc[choice_arg("name", name, tuple(allc))], allc[choice_arg("base", base, tuple(allc))]
+    if a.group != b.group:
+        raise InvalidParameterError("base", f"must share the records of {name!r} (group {a.group!r}), got {b.group!r}")
+    grp = GROUPS[a.group]
+    g = grp.finger()
+    lim = theta2_limits(g)
+    _, recs = read_records(grp.path())
+    out = {}
+    for ca in a.cases():
+        cb = next((c for c in b.cases() if c.K == ca.K), None)
+        if cb is None:
+            continue
+        pa, pb = ca.sim_tag() + "|", cb.sim_tag() + "|"
+        n = same_l = same_o = 0
+        changed = []
+        for key, ra in recs.items():
+            if not key.startswith(pa):
+                continue
+            rb = recs.get(pb + key[len(pa):])
+            if rb is None:
+                continue
+            la = record_label(ra, lim, g.L2, tip_fraction=ca.tip)
+            lb = record_label(rb, lim, g.L2, tip_fraction=cb.tip)
+            n += 1
+            same_l += la == lb
+            same_o += ra["o"] == rb["o"]
+            if la != lb:
+                changed.append([key[len(pa):], rb["o"], ra["o"]])
+        out[f"{ca.K:g}"] = {"n": n, "same_label": same_l, "same_outcome": same_o, "changed": changed}
     return out
 
 
@@ -351,7 +415,10 @@ def analyse_conditions(names: Sequence[str] | None = None, *, runs: Sequence[dic
     spreads = {gt: systematic_spread(curves, gt) for gt in JUDGED} if REFERENCE in curves else {}
     for n, cur in curves.items():
         cur["judged"] = {gt: judge(cur, spreads[gt], gt) for gt in JUDGED} if spreads else {}
-    return {"conditions": curves, "systematic": spreads, "missing": missing, "runs": list(runs),
+    checks = {}
+    if "to rest" in curves and REFERENCE in curves:
+        checks["to rest"] = label_changes("to rest")
+    return {"conditions": curves, "systematic": spreads, "missing": missing, "runs": list(runs), "label_checks": checks,
             "variant_conditions": list(VARIANT_CONDITIONS), "K_band": list(K_BAND)}
 
 
