@@ -134,3 +134,59 @@ def test_conditions_are_one_change_each():
     assert ref.variant == "base" and GROUPS[ref.group].r_obj == 1.5 and GROUPS[ref.group].shift == 0.0
     with pytest.raises(InvalidParameterError, match="name"):
         condition_cases("nonsense")
+
+
+def _curve(Ks, sim, paper, coulomb, se=None, rng=(0.0, 100.0)):
+    se = [0.0] * len(Ks) if se is None else se
+    return {"K": list(Ks), "sim": {"3-point": list(sim), "3-point_se": list(se)},
+            "metrics": {"3-point": {"paper": list(paper), "coulomb": list(coulomb)}}, "K_range": {"3-point": rng}}
+
+
+def test_judge_decides_with_the_combined_error():
+    """A choice holds within two combined errors of the best and fails beyond; the range of
+    Eq. (11) restricts the design's choice but not the area's own maximiser."""
+    from springgrasp.sim.verdict import judge
+
+    Ks = [1.0, 2.0, 3.0, 4.0]
+    sim = [0.0, 0.10, 0.20, 0.30]
+    paper = [0.5, 0.4, 0.3, 0.2]  # peaks at K = 1: S_sim 0 there
+    coul = [0.1, 0.2, 0.3, 0.29]  # peaks at K = 3: 0.1 below the best
+    no_spread = {"K": Ks, "spread": [0.0] * 4}
+    j = judge(_curve(Ks, sim, paper, coul, se=[0.0, 0.01, 0.01, 0.01]), no_spread)
+    assert j["K_opt_sim"] == 4.0 and j["metrics"]["paper"]["K_opt"] == 1.0
+    assert j["metrics"]["paper"]["verdict"] == "fails" and j["metrics"]["paper"]["fraction"] == 0.0
+    assert j["metrics"]["coulomb"]["verdict"] == "fails"
+    assert j["metrics"]["coulomb"]["spearman"] == pytest.approx(0.8)
+    wide = {"K": Ks, "spread": [0.04] * 4}  # 2 * hypot(0.041, 0.041) > 0.1: within the error bars
+    assert judge(_curve(Ks, sim, paper, coul, se=[0.0, 0.01, 0.01, 0.01]), wide)["metrics"]["coulomb"]["verdict"] == "holds"
+    # the range excludes K = 1 and 2: the paper's design picks K = 3, the area alone still K = 1
+    j = judge(_curve(Ks, sim, paper, coul, rng=(2.5, 10.0)), no_spread)
+    assert j["metrics"]["paper"]["K_opt"] == 3.0 and j["metrics"]["paper"]["K_opt_area"] == 1.0
+    assert j["metrics"]["paper"]["verdict_area"] == "fails"
+    # no K admitted, or nothing simulated
+    assert judge(_curve(Ks, sim, paper, coul, rng=None), no_spread)["metrics"]["paper"]["verdict"] == "no choice"
+    assert judge(_curve(Ks, [0.0] * 4, paper, coul), no_spread)["metrics"]["paper"]["verdict"] == "untestable"
+
+
+def test_systematic_spread_is_half_the_range_of_the_variants():
+    from springgrasp.sim.verdict import systematic_spread
+
+    curves = {"reference": {"K": [1.0, 2.0], "sim": {"3-point": [0.1, 0.2]}},
+              "threshold 0.97": {"K": [1.0, 2.0], "sim": {"3-point": [0.05, 0.2]}},
+              "to rest": {"K": [2.0], "sim": {"3-point": [0.3]}}}
+    sp = systematic_spread(curves)
+    assert sp["spread"] == pytest.approx([0.025, 0.05]) and sp["n_variants"] == [1, 2]
+    with pytest.raises(InvalidParameterError, match="curves"):
+        systematic_spread({"to rest": curves["to rest"]})
+
+
+def test_settable_states_split_at_the_release_angle():
+    """The settable states with F2 > 0 and F2 <= 0 add up to the settable area, which does not
+    depend on K; the pressing part grows with K (the release angle falls)."""
+    from springgrasp.sim.verdict import settable_release
+
+    a, b = settable_release(1.0, levels=1), settable_release(3.0, levels=1)
+    for x in (a, b):
+        assert x["area_pressing"] + x["area_opening"] == pytest.approx(x["area_settable"], abs=1e-12)
+    assert a["area_settable"] == pytest.approx(b["area_settable"], abs=1e-12)
+    assert 0.0 < a["area_pressing"] < b["area_pressing"]
