@@ -6,8 +6,9 @@ For each condition, :func:`condition_curves` gives ``S_sim(K)`` from the
 stored records with its sampling standard error, and the two metrics' ``S(K)``
 under the same condition: the paper's (Eq. 63, the boundary integral of
 :func:`springgrasp.stability.stability_area`) and the Coulomb-aware one (the
-same function with ``method="grid", metric="coulomb"``); for the set-ups on
-curves, the measure of the starts each metric predicts stable
+same function with ``method="grid", metric="coulomb"``), the areas a
+designer maximises; for the set-ups on curves also the measure of the starts
+each metric labels stable
 (:func:`springgrasp.sim.start_curves.metric_curve_measure`).
 
 Error bars (:func:`systematic_spread`): the sampling standard error is
@@ -59,22 +60,26 @@ JUDGED = ("3-point", "4-point")
 
 
 def _metric_areas(cond, grp, Ks: list[float]) -> dict[str, dict[str, list[float]]]:
+    """The metrics' ``S(K)`` of the grasp-state plane under the condition's finger, object and load
+    (what a designer maximises, whatever the set-up of the simulation)."""
     from ..stability import stability_area
+
+    g = grp.finger()
+    K = np.asarray(Ks)
+    return {gt: {"paper": [float(v) for v in stability_area(g, gt, K, cond.Ta, cond.mu, grp.r_obj)],
+                 "coulomb": [float(v) for v in stability_area(g, gt, K, cond.Ta, cond.mu, grp.r_obj, method="grid",
+                                                              metric="coulomb", n_theta=400)]}
+            for gt in JUDGED}
+
+
+def _curve_metric_measures(cond, grp, Ks: list[float]) -> dict[str, dict[str, list[float]]]:
+    """For a set-up on a curve: the measure of its starts that each metric labels stable [rad]."""
     from .start_curves import metric_curve_measure
 
     g = grp.finger()
-    out: dict[str, dict[str, list[float]]] = {}
-    for gt in JUDGED:
-        if cond.setup != "plane":
-            out[gt] = {m: [metric_curve_measure(cond.setup, gt, K, metric=m, geometry=g, Ta=cond.Ta, mu=cond.mu,
-                                                r_obj=grp.r_obj, n=N_CURVE)["measure"] for K in Ks]
-                       for m in ("paper", "coulomb")}
-            continue
-        K = np.asarray(Ks)
-        out[gt] = {"paper": [float(v) for v in stability_area(g, gt, K, cond.Ta, cond.mu, grp.r_obj)],
-                   "coulomb": [float(v) for v in stability_area(g, gt, K, cond.Ta, cond.mu, grp.r_obj, method="grid",
-                                                                metric="coulomb", n_theta=400)]}
-    return out
+    return {gt: {m: [metric_curve_measure(cond.setup, gt, K, metric=m, geometry=g, Ta=cond.Ta, mu=cond.mu,
+                                          r_obj=grp.r_obj, n=N_CURVE)["measure"] for K in Ks]
+                 for m in ("paper", "coulomb")} for gt in JUDGED}
 
 
 def condition_curves(name: str, *, records: dict[str, str | PathLike[str]] | None = None,
@@ -96,8 +101,11 @@ def condition_curves(name: str, *, records: dict[str, str | PathLike[str]] | Non
         ``K`` [N m/rad], ``sim`` (key of ``AREA_MASKS`` -> areas per K [rad],
         and key + ``"_se"``), ``n_sims`` (closings of the leaves, or starts
         of a curve) and ``outcomes`` (their counts) per K, ``metrics``
-        (grasp type -> ``paper``/``coulomb`` -> areas per K [rad]), the
-        condition's ``factor``, ``label``, ``setup``, ``r_obj``.
+        (grasp type -> ``paper``/``coulomb`` -> the plane's areas per K
+        [rad]: what the design maximises), ``K_range`` (grasp type -> Eq.
+        11's range, or None), for a set-up on a curve ``metrics_on_curve``
+        (the same keys: the measure of its starts each metric labels stable
+        [rad]), the condition's ``factor``, ``label``, ``setup``, ``r_obj``.
 
     Raises
     ------
@@ -138,6 +146,8 @@ def condition_curves(name: str, *, records: dict[str, str | PathLike[str]] | Non
     if metrics:
         out["metrics"] = _metric_areas(cond, grp, Ks)
         out["K_range"] = _k_range(grp, cond)
+        if cond.setup != "plane":
+            out["metrics_on_curve"] = _curve_metric_measures(cond, grp, Ks)
     return out
 
 
