@@ -289,6 +289,57 @@ class _Gripper:
         return forces, p1, p2
 
 
+class _MujocoGripper(_Gripper):
+    """The MuJoCo gripper posed at the initial state, with the interface :func:`simulate` drives
+    (that of :class:`springgrasp.sim.pymunk_gripper.PymunkGripper`)."""
+
+    def __init__(self, g, K, mu, r_obj, p, obj_pos, init):
+        super().__init__(g, K, mu, r_obj, p, obj_pos)
+        self.obj_pos = obj_pos
+        mj, m, d = self.mj, self.model, self.data
+        lk = getattr(g, "linkage", g)  # the bodies a, b of the paper's or the four-bar finger
+        if has_linkage(g):
+            ref = spring_reference(lk)
+            q_gamma = lk.gamma_sign * (init.gamma - lk.gamma_offset)
+            q_gamma = ref + math.remainder(q_gamma - ref, 2 * math.pi)
+        for s in self.sides:
+            d.qpos[self.qadr[f"{s}_theta1"]] = init.theta1
+            d.qpos[self.qadr[f"{s}_theta2"]] = init.theta2
+            if has_linkage(g):
+                d.qpos[self.qadr[f"{s}_phi1"]] = init.phi1
+                d.qpos[self.qadr[f"{s}_gamma"]] = q_gamma
+        if self.obj_y is not None:
+            d.qpos[self.obj_y] = init.y_obj
+        mj.mj_forward(m, d)
+        self.ia1, self.ia2 = self.qadr["R_theta1"], self.qadr["R_theta2"]
+
+    @property
+    def time(self) -> float:
+        return self.data.time
+
+    def set_load(self, stiffness: float, torque: float) -> None:
+        self.model.jnt_stiffness[self.spring_jnt] = stiffness
+        self.data.ctrl[:] = torque
+
+    def step(self, n: int) -> None:
+        self.mj.mj_step(self.model, self.data, n)
+
+    def finite(self) -> bool:
+        return bool(np.all(np.isfinite(self.data.qpos)))
+
+    def theta1(self) -> float:
+        return float(self.data.qpos[self.ia1])
+
+    def theta2(self) -> float:
+        return float(self.data.qpos[self.ia2])
+
+    def y_obj(self) -> float:
+        return float(self.data.qpos[self.obj_y]) if self.obj_y is not None else self.obj_pos[1]
+
+    def max_speed(self) -> float:
+        return np.max(np.abs(self.data.qvel))
+
+
 def _classify(forces: dict[str, float], tol: float) -> str:
     palm, prox, dist = (forces[k] > tol for k in ("palm", "proximal", "distal"))
     if dist:
@@ -362,6 +413,11 @@ def simulate(
     if not isinstance(p, SimParams):
         raise InvalidParameterError("params", f"must be a SimParams, got {type(p).__name__}")
     record_every = int_arg("record_every", record_every, 1)
+    if p.engine == "pymunk":
+        if not isinstance(g, FingerGeometry):
+            raise InvalidParameterError("engine", f"the pymunk engine builds the paper's finger only, not a {g.kind} finger")
+        if p.object_free_x:
+            raise InvalidParameterError("object_free_x", "the pymunk engine holds the object on the symmetry line")
     init = _initial_state(theta2, p2, g, r_obj, p.fixed_object)
     nan = math.nan
     if not init.feasible:
@@ -376,22 +432,12 @@ def simulate(
         ox = g.L0 + g.L1 * math.cos(t1) + p2 * math.cos(phi) - r_obj * math.sin(phi)
         oy = g.L1 * math.sin(t1) + p2 * math.sin(phi) + r_obj * math.cos(phi)
         obj_pos = (ox, oy)
-    grip = _Gripper(g, K, mu, r_obj, p, obj_pos)
-    mj, m, d = grip.mj, grip.model, grip.data
-    lk = getattr(g, "linkage", g)  # the bodies a, b of the paper's or the four-bar finger
-    if has_linkage(g):
-        ref = spring_reference(lk)
-        q_gamma = lk.gamma_sign * (init.gamma - lk.gamma_offset)
-        q_gamma = ref + math.remainder(q_gamma - ref, 2 * math.pi)
-    for s in grip.sides:
-        d.qpos[grip.qadr[f"{s}_theta1"]] = t1
-        d.qpos[grip.qadr[f"{s}_theta2"]] = theta2
-        if has_linkage(g):
-            d.qpos[grip.qadr[f"{s}_phi1"]] = init.phi1
-            d.qpos[grip.qadr[f"{s}_gamma"]] = q_gamma
-    if grip.obj_y is not None:
-        d.qpos[grip.obj_y] = init.y_obj
-    mj.mj_forward(m, d)
+    if p.engine == "pymunk":
+        from .pymunk_gripper import PymunkGripper
+
+        grip = PymunkGripper(g, K, mu, r_obj, p, obj_pos, init)
+    else:
+        grip = _MujocoGripper(g, K, mu, r_obj, p, obj_pos, init)
     dt = p.timestep
     tau = p.damping / Ta
     n_ramp = 0 if p.load == "step" else int(round(p.ramp * tau / dt))
@@ -401,8 +447,8 @@ def simulate(
     quiet = 0
     hist: dict[str, list[float]] = {k: [] for k in ("t", "theta1", "theta2", "p2", "y_obj", "F_palm", "F_prox", "F_dist")}
     tol = _FORCE_TOL * Ta
+    loop = [] if p.engine == "pymunk" else None  # the loop-closure gap (pymunk's linkage is closed by a joint)
     settled = False
-    ia1, ia2 = grip.qadr["R_theta1"], grip.qadr["R_theta2"]
     step = 0
     lost = 0
     lim2 = grip.theta2_range
@@ -414,11 +460,10 @@ def simulate(
     sub = max(1, int(p.substeps))
     while step < n_total:
         sfac = min(1.0, (step + sub) / max(n_ramp, 1))
-        m.jnt_stiffness[grip.spring_jnt] = K * (sfac if p.load == "ramp" else 1.0)
-        d.ctrl[:] = Ta * sfac
-        mj.mj_step(m, d, sub)
+        grip.set_load(K * (sfac if p.load == "ramp" else 1.0), Ta * sfac)
+        grip.step(sub)
         step += sub
-        if not np.all(np.isfinite(d.qpos)):
+        if not grip.finite():
             break
         forces, pp1, pp2 = grip.contacts()
         acc += (forces["palm"], forces["proximal"], forces["distal"],
@@ -430,11 +475,13 @@ def simulate(
             win.append(avg.copy())
             acc[:] = 0.0
             nacc = 0
-            hist["t"].append(d.time)
-            hist["theta1"].append(float(d.qpos[ia1]))
-            hist["theta2"].append(float(d.qpos[ia2]))
+            hist["t"].append(grip.time)
+            hist["theta1"].append(grip.theta1())
+            hist["theta2"].append(grip.theta2())
             hist["p2"].append(avg[3] / avg[2] if avg[2] > tol else math.nan)
-            hist["y_obj"].append(float(d.qpos[grip.obj_y]) if grip.obj_y is not None else obj_pos[1])
+            hist["y_obj"].append(grip.y_obj())
+            if loop is not None:
+                loop.append(grip.loop_gap())
             hist["F_palm"].append(avg[0])
             hist["F_prox"].append(avg[1])
             hist["F_dist"].append(avg[2])
@@ -443,16 +490,16 @@ def simulate(
             if lost * dt > p.lost * tau:
                 break
             if p.decide > 0 and step >= n_ramp:
-                th2 = float(d.qpos[ia2])
+                th2 = grip.theta2()
                 cls = (_classify({"palm": avg[0], "proximal": avg[1], "distal": avg[2]}, tol),
                        th2 - lim2[0] < _STOP_TOL or lim2[1] - th2 < _STOP_TOL)
                 if cls != last_cls:
                     last_cls, since = cls, step
-                elif (step - since) * dt >= p.decide * tau and np.max(np.abs(d.qvel)) < _DECIDE_SPEED * v_settle:
+                elif (step - since) * dt >= p.decide * tau and grip.max_speed() < _DECIDE_SPEED * v_settle:
                     decided = True
                     break
         if step > n_ramp:
-            if np.max(np.abs(d.qvel)) < v_settle:
+            if grip.max_speed() < v_settle:
                 quiet += sub
                 if quiet >= n_quiet_need and len(win) >= n_win_final:
                     settled = True
@@ -465,10 +512,12 @@ def simulate(
     forces = {"palm": float(fin[0]), "proximal": float(fin[1]), "distal": float(fin[2])}
     p1_ = float(fin[4] / fin[1]) if fin[1] > tol else math.nan
     p2_ = float(fin[3] / fin[2]) if fin[2] > tol else math.nan
-    outcome = _classify(forces, tol) if np.all(np.isfinite(d.qpos)) else "ejection"
+    outcome = _classify(forces, tol) if grip.finite() else "ejection"
+    history = {k: np.asarray(v, dtype=float) for k, v in hist.items()}
+    if loop is not None:
+        history["loop_gap"] = np.asarray(loop, dtype=float)
     return SimResult(
-        outcome=outcome, contacts=forces, p1=p1_, p2=p2_, theta1=float(d.qpos[ia1]), theta2=float(d.qpos[ia2]),
-        y_obj=float(d.qpos[grip.obj_y]) if grip.obj_y is not None else obj_pos[1], settled=settled,
-        sim_time=float(d.time), wall_time=time.perf_counter() - wall0,
-        history={k: np.asarray(v, dtype=float) for k, v in hist.items()}, initial=init, decided=decided,
+        outcome=outcome, contacts=forces, p1=p1_, p2=p2_, theta1=grip.theta1(), theta2=grip.theta2(),
+        y_obj=grip.y_obj(), settled=settled, sim_time=float(grip.time), wall_time=time.perf_counter() - wall0,
+        history=history, initial=init, decided=decided,
     )
