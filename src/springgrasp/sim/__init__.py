@@ -1,7 +1,9 @@
-"""MuJoCo simulations of the gripper (optional extra ``sim``: ``pip install springgrasp[sim]``).
+"""Simulations of the gripper in MuJoCo (optional extra ``sim``: ``pip install springgrasp[sim]``) or pymunk.
 
 * :mod:`springgrasp.sim.model` -- the MJCF of the symmetric two-finger gripper;
-* :mod:`springgrasp.sim.run` -- quasi-static closing from an initial contact state;
+* :mod:`springgrasp.sim.pymunk_gripper` -- the same gripper in pymunk (hard contacts, impulse solver);
+* :mod:`springgrasp.sim.run` -- quasi-static closing from an initial contact state (either engine);
+* :mod:`springgrasp.sim.engines` -- the stored comparison of the two engines;
 * :mod:`springgrasp.sim.analytic` -- the analytic outcome (Eqs. 17-18) to compare with;
 * :mod:`springgrasp.sim.outcome_map` -- the outcome maps of a grid of initial states and their saved data;
 * :mod:`springgrasp.sim.area` -- areas of labelled regions of the plane by adaptive refinement;
@@ -10,7 +12,7 @@
 * :mod:`springgrasp.sim.documents` -- reading the stored documents;
 * :mod:`springgrasp.sim.plotting` -- the figures of the book chapter.
 
-Importing this package does not import :mod:`mujoco`; building or running a
+Importing this package does not import :mod:`mujoco` or :mod:`pymunk`; building or running a
 model does (and raises :class:`ImportError` with a hint if it is missing).
 """
 from .model import SimParams, build_mjcf, spring_reference, theta2_limits

@@ -17,18 +17,22 @@ the palm frame, gravity 0):
   :func:`~springgrasp.sim.model.spring_reference` (Eq. 6); the viscous damping ``c`` of every joint: a
   rotary spring of stiffness 0 (relative-rotation damper); the motor torque ``Ta`` on link a (its
   reaction on the palm);
-* the distal stop of :func:`~springgrasp.sim.model.theta2_limits` (a :class:`pymunk.RotaryLimitJoint`);
+* the distal stop of :func:`~springgrasp.sim.model.theta2_limits` (a :class:`pymunk.RotaryLimitJoint`;
+  the MJCF's range of +-3.1 rad on the proximal joint, which no closing reaches, is left out);
 * the object: a circle of radius ``r_obj``, mass ``object_mass`` and the inertia of a uniform cylinder,
   held on the symmetry line by a groove, damped along it by ``c`` and in rotation by ``0.1 c`` (as the
   MJCF's slide and hinge), or static (``fixed_object``: the right finger only, no palm);
 * Coulomb friction ``mu`` on object contacts only (pymunk multiplies the friction of the two shapes:
   the fingers and the palm have 1, the object ``mu``); no restitution.
 
-Contact forces are the normal impulses of the last step over the step (:func:`contacts`).  The
-solver settings (:data:`SOLVER`) are physical choices, not fitted: contacts may overlap by at most
-``collision_slop`` (1e-4 L, far below the 0.02 L2 that separates a fingertip hold) before the solver
-pushes them apart, and ``iterations`` is the smallest count at which halving the time step changes
-no label (the checks of ``tests/test_sim_pymunk.py``).  Only the paper's finger
+Contact forces are the normal impulses of the last step over the step
+(:meth:`PymunkGripper.contacts`), sampled every ``substeps`` steps as in MuJoCo.  The solver
+settings (:data:`SOLVER`) are physical choices, not fitted to MuJoCo: a contact may overlap by at
+most ``collision_slop`` = 1e-4 L (far below the 0.02 L2 that separates a fingertip hold) before
+the solver pushes it apart; joint drift and contact overlap decay with MuJoCo's constraint time
+constant; ``iterations`` = 30: on 60 closings (20 level-0 cells at K = 2.5, 6, 8) 10, 30 and 60
+iterations, and 30 with half the time step, give the same outcomes and labels (30 costs 13 % more
+than 10).  Only the paper's finger
 (:class:`~springgrasp.geometry.FingerGeometry`) is built.  :func:`springgrasp.sim.run.simulate` runs
 the closing (``SimParams(engine="pymunk")``).
 """

@@ -1,4 +1,4 @@
-"""Quasi-static closing of the MuJoCo gripper from an initial contact state.
+"""Quasi-static closing of the gripper from an initial contact state.
 
 An initial contact state of the grasp-state plane is ``(theta2, p2)``: the
 distal phalanx touches the object at the distance ``p2`` from the distal
@@ -14,7 +14,9 @@ the spring at full stiffness with only ``Ta`` ramped, or both as steps), and the
 hold until every speed is below ``settle_speed / tau`` (or ``hold tau`` has
 passed).  All times scale with ``tau``, so in the quasi-static limit the
 outcome does not depend on the damping.  The outcome is read
-off the contacts that carry force at the end.
+off the contacts that carry force at the end.  The same closing runs in MuJoCo
+(:mod:`springgrasp.sim.model`) or in pymunk (:mod:`springgrasp.sim.pymunk_gripper`),
+chosen by :attr:`SimParams.engine <springgrasp.sim.model.SimParams>`.
 """
 from __future__ import annotations
 
@@ -201,7 +203,9 @@ class SimResult:
     sim_time, wall_time : float
         Simulated time [s] and wall-clock time of the run [s].
     history : dict of ndarray
-        ``t, theta1, theta2, p2, y_obj, F_palm, F_prox, F_dist`` sampled along the run.
+        ``t, theta1, theta2, p2, y_obj, F_palm, F_prox, F_dist`` sampled along the run; with the
+        pymunk engine also ``loop_gap``, the largest distance between the ends of links b and c of
+        a finger [L] (MuJoCo's loop closure is an equality constraint of the model).
     initial : InitialState
     """
 
