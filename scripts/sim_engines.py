@@ -4,13 +4,16 @@
 Usage::
 
     python scripts/sim_engines.py --campaign [--workers 2]     # pymunk records (resumable)
+    python scripts/sim_engines.py --nodecide [--workers 2]     # pymunk without the early decision
     python scripts/sim_engines.py --throughput OUT [--n 40]     # sims per second per core, both engines
-    python scripts/sim_engines.py --summary [--throughput-file OUT] [--notes NOTES.json]
+    python scripts/sim_engines.py --summary --throughput-file OUT [--notes NOTES.json]
 
 ``--campaign`` simulates with pymunk (``STUDY_PARAMS`` with ``engine="pymunk"``) the curve
 ``S_sim(K)`` (mu 0.5, Ta 1, levels 1) and the halving checks (the level-0 checkerboard at
 K = 2.5, 6, 8 with the time step, the damping or the closing rate halved), appending every
-simulation to ``src/springgrasp/data/sim_area_pymunk_records.jsonl``.  ``--summary`` compares
+simulation to ``src/springgrasp/data/sim_area_pymunk_records.jsonl``; ``--nodecide`` runs the
+level-0 checkerboard at K = 2.5, 4, 6, 8 again until settled (``SimParams.decide = 0``) into
+``sim_area_pymunk_nodecide_records.jsonl``.  ``--summary`` compares
 its level-0 cells with the stored MuJoCo records (both labelled by
 :func:`springgrasp.sim.area.record_label`), takes the areas of both engines at the same refinement
 from their records, and writes
@@ -28,6 +31,9 @@ from pathlib import Path
 
 ROOT = Path(__file__).resolve().parents[1]
 RECORDS = ROOT / "src" / "springgrasp" / "data" / "sim_area_pymunk_records.jsonl"
+#: pymunk without the early decision (SimParams.decide = 0) on the level-0 checkerboard.
+NODECIDE = ROOT / "src" / "springgrasp" / "data" / "sim_area_pymunk_nodecide_records.jsonl"
+NODECIDE_K = (2.5, 4.0, 6.0, 8.0)
 SUMMARY = ROOT / "src" / "springgrasp" / "data" / "sim_engines.json"
 #: The pymunk curve S_sim(K) (mu 0.5, Ta 1) and its refinement levels.
 K_CURVE = (1.0, 2.0, 2.5, 3.0, 4.0, 6.0, 8.0, 10.0)
@@ -36,6 +42,60 @@ LEVELS = 1
 K_COMPARE = (2.5, 3.0, 6.0, 8.0)
 HALVING_K = (2.5, 6.0, 8.0)
 HALVING = ("timestep/2", "damping/2", "closing_rate/2")
+
+
+#: What the investigation of the cells where the engines or the checks disagree found (the runs are
+#: described so that they can be repeated; the counts themselves are computed by --summary).
+NOTES = [
+    "Model: the paper's finger (Table 1) with the linkage as bodies (links a, b; c rigid with the distal "
+    "phalanx), pivot joints at O1, O2, M, A and at the b-c joint closing the loop, the spring a rotary spring on "
+    "q = phi2 - phi1 (rest angle spring_reference), every joint damped by c, Ta on link a, the distal stop a "
+    "rotary limit, the object a circle on a groove along the symmetry line (damped by c along it, 0.1 c in "
+    "rotation), friction mu on object contacts only, no restitution, gravity 0; the same initial state, load "
+    "ramp, settle / lost / decide rules and outcome classification as with MuJoCo (springgrasp.sim.run).",
+    "Links a, b and c have the mass of bars of the phalanges' cross-section (0.064, 0.088, 0.048) instead of "
+    "the MJCF's capsules (about 1e-3): with the capsules' masses pymunk's iterative solver leaves the loop open "
+    "by 0.1 L within 2 tau (30 or 100 iterations); with the bars it stays below 1e-6 L. Their inertia is "
+    "negligible against the damping either way (I / c < 0.04 s, tau = 1 s).",
+    "Solver settings chosen before the campaign, not fitted to MuJoCo: collision_slop 1e-4 L; joint and "
+    "contact errors decay with contact_timeconst = 5 ms (MuJoCo's solref of the same model); 30 iterations: "
+    "on 60 closings (20 random checkerboard cells at K = 2.5, 6, 8) 10, 30 and 60 iterations and 30 with half "
+    "the time step gave the same outcome and label everywhere (mean wall time per closing 0.13, 0.15, 0.22, "
+    "0.30 s on the shared machine).",
+    "Statics at rest (tests/test_sim_pymunk.py): object fixed, mu = 0, a closing that settles in a 4-point "
+    "grasp balances the joint torques of Eqs. 8-10: |T2 - F2 p2| = 1e-10 N m, |T1 - F1 p1 - F2 (p2 + L1 cos "
+    "theta2)| = 2e-9 N m (MuJoCo, averaged soft contacts: 7e-4 and 4e-6 N m).",
+    "Loop closure: during a quasi-static closing the b-c pivot stays closed to < 1e-6 L (5e-8 L in the 3-point "
+    "grasp of the tests); an impact of the object on the distal phalanx reopens it for a few steps (3e-5 to "
+    "7e-5 L) and it closes again within 10 contact_timeconst. MuJoCo's soft equality constraint opens by "
+    "3e-4 to 6e-4 L under the load in the same closings (1.6e-3 L at the impact).",
+    "Level 0, K = 8, cell (18, 23): the one label that differs. Both engines settle in a 3-point grasp near "
+    "the fingertip, p2 = 1.9795 L (MuJoCo) and 1.9816 L (pymunk), on the two sides of the fingertip threshold "
+    "TIP_FRACTION L2 = 1.98 L (theta2 differs by 1.5e-3 rad). Not contact softness: the penetrations are "
+    "4e-6 L (MuJoCo) and 3e-5 L (pymunk; 1e-4 L, the slop, at the palm), and the contact forces agree to "
+    "0.2 % (palm 1.497 / 1.494 N, distal 1.060 / 1.059 N). The grasp is held by static friction, and a "
+    "sticking contact may stop anywhere in the friction band of Eq. 17: where it stops depends on the "
+    "transient (MuJoCo's soft elliptic friction cone against pymunk's hard Coulomb law, the links' inertia) "
+    "by a few 1e-3 L. The three level-1 differences at K = 8 are the same (3-point face to fingertip, p2 "
+    "within 0.006 L of 1.98 L in both).",
+    "Level 1, K = 4, cell (29, 46): the one outcome that differs, from the early decision (SimParams.decide). "
+    "Both engines start a slow slide of the object along the distal phalanx that accelerates; at t = 4 tau, "
+    "the first moment the rule may decide (2 tau after the ramp), the largest joint speed is 1.08e-2 rad/s "
+    "with MuJoCo (above the bound of 10 settle speeds, 1e-2) and 8.4e-3 rad/s with pymunk (below it: MuJoCo's "
+    "slide runs about 0.2 tau ahead), so pymunk stops there with a 2-point contact while MuJoCo goes on to a "
+    "3-point fingertip hold. Run without the early decision, pymunk ends in the same fingertip hold "
+    "(theta2 = 1.8705 rad against MuJoCo's 1.8703).",
+    "Halving: the time step and the closing rate change no label; halving the damping moves a few 3-point "
+    "face contacts at K = 6 and 8 to fingertip holds (no outcome changes), in the same direction as with "
+    "MuJoCo: with less damping the inertia of the sliding contact counts more (I / c against tau) and it "
+    "slides further before it sticks.",
+    "Throughput is measured as CPU time of one process on the same 160 closings (40 random level-0 cells at "
+    "K = 2.5, 3, 6, 8) for each engine, one after the other, on 2 cores shared with other work (load average "
+    "recorded): wall-clock rates were about 2.3 times lower than the per-core rates.",
+    "Not built in pymunk: the four-bar and the tendon finger and the object free to slide along x "
+    "(InvalidParameterError naming engine or object_free_x); the MJCF's +-3.1 rad range of the proximal "
+    "joint, which no closing reaches, is left out.",
+]
 
 
 def cases():
@@ -55,6 +115,17 @@ def campaign(workers: int) -> dict:
                             progress=terminal_progress())
     return {"n_new": out["n_new"], "n_reused": out["n_reused"], "wall_time_s": out["wall_time_s"],
             "sim_cpu_s": out["sim_cpu_s"], "loadavg_start": load0, "loadavg_end": os.getloadavg()}
+
+
+def nodecide_campaign(workers: int) -> dict:
+    """pymunk's checkerboard at NODECIDE_K run until settled, ``hold`` or ``lost`` (no early decision)."""
+    from springgrasp.sim.area_campaign import STUDY_PARAMS, Case, run_area_campaign
+
+    load0 = os.getloadavg()
+    out = run_area_campaign([Case(0.5, 1.0, K, "base", 0, "checker") for K in NODECIDE_K], NODECIDE,
+                            params=STUDY_PARAMS.replace(engine="pymunk", decide=0.0), workers=workers)
+    return {"n_new": out["n_new"], "wall_time_s": out["wall_time_s"], "loadavg_start": load0,
+            "loadavg_end": os.getloadavg()}
 
 
 def throughput(n: int) -> dict:
@@ -119,8 +190,8 @@ def engine_summary(records, bench, notes, *, K_curve, K_compare, halving_K, leve
     import mujoco
     import pymunk
 
-    from springgrasp.sim.area import AREA_MASKS, plane_grid
-    from springgrasp.sim.area_campaign import STUDY_PARAMS, default_records_path, read_records
+    from springgrasp.sim.area import AREA_MASKS, plane_grid, record_label
+    from springgrasp.sim.area_campaign import STUDY_PARAMS, Case, default_records_path, read_records
     from springgrasp.sim.compare import load_study
     from springgrasp.sim.model import theta2_limits
     from springgrasp.sim.pymunk_gripper import SOLVER
@@ -144,10 +215,22 @@ def engine_summary(records, bench, notes, *, K_curve, K_compare, halving_K, leve
             "outcome_confusion": dict(sorted(Counter(f"{a[c][0]}->{b[c][0]}" for c in both).items())),
             "label_differs": [list(c) for c in both if a[c][1] != b[c][1]],
         }
+        # the level-1 cells both engines simulated (where both refined: the labels of level 0 agreed around them)
+        c = Case(0.5, 1.0, K)
+        pre = c.tag() + "|1|"
+        both1 = [k for k in pm if k.startswith(pre) and k in mj]
+        agreement[f"{K:g}"]["level1"] = {
+            "n": len(both1), "same_outcome": sum(pm[k]["o"] == mj[k]["o"] for k in both1),
+            "same_label": sum(record_label(pm[k], lim, L2) == record_label(mj[k], lim, L2) for k in both1),
+            "differs": {k.split("|", 4)[4]: [mj[k]["o"], record_label(mj[k], lim, L2), pm[k]["o"], record_label(pm[k], lim, L2)]
+                        for k in both1 if record_label(pm[k], lim, L2) != record_label(mj[k], lim, L2)
+                        or pm[k]["o"] != mj[k]["o"]},
+        }
     pm_params = STUDY_PARAMS.replace(engine="pymunk")
     ap = _areas(records, K_curve, pm_params, levels)
     am = _areas(default_records_path(), K_curve, STUDY_PARAMS, levels)
-    main = load_study()["sweeps"]["main"]
+    study = load_study()
+    main, study_halving = study["sweeps"]["main"], study.get("halving", {})
     S = {}
     for K in K_curve:
         row = {}
@@ -167,32 +250,47 @@ def engine_summary(records, bench, notes, *, K_curve, K_compare, halving_K, leve
             both = sorted(set(base) & set(ch))
             halving[v][f"{K:g}"] = {"n": len(both), "label_changed": [list(c) for c in both if base[c][1] != ch[c][1]],
                                     "outcome_changed": [list(c) for c in both if base[c][0] != ch[c][0]]}
+            mh = study_halving.get(v, {}).get(f"{K:g}")
+            if mh is not None:  # MuJoCo's check on the same cells (the stored study)
+                halving[v][f"{K:g}"]["mujoco"] = {k: mh[k] for k in ("n", "same_outcome", "same_label")}
+    decide = {}
+    if NODECIDE.exists():
+        _, nd = read_records(NODECIDE)
+        for K in NODECIDE_K:
+            chk = [c for c in cells if (c[0] + c[1]) % 2 == 0]
+            base, full = _labels(pm, K, "base", chk, lim, L2), _labels(nd, K, "base", chk, lim, L2)
+            both = sorted(set(base) & set(full))
+            decide[f"{K:g}"] = {"n": len(both), "label_changed": [list(c) for c in both if base[c][1] != full[c][1]],
+                                "outcome_changed": [list(c) for c in both if base[c][0] != full[c][0]]}
     return {
         "config": {"params": pm_params.to_dict(), "mu": 0.5, "Ta": 1.0, "r_obj": 1.5, "object": "free",
                    "pymunk_solver": SOLVER, "pymunk_version": pymunk.version, "mujoco_version": mujoco.__version__,
                    "K_curve": list(K_curve), "K_compare": list(K_compare), "levels": levels,
                    "plane": pl.to_dict(), "records": Path(records).name},
-        "agreement": agreement, "S_sim": S, "halving": halving, "throughput": bench or {}, "notes": list(notes),
+        "agreement": agreement, "S_sim": S, "halving": halving, "decide_check": decide, "throughput": bench or {}, "notes": list(notes),
     }
 
 
 def main(argv=None) -> int:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--campaign", action="store_true")
+    ap.add_argument("--nodecide", action="store_true", help="pymunk's checkerboard without the early decision")
     ap.add_argument("--workers", type=int, default=2)
     ap.add_argument("--throughput", metavar="OUT")
     ap.add_argument("--n", type=int, default=40)
     ap.add_argument("--summary", action="store_true")
     ap.add_argument("--throughput-file", default=None)
-    ap.add_argument("--notes", default=None, help="JSON file: a list of notes for the summary")
+    ap.add_argument("--notes", default=None, help="JSON file: a list of notes for the summary (default NOTES)")
     a = ap.parse_args(argv)
     if a.campaign:
         print(json.dumps(campaign(a.workers), indent=1))
+    if a.nodecide:
+        print(json.dumps(nodecide_campaign(a.workers), indent=1))
     if a.throughput:
         Path(a.throughput).write_text(json.dumps(throughput(a.n), indent=1) + "\n", encoding="utf-8")
     if a.summary:
         bench = json.loads(Path(a.throughput_file).read_text()) if a.throughput_file else None
-        notes = json.loads(Path(a.notes).read_text()) if a.notes else []
+        notes = json.loads(Path(a.notes).read_text()) if a.notes else NOTES
         doc = engine_summary(RECORDS, bench, notes, K_curve=K_CURVE, K_compare=K_COMPARE, halving_K=HALVING_K,
                              levels=LEVELS)
         SUMMARY.write_text(json.dumps(doc, indent=1) + "\n", encoding="utf-8")

@@ -15,3 +15,16 @@ HAS_MUJOCO = MUJOCO_MISSING is None
 
 #: The test runs the MuJoCo simulation: skipped, with the reason, where MuJoCo cannot be used.
 requires_mujoco = pytest.mark.skipif(not HAS_MUJOCO, reason=MUJOCO_MISSING or "")
+
+#: Why pymunk cannot be used here, or None where it can.
+PYMUNK_MISSING: str | None = None
+try:
+    import pymunk  # noqa: F401
+except ModuleNotFoundError:
+    PYMUNK_MISSING = "requires pymunk (pip install pymunk)"
+except (ImportError, OSError) as exc:  # installed but broken
+    PYMUNK_MISSING = f"requires pymunk, which is installed but does not import: {exc}"
+HAS_PYMUNK = PYMUNK_MISSING is None
+
+#: The test runs the pymunk simulation: skipped, with the reason, where pymunk cannot be used.
+requires_pymunk = pytest.mark.skipif(not HAS_PYMUNK, reason=PYMUNK_MISSING or "")

@@ -220,7 +220,7 @@ def test_public_functions_document_every_parameter():
 
     missing = []
     for modname in ("model", "run", "analytic", "outcome_map", "plotting", "area", "area_campaign", "compare", "documents",
-                    "regeneration"):
+                    "regeneration", "engines", "pymunk_gripper"):
         mod = importlib.import_module(f"springgrasp.sim.{modname}")
         for name in mod.__all__:
             obj = getattr(mod, name)

@@ -381,7 +381,9 @@ NOT_NUMERIC = {
     "summarize": "a campaign document (run_campaign)", "terminal_progress": "a stream",
     "campaign_areas": "a records file and Cases (validated by Case); its keywords go through run_area_campaign",
     "is_decided": "a stored record, and the joint limits and L2 of its file",
-    "default_regeneration_path": "no parameters", "load_regeneration": "a file path", "record_key": "a Case and the cell indices of adaptive_area",
+    "default_regeneration_path": "no parameters", "load_regeneration": "a file path",
+    "default_engines_path": "no parameters", "default_pymunk_records_path": "no parameters",
+    "load_engine_comparison": "a file path", "record_key": "a Case and the cell indices of adaptive_area",
     "plot_outcome_maps": "a campaign document and labels", "plot_agreement": "a campaign document",
     "plot_history": "a stored closing", "plot_simulated_areas": "a study document and labels",
     # springgrasp.stability's method modules: kernels that take a PlaneSetup/GraspPlane (validated there)
@@ -497,7 +499,8 @@ def test_walk_finds_the_simulation_and_every_module_declares_all():
     public module says what it exports."""
     assert {"springgrasp.sim", "springgrasp.sim.model", "springgrasp.sim.run", "springgrasp.sim.outcome_map",
             "springgrasp.sim.area", "springgrasp.sim.area_campaign", "springgrasp.sim.compare",
-            "springgrasp.sim.regeneration", "springgrasp.sim.analytic", "springgrasp.sim.plotting"} <= set(MODULES)
+            "springgrasp.sim.regeneration", "springgrasp.sim.analytic", "springgrasp.sim.plotting",
+            "springgrasp.sim.pymunk_gripper", "springgrasp.sim.engines"} <= set(MODULES)
     assert not [m for m in MODULES if not hasattr(importlib.import_module(m), "__all__")]
     assert not [k for k in RESULT_TYPES if k in {s.qualname.rsplit(".", 1)[1] for s in SPECS}]
 

@@ -40,6 +40,7 @@ from springgrasp.sim.outcome_map import load_campaign
 from springgrasp.sim.compare import load_study
 from springgrasp.sim.area_campaign import read_records
 from springgrasp.sim.regeneration import load_regeneration
+from springgrasp.sim.engines import load_engine_comparison
 
 def digest(obj):
     text = json.dumps(obj, sort_keys=True, default=str)
@@ -54,6 +55,7 @@ out["stored_design_table"] = digest(stored_design_table())
 out["load_campaign"] = digest(load_campaign())
 out["load_study"] = digest(load_study())
 out["load_regeneration"] = digest(load_regeneration())
+out["load_engine_comparison"] = digest(load_engine_comparison())
 header, recs = read_records()
 out["read_records:header"] = digest(header or {})
 out["read_records"] = digest(recs)
@@ -70,9 +72,10 @@ from springgrasp.sim.outcome_map import load_campaign
 from springgrasp.sim.compare import load_study
 from springgrasp.sim.area_campaign import read_records
 from springgrasp.sim.regeneration import load_regeneration
+from springgrasp.sim.engines import load_engine_comparison
 
 calls = {"sim_area_records.jsonl": read_records, "sim_campaign.json": load_campaign, "sim_area.json": load_study,
-         "sim_regeneration.json": load_regeneration,
+         "sim_regeneration.json": load_regeneration, "sim_engines.json": load_engine_comparison,
          "reproduction.json": lambda: read_data("reproduction")}
 out = {}
 for name, call in calls.items():

@@ -26,6 +26,10 @@ STORED = {
     "sim_area_records.jsonl": "python scripts/sim_area_campaign.py",
     "sim_area_fourbar_records.jsonl": "python scripts/fingers_sim_area.py",
     "sim_area_fourbar.json": "python scripts/fingers_sim_area.py --analyse",
+    "sim_area_pymunk_records.jsonl": "python scripts/sim_engines.py --campaign",
+    "sim_area_pymunk_nodecide_records.jsonl": "python scripts/sim_engines.py --nodecide",
+    "sim_engines.json": "python scripts/sim_engines.py --throughput BENCH.json, then python scripts/sim_engines.py "
+                        "--summary --throughput-file BENCH.json",
     "sim_regeneration.json": "python scripts/regenerate_records.py --sample 500 --store",
     "sim_area.json": "python scripts/sim_area_campaign.py --analyse src/springgrasp/data/sim_area.json "
                      "--runs SUMMARIES (after the campaign, python scripts/sim_area_campaign.py --summary SUMMARY)",

@@ -1,0 +1,164 @@
+"""The gripper in pymunk (springgrasp.sim.pymunk_gripper): statics at rest, loop closure, halving,
+the stored comparison with MuJoCo.  A few seconds of simulation."""
+from __future__ import annotations
+
+import math
+
+import numpy as np
+import pytest
+
+from markers import requires_pymunk  # noqa: E402
+
+from springgrasp import TABLE1, InvalidParameterError  # noqa: E402
+from springgrasp.sim import SimParams, simulate, theta2_limits  # noqa: E402
+from springgrasp.sim.analytic import equilibrium_3pt  # noqa: E402
+from springgrasp.sim.area_campaign import STUDY_PARAMS  # noqa: E402
+
+PM = SimParams(engine="pymunk")
+STUDY = STUDY_PARAMS.replace(engine="pymunk")
+# a state that settles in a 3-point grasp held by static friction (K = 4.5), as in test_sim.py
+T3, Q3, K3 = math.radians(79.2857142857), 0.6875 * 2.0, 4.5
+
+
+def _joint_torques(theta1, theta2, K, Ta=1.0):
+    from springgrasp.kinematics import j2_entries, solve_linkage
+    from springgrasp.statics import joint_torques
+
+    pose = solve_linkage(theta1, theta2)
+    X1, Y1, X2, Y2 = j2_entries(pose)
+    T1, T2 = joint_torques(Ta, K * (float(pose.gamma) - TABLE1.gamma0), X1, Y1, X2, Y2)  # Eqs. 6, 9, 10
+    return float(T1), float(T2)
+
+
+@pytest.mark.parametrize("call, name", [
+    (lambda: SimParams(engine="bullet"), "engine"),
+    (lambda: SimParams(engine=None), "engine"),
+    (lambda: simulate(1.0, 1.0, __import__("springgrasp.fingers", fromlist=["x"]).FourBarFinger(), K=1.0, params=PM),
+     "engine"),
+    (lambda: simulate(1.0, 1.0, None, K=1.0, params=PM.replace(object_free_x=True)), "object_free_x"),
+])
+def test_invalid_engine_settings_name_the_parameter(call, name):
+    with pytest.raises(InvalidParameterError) as exc:
+        call()
+    assert exc.value.parameter == name
+
+
+@requires_pymunk
+def test_statics_at_rest_balance_the_joint_torques():
+    """Object fixed in space, no friction: the closing comes to rest in a 4-point grasp whose contact
+    forces balance the joint torques of the library's statics (Eqs. 8-10 with mu = 0) at the end pose:
+    ``T2 = F2 p2`` and ``T1 = F1 p1 + F2 (p2 + L1 cos theta2)``.  Measured: 1e-10 and 2e-9 N m (MuJoCo's
+    averaged soft contacts: 7e-4); the tolerance, 1e-6 Ta, is far below the damping torque a settled
+    joint may still carry (``c settle_speed / tau`` = 1e-3 Ta)."""
+    r = simulate(1.5816, 1.54, None, K=2.5, mu=0.0, params=PM.replace(fixed_object=True))
+    assert r.outcome == "4-point" and r.settled
+    T1, T2 = _joint_torques(r.theta1, r.theta2, 2.5)
+    F1, F2 = r.contacts["proximal"], r.contacts["distal"]
+    assert 0 < r.p1 < TABLE1.L1 and 0 < r.p2 < TABLE1.L2
+    assert abs(T2 - F2 * r.p2) < 1e-6
+    assert abs(T1 - F1 * r.p1 - F2 * (r.p2 + TABLE1.L1 * math.cos(r.theta2))) < 1e-6
+
+
+@requires_pymunk
+def test_three_point_grasp_in_the_friction_band_with_the_loop_closed():
+    """The state of test_sim.py's 3-point grasp ends, as with MuJoCo, in a 3-point grasp whose contact
+    lies in the static-friction band of Eq. 17, and the a-b-c loop stays closed to 1e-6 L all along."""
+    r = simulate(T3, Q3, None, K=K3, params=PM)
+    assert r.outcome == "3-point" and r.settled
+    assert r.contacts["palm"] > 0 and r.contacts["distal"] > 0 and r.contacts["proximal"] == 0
+    ep = float(equilibrium_3pt(r.theta2, K3, 1.0, 0.5))
+    em = float(equilibrium_3pt(r.theta2, K3, 1.0, -0.5))
+    assert min(ep, em) - 0.02 <= r.p2 <= max(ep, em) + 0.02 or ep > TABLE1.L2
+    # symmetric grasp, y balance of the object (Eq. 12 with F1 = 0): the palm carries what the
+    # distal contacts push down, within the friction cone of the distal contact
+    phi = r.theta1 + r.theta2
+    lo = 2 * r.contacts["distal"] * min(-math.cos(phi) - 0.5 * math.sin(phi), -math.cos(phi) + 0.5 * math.sin(phi))
+    hi = 2 * r.contacts["distal"] * max(-math.cos(phi) - 0.5 * math.sin(phi), -math.cos(phi) + 0.5 * math.sin(phi))
+    assert lo - 1e-6 <= r.contacts["palm"] <= hi + 1e-6
+    gap = r.history["loop_gap"]
+    assert len(gap) > 5 and float(np.max(gap)) < 1e-6
+
+
+@requires_pymunk
+def test_loop_reopens_only_for_an_impact():
+    """When the object strikes the distal phalanx (the finger snapping onto its stop), the impulse
+    opens the loop for a few steps (measured: 3e-5 L), and it closes again with the joints' time
+    constant ``contact_timeconst``: within 10 of them it is below 1e-6 L again."""
+    from springgrasp.sim.area import plane_grid
+
+    t, p = plane_grid().centre(0, 9, 23)
+    r = simulate(t, p, None, K=2.5, params=STUDY, record_every=1)
+    h = r.history
+    gap, tt = h["loop_gap"], h["t"]
+    k = int(np.argmax(gap))
+    assert 1e-6 < gap[k] < 1e-4
+    later = tt > tt[k] + 10 * STUDY.contact_timeconst
+    assert later.sum() > 10 and float(np.max(gap[later])) < 1e-6
+    assert float(np.mean(gap > 1e-6)) < 0.02
+
+
+@requires_pymunk
+def test_halving_changes_no_outcome_on_two_states():
+    """The 3-point grasp and a release onto the stop keep their outcome when the time step, the
+    damping or the closing rate is halved (the stored checkerboard checks: sim_engines.json)."""
+    states = ((T3, Q3, K3), (math.radians(40.714), 0.625, 1.0))
+    for t, p, K in states:
+        base = simulate(t, p, None, K=K, params=STUDY)
+        for change in ({"timestep": STUDY.timestep / 2}, {"damping": STUDY.damping / 2}, {"ramp": STUDY.ramp * 2}):
+            r = simulate(t, p, None, K=K, params=STUDY.replace(**change))
+            assert r.outcome == base.outcome, (t, p, K, change)
+            assert abs(r.theta2 - base.theta2) < math.radians(2.0), (t, p, K, change)
+
+
+@requires_pymunk
+def test_stored_pymunk_records_are_regenerated():
+    """A few decided records of the stored pymunk campaign, simulated again, give their outcome."""
+    from springgrasp.sim.area_campaign import read_records
+    from springgrasp.sim.engines import default_pymunk_records_path
+    from springgrasp.sim.regeneration import is_decided, resimulate
+
+    header, recs = read_records(default_pymunk_records_path())
+    assert header["params"]["engine"] == "pymunk"
+    lim, L2 = theta2_limits(), header["plane"]["L2"]
+    picked = {}
+    for key, rec in sorted(recs.items()):
+        if "|base|0|" in key and is_decided(rec, lim, L2) and rec["w"] < 0.3:
+            picked.setdefault(rec["o"], rec)
+    assert {"3-point", "2-point"} <= set(picked)
+    for rec in picked.values():
+        assert resimulate(rec, header)["o"] == rec["o"], rec["key"]
+
+
+def test_stored_engine_comparison_matches_the_records():
+    """The stored summary's cell counts are those of the two records files, and its areas are those
+    its records give (no simulation)."""
+    from springgrasp.sim.area import record_label
+    from springgrasp.sim.area_campaign import Case, read_records, record_key
+    from springgrasp.sim.engines import default_pymunk_records_path, load_engine_comparison
+
+    doc = load_engine_comparison()
+    _, mj = read_records()
+    _, pm = read_records(default_pymunk_records_path())
+    lim, L2 = theta2_limits(), TABLE1.L2
+    for Ks, ag in doc["agreement"].items():
+        c = Case(0.5, 1.0, float(Ks))
+        same_o = same_l = n = 0
+        for key, rec in pm.items():
+            if not key.startswith(c.tag() + "|0|"):
+                continue
+            other = mj.get(key)
+            if other is None:
+                continue
+            n += 1
+            same_o += rec["o"] == other["o"]
+            same_l += record_label(rec, lim, L2) == record_label(other, lim, L2)
+        assert (n, same_o, same_l) == (ag["n"], ag["same_outcome"], ag["same_label"]), Ks
+        assert sum(ag["label_confusion"].values()) == n
+        assert record_key(c, 0, 0, 0).startswith(c.tag())
+    for Ks, row in doc["S_sim"].items():
+        for eng in ("pymunk", "mujoco"):
+            assert 0.0 <= row[eng]["3-point"] <= row[eng]["3-point+tip"]
+            assert row[eng]["3-point_se"] >= 0.0
+    assert doc["throughput"]["pymunk"]["sims_per_cpu_s"] > 0 and doc["throughput"]["mujoco"]["sims_per_cpu_s"] > 0
+    with pytest.raises(InvalidParameterError):
+        load_engine_comparison(TABLE1.__class__.__name__ + ".missing.json")
