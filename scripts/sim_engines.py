@@ -38,8 +38,8 @@ SUMMARY = ROOT / "src" / "springgrasp" / "data" / "sim_engines.json"
 #: The pymunk curve S_sim(K) (mu 0.5, Ta 1) and its refinement levels.
 K_CURVE = (1.0, 2.0, 2.5, 3.0, 4.0, 6.0, 8.0, 10.0)
 LEVELS = 1
-#: K values of the cell-by-cell comparison with MuJoCo (level 0) and of the halving checks.
-K_COMPARE = (2.5, 3.0, 6.0, 8.0)
+#: K values of the throughput measurement; the cell-by-cell comparison with MuJoCo takes every K of K_CURVE.
+K_THROUGHPUT = (2.5, 3.0, 6.0, 8.0)
 HALVING_K = (2.5, 6.0, 8.0)
 HALVING = ("timestep/2", "damping/2", "closing_rate/2")
 
@@ -142,16 +142,17 @@ def throughput(n: int) -> dict:
              if pl.in_domain(*pl.centre(0, i, j)) and initial_state(*pl.centre(0, i, j), None, 1.5).feasible]
     random.seed(0)
     cells = random.sample(cells, n)
-    out = {"n": n, "K": K_COMPARE, "cells": "random level-0 cells (seed 0), each at every K"}
+    out = {"n": n, "K": K_THROUGHPUT, "cells": "random level-0 cells (seed 0), each at every K"}
     for eng in ("mujoco", "pymunk"):
         p = STUDY_PARAMS.replace(engine=eng)
         l0, c0, w0 = os.getloadavg(), time.process_time(), time.perf_counter()
         sim_t = 0.0
-        for K in K_COMPARE:
+        for K in K_THROUGHPUT:
             for i, j in cells:
                 sim_t += simulate(*pl.centre(0, i, j), None, K, params=p).sim_time
         cpu, wall = time.process_time() - c0, time.perf_counter() - w0
-        out[eng] = {"sims": n * len(K_COMPARE), "cpu_s": cpu, "wall_s": wall, "sims_per_cpu_s": n * len(K_COMPARE) / cpu,
+        out[eng] = {"sims": n * len(K_THROUGHPUT), "cpu_s": cpu, "wall_s": wall,
+                    "sims_per_cpu_s": n * len(K_THROUGHPUT) / cpu,
                     "simulated_s_per_cpu_s": sim_t / cpu, "loadavg_start": l0, "loadavg_end": os.getloadavg()}
     return out
 
@@ -183,7 +184,7 @@ def _areas(path, Ks, params, levels):
     return {K: ar[c.tag()] for K, c in zip(Ks, cs)}
 
 
-def engine_summary(records, bench, notes, *, K_curve, K_compare, halving_K, levels) -> dict:
+def engine_summary(records, bench, notes, *, K_curve, halving_K, levels) -> dict:
     """The document of ``sim_engines.json`` (see :func:`springgrasp.sim.engines.load_engine_comparison`)."""
     from collections import Counter
 
@@ -204,7 +205,7 @@ def engine_summary(records, bench, notes, *, K_curve, K_compare, halving_K, leve
     cells = [(i, j) for i in range(pl.n_theta) for j in range(pl.n_p)
              if pl.in_domain(*pl.centre(0, i, j)) and initial_state(*pl.centre(0, i, j), None, 1.5).feasible]
     agreement = {}
-    for K in K_compare:
+    for K in K_curve:
         a, b = _labels(mj, K, "base", cells, lim, L2), _labels(pm, K, "base", cells, lim, L2)
         both = sorted(set(a) & set(b))
         agreement[f"{K:g}"] = {
@@ -265,7 +266,7 @@ def engine_summary(records, bench, notes, *, K_curve, K_compare, halving_K, leve
     return {
         "config": {"params": pm_params.to_dict(), "mu": 0.5, "Ta": 1.0, "r_obj": 1.5, "object": "free",
                    "pymunk_solver": SOLVER, "pymunk_version": pymunk.version, "mujoco_version": mujoco.__version__,
-                   "K_curve": list(K_curve), "K_compare": list(K_compare), "levels": levels,
+                   "K_curve": list(K_curve), "levels": levels,
                    "plane": pl.to_dict(), "records": Path(records).name},
         "agreement": agreement, "S_sim": S, "halving": halving, "decide_check": decide, "throughput": bench or {}, "notes": list(notes),
     }
@@ -291,8 +292,7 @@ def main(argv=None) -> int:
     if a.summary:
         bench = json.loads(Path(a.throughput_file).read_text()) if a.throughput_file else None
         notes = json.loads(Path(a.notes).read_text()) if a.notes else NOTES
-        doc = engine_summary(RECORDS, bench, notes, K_curve=K_CURVE, K_compare=K_COMPARE, halving_K=HALVING_K,
-                             levels=LEVELS)
+        doc = engine_summary(RECORDS, bench, notes, K_curve=K_CURVE, halving_K=HALVING_K, levels=LEVELS)
         SUMMARY.write_text(json.dumps(doc, indent=1) + "\n", encoding="utf-8")
     return 0
 

@@ -26,6 +26,7 @@ __all__ = [
     "own_design", "robust_table",
     "campaign_setup", "agreement", "per_category", "equilibrium_error", "halving_campaign",
     "settable", "study_setup", "area_curve", "verdicts", "k_over_ta", "halving_study", "metric_designs",
+    "engine_agreement", "engine_areas", "engine_checks",
 ]
 
 _GT3 = ("5-point", "4-point", "3-point")
@@ -962,3 +963,71 @@ def finger_designs(designs: dict[str, Any]) -> Table:
     return Table(["finger", "grasp type", Column("K_min", _K, ".4f"), Column("K_max", _K, ".4f"),
                   Column("K_opt", _K, ".4f"), Column("S_max", "rad", ".4f"), "note"], rows,
                  notes="best: the grasp type with the largest area.")
+
+
+def engine_agreement(doc: dict[str, Any]) -> Table:
+    """Cell by cell, MuJoCo against pymunk: the same outcome, the same label, and the labels that differ.
+
+    Parameters
+    ----------
+    doc : dict
+        :func:`springgrasp.sim.engines.load_engine_comparison`.
+    """
+    rows = []
+    for K, a in doc["agreement"].items():
+        diff = ", ".join(f"{k.replace('->', ' to ')} ({n})" for k, n in a["label_confusion"].items()
+                         if k.split("->")[0] != k.split("->")[1])
+        l1 = a.get("level1", {})
+        rows.append([float(K), a["n"], a["same_outcome"], a["same_label"], diff or "none",
+                     l1.get("n", 0), l1.get("same_outcome", 0), l1.get("same_label", 0)])
+    return Table([Column("K", _K, ".2f"), Column("cells", fmt="d"), Column("same outcome", fmt="d"),
+                  Column("same label", fmt="d"), Column("labels that differ, MuJoCo to pymunk", align="left"),
+                  Column("level-1 cells", fmt="d"), Column("same outcome", fmt="d"), Column("same label", fmt="d")],
+                 rows, notes="Labels: 1 a 3-point grasp off the stop, 4 the same held by the fingertip, 0 neither "
+                             "(springgrasp.sim.area.sim_label). Level-1 cells: those both engines refined.")
+
+
+def engine_areas(doc: dict[str, Any]) -> Table:
+    """S_sim(K) of the 3-point plane in both engines at the same refinement, with the fingertip holds.
+
+    Parameters
+    ----------
+    doc : dict
+        :func:`springgrasp.sim.engines.load_engine_comparison`.
+    """
+    rows = []
+    for K, r in doc["S_sim"].items():
+        m, p = r["mujoco"], r["pymunk"]
+        rows.append([float(K), m["3-point"], m["3-point_se"], p["3-point"], p["3-point_se"],
+                     m["3-point+tip"], p["3-point+tip"], m["4-point"], p["4-point"]])
+    return Table([Column("K", _K, ".2f"), Column("MuJoCo S_sim", "rad", ".4f"), Column("s.e.", "rad", ".4f"),
+                  Column("pymunk S_sim", "rad", ".4f"), Column("s.e.", "rad", ".4f"),
+                  Column("MuJoCo, +tip", "rad", ".4f"), Column("pymunk, +tip", "rad", ".4f"),
+                  Column("MuJoCo, 4-point", "rad", ".4f"), Column("pymunk, 4-point", "rad", ".4f")], rows,
+                 notes=f"Both from their records with {doc['config']['levels']} level(s) of refinement.")
+
+
+def engine_checks(doc: dict[str, Any]) -> Table:
+    """pymunk's halving checks and the check of the early decision: labels and outcomes that change.
+
+    Parameters
+    ----------
+    doc : dict
+        :func:`springgrasp.sim.engines.load_engine_comparison`.
+    """
+    rows = []
+    checks = [(v, doc["halving"][v]) for v in doc["halving"]] + [("no early decision", doc.get("decide_check", {}))]
+    for name, per_K in checks:
+        for K, c in per_K.items():
+            mj = c.get("mujoco")
+            rows.append([name, float(K), c["n"], len(c["label_changed"]), len(c["outcome_changed"]),
+                         None if mj is None else mj["n"] - mj["same_label"],
+                         None if mj is None else mj["n"] - mj["same_outcome"]])
+    tp = doc["throughput"]
+    rate = ", ".join(f"{e} {tp[e]['sims_per_cpu_s']:.1f}" for e in ("mujoco", "pymunk") if e in tp)
+    return Table(["check", Column("K", _K, ".2f"), Column("cells", fmt="d"), Column("labels changed", fmt="d"),
+                  Column("outcomes changed", fmt="d"), Column("MuJoCo: labels changed", fmt="d"),
+                  Column("MuJoCo: outcomes changed", fmt="d")], rows,
+                 notes=f"Level-0 checkerboard; MuJoCo's columns: the same check of the stored study. "
+                       f"Closings per second per core: {rate}.")
+
