@@ -21,7 +21,7 @@ PYMUNK_MISSING: str | None = None
 try:
     import pymunk  # noqa: F401
 except ModuleNotFoundError:
-    PYMUNK_MISSING = "requires pymunk (pip install pymunk)"
+    PYMUNK_MISSING = "requires pymunk (pip install springgrasp[sim])"
 except (ImportError, OSError) as exc:  # installed but broken
     PYMUNK_MISSING = f"requires pymunk, which is installed but does not import: {exc}"
 HAS_PYMUNK = PYMUNK_MISSING is None

@@ -155,6 +155,16 @@ def test_stored_engine_comparison_matches_the_records():
         assert (n, same_o, same_l) == (ag["n"], ag["same_outcome"], ag["same_label"]), Ks
         assert sum(ag["label_confusion"].values()) == n
         assert record_key(c, 0, 0, 0).startswith(c.tag())
+    for variant, per_K in doc["halving"].items():  # the halving checks: every change is reported
+        for Ks, h in per_K.items():
+            changed, n = [], 0
+            for key, rec in pm.items():
+                base_key = key.replace(f"|{variant}|", "|base|")
+                if key.startswith(Case(0.5, 1.0, float(Ks), variant).tag() + "|0|") and base_key in pm:
+                    n += 1
+                    if record_label(rec, lim, L2) != record_label(pm[base_key], lim, L2):
+                        changed.append([int(x) for x in key.split("|")[-2:]])
+            assert n == h["n"] and sorted(changed) == sorted(h["label_changed"]), (variant, Ks)
     for Ks, row in doc["S_sim"].items():
         for eng in ("pymunk", "mujoco"):
             assert 0.0 <= row[eng]["3-point"] <= row[eng]["3-point+tip"]

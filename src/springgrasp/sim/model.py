@@ -142,8 +142,12 @@ class SimParams:
         (the hold then starts at once).  Default "ramp".
     engine : {"mujoco", "pymunk"}
         Physics engine of the closing: MuJoCo (soft convex contacts, the
-        linkage as bodies with an equality constraint) or pymunk (2-D rigid
-        bodies, hard contacts, an impulse solver).  Default "mujoco".
+        linkage as bodies with an equality constraint; this module) or pymunk
+        (2-D rigid bodies, hard contacts, an impulse solver, the linkage closed
+        by a pivot joint; :mod:`springgrasp.sim.pymunk_gripper`, the paper's
+        finger only).  ``impratio`` is MuJoCo's only; ``contact_timeconst`` is
+        also the time constant with which pymunk corrects joint drift and
+        contact overlap.  Default "mujoco".
     """
 
     timestep: float = 2e-3

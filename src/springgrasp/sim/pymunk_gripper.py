@@ -77,7 +77,7 @@ class PymunkGripper:
         try:
             import pymunk
         except ImportError as exc:  # pragma: no cover - depends on the environment
-            raise ImportError("the pymunk engine needs pymunk: pip install pymunk") from exc
+            raise ImportError("the pymunk engine needs pymunk: pip install springgrasp[sim]") from exc
 
         if not isinstance(g, FingerGeometry):
             raise InvalidParameterError("engine", f"the pymunk engine builds the paper's finger only, not a {g.kind} finger")
@@ -271,9 +271,9 @@ class PymunkGripper:
 
         def visit(arb):
             sa, sb = arb.shapes
-            other = sb if sa is self.obj_shape else sa
-            if other is not self.obj_shape and self.obj_shape not in (sa, sb):
+            if self.obj_shape not in (sa, sb):  # only object contacts are simulated (collision filters)
                 return
+            other = sb if sa is self.obj_shape else sa
             n = arb.normal
             J = arb.total_impulse
             fn = abs(J.x * n.x + J.y * n.y) / dt

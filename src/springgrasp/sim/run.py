@@ -404,7 +404,12 @@ def simulate(
     Raises
     ------
     InvalidParameterError
-        On invalid input (the message names the parameter).
+        On invalid input (the message names the parameter); ``engine`` if
+        ``params.engine`` is ``"pymunk"`` and the finger is not the paper's
+        (:class:`~springgrasp.geometry.FingerGeometry`), ``object_free_x`` if the
+        pymunk engine is asked to let the object leave the symmetry line.
+    ImportError
+        If the engine's package (MuJoCo or pymunk) is not installed.
     """
     g = load_geometry(geometry)
     theta2 = real_scalar("theta2", theta2)
