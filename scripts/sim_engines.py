@@ -6,7 +6,8 @@ Usage::
     python scripts/sim_engines.py --campaign [--workers 2]     # pymunk records (resumable)
     python scripts/sim_engines.py --nodecide [--workers 2]     # pymunk without the early decision
     python scripts/sim_engines.py --throughput OUT [--n 40]     # sims per second per core, both engines
-    python scripts/sim_engines.py --summary --throughput-file OUT [--notes NOTES.json]
+    python scripts/sim_engines.py --link-mass OUT2 [--workers 2]  # links of other masses (pymunk)
+    python scripts/sim_engines.py --summary --throughput-file OUT --link-mass-file OUT2 [--notes NOTES.json]
 
 ``--campaign`` simulates with pymunk (``STUDY_PARAMS`` with ``engine="pymunk"``) the curve
 ``S_sim(K)`` (mu 0.5, Ta 1, levels 1) and the halving checks (the level-0 checkerboard at
@@ -42,6 +43,9 @@ LEVELS = 1
 K_THROUGHPUT = (2.5, 3.0, 6.0, 8.0)
 HALVING_K = (2.5, 6.0, 8.0)
 HALVING = ("timestep/2", "damping/2", "closing_rate/2")
+#: The check of the links' mass: K values and mass factors (against the bars of the model).
+LINK_MASS_K = (6.0, 8.0)
+LINK_MASS_SCALES = (0.25, 4.0)
 
 
 #: What the investigation of the cells where the engines or the checks disagree found (the runs are
@@ -85,6 +89,11 @@ NOTES = [
     "slide runs about 0.2 tau ahead), so pymunk stops there with a 2-point contact while MuJoCo goes on to a "
     "3-point fingertip hold. Run without the early decision, pymunk ends in the same fingertip hold "
     "(theta2 = 1.8705 rad against MuJoCo's 1.8703).",
+    "Links' mass (--link-mass, link_mass_check): with links of a quarter of the bars' mass (towards the "
+    "MJCF's capsules) the loop opens to 2e-4 L and about a quarter of the checkerboard closings at K = 6 and 8 "
+    "that end held on the stop with a distal contact (2-point, in both engines) lose the contact (ejection): "
+    "an artefact of the unconverged solver, with few label changes; with four times the mass no outcome "
+    "changes and only labels at the fingertip threshold do.",
     "Halving: the time step and the closing rate change no label; halving the damping moves a few 3-point "
     "face contacts at K = 6 and 8 to fingertip holds (no outcome changes), in the same direction as with "
     "MuJoCo: with less damping the inertia of the sliding contact counts more (I / c against tau) and it "
@@ -126,6 +135,58 @@ def nodecide_campaign(workers: int) -> dict:
                             params=STUDY_PARAMS.replace(engine="pymunk", decide=0.0), workers=workers)
     return {"n_new": out["n_new"], "wall_time_s": out["wall_time_s"], "loadavg_start": load0,
             "loadavg_end": os.getloadavg()}
+
+
+def _link_mass_task(args):
+    scale, K, i, j = args
+    from springgrasp.sim import pymunk_gripper as pg
+    from springgrasp.sim import simulate
+    from springgrasp.sim.area import plane_grid
+    from springgrasp.sim.area_campaign import STUDY_PARAMS
+
+    bar = pg._bar
+    pg._bar = lambda L, t, rho: tuple(scale * x for x in bar(L, t, rho))  # links of scale times the bars' mass
+    try:
+        r = simulate(*plane_grid().centre(0, i, j), None, K, params=STUDY_PARAMS.replace(engine="pymunk"))
+    finally:
+        pg._bar = bar
+    nan_none = lambda x: None if x != x else x  # noqa: E731
+    return scale, K, i, j, {"o": r.outcome, "t2": nan_none(r.theta2), "p2": nan_none(r.p2)}, float(max(r.history["loop_gap"]))
+
+
+def link_mass_check(workers: int) -> dict:
+    """The level-0 checkerboard at K = 6, 8 with links of LINK_MASS_SCALES times the bars' mass, against the records."""
+    from concurrent.futures import ProcessPoolExecutor
+
+    from springgrasp.sim.area import record_label
+    from springgrasp.sim.area_campaign import Case, read_records, record_key
+    from springgrasp.sim.model import theta2_limits
+
+    _, pm = read_records(RECORDS)
+    lim = theta2_limits()
+    tasks = []
+    for K in LINK_MASS_K:
+        for key in sorted(pm):
+            if key.startswith(Case(0.5, 1.0, K).tag() + "|0|"):
+                i, j = (int(x) for x in key.split("|")[-2:])
+                if (i + j) % 2 == 0:
+                    tasks += [(sc, K, i, j) for sc in LINK_MASS_SCALES]
+    with ProcessPoolExecutor(workers) as ex:
+        res = list(ex.map(_link_mass_task, tasks, chunksize=4))
+    out = {}
+    for sc, K, i, j, rec, gap in res:
+        base = pm[record_key(Case(0.5, 1.0, K), 0, i, j)]
+        o = out.setdefault(f"{sc:g}", {}).setdefault(f"{K:g}", {"n": 0, "label_changed": [], "outcome_changed": [],
+                                                                 "max_loop_gap": 0.0})
+        o["n"] += 1
+        o["max_loop_gap"] = max(o["max_loop_gap"], gap)
+        if record_label(rec, lim, 2.0) != record_label(base, lim, 2.0):
+            o["label_changed"].append([i, j])
+        if rec["o"] != base["o"]:
+            o["outcome_changed"].append([i, j])
+            t = o.setdefault("outcome_confusion", {})
+            t[f"{base['o']}->{rec['o']}"] = t.get(f"{base['o']}->{rec['o']}", 0) + 1
+    return out
 
 
 def throughput(n: int) -> dict:
@@ -278,6 +339,8 @@ def main(argv=None) -> int:
     ap.add_argument("--nodecide", action="store_true", help="pymunk's checkerboard without the early decision")
     ap.add_argument("--workers", type=int, default=2)
     ap.add_argument("--throughput", metavar="OUT")
+    ap.add_argument("--link-mass", metavar="OUT", help="the check of the links' mass (JSON)")
+    ap.add_argument("--link-mass-file", default=None)
     ap.add_argument("--n", type=int, default=40)
     ap.add_argument("--summary", action="store_true")
     ap.add_argument("--throughput-file", default=None)
@@ -289,10 +352,14 @@ def main(argv=None) -> int:
         print(json.dumps(nodecide_campaign(a.workers), indent=1))
     if a.throughput:
         Path(a.throughput).write_text(json.dumps(throughput(a.n), indent=1) + "\n", encoding="utf-8")
+    if a.link_mass:
+        Path(a.link_mass).write_text(json.dumps(link_mass_check(a.workers), indent=1) + "\n", encoding="utf-8")
     if a.summary:
         bench = json.loads(Path(a.throughput_file).read_text()) if a.throughput_file else None
         notes = json.loads(Path(a.notes).read_text()) if a.notes else NOTES
         doc = engine_summary(RECORDS, bench, notes, K_curve=K_CURVE, halving_K=HALVING_K, levels=LEVELS)
+        if a.link_mass_file:
+            doc["link_mass_check"] = json.loads(Path(a.link_mass_file).read_text())
         SUMMARY.write_text(json.dumps(doc, indent=1) + "\n", encoding="utf-8")
     return 0
 

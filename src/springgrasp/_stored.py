@@ -28,8 +28,8 @@ STORED = {
     "sim_area_fourbar.json": "python scripts/fingers_sim_area.py --analyse",
     "sim_area_pymunk_records.jsonl": "python scripts/sim_engines.py --campaign",
     "sim_area_pymunk_nodecide_records.jsonl": "python scripts/sim_engines.py --nodecide",
-    "sim_engines.json": "python scripts/sim_engines.py --throughput BENCH.json, then python scripts/sim_engines.py "
-                        "--summary --throughput-file BENCH.json",
+    "sim_engines.json": "python scripts/sim_engines.py --throughput BENCH.json --link-mass LINKS.json, then python "
+                        "scripts/sim_engines.py --summary --throughput-file BENCH.json --link-mass-file LINKS.json",
     "sim_regeneration.json": "python scripts/regenerate_records.py --sample 500 --store",
     "sim_area.json": "python scripts/sim_area_campaign.py --analyse src/springgrasp/data/sim_area.json "
                      "--runs SUMMARIES (after the campaign, python scripts/sim_area_campaign.py --summary SUMMARY)",
