@@ -48,8 +48,10 @@ def load_engine_comparison(path: str | PathLike[str] | None = None) -> dict[str,
         ``outcome_confusion``), ``S_sim`` (K -> pymunk's and MuJoCo's areas [rad] of the 3- and
         4-point planes with and without fingertip holds and their standard errors, at the same
         refinement), ``halving`` (variant -> K -> cells, changed labels and outcomes),
-        ``throughput`` (sims per second per core of each engine, with the load average) and
-        ``notes`` (why the engines disagree where they do).
+        ``decide_check`` (pymunk without the early decision: K -> cells, changed labels and outcomes),
+        ``link_mass_check`` (pymunk with links of other masses), ``throughput`` (sims per second
+        per core of each engine, with the load average) and ``notes`` (the model's choices, and why
+        the engines disagree where they do).
 
     Raises
     ------
