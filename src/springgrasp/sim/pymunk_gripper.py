@@ -87,6 +87,7 @@ class PymunkGripper:
         self.pm = pymunk
         self.dt = p.timestep
         self.time = 0.0
+        self._torque = 0.0
         self.theta2_range = theta2_limits(g)
         sp = pymunk.Space()
         sp.gravity = (0.0, 0.0)
