@@ -26,6 +26,10 @@ STORED = {
     "sim_area_records.jsonl": "python scripts/sim_area_campaign.py",
     "sim_area_fourbar_records.jsonl": "python scripts/fingers_sim_area.py",
     "sim_area_fourbar.json": "python scripts/fingers_sim_area.py --analyse",
+    "sim_area_pymunk_records.jsonl": "python scripts/sim_engines.py --campaign",
+    "sim_area_pymunk_nodecide_records.jsonl": "python scripts/sim_engines.py --nodecide",
+    "sim_engines.json": "python scripts/sim_engines.py --throughput BENCH.json --link-mass LINKS.json, then python "
+                        "scripts/sim_engines.py --summary --throughput-file BENCH.json --link-mass-file LINKS.json",
     "sim_regeneration.json": "python scripts/regenerate_records.py --sample 500 --store",
     **{f"sim_conditions_{g}.jsonl": "python scripts/sim_conditions.py" for g in ("r1.0", "r1.2", "r1.8", "shifted", "setups", "branch", "psi60")},
     "sim_conditions.json": "python scripts/sim_conditions.py --analyse src/springgrasp/data/sim_conditions.json "

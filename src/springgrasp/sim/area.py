@@ -323,6 +323,17 @@ def seed_points(plane: PlaneGrid, n: int) -> list[tuple[float, float]]:
     from that of a seed inside it is refined down to the finest level, so an
     island of the region smaller than a cell, missed by the centres, is found
     where a seed falls into it (:func:`adaptive_area`).
+
+    Parameters
+    ----------
+    plane : PlaneGrid
+        The plane.
+    n : int
+        Number of states (>= 0).
+
+    Returns
+    -------
+    list of (float, float)
     """
     n = int_arg("n", n, 0)
     u = np.random.default_rng(SEED_STREAM).random((n, 2))
