@@ -104,6 +104,8 @@ GROUPS = {
     # (springgrasp.replication.conventions.READING_REASONS: "branch" and "phi3_offset_deg")
     "branch=-1": Group("branch=-1", "sim_conditions_branch.jsonl", geometry={"branch": -1}),
     "psi=60": Group("psi=60", "sim_conditions_psi60.jsonl", geometry={"psi_deg": 60.0}),
+    # the second engine (springgrasp.sim.pymunk_gripper), run by scripts/sim_engines.py
+    "pymunk": Group("pymunk", "sim_area_pymunk_records.jsonl", params=STUDY_PARAMS.replace(engine="pymunk")),
 }
 
 
@@ -201,6 +203,8 @@ def _conditions() -> dict[str, Condition]:
         Condition("threshold 0.999", "threshold", "reference", main_K, levels=2, tip=0.999,
                   label="fingertip threshold 0.999 L2"),
     ]
+    c.append(Condition("pymunk", "engine", "pymunk", K_CONDITION,
+                       label="the same gripper in pymunk (hard contacts, impulse solver)"))
     c.append(Condition("a-b branch -1", "reading", "branch=-1", K_CONDITION,
                        label="the other assembly branch of the a-b dyad"))
     c.append(Condition("psi 60 deg", "reading", "psi=60", K_CONDITION,
