@@ -19,12 +19,12 @@ def _close():
 
 @pytest.mark.parametrize("gt,bound", [("5-point", "max"), ("4-point", "min"), ("3-point", "max")])
 def test_draw_grasp(gt, bound):
-    ax = P.draw_grasp(TABLE1, gt, bound=bound)
+    ax = P.draw_grasp(TABLE1, gt, bound=bound).ax
     assert gt in ax.get_title() and len(ax.lines) > 4
 
 
 def test_draw_grasp_infeasible_says_why():
-    ax = P.draw_grasp(TABLE1, "2-point", bound="max")
+    ax = P.draw_grasp(TABLE1, "2-point", bound="max").ax
     assert any("2-point" in t.get_text() for t in ax.texts)
 
 

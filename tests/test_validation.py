@@ -365,6 +365,8 @@ RESULT_TYPES = {
     "FitSpec": "fit_specs", "StabilityRegion": "stability_region", "CurveSegments": "the equilibrium curve",
     "Lattice": "the residual tabulated by a GraspPlane", "InitialState": "initial_state", "SimResult": "simulate",
     "AreaResult": "adaptive_area", "RegenerationReport": "regenerate_sample", "StartCurve": "start_curve",
+    "GripperArtists": "draw_finger, draw_any_finger, sim.plotting.draw_gripper", "GraspArtists": "draw_grasp",
+    "ForceArrows": "draw_grasp",
 }
 
 #: Public functions whose parameters are not numbers (or are results of other
@@ -417,7 +419,8 @@ NOT_NUMERIC = {
     "area_grid_coulomb": "kernel of the Coulomb-aware area on a validated plane (trusted input)",
     # springgrasp.drawing: the shared figure elements, called by the figure functions after they validated
     "axes": "matplotlib axes or pyplot keywords", "finger_points": "kernel of the drawings (trusted pose and finger)",
-    "GripperArtists": "a drawing of trusted poses (the figure functions validate)", "classify": "kernel of method (b) on a validated plane",
+    "draw_gripper_artists": "a drawing of trusted poses (the figure functions validate)",
+    "draw_force_arrows": "hidden arrows on given axes (moved by the figure functions)", "classify": "kernel of method (b) on a validated plane",
     "area_grid": "kernel of method (b) on a validated plane", "trajectory_ends": "kernel on a validated plane",
 }
 

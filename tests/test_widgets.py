@@ -57,6 +57,31 @@ def test_every_control_redraws_the_figure(name):
     assert np.array_equal(_png_pixels(ex.image.value), _png_pixels(first))
 
 
+@pytest.mark.parametrize("name, control, value", [("statics_explorer", "r_obj", 1.2),
+                                                  ("ranges_explorer", "L1", 1.8)])
+def test_a_step_moves_the_gripper_drawn_and_adds_no_artist(name, control, value):
+    """The explorer's gripper is the drawing module's (GraspArtists), moved in place to the new
+    pose: the lines are the same objects with the new joint points, none is added."""
+    from springgrasp.drawing import finger_points
+
+    ex = getattr(widgets, name)().explorer
+    ax = ex.axes[0]
+    counts = (len(ax.lines), len(ax.patches), len(ax.texts))
+    line = ex.gripper.gripper.lines[("phalanges", 1.0)]
+    before = line.get_xydata().copy()
+    ex.controls[control].value = value
+    assert ex.msg.value == ""
+    assert (len(ax.lines), len(ax.patches), len(ax.texts)) == counts
+    assert ex.gripper.gripper.lines[("phalanges", 1.0)] is line and not np.allclose(line.get_xydata(), before)
+    g = ex.base if name == "statics_explorer" else ex.base.replace(L1=value)
+    x, y = line.get_data()
+    t1 = np.arctan2(y[1], x[1] - g.L0)
+    t2 = np.arctan2(y[2] - y[1], x[2] - x[1]) - t1
+    np.testing.assert_allclose(line.get_xydata(), [finger_points(t1, t2, g)[k] for k in ("O1", "O2", "tip")],
+                               rtol=0, atol=1e-12)
+    assert np.hypot(x[1] - g.L0, y[1]) == pytest.approx(g.L1, abs=1e-12)
+
+
 @pytest.mark.parametrize("name", EXPLORERS)
 def test_controls_do_not_update_continuously(name):
     ex = getattr(widgets, name)().explorer

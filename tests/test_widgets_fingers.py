@@ -27,14 +27,37 @@ def _pixels(data: bytes) -> np.ndarray:
                                                          (sg.TendonFinger(0.3, 0.15), 2, 2)])
 def test_drawing_shows_the_transmission_and_the_spring(finger, n_links, n_pulleys):
     art = draw_any_finger(1.2, 1.0, finger, mirror=False)
-    assert len(art["phalanges"]) == 1 and len(art["transmission"]) == n_links
-    assert len(art["pulleys"]) == n_pulleys and len(art["spring"]) == 1
-    x, y = art["phalanges"][0].get_data()
-    np.testing.assert_allclose([x[1], y[1]], [finger.L0 + finger.L1 * np.cos(1.2), finger.L1 * np.sin(1.2)])
-    spring = art["spring"][0].get_xydata()
+    names = {name for name, _ in art.lines}
+    assert art.sides == (1.0,) and "phalanges" in names and "spring" in names
+    assert len(names & {"linkage", "tendon", "wrap"}) == n_links
+    assert len(names & {"pulley 1", "pulley 2"}) == n_pulleys
+    x, y = art.lines[("phalanges", 1.0)].get_data()
+    np.testing.assert_allclose([x[1], y[1]], [finger.L0 + finger.L1 * np.cos(1.2), finger.L1 * np.sin(1.2)],
+                               rtol=0, atol=1e-12)
+    np.testing.assert_allclose([x[2], y[2]], [finger.L0 + finger.L1 * np.cos(1.2) + finger.L2 * np.cos(2.2),
+                                              finger.L1 * np.sin(1.2) + finger.L2 * np.sin(2.2)], rtol=0, atol=1e-12)
+    spring = art.lines[("spring", 1.0)].get_xydata()
     centre = (np.array([x[1], y[1]]) if not isinstance(finger, sg.FingerGeometry)
-              else art["transmission"][0].get_xydata()[2])  # the paper's spring sits at the a-b joint A
+              else art.lines[("linkage", 1.0)].get_xydata()[2])  # the paper's spring sits at the a-b joint A
     assert np.max(np.hypot(*(spring - centre).T)) < 0.5 * finger.L1
+
+
+def test_explorer_step_moves_the_drawn_artists_and_adds_none():
+    from springgrasp.widgets_fingers import finger_explorer
+
+    ex = finger_explorer().explorer
+    ax = ex.axes[0]
+    counts = [(len(a.lines), len(a.patches), len(a.texts)) for a in ex.axes]
+    phalanges = ex.mechanism.lines[("phalanges", 1.0)]
+    before = phalanges.get_xydata().copy()
+    ex.controls["kind"].value = "tendon"
+    ex.controls["theta2_rest_deg"].value = 0.0
+    ex.controls["grasp_type"].value = "4-point"  # the enveloping pose: theta1 > 0
+    assert ex.msg.value == ""
+    assert [(len(a.lines), len(a.patches), len(a.texts)) for a in ex.axes] == counts
+    assert ex.mechanism.lines[("phalanges", 1.0)] is phalanges and phalanges in ax.lines
+    assert not np.allclose(phalanges.get_xydata(), before)
+    assert ex.mechanism.lines[("pulley 1", 1.0)].get_xydata().size  # the tendon finger's pulleys shown
 
 
 def test_explorer_switches_finger_and_reports_impossible_combinations():

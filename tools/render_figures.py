@@ -20,6 +20,14 @@ DPI = 80
 THRESHOLD = 32
 
 
+#: Controls moved one after the other in an explorer, a view rendered after each move.
+STEPS = {
+    "statics_explorer": (("grasp_type", "4-point"), ("bound", "min"), ("r_obj", 1.2)),
+    "ranges_explorer": (("L1", 1.8), ("mu", 0.3)),
+    "finger_explorer": (("kind", "four-bar"), ("kind", "tendon"), ("grasp_type", "4-point"), ("mu", 0.3)),
+}
+
+
 def _figures():
     import matplotlib
 
@@ -81,6 +89,23 @@ def render(out: Path) -> None:
             print(f"{name}: skipped ({exc})", file=sys.stderr)
             continue
         (out / f"{name}.png").write_bytes(box.explorer.image.value)
+        for i, (control, value) in enumerate(STEPS.get(name, ())):
+            box.explorer.controls[control].value = value
+            (out / f"{name}_step{i + 1}.png").write_bytes(box.explorer.image.value)
+    from springgrasp.sim.compare import load_study
+    from springgrasp.sim.plotting import animate_closing
+
+    for i, png in enumerate(_player_frames(animate_closing(load_study()["examples"][0], frames=6))):
+        (out / f"animate_closing_frame{i}.png").write_bytes(png)
+
+
+def _player_frames(html: str) -> list[bytes]:
+    """The PNG frames of a ``to_jshtml`` player."""
+    import base64
+    import re
+
+    return [base64.b64decode(m) for m in re.findall(r'data:image/png;base64,([A-Za-z0-9+/=\\\n]+)"',
+                                                      html.replace("\\\n", ""))]
 
 
 def compare(before: Path, after: Path) -> int:

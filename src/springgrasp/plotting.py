@@ -2,8 +2,9 @@
 (Figs. 1-5), the R bounds against the object size (Fig. 7), K against r_obj and
 mu (Fig. 8) and the K ranges of the numerical example (Figs. 17, 20, 22).
 
-Every function takes an optional ``ax`` (or ``fig``) and returns what it drew on,
-so that the book only calls library code.
+Every function takes an optional ``ax`` (or ``fig``); the drawings of the
+gripper return their artists (:mod:`springgrasp.drawing`), the plots what they
+drew on, so that the book only calls library code.
 
 Units: lengths on the axes in the unit L of the geometry; angles in degrees on the axes, [rad] as
 arguments; ``K`` [N m/rad], ``Ta`` [N m], contact forces [N m / L].
@@ -18,7 +19,8 @@ from numpy.typing import ArrayLike
 from ._validation import choice_arg, real_array, real_scalar
 from .geometry import FingerGeometry, load_geometry
 from .grasptypes import GRASP_TYPES
-from .drawing import GRASP_COLORS, GRIPPER_STYLES, GripperArtists, finger_points
+from .drawing import (GRASP_COLORS, GraspArtists, GripperArtists, draw_force_arrows, draw_gripper_artists,
+                      finger_points)
 from .drawing import axes as _axes
 from .kinematics import solve_linkage
 from .statics import finger_statics
@@ -38,7 +40,7 @@ def draw_finger(
     mirror: bool = True,
     linkage: bool = True,
     color: str = "k",
-):
+) -> GripperArtists:
     """Draw the palm, both fingers of the symmetric gripper and their a-b-c
     linkage at the pose ``(theta1, theta2)`` [rad] (Figs. 1-2, 5).
 
@@ -63,17 +65,58 @@ def draw_finger(
 
     Returns
     -------
-    matplotlib.axes.Axes
+    springgrasp.drawing.GripperArtists
+        The palm's and the fingers' lines (``lines[("phalanges", 1.0)]`` runs
+        O1, O2, tip of the right finger), and ``ax``; move them with its
+        ``update``.
     """
     g = load_geometry(geometry)
     theta1 = real_scalar("theta1", theta1)
     theta2 = real_scalar("theta2", theta2)
     ax = _axes(ax, figsize=(5, 5))
-    GripperArtists(ax, "figure", g, finger_points(theta1, theta2, g, linkage=linkage), mirror=mirror, color=color)
+    art = draw_gripper_artists(ax, "figure", g, finger_points(theta1, theta2, g, linkage=linkage), mirror=mirror,
+                               color=color)
+    _finger_axes(ax)
+    return art
+
+
+def _finger_axes(ax) -> None:
     ax.set_aspect("equal")
     ax.set_xlabel("x [L]")
     ax.set_ylabel("y [L]")
-    return ax
+
+
+def _bound_state(g: FingerGeometry, grasp_type: str, bound: str, K: float | None, Ta: float, mu: float,
+                 r_obj: float) -> tuple[dict[str, Any] | None, str | None]:
+    """The pose of one R bound, its K (given, else Eq. 11 at the bound) and the
+    contact forces of Eq. (5) there (trusted input); or None and the reason the
+    grasp type cannot occur."""
+    from .rbounds import _r_bounds
+    from .stiffness import _k_ranges
+
+    b = _r_bounds(g, np.asarray(mu), np.asarray(r_obj), "derived")[grasp_type][bound]
+    if not bool(b.feasible):
+        return None, str(b.reason)
+    th1, th2 = float(b.theta1), float(b.theta2)
+    reason = None
+    if K is None:
+        kr = _k_ranges(g, np.asarray(Ta), np.asarray(mu), np.asarray(r_obj), "derived")[grasp_type]
+        K, reason = float(kr.K_at_R_max if bound == "max" else kr.K_at_R_min), str(kr.reason)
+    has_p1 = bool(np.isfinite(b.p1))
+    p1 = float(b.p1) if has_p1 else 0.0
+    p2 = float(b.p2)
+    s = finger_statics(th1, th2, max(p1, 1e-9), p2, g, K=K, Ta=Ta, mu=mu)
+    F1 = float(s["F1"]) if has_p1 else 0.0
+    F2 = float(s["F2"])
+    u1 = np.array([np.cos(th1), np.sin(th1)])
+    u2 = np.array([np.cos(th1 + th2), np.sin(th1 + th2)])
+    rot = np.array([[0.0, -1.0], [1.0, 0.0]])
+    o1 = np.array([g.L0, 0.0])
+    o2 = o1 + g.L1 * u1
+    forces = [(o1 + p1 * u1, F1 * (rot @ u1))] if has_p1 else []
+    forces.append((o2 + p2 * u2, F2 * (rot @ u2 + mu * u2)))
+    return dict(theta1=th1, theta2=th2, y_obj=float(b.y_obj), K=K, K_reason=reason, F1=F1, F2=F2,
+                forces=forces), None
 
 
 def draw_grasp(
@@ -87,7 +130,7 @@ def draw_grasp(
     bound: str = "max",
     ax=None,
     force_scale: float = 0.5,
-):
+) -> GraspArtists:
     """Draw the gripper holding the object at the pose of one R bound of a grasp
     type, with the contact forces of Eq. (5) as arrows (Figs. 3-5).
 
@@ -110,13 +153,12 @@ def draw_grasp(
 
     Returns
     -------
-    matplotlib.axes.Axes
-        The title states the grasp type, the pose and the forces; where the
-        grasp type cannot occur the axes show the reason instead.
+    springgrasp.drawing.GraspArtists
+        The gripper's artists (the object's circle ``gripper.obj``), the force
+        arrows and ``ax``, whose title states the grasp type, the pose and the
+        forces; where the grasp type cannot occur, only ``message``, the
+        reason shown on the axes instead.
     """
-    from .rbounds import _r_bounds
-    from .stiffness import _k_ranges
-
     g = load_geometry(geometry)
     grasp_type = choice_arg("grasp_type", grasp_type, GRASP_TYPES)
     mu = real_scalar("mu", mu, nonnegative=True)
@@ -126,42 +168,21 @@ def draw_grasp(
     force_scale = real_scalar("force_scale", force_scale, positive=True)
     bound = choice_arg("bound", bound, ("max", "min"))
     ax = _axes(ax, figsize=(5, 5))
-    b = _r_bounds(g, np.asarray(mu), np.asarray(r_obj), "derived")[grasp_type][bound]
-    if not bool(b.feasible):
-        ax.text(0.5, 0.5, f"{grasp_type}: {b.reason}", ha="center", va="center", wrap=True, transform=ax.transAxes)
+    st, reason = _bound_state(g, grasp_type, bound, K, Ta, mu, r_obj)
+    if st is None:
+        text = ax.text(0.5, 0.5, f"{grasp_type}: {reason}", ha="center", va="center", wrap=True,
+                       transform=ax.transAxes)
         ax.set_axis_off()
-        return ax
-    th1, th2 = float(b.theta1), float(b.theta2)
-    if K is None:
-        kr = _k_ranges(g, np.asarray(Ta), np.asarray(mu), np.asarray(r_obj), "derived")[grasp_type]
-        K = float(kr.K_at_R_max if bound == "max" else kr.K_at_R_min)
-    draw_finger(th1, th2, g, ax=ax)
-    y = float(b.y_obj)
-    from matplotlib.patches import Circle
-
-    ax.add_patch(Circle((0, y), r_obj, **GRIPPER_STYLES["figure"]["obj"]))
-    o1 = np.array([g.L0, 0.0])
-    u1 = np.array([np.cos(th1), np.sin(th1)])
-    u2 = np.array([np.cos(th1 + th2), np.sin(th1 + th2)])
-    o2 = o1 + g.L1 * u1
-    p1 = float(b.p1) if np.isfinite(b.p1) else 0.0
-    p2 = float(b.p2)
-    s = finger_statics(th1, th2, max(p1, 1e-9), p2, g, K=K, Ta=Ta, mu=mu)
-    F1 = float(s["F1"]) if np.isfinite(b.p1) else 0.0
-    F2 = float(s["F2"])
-    rot = np.array([[0.0, -1.0], [1.0, 0.0]])
-    arrows = []
-    if np.isfinite(b.p1):
-        arrows.append((o1 + p1 * u1, F1 * (rot @ u1), "F1"))
-    arrows.append((o2 + p2 * u2, F2 * (rot @ u2 + mu * u2), "F2"))
-    for s_ in (1.0, -1.0):
-        for base, vec, name in arrows:
-            mb = base * np.array([s_, 1.0])
-            mv = vec * np.array([s_, 1.0]) * force_scale
-            ax.annotate("", xy=mb + mv, xytext=mb, arrowprops=dict(arrowstyle="->", color="tab:red", lw=1.5))
-    ax.set_title(f"{grasp_type} at R_{bound}: theta1 = {np.degrees(th1):.1f} deg, theta2 = {np.degrees(th2):.1f} deg\n"
-                 f"K = {K:.3g} N m/rad, F1 = {F1:.3g} N, F2 = {F2:.3g} N", fontsize=9)
-    return ax
+        return GraspArtists(ax, None, None, text)
+    gripper = draw_gripper_artists(ax, "figure", g, finger_points(st["theta1"], st["theta2"], g),
+                                   obj=(st["y_obj"], r_obj))
+    _finger_axes(ax)
+    forces = draw_force_arrows(ax, 2 * len(st["forces"]))
+    forces.update(st["forces"], force_scale)
+    ax.set_title(f"{grasp_type} at R_{bound}: theta1 = {np.degrees(st['theta1']):.1f} deg, "
+                 f"theta2 = {np.degrees(st['theta2']):.1f} deg\n"
+                 f"K = {st['K']:.3g} N m/rad, F1 = {st['F1']:.3g} N, F2 = {st['F2']:.3g} N", fontsize=9)
+    return GraspArtists(ax, gripper, forces)
 
 
 def plot_r_bounds(

@@ -10,21 +10,14 @@ Units: ``theta2_rest`` [deg], ``K`` [N m/rad], ``mu`` [1], ``r_obj`` [L]; ``Ta =
 """
 from __future__ import annotations
 
-import html as _html
-import io
-from typing import Any
-
-import numpy as np
-
-from .errors import InvalidParameterError
-from .geometry import Finger, load_geometry
+from .drawing import GRASP_COLORS, draw_gripper_artists, finger_points
+from .geometry import Finger
+from .widgets.framework import _Explorer
 
 __all__ = ["finger_explorer"]
 
-_COLORS = {"5-point": "tab:blue", "4-point": "tab:orange", "3-point": "tab:green"}
 #: Proximal pulley radius of the explorer's tendon finger [L]; the slider sets ``r2 / r1``.
 TENDON_R1 = 0.3
-DPI = 72
 
 
 def _finger(kind: str, given: Finger, theta2_rest_deg: float, ratio: float) -> Finger:
@@ -42,21 +35,20 @@ def _finger(kind: str, given: Finger, theta2_rest_deg: float, ratio: float) -> F
                         theta2_rest_deg=theta2_rest_deg)
 
 
-class _FingerExplorer:
-    """Controls, one figure redrawn on every change, a PNG image and a message line."""
+class _FingerExplorer(_Explorer):
+    """The mechanism, the K ranges and S(K), drawn once and updated in place."""
 
     figsize = (13.0, 4.0)
+    ncols = 3
 
     def __init__(self, geometry: Finger | None):
-        import ipywidgets as w
-        from matplotlib.backends.backend_agg import FigureCanvasAgg
-        from matplotlib.figure import Figure
+        self.kinds = (["given"] if geometry is not None else []) + ["paper", "four-bar", "tendon"]
+        super().__init__(geometry)
 
-        self.given = load_geometry(geometry)
-        kinds = (["given"] if geometry is not None else []) + ["paper", "four-bar", "tendon"]
+    def _controls(self, w):
         style = {"description_width": "initial"}
-        self.controls = {
-            "kind": w.ToggleButtons(options=kinds, value=kinds[0], description="finger"),
+        return {
+            "kind": w.ToggleButtons(options=self.kinds, value=self.kinds[0], description="finger"),
             "grasp_type": w.ToggleButtons(options=["3-point", "4-point"], value="3-point", description="grasp"),
             "theta2_rest_deg": w.FloatSlider(value=180.0, min=0.0, max=240.0, step=5.0, style=style,
                                              description="distal spring rest [deg]"),
@@ -64,75 +56,74 @@ class _FingerExplorer:
             "mu": w.FloatSlider(value=0.5, min=0.0, max=1.0, step=0.05, description="mu"),
             "r_obj": w.FloatSlider(value=1.5, min=0.5, max=3.0, step=0.05, description="r_obj"),
         }
-        self.fig = Figure(figsize=self.figsize, dpi=DPI)
-        FigureCanvasAgg(self.fig)
-        self.axes = list(self.fig.subplots(1, 3))
-        self.image = w.Image(format="png", layout=w.Layout(width=f"{self.figsize[0] * DPI:.0f}px"))
-        self.msg = w.HTML()
-        for c in self.controls.values():
-            c.observe(lambda change: self.refresh(), names="value")
-        self.refresh()
 
-    def values(self) -> dict[str, Any]:
-        return {k: c.value for k, c in self.controls.items()}
+    def _build(self):
+        ax0, ax1, ax2 = self.axes
+        self.mechanism = draw_gripper_artists(ax0, "mechanism", None)
+        ax0.set_aspect("equal")
+        ax0.set_xlabel("x [L]")
+        ax0.set_ylabel("y [L]")
+        self.titles = [ax.set_title("", fontsize=9) for ax in self.axes]
+        self.types = ("5-point", "4-point", "3-point")
+        self.bars = list(ax1.barh(range(3), [0.0] * 3, left=0.0, color=[GRASP_COLORS[gt] for gt in self.types],
+                                  alpha=0.7))
+        ax1.axvline(0.0, color="k", lw=0.8)
+        ax1.set_yticks(range(3), list(self.types))
+        ax1.set_xlabel("K [N m/rad] (Ta = 1 N m)")
+        self.titles[1].set_text("K ranges (Eq. T4)")
+        self.S_line, = ax2.plot([], [])
+        self.S_opt, = ax2.plot([], [], "o", color="k")
+        ax2.set_xlabel("K [N m/rad]")
+        ax2.set_ylabel("S [rad]")
+        # the bars lie under the axes' spines and the K = 0 line: drawn with the background
+        self.dynamic = [*self.mechanism.artists, self.S_line, self.S_opt, self.titles[0], self.titles[2]]
+        self._bars_key = None
 
-    def refresh(self) -> str | None:
-        """Redraw for the current control values; returns the message shown, or None."""
-        v = self.values()
-        self.controls["theta2_rest_deg"].disabled = v["kind"] not in ("four-bar", "tendon")
-        self.controls["ratio"].disabled = v["kind"] != "tendon"
-        try:
-            problem = self._draw(**v)
-        except InvalidParameterError as exc:
-            problem = f"Cannot draw this combination: {exc}"
-        if problem is not None:
-            self.msg.value = f"<b>{_html.escape(problem)}</b>"
-            self.image.layout.display = "none"
-            return problem
-        self.msg.value = ""
-        buf = io.BytesIO()
-        self.fig.savefig(buf, format="png", dpi=DPI)
-        self.image.value = buf.getvalue()
-        self.image.layout.display = None
-        return None
-
-    def _draw(self, kind, grasp_type, theta2_rest_deg, ratio, mu, r_obj) -> str | None:
+    def _update(self, changed, kind, grasp_type, theta2_rest_deg, ratio, mu, r_obj) -> str | None:
         from .design import optimal_stiffness
-        from .finger_drawing import draw_any_finger
         from .stiffness import k_ranges
 
-        f = _finger(kind, self.given, theta2_rest_deg, ratio)
-        kr = k_ranges(f, 1.0, mu, r_obj)
+        self.controls["theta2_rest_deg"].disabled = kind not in ("four-bar", "tendon")
+        self.controls["ratio"].disabled = kind != "tendon"
+        key = (kind, theta2_rest_deg, ratio)
+        f = self.cache("finger").get(key, lambda: _finger(kind, self.base, theta2_rest_deg, ratio))
+        kr = self.cache("ranges").get(key + (mu, r_obj), lambda: k_ranges(f, 1.0, mu, r_obj))
         r = kr[grasp_type]
         if not bool(r.feasible):
             return f"{grasp_type} grasp: {r.reason}"
         lo, hi = max(float(r.K_min), 0.0), float(r.K_max)
         if not hi > 0:
             return f"{grasp_type} grasp: the whole K range is K <= 0 (no spring realises it; move the rest angle)"
-        for ax in self.axes:
-            ax.clear()
         ax0, ax1, ax2 = self.axes
         pose = r.poses["R_max"]
-        draw_any_finger(float(pose["theta1"]), float(pose["theta2"]), f, ax=ax0)
-        ax0.set_title(f"{kind} finger at the R_max pose of the {grasp_type} grasp", fontsize=9)
-        for i, gt in enumerate(("5-point", "4-point", "3-point")):
-            e = kr[gt]
-            if bool(e.feasible):
-                ax1.barh(i, float(e.K_max) - float(e.K_min), left=float(e.K_min), color=_COLORS[gt], alpha=0.7)
-        ax1.axvline(0.0, color="k", lw=0.8)
-        ax1.set_yticks(range(3), ["5-point", "4-point", "3-point"])
-        ax1.set_xlabel("K [N m/rad] (Ta = 1 N m)")
-        ax1.set_title("K ranges (Eq. T4)", fontsize=9)
-        K_opt, S_max, Ks, S = optimal_stiffness(f, grasp_type, lo, hi, 1.0, mu, r_obj, n_k=41)
-        ax2.plot(Ks, S, color=_COLORS[grasp_type])
-        ax2.plot([K_opt], [S_max], "o", color="k")
-        ax2.set_xlabel("K [N m/rad]")
-        ax2.set_ylabel("S [rad]")
-        ax2.set_title(f"S(K) (Eq. 63): K_opt = {K_opt:.4g} N m/rad, S = {S_max:.4g} rad", fontsize=9)
+        self.mechanism.update(f, finger_points(float(pose["theta1"]), float(pose["theta2"]), f, transmission=True))
+        self.titles[0].set_text(f"{kind} finger at the R_max pose of the {grasp_type} grasp")
+        if key + (mu, r_obj) != self._bars_key:
+            self._bars_key = key + (mu, r_obj)
+            self.epoch += 1  # the background changes with the bars
+            for bar, gt in zip(self.bars, self.types):
+                e = kr[gt]
+                bar.set_visible(bool(e.feasible))
+                if bool(e.feasible):
+                    bar.set_x(float(e.K_min))
+                    bar.set_width(float(e.K_max) - float(e.K_min))
+                    bar.sticky_edges.x[:] = [float(e.K_min)]
+        K_opt, S_max, Ks, S = self.cache("S").get(key + (grasp_type, lo, hi, mu, r_obj), lambda: optimal_stiffness(
+            f, grasp_type, lo, hi, 1.0, mu, r_obj, n_k=41))
+        self.S_line.set_data(Ks, S)
+        self.S_line.set_color(GRASP_COLORS[grasp_type])
+        self.S_opt.set_data([K_opt], [S_max])
+        self.titles[2].set_text(f"S(K) (Eq. 63): K_opt = {K_opt:.4g} N m/rad, S = {S_max:.4g} rad")
+        for ax in self.axes:
+            ax.relim(visible_only=True)
+            ax.autoscale_view()
+        before = [ax.get_position().bounds for ax in self.axes]
         self.fig.tight_layout()
+        if [ax.get_position().bounds for ax in self.axes] != before:
+            self.epoch += 1  # the axes moved: draw the background again
         return None
 
-    def widget(self):
+    def widget(self, rows=None):
         import ipywidgets as w
 
         c = self.controls
@@ -156,6 +147,6 @@ def finger_explorer(geometry: Finger | None = None):
     -------
     ipywidgets.VBox
         The controls, a message line and the figure (``.explorer`` holds the explorer, whose
-        ``refresh()`` returns the message shown, or None).
+        ``refresh()`` returns the message shown, or None; its artists are moved in place).
     """
     return _FingerExplorer(geometry).widget()

@@ -8,7 +8,7 @@ from typing import Any
 import numpy as np
 
 from .._validation import int_arg, real_array, real_scalar
-from ..drawing import GripperArtists, finger_points, offline_jshtml
+from ..drawing import draw_gripper_artists, finger_points, offline_jshtml
 from ..errors import InvalidParameterError
 from .outcome_map import CATEGORIES, analytic_category, sim_category
 
@@ -312,23 +312,25 @@ def draw_gripper(ax, theta1: float, theta2: float, y_obj: float, *, geometry=Non
 
     Returns
     -------
-    list
-        The artists drawn.
+    springgrasp.drawing.GripperArtists
+        The palm's, the fingers' and the object's artists (``obj``, ``lines``),
+        and ``ax``; :func:`animate_closing` moves them with ``update``.
     """
     theta1, theta2 = real_scalar("theta1", theta1), real_scalar("theta2", theta2)
     y_obj, r_obj = real_scalar("y_obj", y_obj), real_scalar("r_obj", r_obj, positive=True)
     from ..geometry import load_geometry
 
     g = load_geometry(geometry)
-    return GripperArtists(ax, "simulation", g, finger_points(theta1, theta2, g), obj=(y_obj, r_obj)).artists
+    return draw_gripper_artists(ax, "simulation", g, finger_points(theta1, theta2, g), obj=(y_obj, r_obj))
 
 
 def animate_closing(example: dict[str, Any], *, geometry=None, r_obj: float = 1.5, frames: int = 36,
                     figsize: tuple[float, float] = (4.6, 4.2), dpi: int = 72) -> str:
     """A self-contained HTML player (no kernel, no network) of one recorded closing.
 
-    Drawn by :func:`draw_gripper` from the recorded ``theta1``, ``theta2`` and
-    ``y_obj`` of ``example["history"]`` (a stored simulation), with the time,
+    Drawn by :func:`draw_gripper` at the first recorded ``theta1``, ``theta2``
+    and ``y_obj`` of ``example["history"]`` (a stored simulation) and moved to
+    the others frame by frame, with the time,
     the contacts carrying force and the grasp-state ``(theta2, p2 / L2)`` in the
     title; converted with :func:`springgrasp.drawing.offline_jshtml`.
 
@@ -369,23 +371,23 @@ def animate_closing(example: dict[str, Any], *, geometry=None, r_obj: float = 1.
     idx = np.unique(np.linspace(0, n - 1, max(2, min(frames, n))).round().astype(int))
     fig, ax = plt.subplots(figsize=tuple(figsize), dpi=dpi)
     reach = g.L0 + g.L1 + g.L2
+    gripper = draw_gripper(ax, h["theta1"][idx[0]], h["theta2"][idx[0]], h["y_obj"][idx[0]], geometry=g, r_obj=r_obj)
+    title = ax.set_title("", fontsize=7)
+    ax.set_xlim(-reach, reach)
+    ax.set_ylim(-1.6, reach + 0.3)
+    ax.set_aspect("equal")
+    ax.set_xticks([])
+    ax.set_yticks([])
 
     def frame(k):
-        ax.clear()
         i = idx[k]
-        draw_gripper(ax, h["theta1"][i], h["theta2"][i], h["y_obj"][i], geometry=g, r_obj=r_obj)
+        gripper.update(g, finger_points(h["theta1"][i], h["theta2"][i], g), (h["y_obj"][i], r_obj))
         on = [name for name, key in (("palm", "F_palm"), ("proximal", "F_prox"), ("distal", "F_dist"))
               if h[key][i] > 1e-4]
         q = h["p2"][i] / g.L2
-        ax.set_title(f"t = {h['t'][i]:5.2f} s, theta2 = {math.degrees(h['theta2'][i]):5.1f} deg, "
-                     f"p2/L2 = {'  -  ' if not np.isfinite(q) else f'{q:.2f}'}\ncontacts: {', '.join(on) or 'none'}",
-                     fontsize=7)
-        ax.set_xlim(-reach, reach)
-        ax.set_ylim(-1.6, reach + 0.3)
-        ax.set_aspect("equal")
-        ax.set_xticks([])
-        ax.set_yticks([])
-        return []
+        title.set_text(f"t = {h['t'][i]:5.2f} s, theta2 = {math.degrees(h['theta2'][i]):5.1f} deg, "
+                       f"p2/L2 = {'  -  ' if not np.isfinite(q) else f'{q:.2f}'}\ncontacts: {', '.join(on) or 'none'}")
+        return gripper.artists + [title]
 
     anim = FuncAnimation(fig, frame, frames=len(idx), interval=120, blit=False)
     html = anim.to_jshtml(default_mode="once")

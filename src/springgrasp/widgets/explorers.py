@@ -3,7 +3,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from ..drawing import GRASP_COLORS, GripperArtists, finger_points
+from ..drawing import GRASP_COLORS, GraspArtists, draw_force_arrows, draw_gripper_artists
 from ..geometry import FingerGeometry, load_geometry
 from ..equilibrium import EQUILIBRIUM_GRASP_TYPES
 from ..grasptypes import GRASP_TYPES
@@ -13,71 +13,37 @@ __all__ = ["statics_explorer", "bounds_explorer", "stability_explorer", "design_
            "simulation_explorer"]
 
 # ----------------------------------------------------------------------------- the gripper
-class _Gripper:
-    """The explorers' gripper (:class:`springgrasp.drawing.GripperArtists`) with
-    the object and the contact forces, updated in place."""
-
-    def __init__(self, ax):
-        self.ax = ax
-        self.gripper = GripperArtists(ax, "explorer", None, obj=(0.0, 1.0))
-        self.forces = [ax.annotate("", xy=(0, 0), xytext=(0, 0), arrowprops=dict(arrowstyle="->", color="tab:red", lw=1.5))
-                       for _ in range(4)]
-        ax.set_aspect("equal", adjustable="box")
-        ax.set_xlabel("x [L]")
-        ax.set_ylabel("y [L]")
-        self.artists = [*self.gripper.artists, *self.forces]
-
-    def update(self, g: FingerGeometry, theta1: float, theta2: float, y_obj: float, r_obj: float,
-               arrows: list, force_scale: float = 0.5) -> None:
-        self.gripper.update(g, finger_points(theta1, theta2, g), (y_obj, r_obj))
-        k = 0
-        for s in (1.0, -1.0):
-            for base, vec in arrows:
-                mb = np.asarray(base) * np.array([s, 1.0])
-                mv = np.asarray(vec) * np.array([s, 1.0]) * force_scale
-                self.forces[k].xy = tuple(mb + mv)
-                self.forces[k].set_position(tuple(mb))
-                self.forces[k].set_visible(True)
-                k += 1
-        for j in range(k, 4):
-            self.forces[j].set_visible(False)
-        span = g.L0 + g.L1 + g.L2
-        self.ax.set_xlim(*_nice_limits(-span, span))
-        self.ax.set_ylim(*_nice_limits(-0.35 * span, max(1.1 * span, y_obj + r_obj + 0.1)))
+def _gripper(ax) -> GraspArtists:
+    """The explorers' gripper with the object and the contact forces, drawn
+    empty once and moved with ``update`` (:class:`springgrasp.drawing.GraspArtists`)."""
+    art = GraspArtists(ax, draw_gripper_artists(ax, "explorer", None, obj=(0.0, 1.0)), draw_force_arrows(ax))
+    ax.set_aspect("equal", adjustable="box")
+    ax.set_xlabel("x [L]")
+    ax.set_ylabel("y [L]")
+    return art
 
 
-def _grasp_state(g: FingerGeometry, grasp_type: str, bound: str, K: float | None, Ta: float, mu: float, r_obj: float):
-    """Pose, K and contact forces at one R bound (as ``draw_grasp``), or the reason it cannot occur."""
-    from ..rbounds import _r_bounds
-    from ..statics import finger_statics
-    from ..stiffness import _k_ranges
+def _move_gripper(art: GraspArtists, g: FingerGeometry, theta1: float, theta2: float, y_obj: float, r_obj: float,
+                  forces: list) -> None:
+    """Move the gripper and keep the whole finger (and the object) in view."""
+    art.update(g, theta1, theta2, y_obj, r_obj, forces)
+    span = g.L0 + g.L1 + g.L2
+    art.ax.set_xlim(*_nice_limits(-span, span))
+    art.ax.set_ylim(*_nice_limits(-0.35 * span, max(1.1 * span, y_obj + r_obj + 0.1)))
 
-    b = _r_bounds(g, np.asarray(mu), np.asarray(r_obj), "derived")[grasp_type][bound]
-    if not bool(b.feasible):
-        return None, f"The {grasp_type} grasp cannot hold this object (r_obj = {r_obj:g}, mu = {mu:g}): {b.reason}"
-    th1, th2 = float(b.theta1), float(b.theta2)
-    if K is None:
-        kr = _k_ranges(g, np.asarray(1.0), np.asarray(mu), np.asarray(r_obj), "derived")[grasp_type]
-        K = Ta * float(kr.K_at_R_max if bound == "max" else kr.K_at_R_min)  # Eq. 11 is proportional to Ta
-        if not np.isfinite(K):
-            return None, (f"Cannot draw this combination: no K of Eq. (11) at the {grasp_type} pose of R_{bound} "
-                          f"(theta1 = {np.degrees(th1):.4g} deg, theta2 = {np.degrees(th2):.4g} deg): {kr.reason}")
-    has_p1 = bool(np.isfinite(b.p1))
-    p1 = float(b.p1) if has_p1 else 0.0
-    p2 = float(b.p2)
-    s = finger_statics(th1, th2, max(p1, 1e-9), p2, g, K=K, Ta=Ta, mu=mu)
-    F1 = float(s["F1"]) if has_p1 else 0.0
-    F2 = float(s["F2"])
-    u1 = np.array([np.cos(th1), np.sin(th1)])
-    u2 = np.array([np.cos(th1 + th2), np.sin(th1 + th2)])
-    rot = np.array([[0.0, -1.0], [1.0, 0.0]])
-    o1 = np.array([g.L0, 0.0])
-    o2 = o1 + g.L1 * u1
-    arrows = []
-    if has_p1:
-        arrows.append((o1 + p1 * u1, F1 * (rot @ u1)))
-    arrows.append((o2 + p2 * u2, F2 * (rot @ u2 + mu * u2)))
-    return dict(theta1=th1, theta2=th2, y_obj=float(b.y_obj), K=K, F1=F1, F2=F2, arrows=arrows), None
+
+def _grasp_state(g: FingerGeometry, grasp_type: str, bound: str, Ta: float, mu: float, r_obj: float):
+    """Pose, K of Eq. (11) and contact forces at one R bound (as ``draw_grasp``), or the reason it cannot occur."""
+    from ..plotting import _bound_state
+
+    st, reason = _bound_state(g, grasp_type, bound, None, Ta, mu, r_obj)
+    if st is None:
+        return None, f"The {grasp_type} grasp cannot hold this object (r_obj = {r_obj:g}, mu = {mu:g}): {reason}"
+    if not np.isfinite(st["K"]):
+        return None, (f"Cannot draw this combination: no K of Eq. (11) at the {grasp_type} pose of R_{bound} "
+                      f"(theta1 = {np.degrees(st['theta1']):.4g} deg, theta2 = {np.degrees(st['theta2']):.4g} deg): "
+                      f"{st['K_reason']}")
+    return st, None
 
 
 class _KBars:
@@ -145,7 +111,7 @@ class _StaticsExplorer(_Explorer):
         )
 
     def _build(self):
-        self.gripper = _Gripper(self.axes[0])
+        self.gripper = _gripper(self.axes[0])
         self.title = self.axes[0].set_title("", fontsize=9)
         self.dynamic = [*self.gripper.artists, self.title]
         self.fig.subplots_adjust(left=0.12, right=0.97, top=0.88, bottom=0.1)
@@ -153,11 +119,11 @@ class _StaticsExplorer(_Explorer):
     def _update(self, changed, grasp_type, bound, Ta, mu, r_obj):
         g = self.base
         state, problem = self.cache("state").get(
-            (grasp_type, bound, Ta, mu, r_obj), lambda: _grasp_state(g, grasp_type, bound, None, Ta, mu, r_obj))
+            (grasp_type, bound, Ta, mu, r_obj), lambda: _grasp_state(g, grasp_type, bound, Ta, mu, r_obj))
         if problem:
             return problem
         s = state
-        self.gripper.update(g, s["theta1"], s["theta2"], s["y_obj"], r_obj, s["arrows"])
+        _move_gripper(self.gripper, g, s["theta1"], s["theta2"], s["y_obj"], r_obj, s["forces"])
         self.title.set_text(
             f"{grasp_type} at R_{bound}: theta1 = {np.degrees(s['theta1']):.1f} deg, theta2 = {np.degrees(s['theta2']):.1f} deg\n"
             f"K = {s['K']:.3g} N m/rad (Eq. 11), F1 = {s['F1']:.3g}, F2 = {s['F2']:.3g} N m/L (Eq. 5)")
@@ -538,7 +504,7 @@ class _RangesExplorer(_Explorer):
         super().__init__(geometry)
 
     def _build(self):
-        self.gripper = _Gripper(self.axes[0])
+        self.gripper = _gripper(self.axes[0])
         self.title0 = self.axes[0].set_title("", fontsize=9)
         self.bars = _KBars(self.axes[1])
         self.title1 = self.axes[1].set_title("", fontsize=9)
@@ -548,7 +514,7 @@ class _RangesExplorer(_Explorer):
     def _update(self, changed, Ta, mu, r_obj, L1, L2, a, b, c):
         g = self.cache("geometry").get((L1, L2, a, b, c), lambda: self.base.replace(L1=L1, L2=L2, a=a, b=b, c=c))
         state, problem = self.cache("state").get(
-            (g, Ta, mu, r_obj), lambda: _grasp_state(g, "5-point", "max", None, Ta, mu, r_obj))
+            (g, Ta, mu, r_obj), lambda: _grasp_state(g, "5-point", "max", Ta, mu, r_obj))
         if problem:
             return problem
         from ..kinematics import _solve_linkage
@@ -557,7 +523,7 @@ class _RangesExplorer(_Explorer):
         if not bool(pose.closes):
             return (f"Cannot draw this combination: the a-b-c linkage cannot close at the 5-point pose "
                     f"(theta1 = {np.degrees(state['theta1']):.4g} deg, theta2 = {np.degrees(state['theta2']):.4g} deg)")
-        self.gripper.update(g, state["theta1"], state["theta2"], state["y_obj"], r_obj, state["arrows"])
+        _move_gripper(self.gripper, g, state["theta1"], state["theta2"], state["y_obj"], r_obj, state["forces"])
         self.title0.set_text(f"5-point at R_max: theta1 = {np.degrees(state['theta1']):.1f} deg, "
                              f"theta2 = {np.degrees(state['theta2']):.1f} deg\nK = {state['K']:.3g} N m/rad, "
                              f"F1 = {state['F1']:.3g}, F2 = {state['F2']:.3g} N m/L")
@@ -601,7 +567,7 @@ class _SimulationExplorer(_Explorer):
 
     def _build(self):
         ax0, ax1 = self.axes
-        self.gripper = _Gripper(ax0)
+        self.gripper = _gripper(ax0)
         ax0.set_xlim(-3.2, 3.2)
         ax0.set_ylim(-0.4, 4.2)
         self.title0 = ax0.set_title("", fontsize=9)
@@ -624,7 +590,7 @@ class _SimulationExplorer(_Explorer):
             why = res.initial.reason if res.initial is not None else "it cannot be set up"
             return (f"This initial state cannot be set up with the object (r_obj = 1.5) on the symmetry line "
                     f"touching the distal phalanx only: {why}")
-        self.gripper.update(g, res.theta1, res.theta2, res.y_obj, 1.5, [])
+        _move_gripper(self.gripper, g, res.theta1, res.theta2, res.y_obj, 1.5, [])
         tip = np.isfinite(res.p2) and res.p2 >= 0.99 * g.L2
         self.title0.set_text(f"end of the closing: {res.outcome}{' (held by the fingertip)' if tip else ''}\n"
                              f"theta2 = {np.degrees(res.theta2):.1f} deg, p2/L2 = {res.p2 / g.L2:.2f}"

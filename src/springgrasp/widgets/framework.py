@@ -136,7 +136,7 @@ class _Explorer:
             buf, format="PNG", compress_level=1)
         return buf.getvalue()
 
-    def refresh(self, changed: str | None) -> str | None:
+    def refresh(self, changed: str | None = None) -> str | None:
         """Update the figure for the current control values after ``changed``
         moved (None: everything); returns the message shown, or None."""
         try:

@@ -133,6 +133,3 @@ def k_ranges_animation(
     html = anim.to_jshtml(default_mode="once")
     plt.close(fig)
     return offline_jshtml(html)
-
-
-#: Text labels for matplotlib's jshtml player buttons, which otherwise need Font Awesome from a CDN.
