@@ -4,13 +4,19 @@ Every file the library reads at run time is listed in :data:`STORED` with the
 command that writes it; the wheel ships them all (``pyproject.toml``,
 package-data).  A loader that finds one missing raises
 :func:`missing_file`: a :class:`FileNotFoundError` naming the path and that
-command, never an empty result.
+command, never an empty result.  Every JSON document is read by
+:func:`read_document`; the loaders of the documents are made by
+:func:`document_loader`.
 """
 from __future__ import annotations
 
+import json
+import textwrap
+from os import PathLike
 from pathlib import Path
+from typing import Any, Callable
 
-__all__ = ["DATA_DIR", "STORED", "stored_path", "is_stored", "missing_file"]
+__all__ = ["DATA_DIR", "STORED", "stored_path", "is_stored", "missing_file", "read_document", "document_loader"]
 
 #: Directory of the stored files inside the installed package.
 DATA_DIR = Path(__file__).resolve().parent / "data"
@@ -89,3 +95,103 @@ def missing_file(path: str | Path) -> FileNotFoundError:
     how = STORED.get(p.name, "the script that wrote it (see scripts/)")
     return FileNotFoundError(f"stored file {str(p)!r} of springgrasp is missing (an incomplete installation or "
                              f"checkout); regenerate it with: {how}")
+
+
+def read_document(path: str | PathLike[str], keys: tuple[str, ...], what: str) -> dict[str, Any]:
+    """Read a JSON document that must be an object with ``keys``.
+
+    Parameters
+    ----------
+    path : path-like
+        The file.
+    keys : tuple of str
+        Keys the document must have.
+    what : str
+        What it is, for the error message.
+
+    Returns
+    -------
+    dict
+
+    Raises
+    ------
+    InvalidParameterError
+        (``path``) if the file cannot be read, is not JSON or lacks a key.
+    FileNotFoundError
+        If ``path`` is a file stored with the package and is missing (the
+        message names the command that regenerates it).
+    """
+    from .errors import InvalidParameterError
+
+    path = Path(path)
+    try:
+        with open(path, encoding="utf-8") as fh:
+            doc = json.load(fh)
+    except FileNotFoundError as exc:
+        if is_stored(path):
+            raise missing_file(path) from None
+        raise InvalidParameterError("path", f"cannot read {str(path)!r}: {exc.strerror}") from None
+    except OSError as exc:
+        raise InvalidParameterError("path", f"cannot read {str(path)!r}: {exc.strerror}") from None
+    except json.JSONDecodeError as exc:
+        raise InvalidParameterError("path", f"{str(path)!r} is not valid JSON: {exc.msg}") from None
+    if not isinstance(doc, dict) or any(k not in doc for k in keys):
+        raise InvalidParameterError("path", f"{str(path)!r} is not {what}")
+    return doc
+
+
+_LOADER_DOC = """{summary}
+
+Parameters
+----------
+path : path-like, optional
+    Default {default_doc}.
+
+Returns
+-------
+dict
+    {returns}
+
+Raises
+------
+InvalidParameterError
+    (``path``) if the file cannot be read, is not JSON or is not {what}.
+FileNotFoundError
+    If the file stored with the package is missing (the message names the
+    command that regenerates it).
+"""
+
+
+def document_loader(name: str, module: str, default: Callable[[], Path], default_doc: str, keys: tuple[str, ...],
+                    what: str, summary: str, returns: str) -> Callable[..., dict[str, Any]]:
+    """A public loader ``name(path=None)`` of one kind of JSON document: :func:`read_document` of
+    ``path``, by default of ``default()``, with its numpydoc docstring.
+
+    Parameters
+    ----------
+    name, module : str
+        The loader's name and the module it is public in.
+    default : callable
+        The default path (called on every load).
+    default_doc : str
+        The default path, as the docstring names it.
+    keys : tuple of str
+        Keys the document must have.
+    what : str
+        What the document is ("a study document"), for the error message.
+    summary, returns : str
+        The docstring's first line and its description of the document's members.
+
+    Returns
+    -------
+    callable
+    """
+
+    def load(path: str | PathLike[str] | None = None) -> dict[str, Any]:
+        return read_document(default() if path is None else path, keys, what)
+
+    load.__name__ = load.__qualname__ = name
+    load.__module__ = module
+    load.__doc__ = _LOADER_DOC.format(summary=summary, default_doc=default_doc, what=what,
+                                      returns=textwrap.fill(returns, 88, subsequent_indent="    "))
+    return load

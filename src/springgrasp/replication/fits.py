@@ -5,7 +5,6 @@ Units: K in [N m/rad], lengths [L], angles in degrees where a name ends in ``_de
 """
 from __future__ import annotations
 
-import copy
 import itertools
 import math
 from dataclasses import asdict, dataclass

@@ -11,13 +11,12 @@ from __future__ import annotations
 
 import json
 import math
-from importlib import resources
 from typing import Any
 
 import numpy as np
 from numpy.typing import NDArray
 
-from .._stored import STORED, missing_file, stored_path
+from .._stored import STORED, read_document, stored_path
 from .._validation import real_scalar
 from ..errors import InvalidParameterError
 
@@ -112,10 +111,7 @@ def read_data(name: str) -> dict[str, Any]:
     files = sorted(n[:-5] for n in STORED if n.endswith(".json"))
     if name not in files:
         raise InvalidParameterError("name", f"must be one of {', '.join(files)}, got {name!r}")
-    res = resources.files("springgrasp").joinpath(f"data/{name}.json")
-    if not res.is_file():
-        raise missing_file(stored_path(f"{name}.json"))
-    return json.loads(res.read_text(encoding="utf-8"))
+    return read_document(stored_path(f"{name}.json"), (), "a JSON object")
 
 
 def paper_values() -> dict[str, Any]:

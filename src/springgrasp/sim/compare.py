@@ -11,7 +11,6 @@ gripper.
 from __future__ import annotations
 
 import math
-from os import PathLike
 from pathlib import Path
 from typing import Any, Sequence
 
@@ -21,7 +20,7 @@ from .._validation import choice_arg, int_arg, real_list, real_scalar
 from ..errors import InvalidParameterError
 from ..geometry import FingerGeometry, load_geometry
 from .area import BIT, adaptive_area, coulomb_labeler, plane_grid
-from .documents import read_document
+from .._stored import document_loader, stored_path
 
 __all__ = ["METRICS", "analytic_curves", "compare_curves", "verdict", "default_study_path", "load_study",
            "load_finger_study"]
@@ -31,46 +30,20 @@ def default_study_path() -> Path:
     return Path(__file__).resolve().parent.parent / "data" / "sim_area.json"
 
 
-def load_study(path: str | PathLike[str] | None = None) -> dict[str, Any]:
-    """Read the analysed campaign (``scripts/sim_area_campaign.py --analyse``).
+load_study = document_loader(
+    "load_study", __name__, default_study_path, ":func:`default_study_path`", ("sweeps", "config"), "a study document",
+    "Read the analysed campaign (``scripts/sim_area_campaign.py --analyse``).",
+    "``config``, ``sweeps`` (``main``, ``mu``, ``ta``, ``fixed``: ``K`` [N m/rad], ``sim``, ``analytic``, "
+    "``compare``), ``runs``, ``records``, ``halving`` and ``examples`` (stored closings).")
 
-    Parameters
-    ----------
-    path : path-like, optional
-        Default :func:`default_study_path`.
-
-    Returns
-    -------
-    dict
-
-    Raises
-    ------
-    InvalidParameterError
-        If the file cannot be read or is not a study document.
-    """
-    return read_document(default_study_path() if path is None else path, ("sweeps", "config"), "a study document")
-
-
-def load_finger_study(path: str | PathLike[str] | None = None) -> dict[str, Any]:
-    """Read S_sim(K) of the classic four-bar finger against its metrics (``scripts/fingers_sim_area.py --analyse``).
-
-    Parameters
-    ----------
-    path : path-like, optional
-        Default ``springgrasp/data/sim_area_fourbar.json``.
-
-    Returns
-    -------
-    dict
-        ``finger``, ``mu``, ``Ta``, ``r_obj``, ``levels``, ``K`` [N m/rad], ``sim`` (grasp type and
-        grasp type + ``"_se"`` -> areas [rad] per K), ``analytic`` (grasp type -> ``paper``,
-        ``coulomb`` -> areas [rad] per K), ``compare`` (grasp type -> :func:`compare_curves`),
-        ``n_records``, ``sim_cpu_s``.
-    """
-    from .._stored import stored_path
-
-    return read_document(stored_path("sim_area_fourbar.json") if path is None else path,
-                         ("K", "sim", "analytic", "compare"), "a finger's simulated-area document")
+load_finger_study = document_loader(
+    "load_finger_study", __name__, lambda: stored_path("sim_area_fourbar.json"),
+    "``springgrasp/data/sim_area_fourbar.json``", ("K", "sim", "analytic", "compare"),
+    "a finger's simulated-area document",
+    "Read S_sim(K) of the classic four-bar finger against its metrics (``scripts/fingers_sim_area.py --analyse``).",
+    "``finger``, ``mu``, ``Ta``, ``r_obj``, ``levels``, ``K`` [N m/rad], ``sim`` (grasp type and grasp type + "
+    "``\"_se\"`` -> areas [rad] per K), ``analytic`` (grasp type -> ``paper``, ``coulomb`` -> areas [rad] per K), "
+    "``compare`` (grasp type -> :func:`compare_curves`), ``n_records``, ``sim_cpu_s``.")
 
 
 def verdict(compare: dict[str, Any], S_sim_se: Sequence[float], K_values: Sequence[float], metric: str) -> str:

@@ -1,57 +1,12 @@
 """Reading the stored simulation documents, and the campaigns' progress bar."""
 from __future__ import annotations
 
-import json
 import time
-from os import PathLike
-from pathlib import Path
-from typing import Any, Callable
+from typing import Callable
 
-from .._stored import is_stored, missing_file
-from ..errors import InvalidParameterError
+from .._stored import read_document
 
 __all__ = ["read_document", "terminal_progress"]
-
-
-def read_document(path: str | PathLike[str], keys: tuple[str, ...], what: str) -> dict[str, Any]:
-    """Read a JSON document that must be an object with ``keys``.
-
-    Parameters
-    ----------
-    path : path-like
-        The file.
-    keys : tuple of str
-        Keys the document must have.
-    what : str
-        What it is, for the error message.
-
-    Returns
-    -------
-    dict
-
-    Raises
-    ------
-    InvalidParameterError
-        (``path``) if the file cannot be read, is not JSON or lacks a key.
-    FileNotFoundError
-        If ``path`` is a file stored with the package and is missing (the
-        message names the command that regenerates it).
-    """
-    path = Path(path)
-    try:
-        with open(path, encoding="utf-8") as fh:
-            doc = json.load(fh)
-    except FileNotFoundError as exc:
-        if is_stored(path):
-            raise missing_file(path) from None
-        raise InvalidParameterError("path", f"cannot read {str(path)!r}: {exc.strerror}") from None
-    except OSError as exc:
-        raise InvalidParameterError("path", f"cannot read {str(path)!r}: {exc.strerror}") from None
-    except json.JSONDecodeError as exc:
-        raise InvalidParameterError("path", f"{str(path)!r} is not valid JSON: {exc.msg}") from None
-    if not isinstance(doc, dict) or any(k not in doc for k in keys):
-        raise InvalidParameterError("path", f"{str(path)!r} is not {what}")
-    return doc
 
 
 def terminal_progress(stream=None) -> Callable[[int, int, str], None]:

@@ -36,7 +36,7 @@ from ..errors import InvalidParameterError
 from ..geometry import FingerGeometry, load_geometry
 from ..equilibrium import _eq16_4point, _eq17_3point
 from .analytic import equilibrium_3pt, follow
-from .documents import read_document
+from .._stored import document_loader
 from .model import SimParams, theta2_limits
 from .run import initial_state, simulate
 
@@ -573,22 +573,8 @@ def save_campaign(doc: dict[str, Any], path: str | PathLike[str] | None = None) 
     return write(path, _jsonable(doc, 7))
 
 
-def load_campaign(path: str | PathLike[str] | None = None) -> dict[str, Any]:
-    """Read a campaign document written by :func:`save_campaign`.
-
-    Parameters
-    ----------
-    path : path-like, optional
-        Default :func:`default_data_path`.
-
-    Returns
-    -------
-    dict
-
-    Raises
-    ------
-    InvalidParameterError
-        If the file cannot be read or is not a campaign document.
-    """
-    return read_document(default_data_path() if path is None else path, ("sim", "config"),
-                         "a simulation campaign document")
+load_campaign = document_loader(
+    "load_campaign", __name__, lambda: default_data_path(), ":func:`default_data_path`", ("sim", "config"),
+    "a simulation campaign document", "Read a campaign document written by :func:`save_campaign`.",
+    "``config``, ``sim`` (object mode -> K -> outcomes on the grid), ``analytic`` (variant -> K -> "
+    "categories), ``fine``, ``curves``, ``k_ranges``, ``halving``, ``examples`` and ``summary``.")

@@ -28,7 +28,7 @@ from os import PathLike
 from pathlib import Path
 from typing import Any, Sequence
 
-from .._stored import missing_file, stored_path
+from .._stored import document_loader, stored_path
 from .._validation import int_arg, real_scalar
 from .run import SimParams, theta2_limits
 from .area import _LIMIT_TOL, TIP_FRACTION, PlaneGrid, record_label
@@ -353,27 +353,9 @@ def default_regeneration_path() -> Path:
     return stored_path("sim_regeneration.json")
 
 
-def load_regeneration(path: str | PathLike[str] | None = None) -> dict[str, Any]:
-    """The stored regeneration measurement (``scripts/regenerate_records.py --store``).
-
-    Parameters
-    ----------
-    path : path-like, optional
-        Default :func:`default_regeneration_path`.
-
-    Returns
-    -------
-    dict
-        ``sample``, ``seed``, ``machine`` and ``runs``: the
-        :meth:`RegenerationReport.to_dict` of the run from the stored starts
-        and of the run from starts :data:`PERTURBATION` away.
-
-    Raises
-    ------
-    FileNotFoundError
-        Naming the file and the command that writes it.
-    """
-    path = default_regeneration_path() if path is None else Path(path)
-    if not path.exists():
-        raise missing_file(path)
-    return json.loads(path.read_text(encoding="utf-8"))
+load_regeneration = document_loader(
+    "load_regeneration", __name__, default_regeneration_path, ":func:`default_regeneration_path`",
+    ("sample", "runs"), "a regeneration measurement",
+    "The stored regeneration measurement (``scripts/regenerate_records.py --store``).",
+    "``sample``, ``seed``, ``machine`` and ``runs``: the :meth:`RegenerationReport.to_dict` of the run from "
+    "the stored starts and of the run from starts :data:`PERTURBATION` away.")
