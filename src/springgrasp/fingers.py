@@ -39,7 +39,7 @@ from numpy.typing import NDArray
 
 from ._validation import real_scalar
 from .errors import InvalidParameterError
-from .geometry import Finger, FingerGeometry
+from .geometry import Finger, FingerGeometry, _fields_of
 
 __all__ = ["FourBarFinger", "TendonFinger", "NumericFinger"]
 
@@ -67,17 +67,7 @@ class _Record(Finger):
         InvalidParameterError
             On an unknown key or an invalid value.
         """
-        if not isinstance(data, Mapping):
-            raise InvalidParameterError("geometry", "must be a JSON object (mapping of names to numbers)")
-        data = dict(data)
-        if data.pop("type", cls.kind) != cls.kind:
-            raise InvalidParameterError("type", f"must be {cls.kind!r} for a {cls.__name__}")
-        names = {f.name for f in dataclasses.fields(cls)}
-        for key in data:
-            if key not in names:
-                raise InvalidParameterError(str(key), f"is not a parameter of a {cls.kind} finger "
-                                                      f"(known: {', '.join(sorted(names))})")
-        return cls(**data)
+        return cls(**_fields_of(cls, data, f"a parameter of a {cls.kind} finger", cls.kind))
 
     @property
     def theta2_rest(self) -> float:

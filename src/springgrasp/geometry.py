@@ -240,13 +240,7 @@ class FingerGeometry(Finger):
         InvalidParameterError
             On an unknown key or an invalid value.
         """
-        if not isinstance(data, Mapping):
-            raise InvalidParameterError("geometry", "must be a JSON object (mapping of names to numbers)")
-        names = {f.name for f in dataclasses.fields(cls)}
-        for key in data:
-            if key not in names:
-                raise InvalidParameterError(str(key), f"is not a geometry parameter (known: {', '.join(sorted(names))})")
-        return cls(**dict(data))
+        return cls(**_fields_of(cls, data, "a geometry parameter"))
 
     @classmethod
     def from_json(cls, path: str | PathLike[str]) -> "FingerGeometry":
@@ -258,6 +252,22 @@ class FingerGeometry(Finger):
             If the file cannot be read, is not valid JSON, or holds invalid values.
         """
         return cls.from_dict(_read_json(path))
+
+
+def _fields_of(cls: type, data: Any, what: str, kind: str | None = None) -> dict[str, Any]:
+    """``data``, a mapping of the fields of the dataclass ``cls``, as a dict; with ``kind`` its
+    ``"type"`` (if given) must be ``kind`` and is dropped.  Raises InvalidParameterError naming an
+    unknown key (``"is not {what}"``)."""
+    if not isinstance(data, Mapping):
+        raise InvalidParameterError("geometry", "must be a JSON object (mapping of names to numbers)")
+    data = dict(data)
+    if kind is not None and data.pop("type", kind) != kind:
+        raise InvalidParameterError("type", f"must be {kind!r} for a {cls.__name__}")
+    names = {f.name for f in dataclasses.fields(cls)}
+    for key in data:
+        if key not in names:
+            raise InvalidParameterError(str(key), f"is not {what} (known: {', '.join(sorted(names))})")
+    return data
 
 
 def _read_json(path: "str | PathLike[str]") -> Any:
