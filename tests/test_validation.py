@@ -418,7 +418,8 @@ NOT_NUMERIC = {
     "coulomb_motion": "kernel of the Coulomb-aware motion on a validated plane (trusted input)",
     "area_grid_coulomb": "kernel of the Coulomb-aware area on a validated plane (trusted input)",
     # springgrasp.drawing: the shared figure elements, called by the figure functions after they validated
-    "axes": "matplotlib axes or pyplot keywords", "finger_points": "kernel of the drawings (trusted pose and finger)",
+    "axes": "matplotlib axes or pyplot keywords", "figure_axes": "matplotlib axes or pyplot keywords",
+    "finger_points": "kernel of the drawings (trusted pose and finger)",
     "draw_gripper_artists": "a drawing of trusted poses (the figure functions validate)",
     "draw_force_arrows": "hidden arrows on given axes (moved by the figure functions)", "classify": "kernel of method (b) on a validated plane",
     "area_grid": "kernel of method (b) on a validated plane", "trajectory_ends": "kernel on a validated plane",

@@ -19,7 +19,7 @@ import numpy as np
 
 from .geometry import Finger, FingerGeometry
 
-__all__ = ["GRASP_COLORS", "axes", "finger_points", "GRIPPER_STYLES", "GripperArtists", "draw_gripper_artists",
+__all__ = ["GRASP_COLORS", "axes", "figure_axes", "finger_points", "GRIPPER_STYLES", "GripperArtists", "draw_gripper_artists",
            "ForceArrows", "draw_force_arrows", "GraspArtists", "offline_jshtml"]
 
 #: Colour of each grasp type in every figure.
@@ -45,6 +45,33 @@ def axes(ax=None, **kw):
     if ax is None:
         _, ax = plt.subplots(**kw)
     return ax
+
+
+def figure_axes(axes=None, n: int | None = None, **kw):
+    """``(figure, axes)``: those of the given ``axes``, or a new pyplot figure.
+
+    Parameters
+    ----------
+    axes : matplotlib.axes.Axes or sequence of them, optional
+        Axes to draw on: one (``n`` None) or a sequence of panels.
+    n : int, optional
+        Panels of a new figure, in a row (``plt.subplots(1, n, squeeze=False, **kw)``);
+        None: one axes.
+    **kw
+        Keyword arguments of ``matplotlib.pyplot.subplots`` (e.g. ``figsize``).
+
+    Returns
+    -------
+    (matplotlib.figure.Figure, Axes or array of Axes)
+    """
+    import matplotlib.pyplot as plt
+
+    if axes is not None:
+        return (axes.figure if n is None else axes[0].figure), axes
+    if n is None:
+        return plt.subplots(**kw)
+    fig, grid = plt.subplots(1, n, squeeze=False, **kw)
+    return fig, grid[0]
 
 
 def _e(angle: float) -> np.ndarray:

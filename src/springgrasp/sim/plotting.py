@@ -8,7 +8,7 @@ from typing import Any
 import numpy as np
 
 from .._validation import int_arg, real_array, real_scalar
-from ..drawing import draw_gripper_artists, finger_points, offline_jshtml
+from ..drawing import draw_gripper_artists, figure_axes, finger_points, offline_jshtml
 from ..errors import InvalidParameterError
 from .outcome_map import CATEGORIES, analytic_category, sim_category
 
@@ -23,9 +23,20 @@ def _nan(x):
     return np.array([[np.nan if v is None else v for v in row] for row in x], dtype=float)
 
 
+def _require(value: Any, name: str, key: str, message: str) -> None:
+    """InvalidParameterError ``name``: ``message``, unless ``value`` is a dict with ``key``."""
+    if not isinstance(value, dict) or key not in value:
+        raise InvalidParameterError(name, message)
+
+
+def _history(example: dict[str, Any]) -> dict[str, np.ndarray]:
+    """A stored closing's history as float arrays (a stored null is NaN)."""
+    return {k: np.asarray([np.nan if v is None else v for v in vals], dtype=float)
+            for k, vals in example["history"].items()}
+
+
 def _check(doc: dict[str, Any], object_mode: str, variant: str) -> None:
-    if not isinstance(doc, dict) or "sim" not in doc:
-        raise InvalidParameterError("doc", "must be a campaign document (load_campaign)")
+    _require(doc, "doc", "sim", "must be a campaign document (load_campaign)")
     if object_mode not in doc["sim"]:
         raise InvalidParameterError("object_mode", f"must be one of {sorted(doc['sim'])}, got {object_mode!r}")
     if variant not in doc["analytic"]:
@@ -60,18 +71,13 @@ def plot_outcome_maps(doc: dict[str, Any], object_mode: str = "free", variant: s
     -------
     matplotlib.figure.Figure
     """
-    import matplotlib.pyplot as plt
     from matplotlib.colors import ListedColormap
     from matplotlib.lines import Line2D
 
     _check(doc, object_mode, variant)
     cfg = doc["config"]
     Ks = list(doc["sim"][object_mode])
-    if axes is None:
-        fig, axes = plt.subplots(1, len(Ks), figsize=(4.2 * len(Ks), 3.9), sharey=True, squeeze=False)
-        axes = axes[0]
-    else:
-        fig = axes[0].figure
+    fig, axes = figure_axes(axes, len(Ks), figsize=(4.2 * len(Ks), 3.9), sharey=True)
     fine = doc["fine"]
     ft, fq = np.asarray(fine["theta2_deg"]), np.asarray(fine["p2_frac"])
     inv = {v: k for k, v in fine["codes"].items()}
@@ -142,17 +148,10 @@ def plot_agreement(doc: dict[str, Any], *, axes=None):
     -------
     matplotlib.figure.Figure
     """
-    import matplotlib.pyplot as plt
-
-    if not isinstance(doc, dict) or "summary" not in doc:
-        raise InvalidParameterError("doc", "must be a campaign document (load_campaign)")
+    _require(doc, "doc", "summary", "must be a campaign document (load_campaign)")
     ag = doc["summary"]["agreement"]
     object_modes = list(ag)
-    if axes is None:
-        fig, axes = plt.subplots(1, len(object_modes), figsize=(5.2 * len(object_modes), 3.4), sharey=True, squeeze=False)
-        axes = axes[0]
-    else:
-        fig = axes[0].figure
+    fig, axes = figure_axes(axes, len(object_modes), figsize=(5.2 * len(object_modes), 3.4), sharey=True)
     variants = [v for v in doc["analytic"]]
     colors = ["#4c72b0", "#55a868", "#dd8452", "#8172b2"]
     w = 0.8 / len(variants)
@@ -193,15 +192,9 @@ def plot_history(example: dict[str, Any], *, axes=None):
     -------
     matplotlib.figure.Figure
     """
-    import matplotlib.pyplot as plt
-
-    if not isinstance(example, dict) or "history" not in example:
-        raise InvalidParameterError("example", "must be an entry of doc['examples']")
-    h = {k: np.asarray([np.nan if v is None else v for v in vals], dtype=float) for k, vals in example["history"].items()}
-    if axes is None:
-        fig, axes = plt.subplots(1, 3, figsize=(11, 2.9))
-    else:
-        fig = axes[0].figure
+    _require(example, "example", "history", "must be an entry of doc['examples']")
+    h = _history(example)
+    fig, axes = figure_axes(axes, 3, figsize=(11, 2.9))
     t = h["t"]
     axes[0].plot(t, np.degrees(h["theta1"]), label=r"$\theta_1$")
     axes[0].plot(t, np.degrees(h["theta2"]), label=r"$\theta_2$")
@@ -250,19 +243,13 @@ def plot_simulated_areas(study: dict[str, Any], grasp_type: str = "3-point", swe
     -------
     matplotlib.figure.Figure
     """
-    import matplotlib.pyplot as plt
-
-    if not isinstance(study, dict) or "sweeps" not in study:
-        raise InvalidParameterError("study", "must be the study document (sim_area.json)")
+    _require(study, "study", "sweeps", "must be the study document (sim_area.json)")
     if sweep not in study["sweeps"]:
         raise InvalidParameterError("sweep", f"must be one of {sorted(study['sweeps'])}, got {sweep!r}")
     sw = study["sweeps"][sweep]
     if grasp_type not in sw["sim"]:
         raise InvalidParameterError("grasp_type", f"must be '3-point' or '4-point', got {grasp_type!r}")
-    if ax is None:
-        fig, ax = plt.subplots(figsize=(7.5, 4.2))
-    else:
-        fig = ax.figure
+    fig, ax = figure_axes(ax, figsize=(7.5, 4.2))
     K = np.asarray(sw["K"])
     an = sw["analytic"][grasp_type]
     comp = sw["compare"][grasp_type]
@@ -358,15 +345,14 @@ def animate_closing(example: dict[str, Any], *, geometry=None, r_obj: float = 1.
     figsize, dpi = real_array("figsize", figsize, positive=True), int_arg("dpi", dpi, 1)
     if figsize.shape != (2,):
         raise InvalidParameterError("figsize", "must be two numbers WIDTH HEIGHT")
-    if not isinstance(example, dict) or "history" not in example:
-        raise InvalidParameterError("example", "must hold a recorded 'history'")
+    _require(example, "example", "history", "must hold a recorded 'history'")
     import matplotlib.pyplot as plt
     from matplotlib.animation import FuncAnimation
 
     from ..geometry import load_geometry
 
     g = load_geometry(geometry)
-    h = {k: np.asarray([np.nan if v is None else v for v in vals], dtype=float) for k, vals in example["history"].items()}
+    h = _history(example)
     n = len(h["t"])
     idx = np.unique(np.linspace(0, n - 1, max(2, min(frames, n))).round().astype(int))
     fig, ax = plt.subplots(figsize=tuple(figsize), dpi=dpi)
