@@ -30,7 +30,6 @@ Units: lengths [L]; angles [rad] (degrees where a name ends in ``_deg``); ``m_ij
 from __future__ import annotations
 
 import dataclasses
-import math
 from dataclasses import dataclass
 from typing import Any, Callable, Mapping
 
@@ -39,7 +38,7 @@ from numpy.typing import NDArray
 
 from ._validation import real_scalar
 from .errors import InvalidParameterError
-from .geometry import Finger, FingerGeometry, _fields_of
+from .geometry import Finger, FingerGeometry, _fields_of, _Radians
 
 __all__ = ["FourBarFinger", "TendonFinger", "NumericFinger"]
 
@@ -69,10 +68,7 @@ class _Record(Finger):
         """
         return cls(**_fields_of(cls, data, f"a parameter of a {cls.kind} finger", cls.kind))
 
-    @property
-    def theta2_rest(self) -> float:
-        """Rest angle of the distal-joint spring [rad]."""
-        return math.radians(self.theta2_rest_deg)
+    theta2_rest = _Radians("Rest angle of the distal-joint spring [rad].")
 
     @property
     def gamma0(self) -> float:

@@ -95,6 +95,20 @@ class Finger:
         """The transmission does not depend on ``theta1`` (then neither does the 3-point residual)."""
         return False
 _ANGLES = ("psi_deg", "alpha_deg", "gamma0_deg", "gamma_offset_deg")
+
+
+class _Radians:
+    """A read-only attribute ``name``: the field ``name_deg`` [deg] in [rad]."""
+
+    def __init__(self, doc: str | None = None):
+        self.doc = doc
+
+    def __set_name__(self, owner: type, name: str) -> None:
+        self.field = f"{name}_deg"
+        self.__doc__ = self.doc or f"``{name}`` [rad]."
+
+    def __get__(self, obj: Any, owner: type | None = None) -> Any:
+        return self if obj is None else math.radians(getattr(obj, self.field))
 _SIGNS = ("branch", "psi_sign", "gamma_sign")
 
 
@@ -190,25 +204,10 @@ class FingerGeometry(Finger):
         return self.d == 0
 
     # ------------------------------------------------------------------ angles
-    @property
-    def psi(self) -> float:
-        """``psi`` [rad]."""
-        return math.radians(self.psi_deg)
-
-    @property
-    def alpha(self) -> float:
-        """``alpha`` [rad]."""
-        return math.radians(self.alpha_deg)
-
-    @property
-    def gamma0(self) -> float:
-        """``gamma0`` [rad]."""
-        return math.radians(self.gamma0_deg)
-
-    @property
-    def gamma_offset(self) -> float:
-        """``gamma_offset`` [rad]."""
-        return math.radians(self.gamma_offset_deg)
+    psi = _Radians()
+    alpha = _Radians()
+    gamma0 = _Radians()
+    gamma_offset = _Radians()
 
     @property
     def phi3_offset(self) -> float:
