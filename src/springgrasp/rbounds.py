@@ -64,6 +64,7 @@ from typing import Any
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
+from ._docstrings import with_sections
 from ._validation import real_array
 from .errors import InvalidParameterError
 from .geometry import FingerGeometry
@@ -296,7 +297,38 @@ def _r_split(g: FingerGeometry) -> float:
     return math.inf if g.L1 > g.L0 + g.L2 else 0.0
 
 
+# --------------------------------------------------------------------------- the public bounds
+#: The parameters of every public bound and of :func:`r_bounds`.
+_PARAMETERS = """
+    Parameters
+    ----------
+    geometry : FingerGeometry or None
+        Finger geometry; only ``L0``, ``L1``, ``L2`` [L] are used (not the linkage).
+    mu : array_like
+        Static friction coefficient [dimensionless], ``>= 0``.
+    r_obj : array_like
+        Object radius [L], ``> 0``; broadcasts with ``mu``.
+    variant : {"derived", "printed"}, default "derived"
+        R bounds re-derived (default) or as printed in the paper.
+"""
+_BOUND_RETURNS = """
+    Returns
+    -------
+    BoundPose
+        The bound ``R`` [dimensionless] with its pose (angles [rad], contact
+        locations [L]), ``feasible`` and ``reason``.
+"""
+_RAISES = """
+    Raises
+    ------
+    InvalidParameterError
+        Non-finite ``mu`` or ``r_obj``, ``mu < 0``, ``r_obj <= 0``, shapes
+        that do not broadcast, unknown ``variant``, invalid geometry.
+"""
+
+
 # --------------------------------------------------------------------------- 5-point
+@with_sections(_PARAMETERS, _BOUND_RETURNS)
 def r5_max(geometry: FingerGeometry, mu: ArrayLike, r_obj: ArrayLike, variant: str = "derived") -> BoundPose:
     """Upper bound of R in the 5-point grasp, Eqs. (35)-(36).
 
@@ -309,22 +341,6 @@ def r5_max(geometry: FingerGeometry, mu: ArrayLike, r_obj: ArrayLike, variant: s
     positive for every ``R``: ``R5max = inf`` with a note.  Both variants are
     the same (Eq. 36 is correct).
 
-    Parameters
-    ----------
-    geometry : FingerGeometry or None
-        ``L0``, ``L1``, ``L2`` [L].
-    mu : array_like
-        Static friction coefficient [dimensionless], ``>= 0``.
-    r_obj : array_like
-        Object radius [L], ``> 0``; broadcasts with ``mu``.
-    variant : {"derived", "printed"}, default "derived"
-        R bounds re-derived (default) or as printed in the paper.
-
-    Returns
-    -------
-    BoundPose
-        The bound ``R`` [dimensionless] with its pose (angles [rad], contact
-        locations [L]), ``feasible`` and ``reason``.
     """
     return _r5_max(*_inputs(geometry, mu, r_obj, variant))
 
@@ -343,6 +359,7 @@ def _r5_max(g: FingerGeometry, variant: str, mu, r) -> BoundPose:
     return _bound(pose, R, checks, "5-point", "max", variant, "Eqs. 15, 22-23, 33-36")
 
 
+@with_sections(_PARAMETERS, _BOUND_RETURNS)
 def r5_min(geometry: FingerGeometry, mu: ArrayLike, r_obj: ArrayLike, variant: str = "derived") -> BoundPose:
     """Lower bound of R in the 5-point grasp, Eq. (37).
 
@@ -359,22 +376,6 @@ def r5_min(geometry: FingerGeometry, mu: ArrayLike, r_obj: ArrayLike, variant: s
     ``C_F1 > 0`` and the denominator is ``<= 0`` no ``R > 0`` loads the palm:
     infeasible.
 
-    Parameters
-    ----------
-    geometry : FingerGeometry or None
-        Finger geometry; only ``L0``, ``L1``, ``L2`` [L] are used.
-    mu : array_like
-        Static friction coefficient [dimensionless], >= 0.
-    r_obj : array_like
-        Object radius [L], > 0; broadcasts against mu.
-    variant : {"derived", "printed"}, default "derived"
-        R bounds re-derived (default) or as printed in the paper.
-
-    Returns
-    -------
-    BoundPose
-        As :func:`r5_max`: the bound ``R`` [dimensionless] with its pose,
-        ``feasible`` and ``reason``.
     """
     return _r5_min(*_inputs(geometry, mu, r_obj, variant))
 
@@ -404,6 +405,7 @@ def _r5_min(g: FingerGeometry, variant: str, mu, r) -> BoundPose:
 
 
 # --------------------------------------------------------------------------- 4-point
+@with_sections(_PARAMETERS, _BOUND_RETURNS)
 def r4_max(geometry: FingerGeometry, mu: ArrayLike, r_obj: ArrayLike, variant: str = "derived") -> BoundPose:
     """Upper bound of R in the 4-point grasp, Eq. (38): ``R4max = R5min`` if ``L1 <= L0 + L2``.
 
@@ -412,22 +414,6 @@ def r4_max(geometry: FingerGeometry, mu: ArrayLike, r_obj: ArrayLike, variant: s
     For ``L1 > L0 + L2`` the paper attributes the limit to closing ejection
     and gives no formula: infeasible with that reason.
 
-    Parameters
-    ----------
-    geometry : FingerGeometry or None
-        Finger geometry; only ``L0``, ``L1``, ``L2`` [L] are used.
-    mu : array_like
-        Static friction coefficient [dimensionless], >= 0.
-    r_obj : array_like
-        Object radius [L], > 0; broadcasts against mu.
-    variant : {"derived", "printed"}, default "derived"
-        R bounds re-derived (default) or as printed in the paper.
-
-    Returns
-    -------
-    BoundPose
-        As :func:`r5_max`: the bound ``R`` [dimensionless] with its pose,
-        ``feasible`` and ``reason``.
     """
     return _r4_max(*_inputs(geometry, mu, r_obj, variant))
 
@@ -446,6 +432,7 @@ def _r4_max(g: FingerGeometry, variant: str, mu, r) -> BoundPose:
     return _bound(pose, b.R, checks, "4-point", "max", variant, "Eq. 38 (= Eq. 37)")
 
 
+@with_sections(_PARAMETERS, _BOUND_RETURNS)
 def r4_min(geometry: FingerGeometry, mu: ArrayLike, r_obj: ArrayLike, variant: str = "derived") -> BoundPose:
     """Lower bound of R in the 4-point grasp, Eqs. (39)-(42).
 
@@ -460,22 +447,6 @@ def r4_min(geometry: FingerGeometry, mu: ArrayLike, r_obj: ArrayLike, variant: s
     ``L1 G`` - a misprint (``variant="printed"`` keeps it).  Table 1,
     ``mu = 0.5``, ``r_obj = 1.5``: printed 0.22225, derived 0.21728.
 
-    Parameters
-    ----------
-    geometry : FingerGeometry or None
-        Finger geometry; only ``L0``, ``L1``, ``L2`` [L] are used.
-    mu : array_like
-        Static friction coefficient [dimensionless], >= 0.
-    r_obj : array_like
-        Object radius [L], > 0; broadcasts against mu.
-    variant : {"derived", "printed"}, default "derived"
-        R bounds re-derived (default) or as printed in the paper.
-
-    Returns
-    -------
-    BoundPose
-        As :func:`r5_max`: the bound ``R`` [dimensionless] with its pose,
-        ``feasible`` and ``reason``.
     """
     return _r4_min(*_inputs(geometry, mu, r_obj, variant))
 
@@ -499,6 +470,7 @@ def _r4_min(g: FingerGeometry, variant: str, mu, r) -> BoundPose:
 
 
 # --------------------------------------------------------------------------- 3-point
+@with_sections(_PARAMETERS, _BOUND_RETURNS)
 def r3_max(geometry: FingerGeometry, mu: ArrayLike, r_obj: ArrayLike, variant: str = "derived") -> BoundPose:
     """Upper bound of R in the 3-point grasp, Eq. (43): ``R3max = p2 / (p2 + L1 G)``.
 
@@ -510,22 +482,6 @@ def r3_max(geometry: FingerGeometry, mu: ArrayLike, r_obj: ArrayLike, variant: s
     same in both variants.  Infeasible where ``p2 + L1 G <= 0`` (``F1 = 0``
     needs ``R <= 0``) or the palm force would be negative (``C_F2 > 0``).
 
-    Parameters
-    ----------
-    geometry : FingerGeometry or None
-        Finger geometry; only ``L0``, ``L1``, ``L2`` [L] are used.
-    mu : array_like
-        Static friction coefficient [dimensionless], >= 0.
-    r_obj : array_like
-        Object radius [L], > 0; broadcasts against mu.
-    variant : {"derived", "printed"}, default "derived"
-        R bounds re-derived (default) or as printed in the paper.
-
-    Returns
-    -------
-    BoundPose
-        As :func:`r5_max`: the bound ``R`` [dimensionless] with its pose,
-        ``feasible`` and ``reason``.
     """
     return _r3_max(*_inputs(geometry, mu, r_obj, variant))
 
@@ -574,6 +530,7 @@ def _palm_loss_three_point(g: FingerGeometry, mu, r, variant: str):
     return pose, c2, s2
 
 
+@with_sections(_PARAMETERS, _BOUND_RETURNS)
 def r3_min(geometry: FingerGeometry, mu: ArrayLike, r_obj: ArrayLike, variant: str = "derived") -> BoundPose:
     """Lower bound of R in the 3-point grasp, Eq. (55).
 
@@ -599,22 +556,6 @@ def r3_min(geometry: FingerGeometry, mu: ArrayLike, r_obj: ArrayLike, variant: s
     split at ``r_obj,5`` is the frictionless criterion.  Such elements are
     reported infeasible with that reason; no fallback is substituted.
 
-    Parameters
-    ----------
-    geometry : FingerGeometry or None
-        Finger geometry; only ``L0``, ``L1``, ``L2`` [L] are used.
-    mu : array_like
-        Static friction coefficient [dimensionless], >= 0.
-    r_obj : array_like
-        Object radius [L], > 0; broadcasts against mu.
-    variant : {"derived", "printed"}, default "derived"
-        R bounds re-derived (default) or as printed in the paper.
-
-    Returns
-    -------
-    BoundPose
-        As :func:`r5_max`: the bound ``R`` [dimensionless] with its pose,
-        ``feasible`` and ``reason``.
     """
     return _r3_min(*_inputs(geometry, mu, r_obj, variant))
 
@@ -650,6 +591,7 @@ def _r3_min(g: FingerGeometry, variant: str, mu, r) -> BoundPose:
 
 
 # --------------------------------------------------------------------------- 2-point
+@with_sections(_PARAMETERS, _BOUND_RETURNS)
 def r2_max(geometry: FingerGeometry, mu: ArrayLike, r_obj: ArrayLike, variant: str = "derived") -> BoundPose:
     """Upper bound of R in the 2-point grasp, Eqs. (56)-(61).
 
@@ -670,22 +612,6 @@ def r2_max(geometry: FingerGeometry, mu: ArrayLike, r_obj: ArrayLike, variant: s
     printed Eqs. (56)-(60) have no real value (see the module docstring);
     ``variant="printed"`` evaluates them literally.
 
-    Parameters
-    ----------
-    geometry : FingerGeometry or None
-        Finger geometry; only ``L0``, ``L1``, ``L2`` [L] are used.
-    mu : array_like
-        Static friction coefficient [dimensionless], >= 0.
-    r_obj : array_like
-        Object radius [L], > 0; broadcasts against mu.
-    variant : {"derived", "printed"}, default "derived"
-        R bounds re-derived (default) or as printed in the paper.
-
-    Returns
-    -------
-    BoundPose
-        As :func:`r5_max`: the bound ``R`` [dimensionless] with its pose,
-        ``feasible`` and ``reason``.
     """
     return _r2_max(*_inputs(geometry, mu, r_obj, variant))
 
@@ -730,6 +656,7 @@ def _r2_max(g: FingerGeometry, variant: str, mu, r) -> BoundPose:
     return _bound(pose, R, checks, "2-point", "max", variant, eq)
 
 
+@with_sections(_PARAMETERS, _BOUND_RETURNS)
 def r2_min(geometry: FingerGeometry, mu: ArrayLike, r_obj: ArrayLike, variant: str = "derived") -> BoundPose:
     """Lower bound of R in the 2-point grasp, Eq. (62).
 
@@ -748,22 +675,6 @@ def r2_min(geometry: FingerGeometry, mu: ArrayLike, r_obj: ArrayLike, variant: s
     ``L1 < L0`` (no 5-point grasp).  Both variants share the structure; the
     branches use the variant's R4min/R3min.
 
-    Parameters
-    ----------
-    geometry : FingerGeometry or None
-        Finger geometry; only ``L0``, ``L1``, ``L2`` [L] are used.
-    mu : array_like
-        Static friction coefficient [dimensionless], >= 0.
-    r_obj : array_like
-        Object radius [L], > 0; broadcasts against mu.
-    variant : {"derived", "printed"}, default "derived"
-        R bounds re-derived (default) or as printed in the paper.
-
-    Returns
-    -------
-    BoundPose
-        As :func:`r5_max`: the bound ``R`` [dimensionless] with its pose,
-        ``feasible`` and ``reason``.
     """
     return _r2_min(*_inputs(geometry, mu, r_obj, variant))
 
@@ -802,33 +713,16 @@ def _r2_min(g: FingerGeometry, variant: str, mu, r) -> BoundPose:
 
 
 # --------------------------------------------------------------------------- all
-@_quiet
-def r_bounds(geometry: FingerGeometry, mu: ArrayLike, r_obj: ArrayLike, variant: str = "derived") -> dict[str, dict[str, BoundPose]]:
-    """All R bounds of Section 3.2 with their poses.
-
-    Parameters
-    ----------
-    geometry : FingerGeometry or None
-        ``L0``, ``L1``, ``L2`` [L] (the linkage is not used).
-    mu : array_like
-        Static friction coefficient [dimensionless], ``>= 0``.
-    r_obj : array_like
-        Object radius [L], ``> 0``; broadcasts with ``mu``.
-    variant : {"derived", "printed"}, default "derived"
-        R bounds re-derived (default) or as printed in the paper.
-
+@with_sections(_PARAMETERS, """
     Returns
     -------
     dict
         ``{"5-point": {"min": BoundPose, "max": BoundPose}, "4-point": ...,
         "3-point": ..., "2-point": ...}``.
-
-    Raises
-    ------
-    InvalidParameterError
-        Non-finite ``mu`` or ``r_obj``, ``mu < 0``, ``r_obj <= 0``, shapes
-        that do not broadcast, unknown ``variant``, invalid geometry.
-    """
+""", _RAISES)
+@_quiet
+def r_bounds(geometry: FingerGeometry, mu: ArrayLike, r_obj: ArrayLike, variant: str = "derived") -> dict[str, dict[str, BoundPose]]:
+    """All R bounds of Section 3.2 with their poses."""
     g, variant, mu_a, r_a = _inputs(geometry, mu, r_obj, variant)
     return _r_bounds(g, mu_a, r_a, variant)
 
