@@ -3,14 +3,30 @@ from __future__ import annotations
 
 import numpy as np
 
+from .._docstrings import with_sections
 from ..drawing import GRASP_COLORS, GraspArtists, draw_force_arrows, draw_gripper_artists
 from ..geometry import FingerGeometry, load_geometry
 from ..equilibrium import EQUILIBRIUM_GRASP_TYPES
 from ..grasptypes import GRASP_TYPES
-from .framework import _Cache, _Explorer, _nice_limits, _slider, _toggle
+from .framework import _Cache, _Explorer, _nice_limits, _slider, _sliders, _toggle
 
 __all__ = ["statics_explorer", "bounds_explorer", "stability_explorer", "design_explorer", "ranges_explorer",
            "simulation_explorer"]
+
+#: The parameter and the result of every explorer.
+_GEOMETRY = """
+    Parameters
+    ----------
+    geometry : FingerGeometry, optional
+        Finger geometry; default :data:`springgrasp.TABLE1`.
+"""
+_RETURNS = """
+    Returns
+    -------
+    ipywidgets.Widget
+        The explorer; its ``explorer`` attribute gives the controls and the update path.
+"""
+
 
 # ----------------------------------------------------------------------------- the gripper
 def _gripper(ax) -> GraspArtists:
@@ -105,9 +121,7 @@ class _StaticsExplorer(_Explorer):
         return dict(
             grasp_type=_toggle(w, GRASP_TYPES, "5-point", "grasp"),
             bound=_toggle(w, ("max", "min"), "max", "R bound"),
-            Ta=_slider(w, 1.0, 0.1, 2.0, 0.1, "Ta [N m]"),
-            mu=_slider(w, 0.5, 0.0, 1.0, 0.05, "mu"),
-            r_obj=_slider(w, 1.5, 0.5, 2.5, 0.05, "r_obj [L]"),
+            **_sliders(w, ("Ta", "mu", "r_obj")),
         )
 
     def _build(self):
@@ -130,6 +144,7 @@ class _StaticsExplorer(_Explorer):
         return None
 
 
+@with_sections(_GEOMETRY, _RETURNS)
 def statics_explorer(geometry: FingerGeometry | None = None):
     """The gripper at the pose of an R bound with its contact forces (Section 2,
     Figs. 3-5): controls for the grasp type, the bound, ``Ta``, ``mu`` and ``r_obj``.
@@ -138,15 +153,6 @@ def statics_explorer(geometry: FingerGeometry | None = None):
     the forces of Eq. (5) on the object.  A grasp type that cannot hold the
     object shows the reason instead of the figure.
 
-    Parameters
-    ----------
-    geometry : FingerGeometry, optional
-        Finger geometry; default :data:`springgrasp.TABLE1`.
-
-    Returns
-    -------
-    ipywidgets.Widget
-        The explorer; its ``explorer`` attribute gives the controls and the update path.
     """
     ex = _StaticsExplorer(geometry)
     c = ex.controls
@@ -160,7 +166,7 @@ class _BoundsExplorer(_Explorer):
     figsize = (11.0, 4.2)
 
     def _controls(self, w):
-        return dict(mu=_slider(w, 0.5, 0.0, 1.0, 0.05, "mu"), r_obj=_slider(w, 1.5, 0.3, 3.0, 0.05, "r_obj [L]"))
+        return _sliders(w, ("mu", "r_obj"), r_obj=dict(lo=0.3, hi=3.0))
 
     def _build(self):
         from ..grasptypes import object_size_limits
@@ -229,20 +235,12 @@ class _BoundsExplorer(_Explorer):
         return None
 
 
+@with_sections(_GEOMETRY, _RETURNS)
 def bounds_explorer(geometry: FingerGeometry | None = None):
     """The R bounds of every grasp type against the object size and the
     friction (Section 3, Eqs. 33-62, Fig. 7), with the object-size limits of
     Eqs. (21)-(32): sliders for ``mu`` and ``r_obj``.
 
-    Parameters
-    ----------
-    geometry : FingerGeometry, optional
-        Finger geometry; default :data:`springgrasp.TABLE1`.
-
-    Returns
-    -------
-    ipywidgets.Widget
-        The explorer; its ``explorer`` attribute gives the controls and the update path.
     """
     ex = _BoundsExplorer(geometry)
     return ex.widget([ex.controls["mu"], ex.controls["r_obj"]])
@@ -325,10 +323,7 @@ class _StabilityExplorer(_Explorer):
 
     def _controls(self, w):
         return dict(
-            K=_slider(w, 2.5, 0.1, 8.0, 0.1, "K [N m/rad]"),
-            Ta=_slider(w, 1.0, 0.1, 2.0, 0.1, "Ta [N m]"),
-            mu=_slider(w, 0.5, 0.0, 1.0, 0.05, "mu"),
-            r_obj=_slider(w, 1.5, 0.8, 2.0, 0.05, "r_obj [L]"),
+            **_sliders(w, ("K", "Ta", "mu", "r_obj"), r_obj=dict(lo=0.8, hi=2.0)),
             grasp_type=_toggle(w, EQUILIBRIUM_GRASP_TYPES, "3-point", "grasp"),
         )
 
@@ -372,20 +367,12 @@ class _StabilityExplorer(_Explorer):
         return None
 
 
+@with_sections(_GEOMETRY, _RETURNS)
 def stability_explorer(geometry: FingerGeometry | None = None):
     """Sliders for K, Ta, mu, r_obj and the grasp type: the equilibrium curve and
     the stability region in the grasp-state plane (Section 4, Figs. 9-10,
     12-13) and the curve S(K) with the current K marked (Figs. 11, 14).
 
-    Parameters
-    ----------
-    geometry : FingerGeometry, optional
-        Finger geometry; default :data:`springgrasp.TABLE1`.
-
-    Returns
-    -------
-    ipywidgets.Widget
-        The explorer; its ``explorer`` attribute gives the controls and the update path.
     """
     import ipywidgets as w
 
@@ -402,8 +389,8 @@ class _DesignExplorer(_Explorer):
     types = ("4-point", "3-point")
 
     def _controls(self, w):
-        return dict(Ta=_slider(w, 1.0, 0.5, 1.5, 0.05, "Ta [N m]"), mu=_slider(w, 0.5, 0.05, 1.0, 0.05, "mu"),
-                    r_obj=_slider(w, 1.5, 1.0, 1.75, 0.05, "r_obj [L]"))
+        return _sliders(w, ("Ta", "mu", "r_obj"), Ta=dict(lo=0.5, hi=1.5, step=0.05), mu=dict(lo=0.05),
+                        r_obj=dict(lo=1.0, hi=1.75))
 
     def _build(self):
         from matplotlib.patches import Rectangle
@@ -458,6 +445,7 @@ class _DesignExplorer(_Explorer):
         return None
 
 
+@with_sections(_GEOMETRY, _RETURNS)
 def design_explorer(geometry: FingerGeometry | None = None):
     """The paper's design procedure live (Section 5, Figs. 16-23): S(K) of the
     3- and 4-point grasps (Eq. 63), their K ranges (Eq. 11) and the K within
@@ -467,15 +455,6 @@ def design_explorer(geometry: FingerGeometry | None = None):
     Moving ``Ta`` only rescales the K axis: the equilibria depend on ``K`` only
     through ``K / Ta`` and Eq. (11) is proportional to ``Ta``.
 
-    Parameters
-    ----------
-    geometry : FingerGeometry, optional
-        Finger geometry; default :data:`springgrasp.TABLE1`.
-
-    Returns
-    -------
-    ipywidgets.Widget
-        The explorer; its ``explorer`` attribute gives the controls and the update path.
     """
     ex = _DesignExplorer(geometry)
     c = ex.controls
@@ -489,9 +468,7 @@ class _RangesExplorer(_Explorer):
     def _controls(self, w):
         b = self.base_for_controls
         return dict(
-            Ta=_slider(w, 1.0, 0.1, 2.0, 0.1, "Ta [N m]"),
-            mu=_slider(w, 0.5, 0.0, 1.0, 0.05, "mu"),
-            r_obj=_slider(w, 1.5, 0.5, 2.5, 0.05, "r_obj [L]"),
+            **_sliders(w, ("Ta", "mu", "r_obj")),
             L1=_slider(w, b.L1, 0.8, 2.5, 0.05, "L1 [L]"),
             L2=_slider(w, b.L2, 0.8, 3.0, 0.05, "L2 [L]"),
             a=_slider(w, b.a, 0.3, 1.5, 0.05, "a [L]"),
@@ -532,6 +509,7 @@ class _RangesExplorer(_Explorer):
         return None
 
 
+@with_sections(_RETURNS)
 def ranges_explorer(geometry: FingerGeometry | None = None):
     """Sliders for Ta, mu, r_obj and the link lengths: the gripper at the
     5-point pose and the K range of every grasp type (Figs. 5, 17).
@@ -541,10 +519,6 @@ def ranges_explorer(geometry: FingerGeometry | None = None):
     geometry : FingerGeometry, optional
         Finger geometry; default :data:`springgrasp.TABLE1`; the sliders start at its link lengths.
 
-    Returns
-    -------
-    ipywidgets.Widget
-        The explorer; its ``explorer`` attribute gives the controls and the update path.
     """
     import ipywidgets as w
 
@@ -561,8 +535,7 @@ class _SimulationExplorer(_Explorer):
         return dict(
             theta2=_slider(w, 90.0, 20.0, 120.0, 5.0, "theta2_i [deg]"),
             p2=_slider(w, 0.9, 0.05, 0.95, 0.05, "p2_i / L2"),
-            K=_slider(w, 6.0, 0.5, 12.0, 0.5, "K [N m/rad]"),
-            mu=_slider(w, 0.5, 0.0, 1.0, 0.1, "mu"),
+            **_sliders(w, ("K", "mu"), K=dict(value=6.0, lo=0.5, hi=12.0, step=0.5), mu=dict(step=0.1)),
         )
 
     def _build(self):
@@ -604,6 +577,7 @@ class _SimulationExplorer(_Explorer):
         return None
 
 
+@with_sections(_GEOMETRY, _RETURNS)
 def simulation_explorer(geometry: FingerGeometry | None = None):
     """One simulated closing (MuJoCo, :func:`springgrasp.sim.run.simulate`) from
     a chosen initial contact state of the 3-point plane: the gripper at the end
@@ -614,15 +588,6 @@ def simulation_explorer(geometry: FingerGeometry | None = None):
     that cannot be set up (the cylinder would overlap a phalanx or the palm)
     shows a one-line message instead of a figure.
 
-    Parameters
-    ----------
-    geometry : FingerGeometry, optional
-        Finger geometry; default :data:`springgrasp.TABLE1`.
-
-    Returns
-    -------
-    ipywidgets.Widget
-        The explorer; its ``explorer`` attribute gives the controls and the update path.
     """
     ex = _SimulationExplorer(geometry)
     c = ex.controls

@@ -178,6 +178,28 @@ def _nice_limits(lo: float, hi: float) -> tuple[float, float]:
     return float(np.floor(lo / q) * q), float(np.ceil(hi / q) * q)
 
 
+#: The slider of each quantity that several explorers set: description (with the unit), value,
+#: min, max, step.
+SLIDERS = {
+    "Ta": ("Ta [N m]", 1.0, 0.1, 2.0, 0.1),
+    "mu": ("mu", 0.5, 0.0, 1.0, 0.05),
+    "r_obj": ("r_obj [L]", 1.5, 0.5, 2.5, 0.05),
+    "K": ("K [N m/rad]", 2.5, 0.1, 8.0, 0.1),
+}
+
+
+def _sliders(w, names: tuple[str, ...], **changes: dict) -> dict:
+    """The sliders of :data:`SLIDERS` ``names``, in this order; ``name=dict(value=, lo=, hi=, step=)``
+    changes some of a slider's numbers."""
+    out = {}
+    for name in names:
+        description, value, lo, hi, step = SLIDERS[name]
+        c = changes.get(name, {})
+        out[name] = _slider(w, c.get("value", value), c.get("lo", lo), c.get("hi", hi), c.get("step", step),
+                            description)
+    return out
+
+
 def _slider(w, value, lo, hi, step, description):
     return w.FloatSlider(value=value, min=lo, max=hi, step=step, description=description,
                          continuous_update=False, readout_format=".2f")
