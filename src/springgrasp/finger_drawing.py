@@ -10,9 +10,7 @@ move them.  Units: lengths [L], angles [rad].
 """
 from __future__ import annotations
 
-from ._validation import real_scalar
-from .drawing import GripperArtists, draw_gripper_artists, finger_points
-from .drawing import axes as _axes
+from .drawing import GripperArtists
 from .geometry import Finger, load_geometry
 
 __all__ = ["draw_any_finger"]
@@ -55,13 +53,7 @@ def draw_any_finger(
         them with its ``update`` and ``finger_points(..., transmission=True)``
         (:func:`springgrasp.drawing.finger_points`).
     """
-    g = load_geometry(geometry)
-    theta1 = real_scalar("theta1", theta1)
-    theta2 = real_scalar("theta2", theta2)
-    ax = _axes(ax, figsize=(5, 5))
-    art = draw_gripper_artists(ax, "mechanism", g, finger_points(theta1, theta2, g, transmission=True), mirror=mirror, color=color)
-    ax.set_aspect("equal")
-    ax.set_xlabel("x [L]")
-    ax.set_ylabel("y [L]")
-    return art
+    from .plotting import _gripper_figure
+
+    return _gripper_figure("mechanism", theta1, theta2, load_geometry(geometry), ax, mirror, color, transmission=True)
 

@@ -70,12 +70,18 @@ def draw_finger(
         O1, O2, tip of the right finger), and ``ax``; move them with its
         ``update``.
     """
-    g = load_geometry(geometry)
+    return _gripper_figure("figure", theta1, theta2, load_geometry(geometry), ax, mirror, color, linkage=linkage)
+
+
+def _gripper_figure(style: str, theta1: Any, theta2: Any, g, ax, mirror: bool, color: str,
+                    **points: Any) -> GripperArtists:
+    """The gripper alone at the pose ``(theta1, theta2)`` (validated here) in the look ``style``, on
+    ``ax`` or a new figure: :func:`draw_finger` and
+    :func:`springgrasp.finger_drawing.draw_any_finger`; ``points``: options of :func:`finger_points`."""
     theta1 = real_scalar("theta1", theta1)
     theta2 = real_scalar("theta2", theta2)
     ax = _axes(ax, figsize=(5, 5))
-    art = draw_gripper_artists(ax, "figure", g, finger_points(theta1, theta2, g, linkage=linkage), mirror=mirror,
-                               color=color)
+    art = draw_gripper_artists(ax, style, g, finger_points(theta1, theta2, g, **points), mirror=mirror, color=color)
     _finger_axes(ax)
     return art
 
