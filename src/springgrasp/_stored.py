@@ -112,6 +112,7 @@ def read_document(path: str | PathLike[str], keys: tuple[str, ...], what: str) -
     Returns
     -------
     dict
+        The document, with every key of ``keys``.
 
     Raises
     ------
