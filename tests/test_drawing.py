@@ -126,6 +126,7 @@ def _imports(path: Path) -> set[str]:
     return mods
 
 
-@pytest.mark.parametrize("module", ["plotting.py", "plotting_stability.py", "sim/plotting.py", "drawing.py"])
+@pytest.mark.parametrize("module", ["plotting.py", "plotting_stability.py", "sim/plotting.py", "drawing.py",
+                                    "finger_drawing.py"])
 def test_figure_modules_do_not_import_the_explorers(module):
     assert not any("widgets" in m for m in _imports(SRC / module))
