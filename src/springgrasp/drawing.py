@@ -196,7 +196,7 @@ def _xy(points: dict | None, keys: tuple[str, ...], s: float):
     return P[:, 0], P[:, 1]
 
 
-@dataclass(frozen=True)
+@dataclass(frozen=True, eq=False)
 class GripperArtists:
     """The artists of the symmetric gripper (palm, both fingers, their
     transmission) and of the object, drawn once by :func:`draw_gripper_artists`
@@ -301,7 +301,7 @@ def draw_gripper_artists(ax, style: str, g: Finger | None, points: dict | None =
     return GripperArtists(ax, style, palm, lines, circle, sides)
 
 
-@dataclass(frozen=True)
+@dataclass(frozen=True, eq=False)
 class ForceArrows:
     """Arrows of contact forces on the object (Eq. 5), both fingers'.
 
@@ -339,7 +339,7 @@ def draw_force_arrows(ax, n: int = 4) -> ForceArrows:
                                  for _ in range(n)))
 
 
-@dataclass(frozen=True)
+@dataclass(frozen=True, eq=False)
 class GraspArtists:
     """The gripper holding the object with its contact forces
     (:func:`springgrasp.plotting.draw_grasp`, the explorers' gripper).
