@@ -14,6 +14,7 @@ from __future__ import annotations
 
 import json
 import math
+import os
 import time
 from concurrent.futures import Executor
 from dataclasses import dataclass
@@ -288,11 +289,16 @@ def run_area_campaign(
         ov = old_head.get("variants", {})
         if not same or any(head["variants"].get(k) != v for k, v in ov.items()):
             raise InvalidParameterError("path", f"{str(path)!r} holds records of other settings (header differs)")
-    path.parent.mkdir(parents=True, exist_ok=True)
-    fh = open(path, "a", encoding="utf-8")
-    if old_head is None or old_head.get("variants") != head["variants"]:  # new file, or variants added
-        fh.write(json.dumps(head, separators=(",", ":")) + "\n")
-        fh.flush()
+    if max_new == 0:  # a reading of the records (campaign_areas): nothing is written
+        if old_head is None:
+            raise InvalidParameterError("path", f"{str(path)!r} is not a records file")
+        fh = open(os.devnull, "w", encoding="utf-8")
+    else:
+        path.parent.mkdir(parents=True, exist_ok=True)
+        fh = open(path, "a", encoding="utf-8")
+        if old_head is None or old_head.get("variants") != head["variants"]:  # new file, or variants added
+            fh.write(json.dumps(head, separators=(",", ":")) + "\n")
+            fh.flush()
     lim = theta2_limits(g)
     gd = g.to_dict()
     t0 = time.perf_counter()

@@ -189,12 +189,18 @@ def perturbed_range(record: dict[str, Any], header: dict[str, Any], *, n: int = 
     return {"outcomes": sorted({r["o"] for r in runs}), "min": lo, "max": hi, "runs": len(runs)}
 
 
+#: The settings variants whose records :func:`check_sample` draws from: those of the area study
+#: (the later conditions of :mod:`springgrasp.sim.conditions` add records of other variants, and seeds).
+CHECK_VARIANTS = ("base", "timestep/2", "damping/2", "closing_rate/2", "fixed_object")
+
+
 def check_sample(records: dict[str, dict[str, Any]], header: dict[str, Any], limit: int = 18) -> list[str]:
     """Keys of a small sample covering every kind of stored record, for a check in CI.
 
-    The first record (in key order) of every combination of settings variant,
-    outcome, label, refinement level and :func:`is_decided`: at most
-    ``limit`` of them, two thirds decided and one third not.
+    The first record (in key order) of every combination of settings variant
+    (of :data:`CHECK_VARIANTS`), outcome, label, refinement level and
+    :func:`is_decided`: at most ``limit`` of them, two thirds decided and one
+    third not.
 
     Parameters
     ----------
@@ -216,6 +222,8 @@ def check_sample(records: dict[str, dict[str, Any]], header: dict[str, Any], lim
     for key in sorted(records):
         r = records[key]
         parts = key.split("|")
+        if parts[3] not in CHECK_VARIANTS or parts[4] == "-1":
+            continue
         mode = "fixed" if parts[3] == "fixed_object" else "free"
         d = is_decided(r, lim, L2)
         kind = (parts[3], r["o"], record_label(r, lim, L2, mode), parts[4], d)
