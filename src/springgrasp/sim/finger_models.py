@@ -64,19 +64,9 @@ def _joint_spring(xml: str, side: str, K: float, rest: float) -> str:
 
 
 def _tendon_bodies(side: str, g: Any, K: float, p: Any, th2_range: tuple[float, float]) -> str:
-    t = p.thickness
-    depth = 0.5
-    damp = _f(p.damping)
-    s = side
-    return f"""
-      <body name="{s}_prox" pos="0 0 0">
-        <joint name="{s}_theta1" type="hinge" axis="0 0 1" damping="{damp}" range="-3.1 3.1"/>
-        <geom name="{s}_prox_geom" type="box" pos="{_f(g.L1 / 2)} {_f(-t / 2)} 0" size="{_f(g.L1 / 2)} {_f(t / 2)} {depth}" class="finger"/>
-        <body name="{s}_dist" pos="{_f(g.L1)} 0 0">
-          <joint name="{s}_theta2" type="hinge" axis="0 0 1" damping="{damp}" range="{_f(th2_range[0])} {_f(th2_range[1])}" stiffness="{_f(K)}" springref="{_f(g.theta2_rest)}"/>
-          <geom name="{s}_dist_geom" type="box" pos="{_f(g.L2 / 2)} {_f(-t / 2)} 0" size="{_f(g.L2 / 2)} {_f(t / 2)} {depth}" class="finger"/>
-        </body>
-      </body>"""
+    from .model import _phalanges_xml
+
+    return _phalanges_xml(side, g, p, th2_range, distal_joint=f' stiffness="{_f(K)}" springref="{_f(g.theta2_rest)}"')
 
 
 def _finger_parts(side: str, geometry: Any, K: float, params: Any, th2_range: tuple[float, float],

@@ -256,18 +256,16 @@ class _Gripper:
         self.obj_y = None if p.fixed_object else m.jnt_qposadr[jid("obj_y")]
         self.g_obj = gid("object_geom")
         self.g_palm = -1 if p.fixed_object else gid("palm")
-        self.g_prox = gid("R_prox_geom")
-        self.g_dist = gid("R_dist_geom")
-        self.b_prox = bid("R_prox")
-        self.b_dist = bid("R_dist")
+        # the right finger's phalanges: geom -> (contact name, body)
+        self.phalanges = {gid("R_prox_geom"): ("proximal", bid("R_prox")), gid("R_dist_geom"): ("distal", bid("R_dist"))}
         self.b_obj = bid("object")
 
     def contacts(self) -> tuple[dict[str, float], float, float]:
         mj, m, d = self.mj, self.model, self.data
         forces = {"palm": 0.0, "proximal": 0.0, "distal": 0.0}
-        p1 = p2 = math.nan
+        at = {"proximal": math.nan, "distal": math.nan}  # location of the largest contact on each phalanx
+        best = {"proximal": 0.0, "distal": 0.0}
         f6 = np.zeros(6)
-        best1 = best2 = 0.0
         for i in range(d.ncon):
             con = d.contact[i]
             pair = {con.geom1, con.geom2}
@@ -278,19 +276,17 @@ class _Gripper:
             fn = abs(f6[0])
             if other == self.g_palm:
                 forces["palm"] += fn
-            elif other == self.g_prox:
-                forces["proximal"] += fn
-                if fn > best1:
-                    best1 = fn
-                    loc = d.xmat[self.b_prox].reshape(3, 3).T @ (con.pos - d.xpos[self.b_prox])
-                    p1 = float(loc[0])
-            elif other == self.g_dist:
-                forces["distal"] += fn
-                if fn > best2:
-                    best2 = fn
-                    loc = d.xmat[self.b_dist].reshape(3, 3).T @ (con.pos - d.xpos[self.b_dist])
-                    p2 = float(loc[0])
-        return forces, p1, p2
+                continue
+            part = self.phalanges.get(other)
+            if part is None:
+                continue
+            name, b = part
+            forces[name] += fn
+            if fn > best[name]:
+                best[name] = fn
+                loc = d.xmat[b].reshape(3, 3).T @ (con.pos - d.xpos[b])
+                at[name] = float(loc[0])
+        return forces, at["proximal"], at["distal"]
 
 
 class _MujocoGripper(_Gripper):
