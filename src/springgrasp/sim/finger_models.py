@@ -63,9 +63,26 @@ def _joint_spring(xml: str, side: str, K: float, rest: float) -> str:
     return xml.replace(tag, f'{tag} stiffness="{_f(K)}" springref="{_f(rest)}"')
 
 
-def _tendon_bodies(side: str, g: Any, K: float, p: Any, th2_range: tuple[float, float]) -> str:
-    from .model import _phalanges_xml
+def _phalanges_xml(side: str, g: Any, p: Any, th2_range: tuple[float, float], *, distal_joint: str = "",
+                   distal_extra: str = "") -> str:
+    """The proximal and distal phalanx of one finger (bodies, hinges, boxes): ``distal_joint`` adds
+    attributes to the distal hinge, ``distal_extra`` elements to the distal body."""
+    t = p.thickness
+    depth = 0.5
+    damp = _f(p.damping)
+    s = side
+    return f"""
+      <body name="{s}_prox" pos="0 0 0">
+        <joint name="{s}_theta1" type="hinge" axis="0 0 1" damping="{damp}" range="-3.1 3.1"/>
+        <geom name="{s}_prox_geom" type="box" pos="{_f(g.L1 / 2)} {_f(-t / 2)} 0" size="{_f(g.L1 / 2)} {_f(t / 2)} {depth}" class="finger"/>
+        <body name="{s}_dist" pos="{_f(g.L1)} 0 0">
+          <joint name="{s}_theta2" type="hinge" axis="0 0 1" damping="{damp}" range="{_f(th2_range[0])} {_f(th2_range[1])}"{distal_joint}/>
+          <geom name="{s}_dist_geom" type="box" pos="{_f(g.L2 / 2)} {_f(-t / 2)} 0" size="{_f(g.L2 / 2)} {_f(t / 2)} {depth}" class="finger"/>{distal_extra}
+        </body>
+      </body>"""
 
+
+def _tendon_bodies(side: str, g: Any, K: float, p: Any, th2_range: tuple[float, float]) -> str:
     return _phalanges_xml(side, g, p, th2_range, distal_joint=f' stiffness="{_f(K)}" springref="{_f(g.theta2_rest)}"')
 
 

@@ -276,26 +276,9 @@ def _f(x: float) -> str:
     return f"{x:.10g}"
 
 
-def _phalanges_xml(side: str, g: Any, p: SimParams, th2_range: tuple[float, float], *, distal_joint: str = "",
-                   distal_extra: str = "") -> str:
-    """The proximal and distal phalanx of one finger (bodies, hinges, boxes): ``distal_joint`` adds
-    attributes to the distal hinge, ``distal_extra`` elements to the distal body."""
-    t = p.thickness
-    depth = 0.5
-    damp = _f(p.damping)
-    s = side
-    return f"""
-      <body name="{s}_prox" pos="0 0 0">
-        <joint name="{s}_theta1" type="hinge" axis="0 0 1" damping="{damp}" range="-3.1 3.1"/>
-        <geom name="{s}_prox_geom" type="box" pos="{_f(g.L1 / 2)} {_f(-t / 2)} 0" size="{_f(g.L1 / 2)} {_f(t / 2)} {depth}" class="finger"/>
-        <body name="{s}_dist" pos="{_f(g.L1)} 0 0">
-          <joint name="{s}_theta2" type="hinge" axis="0 0 1" damping="{damp}" range="{_f(th2_range[0])} {_f(th2_range[1])}"{distal_joint}/>
-          <geom name="{s}_dist_geom" type="box" pos="{_f(g.L2 / 2)} {_f(-t / 2)} 0" size="{_f(g.L2 / 2)} {_f(t / 2)} {depth}" class="finger"/>{distal_extra}
-        </body>
-      </body>"""
-
-
 def _finger_xml(side: str, g: FingerGeometry, K: float, p: SimParams, th2_range: tuple[float, float]) -> str:
+    from .finger_models import _phalanges_xml
+
     t = p.thickness
     c_b = (g.c * math.cos(g.psi), g.psi_sign * g.c * math.sin(g.psi))
     m = (g.d * math.cos(g.alpha), g.d * math.sin(g.alpha))
