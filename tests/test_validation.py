@@ -388,7 +388,7 @@ NOT_NUMERIC = {
     "curve_measure": "a set-up name, a Case (validated) and a records path",
     "condition_curves": "a condition name (str)", "systematic_spread": "results of condition_curves",
     "judge": "results of condition_curves and systematic_spread", "analyse_conditions": "condition names (str)",
-    "load_conditions": "a path", "label_changes": "condition names (str)", "build_parser": "no parameters",
+    "load_conditions": "a path", "label_changes": "condition names (str)", "patched": "results of condition_curves", "build_parser": "no parameters",
     "add_parser": "an argparse subparsers object", "run": "parsed command-line arguments (validated by the parser)",
     "ranges_explorer": "geometry only", "finger_explorer": "geometry only", "has_linkage": "geometry only", "spring_joint": "geometry only", "stability_explorer": "geometry only", "statics_explorer": "geometry only",
     "bounds_explorer": "geometry only", "design_explorer": "geometry only", "simulation_explorer": "geometry only",

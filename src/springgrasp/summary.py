@@ -433,7 +433,8 @@ def condition_quotes(doc: dict[str, Any] | None = None) -> dict[str, Any]:
         ``ref_sp_paper``, ``ref_sp_paper_band``, ``ref_sp_coulomb``, ``ref_sp_coulomb_band``); the onset
         (``onset_K_first``: the smallest K with S_sim > 0, ``onset_K_last0``: the largest K below it,
         ``onset_K_lib``: the library's K_opt, ``onset_S_lib`` [rad] S_sim there, ``onset_S_3``
-        [rad] at K = 3, ``onset_paper_flat``: the paper's S at K = 3 over its largest on the onset sweep);
+        [rad] at K = 3, ``onset_paper_flat``: the paper's S at K = 3 over its largest on the onset sweep,
+        ``onset_paper_drop`` = 1 - that, ``onset_frac_3``: S_sim at K = 3 over the reference's largest);
         the pinch at K = 2.5 of the reference (``pinch_n`` of ``pinch_total`` closings end as a 2-point
         hold with the distal joints on their stops); ``sys_max`` [rad] the largest systematic spread
         and the K where it is (``sys_max_K``); the campaign (``camp_closings``, ``camp_wall_min``,
@@ -466,7 +467,9 @@ def condition_quotes(doc: dict[str, Any] | None = None) -> dict[str, Any]:
     paper = on["metrics"]["3-point"]["paper"]
     q.update({"onset_K_first": on["K"][first], "onset_K_last0": on["K"][first - 1] if first else None,
               "onset_K_lib": K_lib, "onset_S_lib": s[on["K"].index(K_lib)], "onset_S_3": s[on["K"].index(3.0)],
-              "onset_paper_flat": paper[on["K"].index(3.0)] / max(paper)})
+              "onset_paper_flat": paper[on["K"].index(3.0)] / max(paper),
+              "onset_paper_drop": 1.0 - paper[on["K"].index(3.0)] / max(paper),
+              "onset_frac_3": s[on["K"].index(3.0)] / j["S_sim_max"]})
     out25 = ref["outcomes"][ref["K"].index(2.5)]
     q.update({"pinch_n": out25.get("2-point (on stop)", 0), "pinch_total": sum(out25.values())})
     sp = doc["systematic"]["3-point"]

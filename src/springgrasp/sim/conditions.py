@@ -140,6 +140,10 @@ class Condition:
         where Eq. 20 puts it, or fixed with the ``fixed_object`` variant), or
         a set-up of :data:`springgrasp.sim.start_curves.SETUPS` (starts on a
         curve: the object on the palm, or touching both phalanges).
+    patch : bool
+        The condition re-runs some K of the reference only: it is judged on
+        the reference's sweep with its K put in
+        (:func:`springgrasp.sim.verdict.patched`).
     """
 
     name: str
@@ -153,6 +157,7 @@ class Condition:
     mu: float = 0.5
     Ta: float = 1.0
     setup: str = "plane"
+    patch: bool = False
     label: str = field(default="", compare=False)
 
     def __post_init__(self) -> None:
@@ -183,8 +188,9 @@ def _conditions() -> dict[str, Condition]:
         Condition("reference", "reference", "reference", main_K, levels=2,
                   label="MuJoCo, object free, r_obj 1.5, joint ramp, threshold 0.99"),
         Condition("onset", "onset", "reference", tuple(sorted(set(K_ONSET + _k_opt_3pt(1.5)[:1]))), levels=2, seeds=64,
+                  patch=True,
                   label="K 2.40-3.00 by 0.05 and the library's K_opt, 64 random seeds per K"),
-        Condition("shifted grid", "grid", "shifted", (2.5, 2.75), levels=2, seeds=64,
+        Condition("shifted grid", "grid", "shifted", (2.5, 2.75), levels=2, seeds=64, patch=True,
                   label="the grid shifted by half a cell"),
         Condition("fixed object", "set-up", "reference",
                   (1.0, 2.0, 2.5, 3.0, 4.0, 5.0, 6.0, 7.0, 8.0, 10.0, 12.0, 15.0), variant="fixed_object",
@@ -194,6 +200,7 @@ def _conditions() -> dict[str, Condition]:
         Condition("both phalanges", "set-up", "set-ups", K_SETUP, setup="four_point",
                   label="object touching both phalanges (4-point start)"),
         Condition("to rest", "settling", "reference", (7.0, 7.5, 8.0, 8.5, 9.0, 9.5), variant="to_rest", levels=2,
+                  patch=True,
                   label="every closing run to rest (no early decision)"),
         Condition("Ta ramp", "protocol", "reference", K_CONDITION, variant="ta_ramp",
                   label="spring at full K, only Ta ramped"),

@@ -49,7 +49,7 @@ from .conditions import GROUPS, N_CURVE, REFERENCE, conditions
 from .documents import read_document
 
 __all__ = ["VARIANT_CONDITIONS", "K_BAND", "condition_curves", "systematic_spread", "judge", "analyse_conditions",
-           "load_conditions", "settable_release", "label_changes"]
+           "load_conditions", "settable_release", "label_changes", "patched"]
 
 #: The conditions whose spread about the reference is the systematic error.
 VARIANT_CONDITIONS = ("threshold 0.97", "threshold 0.999", "to rest", "Ta ramp", "step")
@@ -397,6 +397,33 @@ def label_changes(name: str, base: str = REFERENCE) -> dict[str, Any]:
     return out
 
 
+def patched(reference: dict[str, Any], curve: dict[str, Any]) -> dict[str, Any]:
+    """The reference's sweep with the K of ``curve`` put in (replaced, or added): how a condition
+    that re-runs some K only (the onset, every closing run to rest) changes the reference's verdict.
+
+    Parameters
+    ----------
+    reference, curve : dict
+        :func:`condition_curves` of the reference and of the condition.
+
+    Returns
+    -------
+    dict
+        ``K``, ``sim``, ``metrics`` and ``K_range`` as :func:`condition_curves` gives them, and
+        ``from_condition`` (the K taken from ``curve``).
+    """
+    Ks = sorted(set(reference["K"]) | set(curve["K"]))
+
+    def pick(K, get):
+        src = curve if K in curve["K"] else reference
+        return get(src)[src["K"].index(K)]
+
+    sim = {k: [pick(K, lambda c: c["sim"][k]) for K in Ks] for k in reference["sim"]}
+    met = {gt: {m: [pick(K, lambda c: c["metrics"][gt][m]) for K in Ks] for m in reference["metrics"][gt]}
+           for gt in reference["metrics"]}
+    return {"K": Ks, "sim": sim, "metrics": met, "K_range": reference["K_range"], "from_condition": list(curve["K"])}
+
+
 def analyse_conditions(names: Sequence[str] | None = None, *, runs: Sequence[dict[str, Any]] = ()) -> dict[str, Any]:
     """The whole analysis: curves of every condition run, the systematic spread and the verdicts.
 
@@ -411,7 +438,9 @@ def analyse_conditions(names: Sequence[str] | None = None, *, runs: Sequence[dic
     Returns
     -------
     dict
-        ``conditions`` (name -> curve and ``judged``: grasp type -> :func:`judge`),
+        ``conditions`` (name -> curve and ``judged``: grasp type -> :func:`judge`; a
+        condition that re-runs some K of the reference is judged on the reference's sweep with
+        them put in, ``on_reference``: :func:`patched`),
         ``systematic`` (grasp type -> :func:`systematic_spread`), ``missing``, ``runs``.
     """
     allc = conditions()
@@ -424,7 +453,9 @@ def analyse_conditions(names: Sequence[str] | None = None, *, runs: Sequence[dic
             missing[n] = str(exc)
     spreads = {gt: systematic_spread(curves, gt) for gt in JUDGED} if REFERENCE in curves else {}
     for n, cur in curves.items():
-        cur["judged"] = {gt: judge(cur, spreads[gt], gt) for gt in JUDGED} if spreads else {}
+        if allc[n].patch and REFERENCE in curves:
+            cur["on_reference"] = patched(curves[REFERENCE], cur)
+        cur["judged"] = {gt: judge(cur.get("on_reference", cur), spreads[gt], gt) for gt in JUDGED} if spreads else {}
     checks = {}
     if "to rest" in curves and REFERENCE in curves:
         checks["to rest"] = label_changes("to rest")
