@@ -198,8 +198,8 @@ SPECS: list[Spec] = [
     Spec("springgrasp.stability.grasp_plane", G | {"grasp_type": "3-point", "mu": 0.5, "r_obj": 1.5},
          {"mu": "real", "r_obj": "positive"}),
     *[Spec(f"springgrasp.stability.{f}", G | {"grasp_type": "3-point", "K": 1.0, "Ta": 1.0, "mu": 0.5, "r_obj": 1.5},
-           {"K": "nonneg", "Ta": "positive", "mu": "real", "r_obj": "positive"})
-      for f in ("stability_area", "stability_region")],
+           {"K": "nonneg", "Ta": "positive", "mu": "real", "r_obj": "positive"} | extra)
+      for f, extra in (("stability_area", {"levels": "int>=0"}), ("stability_region", {}))],
     *[Spec(f"springgrasp.stability.{f}",
            G | {"grasp_type": "3-point", "K": 1.0, "Ta": 1.0, "mu": 0.5, "r_obj": 1.5, "theta2": 0.5, "p2": 1.0},
            {"K": "nonneg", "Ta": "positive", "mu": "real", "r_obj": "positive", "theta2": "real", "p2": "real"})

@@ -1,9 +1,6 @@
 """Stability regions in the grasp-state plane ``(theta2, p2 / L2)`` and their
 area ``S(K)`` (Section 4.2, Eqs. 63-65), computed two independent ways.
 
-Stability regions in the grasp-state plane ``(theta2, p2 / L2)`` and their
-area ``S(K)`` (Section 4.2, Eqs. 63-65), computed two independent ways.
-
 Definitions (from the mechanics; the paper leaves them implicit)
 ----------------------------------------------------------------
 **State and domain.**  A grasp state is ``(theta2, p2)``: distal joint angle
@@ -156,21 +153,9 @@ class GraspPlane(PlaneSetup):
     method (a) (:mod:`springgrasp.stability.boundary`), :meth:`classify` and
     :meth:`area_grid` method (b) (:mod:`springgrasp.stability.motion`).  The
     two modules share only the set-up, so their agreement is a cross-check.
-
-    Parameters
-    ----------
-    geometry : FingerGeometry or None
-        ``None`` takes :data:`springgrasp.TABLE1`.
-    grasp_type : {"3-point", "4-point", "5-point"}
-    mu : float
-        Friction coefficient [dimensionless], any sign, ``|mu| <= 100``.
-    r_obj : float
-        Object radius [L], > 0 (enters through ``theta1``).
-    theta1_rule : see :func:`springgrasp.equilibrium.grasp_theta1`
-    n_table : int
-        Points of the ``theta2`` table used by method (a) (default 1025).
-    theta2_limits : (float, float)
-        Joint limits of ``theta2`` [rad] (default ``(0, pi)``).
+    The parameters are those of the set-up (``geometry, grasp_type, mu, r_obj,
+    theta1_rule, n_table, theta2_limits``; see
+    :class:`~springgrasp.stability.plane.PlaneSetup`).
     """
 
     def area_boundary(self, K_over_Ta: ArrayLike, n_gauss: int = 24) -> NDArray[np.float64]:
@@ -184,8 +169,7 @@ class GraspPlane(PlaneSetup):
         """Membership by method (a); see :func:`springgrasp.stability.boundary.in_region`."""
         from . import boundary
 
-        t, p = np.broadcast_arrays(real_array("theta2", theta2), real_array("p2", p2))
-        return boundary.in_region(self, t, p, real_scalar("K_over_Ta", K_over_Ta))
+        return boundary.in_region(self, *_states(theta2, p2), real_scalar("K_over_Ta", K_over_Ta))
 
     def region(self, K: float, Ta: float = 1.0) -> Any:
         """The region at ``K`` with its Eq. (63) terms; see :func:`springgrasp.stability.boundary.region`."""
@@ -197,8 +181,7 @@ class GraspPlane(PlaneSetup):
         """Outcome of the motion (method b); see :func:`springgrasp.stability.motion.classify`."""
         from . import motion
 
-        t, p = np.broadcast_arrays(real_array("theta2", theta2), real_array("p2", p2))
-        return motion.classify(self, t, p, real_scalar("K_over_Ta", K_over_Ta), int_arg("n_steps", n_steps, 4))
+        return motion.classify(self, *_states(theta2, p2), real_scalar("K_over_Ta", K_over_Ta), int_arg("n_steps", n_steps, 4))
 
     def area_grid(self, K_over_Ta: ArrayLike, n_theta: int = 400, n_p: int | None = None,
                   n_steps: int | None = None) -> NDArray[np.float64]:
@@ -249,6 +232,20 @@ def _k_over_ta(K: ArrayLike, Ta: Any) -> tuple[NDArray[np.float64], float]:
     return _eq_k_over_ta(K, Ta), Ta
 
 
+def _states(theta2: ArrayLike, p2: ArrayLike) -> list[NDArray[np.float64]]:
+    """States ``(theta2 [rad], p2 [L])`` of the public functions, validated and broadcast."""
+    return np.broadcast_arrays(real_array("theta2", theta2), real_array("p2", p2))
+
+
+def _plane_at(geometry: FingerGeometry | None, grasp_type: str, K: Any, Ta: Any, mu: Any, r_obj: Any,
+              theta1_rule: Theta1Rule) -> tuple[GraspPlane, float, float]:
+    """The plane and the one stiffness ``K`` [N m/rad] and torque ``Ta`` [N m] of the public
+    functions at one ``K``, validated."""
+    K = real_scalar("K", K, nonnegative=True)
+    Ta = real_scalar("Ta", Ta, positive=True)
+    return GraspPlane(geometry, grasp_type, mu, r_obj, theta1_rule=theta1_rule), K, Ta
+
+
 def stability_area(
     geometry: FingerGeometry | None,
     grasp_type: str,
@@ -264,6 +261,7 @@ def stability_area(
     n_theta: int = 400,
     n_p: int | None = None,
     n_steps: int | None = None,
+    levels: int = 0,
 ) -> NDArray[np.float64]:
     """Area ``S(K)`` of the stability region [rad], vectorised over ``K``.
 
@@ -277,7 +275,7 @@ def stability_area(
     Ta : float
         Motor torque [N m], > 0.  ``S`` depends on ``K`` only via ``K / Ta``.
     mu, r_obj, theta1_rule :
-        See :class:`GraspPlane`.
+        See :class:`~springgrasp.stability.plane.PlaneSetup`.
     method : {"boundary", "grid"}
         (a) boundary integral or (b) grid classification by following the motion.
     metric : {"paper", "coulomb"}
@@ -291,10 +289,19 @@ def stability_area(
     n_theta, n_p, n_steps : int
         Method (b): grid cells and lattice steps (``n_steps`` defaults to
         ``4 n_theta``).
+    levels : int
+        Method (b) with ``metric="coulomb"``: splits of the cells at the
+        region's boundary (default 0, the plain grid count; see
+        :func:`springgrasp.stability.motion.area_grid_coulomb`).
     """
     k, Ta = _k_over_ta(K, Ta)
     method = choice_arg("method", method, METHODS)
     metric = choice_arg("metric", metric, METRICS)
+    levels = int_arg("levels", levels, 0)
+    if levels and not (method == "grid" and metric == "coulomb"):
+        raise InvalidParameterError("levels", "the cells are split with method='grid', metric='coulomb' only")
+    if levels > 6:
+        raise InvalidParameterError("levels", "must be <= 6 (each level doubles the boundary's cells)")
     plane = GraspPlane(geometry, grasp_type, mu, r_obj, theta1_rule=theta1_rule)
     if method == "boundary":
         if metric != "paper":
@@ -308,7 +315,7 @@ def stability_area(
     n_p = n_theta if n_p is None else int_arg("n_p", n_p, 2)
     n_steps = 4 * n_theta if n_steps is None else int_arg("n_steps", n_steps, 4)
     if metric == "coulomb":
-        return motion.area_grid_coulomb(plane, k, n_theta, n_p, n_steps)
+        return motion.area_grid_coulomb(plane, k, n_theta, n_p, n_steps, levels)
     return motion.area_grid(plane, k, n_theta, n_p, n_steps)
 
 
@@ -333,7 +340,7 @@ def stability_region(
     Ta : float
         Motor torque [N m], > 0.
     mu, r_obj, theta1_rule :
-        See :class:`GraspPlane`.
+        See :class:`~springgrasp.stability.plane.PlaneSetup`.
 
     Returns
     -------
@@ -341,9 +348,8 @@ def stability_region(
     """
     from . import boundary
 
-    K = real_scalar("K", K, nonnegative=True)
-    Ta = real_scalar("Ta", Ta, positive=True)
-    return boundary.region(GraspPlane(geometry, grasp_type, mu, r_obj, theta1_rule=theta1_rule), K, Ta)
+    plane, K, Ta = _plane_at(geometry, grasp_type, K, Ta, mu, r_obj, theta1_rule)
+    return boundary.region(plane, K, Ta)
 
 
 def classify_states(
@@ -373,7 +379,7 @@ def classify_states(
     Ta : float
         Motor torque [N m], > 0.
     mu, r_obj, theta1_rule :
-        See :class:`GraspPlane`.
+        See :class:`~springgrasp.stability.plane.PlaneSetup`.
     n_steps : int
         Lattice steps of the motion across the ``theta2`` range.
 
@@ -384,11 +390,9 @@ def classify_states(
     """
     from . import motion
 
-    t, p = np.broadcast_arrays(real_array("theta2", theta2), real_array("p2", p2))
-    K = real_scalar("K", K, nonnegative=True)
-    Ta = real_scalar("Ta", Ta, positive=True)
+    t, p = _states(theta2, p2)
     n_steps = int_arg("n_steps", n_steps, 4)
-    plane = GraspPlane(geometry, grasp_type, mu, r_obj, theta1_rule=theta1_rule)
+    plane, K, Ta = _plane_at(geometry, grasp_type, K, Ta, mu, r_obj, theta1_rule)
     return motion.classify(plane, t, p, K / Ta, n_steps)
 
 
@@ -417,7 +421,7 @@ def in_stability_region(
     Ta : float
         Motor torque [N m], > 0.
     mu, r_obj, theta1_rule :
-        See :class:`GraspPlane`.
+        See :class:`~springgrasp.stability.plane.PlaneSetup`.
 
     Returns
     -------
@@ -425,8 +429,6 @@ def in_stability_region(
     """
     from . import boundary
 
-    t, p = np.broadcast_arrays(real_array("theta2", theta2), real_array("p2", p2))
-    K = real_scalar("K", K, nonnegative=True)
-    Ta = real_scalar("Ta", Ta, positive=True)
-    plane = GraspPlane(geometry, grasp_type, mu, r_obj, theta1_rule=theta1_rule)
+    t, p = _states(theta2, p2)
+    plane, K, Ta = _plane_at(geometry, grasp_type, K, Ta, mu, r_obj, theta1_rule)
     return boundary.in_region(plane, t, p, K / Ta)

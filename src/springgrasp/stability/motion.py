@@ -26,12 +26,12 @@ decrease along a fixed-contact trajectory; ``Q < 0`` opens it (see
 """
 from __future__ import annotations
 
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 
 import numpy as np
 from numpy.typing import NDArray
 
-from ..equilibrium import _trajectory_invariant
+from ..equilibrium import ResidualCoefficients, _residual_coefficients, _trajectory_invariant
 from .plane import STABILITY_GRASP_TYPES, PlaneSetup, _traj
 from .results import BASE, LIMIT_HIGH, LIMIT_LOW, OUTSIDE, RELEASE, SINGULAR, STABLE, STUCK, TIP
 
@@ -63,6 +63,8 @@ class Lattice:
         The same with ``-mu`` (``"coulomb"`` rule only).
     F2 : ndarray (rows, n) or None
         A function with the sign of the distal contact force (release test).
+    cache : dict
+        The search tables :func:`_walk_fast` derives from these (built once per lattice).
     """
 
     theta2: NDArray[np.float64]
@@ -71,6 +73,7 @@ class Lattice:
     A_open: NDArray[np.float64] | None = None
     B_open: NDArray[np.float64] | None = None
     F2: NDArray[np.float64] | None = None
+    cache: dict = field(default_factory=dict, compare=False, repr=False)
 
 
 def _height(L1: float, cos_t: NDArray, sin_t: NDArray | None, C: NDArray, r: float) -> NDArray:
@@ -199,24 +202,11 @@ def walk(lat: Lattice, L1: float, L2: float, row: NDArray[np.intp], theta0: NDAr
             fin[c_hi] = th[-1]
             res[c_lo] = LIMIT_LOW
             fin[c_lo] = th[0]
-            if c_over.any():
+            if c_over.any():  # only opening walks pass the tip
                 o = np.flatnonzero(c_over)
-                Co = Cc[ii[o]]
-                if r == 0.0:
-                    cosx = (Co - L2 * L2) / (2 * L1 * L2)
-                    tx = np.arccos(np.clip(cosx, -1.0, 1.0))
-                else:
-                    tx = _tip_theta(L1, L2, r, Co, th[np.clip(Jc[ii[o], fi[o]] - 1, 0, n_last)], tj[o])
-                ro = rows[ii[o]]
-                if rule == "coulomb" and lat.A_open is not None:
-                    cl = sg[ii[o]] > 0
-                    Ax = np.where(cl, _interp_rows(tx, th, lat.A, ro), _interp_rows(tx, th, lat.A_open, ro))
-                    Bx = np.where(cl, _interp_rows(tx, th, lat.B, ro), _interp_rows(tx, th, lat.B_open, ro))
-                else:
-                    Ax, Bx = _interp_rows(tx, th, lat.A, ro), _interp_rows(tx, th, lat.B, ro)
-                Qx = Ax * L2 - Bx
-                res[o] = np.where(Qx * sg[ii[o]] <= 0, STABLE, TIP) if tip == "sign" else TIP
-                fin[o] = tx
+                opening = (lat.A_open, lat.B_open) if rule == "coulomb" and lat.A_open is not None else (lat.A, lat.B)
+                res[o], fin[o] = _tip_end(th, *opening, L1, L2, r, Cc[ii[o]], th[np.clip(Jc[ii[o], fi[o]] - 1, 0, n_last)],
+                                          tj[o], rows[ii[o]], sg[ii[o]], tip)
             nb = c_base & ~c_over & ~c_hi & ~c_lo
             res[nb] = BASE
             nr_ = c_rel & ~c_base & ~c_over & ~c_hi & ~c_lo
@@ -250,6 +240,21 @@ def _tip_theta(L1: float, L2: float, r: float, C: NDArray, ta: NDArray, tb: NDAr
     c = np.clip((C - L2 * L2) / (2.0 * L1 * np.hypot(L2, r)), -1.0, 1.0)
     t = np.arccos(c) - phi
     return np.clip(t, np.minimum(ta, tb), np.maximum(ta, tb))
+
+
+def _tip_end(th: NDArray, A: NDArray, B: NDArray, L1: float, L2: float, r: float, C: NDArray, ta: NDArray | None,
+             tb: NDArray | None, rows: NDArray[np.intp], sgn: NDArray, tip: str) -> tuple[NDArray[np.int8], NDArray]:
+    """End of walks that pass the tip (``p2 > L2``) between lattice points ``ta`` and ``tb``
+    (``r = 0``: not needed): where their trajectory ``C_r`` reaches ``p2 = L2`` (exactly)
+    and the outcome there, :data:`STABLE` if the residual ``A p2 - B`` (rows ``rows`` of the
+    lattice ``th``) has changed sign by the tip under the tip rule ``"sign"``, else :data:`TIP`."""
+    if r == 0.0:
+        tx = np.arccos(np.clip((C - L2 * L2) / (2 * L1 * L2), -1.0, 1.0))
+    else:
+        tx = _tip_theta(L1, L2, r, C, ta, tb)
+    Qx = _interp_rows(tx, th, A, rows) * L2 - _interp_rows(tx, th, B, rows)
+    out = np.where(Qx * sgn <= 0, STABLE, TIP) if tip == "sign" else np.full(C.shape, TIP)
+    return out.astype(np.int8), tx
 
 
 # --------------------------------------------------------------------------- first sign change along a trajectory
@@ -301,16 +306,21 @@ def _first_along(table: list[NDArray], base: NDArray[np.intp], n: int, j0: NDArr
     (backward) if none.  ``table[k]``: the flattened sparse tables of level
     ``k`` (forward: maxima over ``[j, j + 2^k)``, backward: over ``(j - 2^k,
     j]``); a state's key row starts at ``base``."""
-    j = j0.copy()
+    if forward:  # j in [0, n]: n passes nothing
+        j = np.where(j0 >= 0, j0, n)
+        for k in range(len(table) - 1, -1, -1):
+            w = 1 << k
+            m = table[k].take(base + np.minimum(j, n - 1))
+            j = j + w * ((j + w <= n) & (m < q))
+        valid = (j < n) & (table[0].take(base + np.minimum(j, n - 1)) >= q)
+        return np.where(valid, j, n)
+    j = np.where(j0 < n, j0, -1)  # j in [-1, n - 1]: -1 passes nothing
     for k in range(len(table) - 1, -1, -1):
         w = 1 << k
-        inside = (j >= 0) & (j + w <= n) if forward else (j - w + 1 >= 0) & (j < n)
-        m = table[k][base + np.minimum(np.maximum(j, 0), n - 1)]
-        step = inside & (m < q)
-        j = j + w * step if forward else j - w * step
-    jc = np.minimum(np.maximum(j, 0), n - 1)
-    valid = (j >= 0) & (j < n) & (table[0][base + jc] >= q)
-    return np.where(valid, j, n if forward else -1)
+        m = table[k].take(base + np.maximum(j, 0))
+        j = j - w * ((j - w + 1 >= 0) & (m < q))
+    valid = (j >= 0) & (table[0].take(base + np.maximum(j, 0)) >= q)
+    return np.where(valid, j, -1)
 
 
 def _walk_paper(lat: Lattice, L1: float, L2: float, row: NDArray[np.intp], theta0: NDArray[np.float64],
@@ -411,13 +421,56 @@ def _walk_paper(lat: Lattice, L1: float, L2: float, row: NDArray[np.intp], theta
     final[lo_l] = th[0]
     if is_tip.any():
         o = np.flatnonzero(is_tip)
-        tx = tx_all[o]
-        ro = row[o]
-        Qx = _interp_rows(tx, th, A, ro) * L2 - _interp_rows(tx, th, B, ro)
-        outcome[o] = np.where(Qx * sgn[o] <= 0, STABLE, TIP)
-        final[o] = tx
+        outcome[o], final[o] = _tip_end(th, A, B, L1, L2, 0.0, C[o], None, None, row[o], sgn[o], "sign")
     outcome[is_base] = BASE
     return outcome, final
+
+
+def _fast_tables(lat: Lattice, L1: float, L2: float, r_obj: float, metric: str):
+    """The search tables of :func:`_walk_fast` for one lattice: the residuals of the
+    opening walk, the columns where each residual is not finite and the sparse tables of
+    running maxima of the keys, forward and backward."""
+    th = lat.theta2
+    nl = th.size
+    cos_l, sin_l = np.cos(th), np.sin(th)
+    Ac, Bc = lat.A, lat.B
+    Ao, Bo = (lat.A_open, lat.B_open) if metric == "coulomb" and lat.A_open is not None else (Ac, Bc)
+    nr = Ac.shape[0]
+    shift = 2.0 * L1 * r_obj * sin_l  # C_r = C - shift on column j
+
+    def crossing(A, B):
+        with np.errstate(divide="ignore", invalid="ignore", over="ignore"):
+            e = B / A
+            v = e * e + 2 * L1 * e * cos_l - shift
+            below = ~(e >= -L1 * cos_l)
+        v = np.where(below | (A == 0), -np.inf, v)
+        sig = np.where(A != 0, np.sign(A), -np.sign(B))
+        finite = np.isfinite(A) & np.isfinite(B)
+        return v, finite & (sig == 0), finite & (sig > 0), finite & (sig < 0), ~finite
+
+    vc, zc, pc, nc, sing_c = crossing(Ac, Bc)
+    vo, zo, po, no, sing_o = crossing(Ao, Bo)
+    ninf = -np.inf
+    fixed = lambda x: np.broadcast_to(x, (nr, nl))  # noqa: E731  (the same for every row)
+    keys = np.stack([np.where(zc, np.inf, np.where(pc, vc, ninf)),  # closing: Q(+mu) <= 0
+                     np.where(nc, -vc, ninf),
+                     np.where(zo, np.inf, np.where(no, vo, ninf)),  # opening: Q(-mu) >= 0
+                     np.where(po, -vo, ninf),
+                     # the joint (cos >= 0): p2 <= 0 where C_r <= -2 L1 r sin; past the fold (cos < 0): no
+                     # real p2 where C_r < f_j = -L1^2 cos^2 - 2 L1 r sin, i.e. where the float below f_j is >= C_r
+                     fixed(np.where(cos_l >= 0, -shift, np.nextafter(-(L1 * cos_l) ** 2 - shift, ninf))),
+                     fixed(-(L2 * L2 + 2 * L1 * L2 * cos_l - shift))], axis=1)  # tip: C_r > t_j, as -t_j > -C_r
+    T = [t.ravel() for t in _sparse_max(keys)]
+    Tb = [np.ascontiguousarray(t[..., ::-1]).ravel() for t in _sparse_max(keys[..., ::-1])]
+
+    def scans(flag):
+        """Per column, the next (forward) and the last (backward) column where ``flag`` holds."""
+        ar = np.arange(nl)
+        nxt = np.minimum.accumulate(np.where(flag, ar, nl)[:, ::-1], axis=1)[:, ::-1].ravel()
+        return nxt, np.maximum.accumulate(np.where(flag, ar, -1), axis=1).ravel()
+
+    rel = scans(~(lat.F2 > 0)) if lat.F2 is not None else None
+    return Ao, Bo, scans(sing_c), scans(sing_o), rel, T, Tb, keys.shape[1]
 
 
 def _walk_fast(lat: Lattice, L1: float, L2: float, row: NDArray[np.intp], theta0: NDArray[np.float64],
@@ -444,42 +497,16 @@ def _walk_fast(lat: Lattice, L1: float, L2: float, row: NDArray[np.intp], theta0
     nl = th.size
     n_last = nl - 1
     h = (th[-1] - th[0]) / n_last
-    cos_l, sin_l = np.cos(th), np.sin(th)
-    Ac, Bc = lat.A, lat.B
-    Ao, Bo = (lat.A_open, lat.B_open) if metric == "coulomb" and lat.A_open is not None else (Ac, Bc)
-    nr = Ac.shape[0]
-    shift = 2.0 * L1 * r_obj * sin_l  # C_r = C - shift on column j
-
-    def crossing(A, B):
-        with np.errstate(divide="ignore", invalid="ignore", over="ignore"):
-            e = B / A
-            v = e * e + 2 * L1 * e * cos_l - shift
-            below = ~(e >= -L1 * cos_l)
-        v = np.where(below | (A == 0), -np.inf, v)
-        sig = np.where(A != 0, np.sign(A), -np.sign(B))
-        finite = np.isfinite(A) & np.isfinite(B)
-        return v, finite & (sig == 0), finite & (sig > 0), finite & (sig < 0), ~finite
-
-    vc, zc, pc, nc, sing_c = crossing(Ac, Bc)
-    vo, zo, po, no, sing_o = crossing(Ao, Bo)
-    ninf = -np.inf
-    fixed = lambda x: np.broadcast_to(x, (nr, nl))  # noqa: E731  (the same for every row)
-    keys = np.stack([np.where(zc, np.inf, np.where(pc, vc, ninf)),  # closing: Q(+mu) <= 0
-                     np.where(nc, -vc, ninf),
-                     np.where(zo, np.inf, np.where(no, vo, ninf)),  # opening: Q(-mu) >= 0
-                     np.where(po, -vo, ninf),
-                     fixed(np.where(cos_l >= 0, -shift, ninf)),  # joint (cos >= 0): p2 <= 0 where C_r <= -2 L1 r sin
-                     fixed(-(L2 * L2 + 2 * L1 * L2 * cos_l - shift)),  # tip: C_r > t_j, as -t_j > -C_r
-                     fixed(np.where(cos_l < 0, -(L1 * cos_l) ** 2 - shift, ninf))], axis=1)  # fold: no real p2
-    T = [t.ravel() for t in _sparse_max(keys)]
-    Tb = [np.ascontiguousarray(t[..., ::-1]).ravel() for t in _sparse_max(keys[..., ::-1])]
+    ck = ("fast", L1, L2, r_obj, metric)
+    if ck not in lat.cache:
+        lat.cache[ck] = _fast_tables(lat, L1, L2, r_obj, metric)
+    Ao, Bo, sing_c, sing_o, rel, T, Tb, nkeys = lat.cache[ck]
     step = np.where(sgn > 0, -1, 1)
     forward = step > 0
     pos0 = (theta0 - th[0]) / h
     j0 = np.where(forward, np.floor(pos0).astype(np.intp) + 1, np.ceil(pos0).astype(np.intp) - 1)
     closing = ~forward
     fw, bw = np.flatnonzero(forward), np.flatnonzero(closing)
-    nkeys = keys.shape[1]
 
     def first(k, q, part=None):
         """First column from j0 along the walk whose key k reaches q (of the states ``part``)."""
@@ -491,10 +518,9 @@ def _walk_fast(lat: Lattice, L1: float, L2: float, row: NDArray[np.intp], theta0
                 out[sel] = _first_along(T if fwd else Tb, (row[sel] * nkeys + k) * nl, nl, j0[sel], q[sel], fwd)
         return out
 
-    near = lambda a, b: np.where(forward, np.minimum(a, b), np.maximum(a, b))  # noqa: E731
     j_flip = np.where(closing, np.maximum(first(0, C, bw), first(1, -C, bw)),
                       np.minimum(first(2, C, fw), first(3, -C, fw)))
-    j_base = near(first(4, C), first(6, np.nextafter(C, np.inf)))
+    j_base = first(4, C)
     j_tip = first(5, np.nextafter(-C, np.inf), fw)
     big = nl + 1
     dist = lambda jj: np.where(forward, jj - j0, j0 - jj)  # noqa: E731
@@ -502,14 +528,12 @@ def _walk_fast(lat: Lattice, L1: float, L2: float, row: NDArray[np.intp], theta0
     jc = np.minimum(np.maximum(j0, 0), n_last)
     at = row * nl + jc
 
-    def flagged(flag):
-        """First column from j0 along the walk where ``flag`` (rows x columns) holds."""
-        ar = np.arange(nl)
-        nxt = np.minimum.accumulate(np.where(flag, ar, nl)[:, ::-1], axis=1)[:, ::-1].ravel()
-        prv = np.maximum.accumulate(np.where(flag, ar, -1), axis=1).ravel()
+    def flagged(scan):
+        """First column from j0 along the walk where a flag holds (``scan``: its next and last columns)."""
+        nxt, prv = scan
         return np.where(forward, np.where(j0 > n_last, nl, nxt[at]), np.where(j0 < 0, -1, prv[at]))
 
-    j_rel = flagged(~(lat.F2 > 0)) if lat.F2 is not None else np.full(C.shape, -1)
+    j_rel = flagged(rel) if rel is not None else np.full(C.shape, -1)
     j_sing = np.where(closing, flagged(sing_c), flagged(sing_o))
     d = {name: np.where(inside(jj), dist(jj), big + 1) for name, jj in
          (("tip", j_tip), ("base", j_base), ("release", j_rel), ("singular", j_sing), ("flip", j_flip))}
@@ -523,14 +547,9 @@ def _walk_fast(lat: Lattice, L1: float, L2: float, row: NDArray[np.intp], theta0
         hit = ~done & (d[name] == d_min)
         if name == "tip" and hit.any():
             o = np.flatnonzero(hit)
-            Co = C[o]
             jt = j_tip[o]
-            if r_obj == 0.0:
-                tx = np.arccos(np.clip((Co - L2 * L2) / (2 * L1 * L2), -1.0, 1.0))
-            else:
-                tx = _tip_theta(L1, L2, r_obj, Co, th[np.clip(jt - 1, 0, n_last)], th[jt])
-            Qx = _interp_rows(tx, th, Ao, row[o]) * L2 - _interp_rows(tx, th, Bo, row[o])
-            outcome[o] = np.where(Qx * sgn[o] <= 0, STABLE, TIP) if tip == "sign" else TIP
+            outcome[o] = _tip_end(th, Ao, Bo, L1, L2, r_obj, C[o], th[np.clip(jt - 1, 0, n_last)], th[jt], row[o],
+                                  sgn[o], tip)[0]
         elif name != "tip":
             outcome[hit] = code
         done |= hit
@@ -692,15 +711,23 @@ def coulomb_lattice(plane: PlaneSetup, k: float, *, theta2_range: tuple[float, f
     return Lattice(th, c.A0 + c.A1 * k, c.B0 + c.B1 * k, o.A0 + o.A1 * k, o.B0 + o.B1 * k, m21 + m22 * k * dg)
 
 
-def _signed_planes(plane: PlaneSetup) -> tuple[PlaneSetup, PlaneSetup]:
-    """The plane with the friction of a closing (``+|mu|``) and of an opening (``-|mu|``) motion (cached)."""
-    pair = plane.__dict__.get("_signed")
-    if pair is None:
-        mu = abs(plane.mu)
-        pair = (PlaneSetup._trusted(plane.geometry, plane.grasp_type, mu, plane.r_obj, plane.theta1_rule),
-                PlaneSetup._trusted(plane.geometry, plane.grasp_type, -mu, plane.r_obj, plane.theta1_rule))
-        plane._signed = pair
-    return pair
+@dataclass(frozen=True)
+class _SignedFriction:
+    """The residual coefficients of a plane with the friction of one sign: ``+|mu|`` for
+    a closing motion, ``-|mu|`` for an opening one (the plane's domain is the plane's own)."""
+
+    plane: PlaneSetup
+    mu: float
+
+    def coefficients(self, theta2: NDArray[np.float64]) -> ResidualCoefficients:
+        p = self.plane
+        return _residual_coefficients(theta2, p.grasp_type, p.geometry, self.mu, p.r_obj, p.theta1_rule)
+
+
+def _signed_planes(plane: PlaneSetup) -> tuple[_SignedFriction, _SignedFriction]:
+    """The plane's residual with the friction of a closing (``+|mu|``) and of an opening (``-|mu|``) motion."""
+    mu = abs(plane.mu)
+    return _SignedFriction(plane, mu), _SignedFriction(plane, -mu)
 
 
 def coulomb_motion(plane: PlaneSetup, t: NDArray[np.float64], p: NDArray[np.float64], k: float, *,
@@ -771,23 +798,156 @@ def coulomb_motion(plane: PlaneSetup, t: NDArray[np.float64], p: NDArray[np.floa
         Qc = (c0.A0 + c0.A1 * kk) * pi - (c0.B0 + c0.B1 * kk)
         Qo = (o0.A0 + o0.A1 * kk) * pi - (o0.B0 + o0.B1 * kk)
         F2 = n21 + n22 * kk * ndg  # T2 per unit Ta, the sign of F2 (Eq. 10)
-        if metric == "coulomb":
-            sgn = np.where(Qc > 0, 1.0, np.where(Qo < 0, -1.0, 0.0))
-        else:
-            sgn = np.sign(Qc)
-        ok = np.isfinite(Qc) & np.isfinite(Qo) & np.isfinite(F2)
-        res = np.full(Qc.shape, SINGULAR, dtype=np.int8)
-        res[ok & ~(F2 > 0)] = RELEASE
-        res[ok & (F2 > 0) & (sgn == 0)] = STUCK if metric == "coulomb" else STABLE
-        rk, cs = np.nonzero(ok & (F2 > 0) & (sgn != 0))
-        Cr = _trajectory_invariant(ti[cs], pi[cs], plane.L1, r)
-        res[rk, cs] = _walk_fast(lat, plane.L1, plane.L2, rk, ti[cs], Cr, sgn[rk, cs], r_obj=r, metric=metric, tip=tip)
-        out[:, inside] = res
+        row = np.repeat(np.arange(ks.size), ti.size)
+        Cr = np.tile(_trajectory_invariant(ti, pi, plane.L1, r), ks.size)
+        res = _coulomb_ends(lat, plane, Qc.ravel(), Qo.ravel(), F2.ravel(), np.tile(ti, ks.size), Cr, row,
+                            r=r, metric=metric, tip=tip)
+        out[:, inside] = res.reshape(Qc.shape)
     return out[0] if scalar else out
 
 
+def _coulomb_ends(lat: Lattice, plane: PlaneSetup, Qc: NDArray, Qo: NDArray, F2: NDArray, t: NDArray,
+                  Cr: NDArray, row: NDArray[np.intp], *, r: float, metric: str, tip: str) -> NDArray[np.int8]:
+    """Outcomes of states from their residuals (flat arrays of one length; trusted input):
+    the rule (C1) picks the direction, (C3) releases, and :func:`_walk_fast` walks the
+    others along their trajectory ``C_r = Cr`` on row ``row`` of ``lat``."""
+    if metric == "coulomb":
+        sgn = np.where(Qc > 0, 1.0, np.where(Qo < 0, -1.0, 0.0))
+    else:
+        sgn = np.sign(Qc)
+    ok = np.isfinite(Qc) & np.isfinite(Qo) & np.isfinite(F2)
+    res = np.full(Qc.shape, SINGULAR, dtype=np.int8)
+    res[ok & ~(F2 > 0)] = RELEASE
+    res[ok & (F2 > 0) & (sgn == 0)] = STUCK if metric == "coulomb" else STABLE
+    w = np.flatnonzero(ok & (F2 > 0) & (sgn != 0))
+    res[w] = _walk_fast(lat, plane.L1, plane.L2, row[w], t[w], Cr[w], sgn[w], r_obj=r, metric=metric, tip=tip)
+    return res
+
+
+def _column_start(plane: PlaneSetup, n_theta: int):
+    """The cell-centre columns ``theta2`` of :meth:`PlaneSetup._grid` with ``n_theta``
+    columns and, per column, the closing and opening residual coefficients, the ``F2``
+    factors and ``cos``, ``sin`` of ``theta2`` (cached; nothing here depends on ``K``)."""
+    from ..equilibrium import _transmission_torques
+
+    cache = plane.__dict__.setdefault("_coulomb_columns", {})
+    if n_theta not in cache:
+        ht = (plane.theta_top - plane.theta_lo) / n_theta
+        tc = plane.theta_lo + (np.arange(n_theta) + 0.5) * ht
+        cc, co = _signed_planes(plane)
+        c, o = cc.coefficients(tc), co.coefficients(tc)
+        _, _, m21, m22, dg, _ = _transmission_torques(c.theta1, tc, plane.geometry)
+        cache[n_theta] = np.stack([c.A0, c.A1, c.B0, c.B1, o.A0, o.A1, o.B0, o.B1, m21, m22 * dg, np.cos(tc),
+                                   np.sin(tc), tc])
+    return cache[n_theta]
+
+
+def _held(plane: PlaneSetup, lat: Lattice, ks: NDArray, n_theta: int, n_p: int, row: NDArray[np.intp] | None,
+          i: NDArray[np.intp], j: NDArray[np.intp]) -> NDArray[np.bool_]:
+    """Whether the centre of cell ``(i, j)`` of the ``n_theta x n_p`` grid lies in D and
+    ends at rest (:data:`STABLE` or :data:`STUCK`) at ``K / Ta = ks[row]``; with ``row``
+    None at every ``K / Ta`` of ``ks`` (one row of the result per ``K``)."""
+    cf = _column_start(plane, n_theta)
+    L1, L2 = plane.L1, plane.L2
+    p = (j + 0.5) * (L2 / n_p)
+    C = p * p + 2.0 * L1 * p * cf[10].take(i)  # Eq. 18; the centres lie in the rectangle of D
+    d = np.flatnonzero(C >= -1e-12 * (L1**2 + L2**2))
+    i, p = i[d], p[d]
+    Cr = C[d] - 2.0 * L1 * plane.r_obj * cf[11].take(i)  # the invariant on the cylinder (C2)
+    if row is None:  # every state at every K
+        c, kk = cf[:, i], ks[:, None]
+        Qc = (c[0] + c[1] * kk) * p - (c[2] + c[3] * kk)
+        Qo = (c[4] + c[5] * kk) * p - (c[6] + c[7] * kk)
+        F2 = c[8] + c[9] * kk  # T2 per unit Ta, the sign of F2 (Eq. 10)
+        full = lambda x: np.broadcast_to(x, Qc.shape).ravel()  # noqa: E731
+        rw, t, Cr, shape = full(np.arange(ks.size)[:, None]), full(cf[12].take(i)), full(Cr), (ks.size, j.size)
+        Qc, Qo, F2 = Qc.ravel(), Qo.ravel(), F2.ravel()
+    else:  # each state at its own K: the coefficients at K of each (row, column) first
+        kk = ks[:, None]
+        rw = row[d]
+        f = rw * n_theta + i
+        Qc = (cf[0] + cf[1] * kk).take(f) * p - (cf[2] + cf[3] * kk).take(f)
+        Qo = (cf[4] + cf[5] * kk).take(f) * p - (cf[6] + cf[7] * kk).take(f)
+        F2 = (cf[8] + cf[9] * kk).take(f)
+        t, shape = cf[12].take(i), (j.size,)
+    res = _coulomb_ends(lat, plane, Qc, Qo, F2, t, Cr, rw, r=plane.r_obj, metric="coulomb", tip="sign")
+    held = np.zeros(shape, bool)
+    held[..., d] = ((res == STABLE) | (res == STUCK)).reshape(held[..., d].shape)
+    return held
+
+
+def _refined_area(plane: PlaneSetup, ks: NDArray, n_theta: int, n_p: int, n_steps: int, levels: int,
+                  rooks: bool = True) -> tuple[NDArray[np.float64], list[int]]:
+    """Area of :func:`area_grid_coulomb` for the ``K / Ta`` of ``ks``, and the cells
+    classified at each level (summed over ``ks``).  ``rooks=False``: the last split
+    classifies the quarters like the others (then the count is that of the grid
+    ``2^levels`` times as fine wherever no feature is missed)."""
+    lat = coulomb_lattice(plane, ks, n_steps=n_steps)
+    nk = ks.size
+    cell = (plane.theta_top - plane.theta_lo) / (n_theta * n_p)  # [rad] in the plane (theta2, p2 / L2)
+    I, J = np.meshgrid(np.arange(n_theta), np.arange(n_p), indexing="ij")
+    lab = _held(plane, lat, ks, n_theta, n_p, None, I.ravel(), J.ravel()).reshape(nk, n_theta, n_p)
+    area = np.count_nonzero(lab, axis=(1, 2)) * cell
+    counts = [int(lab.size)]
+    if levels == 0:
+        return area, counts
+    nt, npp = n_theta, n_p
+    r_, i_, j_ = _mixed(lab, None)
+    for lev in range(1, levels + 1):
+        # split the marked cells in four and classify the centres of the quarters
+        area -= np.bincount(r_, weights=lab[r_, i_, j_] * cell, minlength=nk)
+        last = rooks and lev == levels
+        m, (a, b) = (4, _ROOKS) if last else (2, _QUARTERS)
+        nt, npp, cell = m * nt, m * npp, cell / 4
+        r_ = np.repeat(r_, 4)
+        i_ = m * np.repeat(i_, 4) + np.tile(a, i_.size)
+        j_ = m * np.repeat(j_, 4) + np.tile(b, j_.size)
+        h_ = _held(plane, lat, ks, nt, npp, r_, i_, j_)
+        counts.append(int(r_.size))
+        area += np.bincount(r_, weights=h_ * cell, minlength=nk)
+        if lev == levels:
+            break
+        # the labels of this level: the parent's where not classified
+        lab = np.repeat(np.repeat(lab, 2, axis=1), 2, axis=2)
+        lab[r_, i_, j_] = h_
+        r_, i_, j_ = _mixed(lab, (r_, i_, j_))
+    return area, counts
+
+
+#: The neighbours of a cell that share a side with it.
+_NEIGHBOURS = [(-1, 0), (1, 0), (0, -1), (0, 1)]
+#: The quarters of a cell, ``(i, j)`` offsets on the grid twice as fine.
+_QUARTERS = ([0, 0, 1, 1], [0, 1, 0, 1])
+#: Four of the sixteen cells of the grid four times as fine, one in each row and each column.
+_ROOKS = ([0, 1, 2, 3], [1, 3, 0, 2])
+
+
+def _mixed(lab: NDArray[np.bool_], cells):
+    """The cells of ``lab`` (rows x n_theta x n_p) with a neighbour (sharing a side) of the
+    other label: among all cells (``cells`` None), or among and beside the classified
+    ``cells = (row, i, j)``; as ``(row, i, j)`` without repeats."""
+    if cells is None:
+        nt, npp = lab.shape[1:]
+        pad = np.pad(lab, ((0, 0), (1, 1), (1, 1)), mode="edge")
+        mixed = np.zeros_like(lab)
+        for a, b in _NEIGHBOURS:
+            mixed |= pad[:, 1 + a:1 + a + nt, 1 + b:1 + b + npp] != lab
+        return np.nonzero(mixed)
+    r, i, j = cells
+    nt, npp = lab.shape[1:]
+    h = lab[r, i, j]
+    flag = np.zeros(lab.shape, bool)
+    for a, b in _NEIGHBOURS:
+        ni, nj = i + a, j + b
+        s = np.flatnonzero((ni >= 0) & (ni < nt) & (nj >= 0) & (nj < npp))
+        d = s[lab[r[s], ni[s], nj[s]] != h[s]]
+        flag[r[d], i[d], j[d]] = True
+        flag[r[d], ni[d], nj[d]] = True
+    return np.nonzero(flag)
+
+
 def area_grid_coulomb(plane: PlaneSetup, k: NDArray[np.float64], n_theta: int = 400, n_p: int = 400,
-                      n_steps: int = 1600) -> NDArray[np.float64]:
+                      n_steps: int = 1600, levels: int = 0) -> NDArray[np.float64]:
     """Area of the region that ends at rest under the Coulomb sign rule [rad]
     (3- and 4-point planes; trusted input; vectorised over ``k``).
 
@@ -799,6 +959,19 @@ def area_grid_coulomb(plane: PlaneSetup, k: NDArray[np.float64], n_theta: int = 
     plane the residual is that of Eq. (16) with ``theta1`` from the plane's
     rule, as the paper treats that plane like the 3-point one.
 
+    With ``levels = L > 0`` the count is refined only near the region's
+    boundary: a cell with a neighbour (sharing a side) of the other label
+    (at rest or not; a centre outside D is not at rest) is split in four and
+    the centres of the quarters are classified; the quarters are tested
+    against their neighbours on the grid twice as fine and split again, ``L``
+    splits in all.  The last split classifies four of the sixteen cells of
+    the grid four times as fine, one in each row and each column of the cell,
+    so that a boundary along a grid line is resolved four times as finely,
+    not twice.  A cell whose neighbours share its label keeps it.  The cost
+    grows with the boundary's length, not with the area: about ``3 n_theta
+    n_p`` classified states per ``K`` for ``L = 2``.  A feature of the region
+    smaller than a cell of the base grid that covers no centre is missed.
+
     Parameters
     ----------
     plane : PlaneSetup
@@ -806,26 +979,17 @@ def area_grid_coulomb(plane: PlaneSetup, k: NDArray[np.float64], n_theta: int = 
     k : ndarray
         ``K / Ta`` [1/rad] (the area depends on ``K`` only through it).
     n_theta, n_p, n_steps : int
-        Grid cells and lattice steps.
+        Cells of the (base) grid and lattice steps of the motion.
+    levels : int
+        Splits of the cells at the region's boundary (0: the plain grid count).
     """
     from .._validation import choice_arg
-    from ..equilibrium import _transmission_torques
 
     choice_arg("grasp_type", plane.grasp_type, COULOMB_GRASP_TYPES)
     k = np.asarray(k, dtype=float)
-    T, P, cell = plane._grid(n_theta, n_p)
-    t, p = T.ravel(), P.ravel()
-    L1, L2 = plane.L1, plane.L2
-    inD = plane.in_domain(t, p, _trajectory_invariant(t, p, L1), 1e-12 * (L1**2 + L2**2))
-    idx = np.flatnonzero(inD)
-    cc, co = _signed_planes(plane)
-    c0, o0 = cc.coefficients(t[idx]), co.coefficients(t[idx])
-    _, _, n21, n22, ndg, _ = _transmission_torques(c0.theta1, t[idx], plane.geometry)
-    start = (c0, o0, (n21, n22, ndg))
     flat = k.ravel()
     out = np.empty(flat.size)
-    chunk = max(1, 100_000 // max(1, idx.size))  # K per call (rows of the lattice)
+    chunk = max(1, 100_000 // (n_theta * n_p))  # K per call (rows of the lattice)
     for a in range(0, flat.size, chunk):
-        res = coulomb_motion(plane, t[idx], p[idx], flat[a:a + chunk], n_steps=n_steps, start=start)
-        out[a:a + chunk] = np.count_nonzero((res == STABLE) | (res == STUCK), axis=1) * cell
+        out[a:a + chunk] = _refined_area(plane, flat[a:a + chunk], n_theta, n_p, n_steps, levels)[0]
     return out.reshape(k.shape)
