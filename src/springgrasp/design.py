@@ -34,12 +34,24 @@ ends at rest (:func:`springgrasp.stability.stability_area` with
 gripper of :mod:`springgrasp.sim`: the book's rules (C1)-(C4) (simulation
 chapter).
 
-It changes the area, not the procedure: the same K ranges, the same sweep
-over each range.  The area is counted on ``100 x 100`` cells (sampling error
-of a few 1e-3 rad), so ``S(K)`` is a step function of ``K``: ``K_opt`` is the
-best point of the sweep (default ``n_k = 81`` points, robust design 41), with
-no bounded search.  The 5-point area (Eq. 15) does not depend on K and is the
-paper's under both metrics.
+It changes the area and the last step, not the ranges: the same K ranges, a sweep over each
+range, then a refinement of the best point instead of the bounded search.
+
+* The area (:data:`COULOMB_GRID`) is counted on ``80 x 40`` cells whose cells at the region's
+  boundary are split twice (:func:`springgrasp.stability.motion.area_grid_coulomb`, ``levels=2``);
+  against the plain count on ``800 x 800`` cells it differs by at most 4.2e-4 rad over the sweeps
+  of Table 1 (tests: within 1e-3 rad of ``600 x 600`` cells).  The motion's lattice has 200 steps.
+* The area is a step function of ``K`` (a sum of cells), so ``K_opt`` is found by successive
+  refinement, not by a continuous search: a sweep of ``n_k`` points (default
+  :data:`COULOMB_N_K`, 21), then :data:`COULOMB_ROUNDS` rounds (4; robust design 3) that each
+  evaluate ``K_b +- h / 2`` around the best point so far ``K_b`` (spacing ``h`` of the previous
+  round) and halve ``h``.  Of equal areas the middle one in ``K`` is taken (a plateau gives its
+  middle).  ``K_opt`` is the best of all evaluated points, never worse than the best of the sweep;
+  ``K_opt_step``, the final spacing (the sweep step / 16), says how far it is resolved in ``K``.
+* ``K_peak`` is the best of the range's points and of the wide sweep's points outside the range
+  (21 over ``[0, K_wide]``).
+
+The 5-point area (Eq. 15) does not depend on K and is the paper's under both metrics.
 
 Robust design
 -------------
@@ -50,7 +62,9 @@ the robust stiffness maximises the worst case ``min_ij S_ij(K)`` (and,
 separately, the mean); the resulting grasp type is the one with the largest
 worst-case area.  The areas of all samples at one ``K`` are computed in one
 vectorised evaluation of method (a) over the planes of the samples
-(:func:`springgrasp.stability.boundary.area_rows`).  The loss against the nominal design is the area the robust
+(:func:`springgrasp.stability.boundary.area_rows`).  With ``metric="coulomb"`` the worst case and
+the mean are refined together from the best candidates, as above (each round evaluates every
+sample at the new points).  The loss against the nominal design is the area the robust
 ``K`` gives up at the nominal ``(mu, r_obj)``: ``S_nom(K_nominal) -
 S_nom(K_worst)``.
 """
@@ -94,23 +108,85 @@ def _mu_arg(name: str, mu: Any) -> float:
     return mu
 
 
-#: Cells per axis of the Coulomb-aware area (metric "coulomb").
-COULOMB_CELLS = 100
+#: The Coulomb-aware area of the design (metric "coulomb"): cells of the base grid in
+#: ``theta2`` and ``p2``, levels of refinement at the region's boundary and lattice steps of
+#: the motion (:func:`springgrasp.stability.motion.area_grid_coulomb`).
+COULOMB_GRID = (80, 40, 2, 200)
 #: Default sweep points of the Coulomb-aware design (nominal, robust).
-COULOMB_N_K = (81, 41)
+COULOMB_N_K = (21, 21)
+#: Rounds of the refinement of a Coulomb-aware optimum (nominal, robust; each halves the spacing of K).
+COULOMB_ROUNDS = (4, 3)
 
 
 def _area(plane: GraspPlane, K: NDArray[np.float64], Ta: float, metric: str = "paper") -> NDArray[np.float64]:
     if metric == "coulomb" and plane.grasp_type != "5-point":
         from .stability import motion as _motion
 
-        n = COULOMB_CELLS
-        return _motion.area_grid_coulomb(plane, np.asarray(K, dtype=float) / Ta, n, n, 4 * n)
+        n_theta, n_p, levels, n_steps = COULOMB_GRID
+        return _motion.area_grid_coulomb(plane, np.asarray(K, dtype=float) / Ta, n_theta, n_p, n_steps, levels)
     return _boundary.area(plane, np.asarray(K, dtype=float) / Ta)
+
+
+def _best(K: NDArray[np.float64], S: NDArray[np.float64]) -> int:
+    """Index of the maximum of ``S``; of several equal maxima, the middle one in the order of ``K``
+    (the lower of the two middle ones)."""
+    top = np.flatnonzero(S == S.max())
+    return int(top[np.argsort(K[top], kind="stable")[(top.size - 1) // 2]])
+
+
+def _refine(evaluate: Callable[[NDArray[np.float64]], NDArray[np.float64]], K: NDArray[np.float64],
+            S: NDArray[np.float64], lo: float, hi: float, h: float, rounds: int):
+    """Successive refinement of the maximisers of step-like functions of ``K`` in ``[lo, hi]``.
+
+    ``S`` (objectives x len(K)) holds the functions at the evaluated points ``K`` (a sweep
+    of spacing ``h``, and any other points).  Each round puts two new points at ``K_b +- h
+    / 2`` around the best point so far ``K_b`` of each function (:func:`_best`: of equal
+    values the middle one), inside ``[lo, hi]`` and not evaluated yet, evaluates them
+    together (``evaluate(K)`` returns objectives x len(K)) and halves ``h``.  The optimum
+    is the best of all evaluated points, so it is never worse than the best of the given
+    ones.  A function with no positive value (an area of 0: the grasp type does not occur)
+    is not refined.
+
+    Returns
+    -------
+    K_best, S_best : ndarray (objectives,)
+    K_all, S_all : ndarray
+        The evaluated points (the given ones first) and the objectives there.
+    h : float
+        Final spacing of the evaluated ``K`` around each ``K_best`` [N m/rad].
+    """
+    Ka = np.asarray(K, dtype=float)
+    Sa = np.atleast_2d(S)
+    for _ in range(rounds if h > 0 else 0):
+        h /= 2.0
+        new: list[float] = []
+        for k in (Ka[_best(Ka, row)] + m * h for row in Sa if row.max() > 0 for m in (-1.0, 1.0)):
+            if lo <= k <= hi and not np.any(np.abs(np.concatenate([Ka, new]) - k) <= 1e-9 * h):
+                new.append(k)
+        if new:
+            Ka = np.concatenate([Ka, new])
+            Sa = np.concatenate([Sa, np.atleast_2d(evaluate(np.array(new)))], axis=1)
+    ib = [_best(Ka, row) for row in Sa]
+    return Ka[ib], Sa[np.arange(len(ib)), ib], Ka, Sa, h
 
 
 def _metric_arg(metric: Any) -> str:
     return choice_arg("metric", metric, METRICS)
+
+
+def _conditions(geometry: Any, Ta: Any, mu: Any, r_obj: Any, theta1_rule: Any, metric: Any, n_k: Any, robust: bool):
+    """The validated conditions of :func:`design` and :func:`robust_design`: ``(geometry, Ta,
+    mu, r_obj, theta1_rule, metric, n_k)``, ``n_k`` defaulting by the metric (401 / 201 points
+    for the paper's, :data:`COULOMB_N_K` for the Coulomb-aware area)."""
+    g = load_geometry(geometry)
+    Ta = real_scalar("Ta", Ta, positive=True)
+    mu = _mu_arg("mu", mu)
+    r_obj = real_scalar("r_obj", r_obj, positive=True)
+    rule = _theta1_rule(theta1_rule)
+    metric = _metric_arg(metric)
+    if n_k is None:
+        n_k = ((201 if robust else 401) if metric == "paper" else COULOMB_N_K[int(robust)])
+    return g, Ta, mu, r_obj, rule, metric, int_arg("n_k", n_k, 2)
 
 
 @dataclass(frozen=True)
@@ -262,14 +338,14 @@ def optimal_stiffness(
 
 
 def _optimal(plane: GraspPlane, K_lo: float, K_hi: float, Ta: float, n_k: int, xatol: float | None,
-             S: NDArray[np.float64] | None = None, metric: str = "paper"):
+             S: NDArray[np.float64] | None = None):
     """Kernel of :func:`optimal_stiffness` (trusted input; ``S`` the sweep if already computed)."""
     Ks = np.linspace(K_lo, K_hi, n_k)
     if S is None:
-        S = _area(plane, Ks, Ta, metric)
+        S = _area(plane, Ks, Ta)
     i = int(np.argmax(S))
-    if K_hi == K_lo or metric == "coulomb":  # a step function of K: the best sample (module docstring)
-        return (K_lo, float(S[0]), Ks, S) if K_hi == K_lo else (float(Ks[i]), float(S[i]), Ks, S)
+    if K_hi == K_lo:
+        return K_lo, float(S[0]), Ks, S
     tol = xatol if xatol is not None else 1e-6 * max(abs(K_hi), abs(K_lo), Ta)
     a, b = Ks[max(i - 1, 0)], Ks[min(i + 1, n_k - 1)]
     res = _minimize_bounded(lambda K: -float(_area(plane, np.array(K), Ta)), float(a), float(b), tol)
@@ -308,6 +384,11 @@ class GraspTypeDesign:
         regardless of the range (NaN for the 5-point grasp).
     note : str
         How ``K_opt`` was chosen when that is not a maximisation.
+    K_opt_step : float
+        How far ``K_opt`` is resolved [N m/rad]: with the Coulomb-aware area, the spacing
+        of the evaluated ``K`` around it after the refinement (module docstring); NaN for
+        the paper's metric (a bounded search to ``1e-6`` of the range's scale) and for the
+        5-point grasp.
     """
 
     grasp_type: str
@@ -324,6 +405,7 @@ class GraspTypeDesign:
     K_peak: float
     S_peak: float
     note: str = ""
+    K_opt_step: float = math.nan
 
 
 @dataclass(frozen=True)
@@ -411,13 +493,7 @@ def design(
         The area ``S(K)`` that is maximised: the paper's Eq. (63), or the
         Coulomb-aware area (module docstring).  Default ``"paper"``.
     """
-    g = load_geometry(geometry)
-    Ta = real_scalar("Ta", Ta, positive=True)
-    mu = _mu_arg("mu", mu)
-    r_obj = real_scalar("r_obj", r_obj, positive=True)
-    rule = _theta1_rule(theta1_rule)
-    metric = _metric_arg(metric)
-    n_k = (401 if metric == "paper" else COULOMB_N_K[0]) if n_k is None else int_arg("n_k", n_k, 2)
+    g, Ta, mu, r_obj, rule, metric, n_k = _conditions(geometry, Ta, mu, r_obj, theta1_rule, metric, n_k, robust=False)
     K_wide = 10.0 * Ta if K_wide is None else real_scalar("K_wide", K_wide, positive=True)
     return _design(g, Ta, mu, r_obj, rule, n_k, K_wide, ranges, progress, metric=metric)
 
@@ -452,28 +528,33 @@ def _plane_or_reason(grasp_type, g, mu, r_obj, theta1_rule) -> tuple[GraspPlane 
 def _design_grasp_type(grasp_type, entry, Ta, mu, r_obj, g, theta1_rule, n_k, K_wide, plane=None,
                        metric="paper") -> GraspTypeDesign:
     nan = math.nan
+    none = np.empty(0)
     if plane is None:
         plane, why = _plane_or_reason(grasp_type, g, mu, r_obj, theta1_rule)
         if plane is None:
-            return GraspTypeDesign(grasp_type, False, why, nan, nan, (nan, nan), nan, nan, np.empty(0), np.empty(0),
-                                   nan, nan, nan)
+            return GraspTypeDesign(grasp_type, False, why, nan, nan, (nan, nan), nan, nan, none, none, nan, nan, nan)
     feas, kmin, kmax, reason = _range_of(entry) if entry is not None else (False, nan, nan, "")
     lo, hi = (max(kmin, 0.0), kmax) if feas else (nan, nan)
-    # one vectorised evaluation for the wide sweep and the sweep over the range
-    Kw = np.linspace(0.0, K_wide, 201 if metric == "paper" else 41) if grasp_type != "5-point" else np.empty(0)
-    Ks = np.linspace(lo, hi, n_k) if feas else np.empty(0)
-    S_all = _area(plane, np.concatenate([Kw, Ks]), Ta, metric) if (Kw.size + Ks.size) else np.empty(0)
-    Sw, S = S_all[:Kw.size], S_all[Kw.size:]
+    coulomb = metric == "coulomb" and grasp_type != "5-point"
+    # one vectorised evaluation for the wide sweep and the sweep over the range; the
+    # Coulomb-aware design takes the wide sweep outside the range only (inside, the range's
+    # own points count)
     if grasp_type == "5-point":
+        Kw = none
+    else:
+        Kw = np.linspace(0.0, K_wide, 201 if metric == "paper" else COULOMB_N_K[1])
+        Kw = Kw[~((Kw >= lo) & (Kw <= hi))] if coulomb and feas else Kw
+    Ks = np.linspace(lo, hi, n_k) if feas else none
+    S_all = _area(plane, np.concatenate([Kw, Ks]), Ta, metric) if (Kw.size + Ks.size) else none
+    Sw, S = S_all[:Kw.size], S_all[Kw.size:]
+    if grasp_type == "5-point" or not Kw.size:
         K_peak, S_peak = nan, nan
     else:
         K_peak, S_peak = float(Kw[int(np.argmax(Sw))]), float(np.max(Sw))
-    if entry is None:
-        return GraspTypeDesign(grasp_type, False, "no K range for this grasp type", nan, nan, (nan, nan), nan, nan,
-                               np.empty(0), np.empty(0), nan, K_peak, S_peak)
     if not feas:
-        return GraspTypeDesign(grasp_type, False, reason or "this grasp type cannot occur for this object", nan, nan,
-                               (nan, nan), nan, nan, np.empty(0), np.empty(0), nan, K_peak, S_peak)
+        why = ("no K range for this grasp type" if entry is None
+               else reason or "this grasp type cannot occur for this object")
+        return GraspTypeDesign(grasp_type, False, why, nan, nan, (nan, nan), nan, nan, none, none, nan, K_peak, S_peak)
     note = "" if kmin > 0 else "the K range reaches K <= 0; searched on K >= 0 only"
     res = (hi - lo) / (n_k - 1)
     if grasp_type == "5-point":
@@ -481,8 +562,15 @@ def _design_grasp_type(grasp_type, entry, Ta, mu, r_obj, g, theta1_rule, n_k, K_
         S_max = float(_area(plane, np.array(K_opt), Ta))
         note = (note + "; " if note else "") + "S does not depend on K (Eq. 15): K_opt is the midpoint of the range"
         return GraspTypeDesign(grasp_type, True, "", kmin, kmax, (lo, hi), K_opt, S_max, Ks, S, res, K_peak, S_peak, note)
-    K_opt, S_max, Ks, S = _optimal(plane, lo, hi, Ta, n_k, None, S, metric)
-    return GraspTypeDesign(grasp_type, True, "", kmin, kmax, (lo, hi), K_opt, S_max, Ks, S, res, K_peak, S_peak, note)
+    if not coulomb:
+        K_opt, S_max, Ks, S = _optimal(plane, lo, hi, Ta, n_k, None, S)
+        return GraspTypeDesign(grasp_type, True, "", kmin, kmax, (lo, hi), K_opt, S_max, Ks, S, res, K_peak, S_peak,
+                               note)
+    Kb, Sb, Ka, Sa, step = _refine(lambda K: _area(plane, K, Ta, metric), Ks, S, lo, hi, res, COULOMB_ROUNDS[0])
+    Kp, Sp = np.concatenate([Kw, Ka]), np.concatenate([Sw, Sa[0]])
+    i = _best(Kp, Sp)
+    return GraspTypeDesign(grasp_type, True, "", kmin, kmax, (lo, hi), float(Kb[0]), float(Sb[0]), Ks, S, res,
+                           float(Kp[i]), float(Sp[i]), note, step if hi > lo else nan)
 
 
 # --------------------------------------------------------------------------- robust design
@@ -600,15 +688,9 @@ def robust_design(
     metric : {"paper", "coulomb"}
         The area of every sample and of the nominal design (see :func:`design`).
     """
-    g = load_geometry(geometry)
-    Ta = real_scalar("Ta", Ta, positive=True)
-    mu = _mu_arg("mu", mu)
-    r_obj = real_scalar("r_obj", r_obj, positive=True)
-    rule = _theta1_rule(theta1_rule)
+    g, Ta, mu, r_obj, rule, metric, n_k = _conditions(geometry, Ta, mu, r_obj, theta1_rule, metric, n_k, robust=True)
     n_mu = int_arg("n_mu", n_mu, 1)
     n_r = int_arg("n_r", n_r, 1)
-    metric = _metric_arg(metric)
-    n_k = (201 if metric == "paper" else COULOMB_N_K[1]) if n_k is None else int_arg("n_k", n_k, 2)
     if mu_range is None and r_obj_range is None:
         raise InvalidParameterError("mu_range", "give mu_range and/or r_obj_range for a robust design")
     mus = np.array([mu])
@@ -622,6 +704,11 @@ def robust_design(
         lo, hi = range_arg("r_obj_range", r_obj_range, positive=True)
         rs = np.linspace(lo, hi, n_r) if hi > lo else np.array([lo])
     return _robust_design(g, Ta, mu, r_obj, mus, rs, rule, n_k, ranges_fn, progress, metric)
+
+
+def _worst_and_mean(S: NDArray[np.float64]) -> NDArray[np.float64]:
+    """The worst case and the mean over the samples (rows) of ``S_ij(K)``."""
+    return np.stack([S.min(axis=0), S.mean(axis=0)])
 
 
 def _robust_design(g: FingerGeometry, Ta: float, mu: float, r_obj: float, mus: NDArray[np.float64],
@@ -712,19 +799,17 @@ def _robust_design(g: FingerGeometry, Ta: float, mu: float, r_obj: float, mus: N
             out[ok_s] = np.where(inr[ok_s], table[sid[ok_s]], 0.0)
             return out
 
-        Smat = sample_areas(Kc)
+        S_worst, S_mean = _worst_and_mean(sample_areas(Kc))
         done += n_samples
         if progress is not None:
             progress(done, total)
-        S_worst = Smat.min(axis=0)
-        S_mean = Smat.mean(axis=0)
 
         def refine(curve: NDArray[np.float64], reduce: Callable[[NDArray], NDArray]) -> tuple[float, float]:
             i = int(np.argmax(curve))
             best_k, best_v = float(Kc[i]), float(curve[i])
             if best_v <= 0:
                 return math.nan, 0.0
-            if Kc.size > 2 and metric == "paper":  # the Coulomb-aware area is a step function: no search
+            if Kc.size > 2 and metric == "paper":
                 a, b = Kc[max(i - 1, 0)], Kc[min(i + 1, Kc.size - 1)]
                 res = _minimize_bounded(lambda K: -float(reduce(sample_areas(np.array([K])))[0]), float(a), float(b),
                                         1e-6 * max(abs(Khi), Ta))
@@ -732,16 +817,28 @@ def _robust_design(g: FingerGeometry, Ta: float, mu: float, r_obj: float, mus: N
                     best_k, best_v = float(res.x), float(-res.fun)
             return best_k, best_v
 
-        K_worst, worst = refine(S_worst, lambda m: m.min(axis=0))
-        K_mean, mean = refine(S_mean, lambda m: m.mean(axis=0))
-        if gt == "5-point" and worst > 0:
-            ok = Kc[S_worst >= worst - 1e-12]
-            K_worst = float(0.5 * (ok.min() + ok.max()))
         if len(feas_s) == n_samples and feas_s:
             ilo, ihi = max(0.0, max(s[1] for s in feas_s)), min(s[2] for s in feas_s)
             interval = (ilo, ihi) if ilo <= ihi else (math.nan, math.nan)
         else:
             interval = (math.nan, math.nan)
+        if metric == "coulomb" and gt != "5-point" and Kc.size > 1:
+            # both curves refined together (module docstring), the ends of the robust interval
+            # (the worst case is 0 outside it) evaluated first
+            ends = np.array([e for e in interval if math.isfinite(e) and Klo <= e <= Khi and not np.any(Kc == e)])
+            K0, S0 = Kc, np.stack([S_worst, S_mean])
+            if ends.size:
+                K0, S0 = np.concatenate([Kc, ends]), np.concatenate([S0, _worst_and_mean(sample_areas(ends))], axis=1)
+            Kb, Sb, _, _, _ = _refine(lambda K: _worst_and_mean(sample_areas(K)), K0, S0, Klo, Khi, Kc[1] - Kc[0],
+                                      COULOMB_ROUNDS[1])
+            (K_worst, worst), (K_mean, mean) = [(float(k), float(v)) if v > 0 else (math.nan, 0.0)
+                                                for k, v in zip(Kb, Sb)]
+        else:
+            K_worst, worst = refine(S_worst, lambda m: m.min(axis=0))
+            K_mean, mean = refine(S_mean, lambda m: m.mean(axis=0))
+        if gt == "5-point" and worst > 0:
+            ok = Kc[S_worst >= worst - 1e-12]
+            K_worst = float(0.5 * (ok.min() + ok.max()))
         nom = nominal_gts[gt]
         K_nom = nom.K_opt
         if nom.feasible and math.isfinite(K_worst):

@@ -274,10 +274,12 @@ def simulation_quotes(doc: dict[str, Any], study: dict[str, Any]) -> dict[str, A
         ``K_face_ok``, the two K/Ta beyond it ``z_bad1_K``, ``z_bad2_K`` with their ``z_bad1``, ``z_bad2``; the mu sweep ``mu_K_best``, ``mu_K_coulomb``,
         ``mu_regret_coulomb``, ``mu_K_paper``, ``mu_regret_paper``, ``mu_sp_paper``, ``mu_sp_coulomb``;
         halving: ``h_K1`` .. ``h_K4``, ``h_rate_K``, ``h_damp_max``, ``h_damp_base8``,
-        ``h_damp_var8``), and the Coulomb metric's sampling (``coulomb_cells``, ``coulomb_n_k``,
-        ``coulomb_n_k_robust``).
+        ``h_damp_var8``), and the Coulomb metric's sampling (``coulomb_n_theta``, ``coulomb_n_p``,
+        ``coulomb_levels``: the base grid and its splits at the boundary; ``coulomb_n_k``,
+        ``coulomb_n_k_robust``: the sweep; ``coulomb_rounds``, ``coulomb_rounds_robust``: the
+        refinement of the optimum).
     """
-    from .design import COULOMB_CELLS, COULOMB_N_K
+    from .design import COULOMB_GRID, COULOMB_N_K, COULOMB_ROUNDS
     from .geometry import TABLE1
 
     cfg, S = doc["config"], doc["summary"]
@@ -341,7 +343,9 @@ def simulation_quotes(doc: dict[str, Any], study: dict[str, Any]) -> dict[str, A
         "h_rate_K": rate_changed[0] if len(rate_changed) == 1 else None, "h_n_rate": len(rate_changed),
         "h_damp_max": max(x["n"] - x["same_label"] for x in h["damping/2"].values()),
         "h_damp_base8": damp8["base"]["3-point"], "h_damp_var8": damp8["variant"]["3-point"],
-        "coulomb_cells": COULOMB_CELLS, "coulomb_n_k": COULOMB_N_K[0], "coulomb_n_k_robust": COULOMB_N_K[1],
+        "coulomb_n_theta": COULOMB_GRID[0], "coulomb_n_p": COULOMB_GRID[1], "coulomb_levels": COULOMB_GRID[2],
+        "coulomb_n_k": COULOMB_N_K[0], "coulomb_n_k_robust": COULOMB_N_K[1],
+        "coulomb_rounds": COULOMB_ROUNDS[0], "coulomb_rounds_robust": COULOMB_ROUNDS[1],
     }
     for i, k in enumerate(hk, 1):
         out[f"h_K{i}"] = k

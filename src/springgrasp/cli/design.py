@@ -15,9 +15,9 @@ curve ``"S_of_K"`` (lists ``"K"`` and ``"S"``).  ``--mu-range`` and/or
 ``--r-obj-range`` add the robust design (``"robust"``).  ``"best_grasp_type"``
 names the grasp type with the largest area, ``"metric"`` the area used:
 ``"paper"`` (default; Eq. 63) or ``"coulomb"`` (the Coulomb-aware area of
-:mod:`springgrasp.design`, which predicts the simulated gripper; slower: a
-grid of 100 x 100 cells per K, 81 K per range, about 2 s, robust design about
-15 s).  The keys ``"modes"`` and
+:mod:`springgrasp.design`, which predicts the simulated gripper: a grid refined
+at the region's boundary, 21 K per range and a refinement of the optimum, whose
+spacing ``"K_opt_step"`` [N m/rad] says how far ``K_opt`` is resolved).  The keys ``"modes"`` and
 ``"best_mode"`` are copies of ``"grasp_types"`` and ``"best_grasp_type"``
 kept for one release.  Bad input exits
 with status 2 and one line on stderr naming the parameter.  A progress bar
@@ -66,7 +66,7 @@ def add_parser(subparsers: Any) -> argparse.ArgumentParser:
     p.add_argument("--r-obj-range", nargs=2, metavar=("LO", "HI"), type=number("--r-obj-range"), default=None,
                    help="robust design over r_obj in [LO, HI]")
     p.add_argument("--n-k", dest="n_k", type=count("--n-k"), default=None,
-                   help="points of the K sweep (default 401, robust 201; with --metric coulomb 81, robust 41)")
+                   help="points of the K sweep (default 401, robust 201; with --metric coulomb 21, robust 21)")
     p.add_argument("--samples", type=count("--samples"), default=5,
                    help="samples per range in the robust design (default 5)")
     p.add_argument("--metric", choices=("paper", "coulomb"), default="paper",
@@ -114,6 +114,15 @@ def _progress_for(args: argparse.Namespace):
 
 
 # --------------------------------------------------------------------------- result
+def _grid_words() -> str:
+    """The grid of the Coulomb-aware area, in words."""
+    from ..design import COULOMB_GRID
+
+    n_theta, n_p, levels, n_steps = COULOMB_GRID
+    return (f"{n_theta} x {n_p} cells split {levels} times at the region's boundary, "
+            f"{n_steps} lattice steps")
+
+
 def _grasp_type_entry(md) -> dict[str, Any]:
     e: dict[str, Any] = {
         "feasible": bool(md.feasible),
@@ -131,6 +140,8 @@ def _grasp_type_entry(md) -> dict[str, Any]:
         e["reason"] = md.reason or "this grasp type cannot occur for this object"
     if md.note:
         e["note"] = md.note
+    if math.isfinite(md.K_opt_step):
+        e["K_opt_step"] = md.K_opt_step
     if md.grasp_type == "5-point":
         e["K_opt_rule"] = "midpoint of the K range: the 5-point equilibrium (Eq. 15) and hence S do not depend on K"
     return e
@@ -179,7 +190,8 @@ def design_result(geometry, Ta: float, mu: float, r_obj: float, mu_range=None, r
         "metric": metric,
         "method": ("S by the boundary integral (method a) of springgrasp.stability" if metric == "paper" else
                    "S by the Coulomb-aware rule (springgrasp.stability.stability_area, method='grid', metric='coulomb', "
-                   "100 x 100 cells)") + "; K ranges from springgrasp.stiffness.k_ranges",
+                   f"{_grid_words()}); K_opt refined around the best of the sweep")
+                  + "; K ranges from springgrasp.stiffness.k_ranges",
         "units": {"K": "N m / rad", "S": "rad (area in the plane theta2 [rad] x p2 / L2)"},
     }
     if not robust:
@@ -253,7 +265,7 @@ def run(args: argparse.Namespace) -> int:
         note = e.get("reason", e.get("note", ""))
         print(f"{gt:8s} {_fmt(e['K_min']):>9s} {_fmt(e['K_max']):>9s} {_fmt(e['K_opt']):>9s} {_fmt(e['S_max']):>8s}  {note}")
     print("K in N m / rad; S in rad (area in the plane theta2 x p2/L2, "
-          + ("boundary integral of Eq. 63)" if res["metric"] == "paper" else "Coulomb-aware rule, 100 x 100 cells)"))
+          + ("boundary integral of Eq. 63)" if res["metric"] == "paper" else f"Coulomb-aware rule, {_grid_words()})"))
     if "robust" in res:
         rb = res["robust"]
         print(f"\nRobust design over mu in {res['inputs']['mu_range'] or [mu]} and r_obj in {res['inputs']['r_obj_range'] or [r_obj]}"
