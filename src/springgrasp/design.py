@@ -47,7 +47,8 @@ range, then a refinement of the best point instead of the bounded search.
   evaluate ``K_b +- h / 2`` around the best point so far ``K_b`` (spacing ``h`` of the previous
   round) and halve ``h``.  Of equal areas the middle one in ``K`` is taken (a plateau gives its
   middle).  ``K_opt`` is the best of all evaluated points, never worse than the best of the sweep;
-  ``K_opt_step``, the final spacing (the sweep step / 16), says how far it is resolved in ``K``.
+  ``K_opt_step``, the final spacing (the sweep step / 16), says how far it is resolved in ``K``
+  (the area changes by less than its resolution over a few such steps near the optimum).
 * ``K_peak`` is the best of the range's points and of the wide sweep's points outside the range
   (21 over ``[0, K_wide]``).
 
@@ -63,8 +64,9 @@ separately, the mean); the resulting grasp type is the one with the largest
 worst-case area.  The areas of all samples at one ``K`` are computed in one
 vectorised evaluation of method (a) over the planes of the samples
 (:func:`springgrasp.stability.boundary.area_rows`).  With ``metric="coulomb"`` the worst case and
-the mean are refined together from the best candidates, as above (each round evaluates every
-sample at the new points).  The loss against the nominal design is the area the robust
+the mean are refined together from the best candidates as above, each round evaluating every
+sample at the new points (final spacing: the candidates' step / 8); the ends of the robust
+interval are evaluated first, since the worst case is 0 outside it and often largest at its end.  The loss against the nominal design is the area the robust
 ``K`` gives up at the nominal ``(mu, r_obj)``: ``S_nom(K_nominal) -
 S_nom(K_worst)``.
 """
