@@ -47,8 +47,7 @@ range, then a refinement of the best point instead of the bounded search.
   evaluate ``K_b +- h / 2`` around the best point so far ``K_b`` (spacing ``h`` of the previous
   round) and halve ``h``.  Of equal areas the middle one in ``K`` is taken (a plateau gives its
   middle).  ``K_opt`` is the best of all evaluated points, never worse than the best of the sweep;
-  ``K_opt_step``, the final spacing (the sweep step / 16), says how far it is resolved in ``K``
-  (the area changes by less than its resolution over a few such steps near the optimum).
+  ``K_opt_step``, the final spacing (the sweep step / 16), says how far it is resolved in ``K``.
 * ``K_peak`` is the best of the range's points and of the wide sweep's points outside the range
   (21 over ``[0, K_wide]``).
 
