@@ -440,8 +440,16 @@ def condition_quotes(doc: dict[str, Any] | None = None) -> dict[str, Any]:
         [rad] at K = 3, ``onset_paper_flat``: the paper's S at K = 3 over its largest on the onset sweep,
         ``onset_paper_drop`` = 1 - that, ``onset_frac_3``: S_sim at K = 3 over the reference's largest);
         the pinch at K = 2.5 of the reference (``pinch_n`` of ``pinch_total`` closings end as a 2-point
-        hold with the distal joints on their stops); ``sys_max`` [rad] the largest systematic spread
-        and the K where it is (``sys_max_K``); the campaign (``camp_closings``, ``camp_wall_min``,
+        hold with the distal joints on their stops, ``pinch_off`` off them); the settable states at K = 2.5
+        about the angle where F2 turns positive (``rel_area_pressing``, ``rel_area_opening`` [rad],
+        ``rel_theta_max`` [deg]: :func:`springgrasp.sim.verdict.settable_release`); every closing at K in
+        [7, 9.5] run to rest against the early decision (``rest_n`` cells, ``rest_same`` labels and
+        ``rest_same_outcome`` outcomes unchanged, ``rest_worst_K`` with ``rest_worst_changed`` of
+        ``rest_worst_n``); ``sys_max`` [rad] the largest systematic spread
+        and the K where it is (``sys_max_K``); the design (``n_curve`` starts per curve, ``tip_lo``,
+        ``tip_hi`` thresholds, ``n_seeds``, the onset's ``onset_K_lo``, ``onset_K_hi``, ``onset_step``,
+        ``n_shifted`` K of the shifted grid, ``rest_K_lo``, ``rest_K_hi``, ``n_radii``, the band of the
+        second rank correlation ``band_lo``, ``band_hi``); the campaign (``camp_closings``, ``camp_wall_min``,
         ``camp_cpu_h``).
     """
     from .sim.verdict import load_conditions
@@ -475,10 +483,32 @@ def condition_quotes(doc: dict[str, Any] | None = None) -> dict[str, Any]:
               "onset_paper_drop": 1.0 - paper[on["K"].index(3.0)] / max(paper),
               "onset_frac_3": s[on["K"].index(3.0)] / j["S_sim_max"]})
     out25 = ref["outcomes"][ref["K"].index(2.5)]
-    q.update({"pinch_n": out25.get("2-point (on stop)", 0), "pinch_total": sum(out25.values())})
+    q.update({"pinch_n": out25.get("2-point (on stop)", 0), "pinch_total": sum(out25.values()),
+              "pinch_off": out25.get("2-point", 0)})
+    from .sim.verdict import settable_release
+
+    rel = settable_release(2.5, levels=3)
+    q.update({"rel_area_pressing": rel["area_pressing"], "rel_area_opening": rel["area_opening"],
+              "rel_theta_max": rel["theta2_max_pressing"]})
+    rest = doc.get("label_checks", {}).get("to rest", {})
+    if rest:
+        q.update({"rest_n": sum(v["n"] for v in rest.values()), "rest_same": sum(v["same_label"] for v in rest.values()),
+                  "rest_same_outcome": sum(v["same_outcome"] for v in rest.values())})
+        worst = max(rest, key=lambda k: rest[k]["n"] - rest[k]["same_label"])
+        q.update({"rest_worst_K": float(worst), "rest_worst_changed": rest[worst]["n"] - rest[worst]["same_label"],
+                  "rest_worst_n": rest[worst]["n"]})
     sp = doc["systematic"]["3-point"]
     k = max(range(len(sp["spread"])), key=lambda i: sp["spread"][i])
     q.update({"sys_max": sp["spread"][k], "sys_max_K": sp["K"][k]})
+    from .sim.conditions import K_ONSET, N_CURVE, conditions
+
+    cs = conditions()
+    q.update({"n_curve": N_CURVE, "tip_lo": cs["threshold 0.97"].tip, "tip_hi": cs["threshold 0.999"].tip,
+              "n_seeds": cs["onset"].seeds, "onset_K_lo": K_ONSET[0], "onset_K_hi": K_ONSET[-1],
+              "onset_step": round(K_ONSET[1] - K_ONSET[0], 10), "n_shifted": len(cs["shifted grid"].K),
+              "rest_K_lo": min(cs["to rest"].K), "rest_K_hi": max(cs["to rest"].K),
+              "n_radii": sum(c.factor == "r_obj" for c in cs.values()),
+              "band_lo": doc["K_band"][0], "band_hi": doc["K_band"][1]})
     runs = doc.get("runs", [])
     q.update({"camp_closings": sum(r.get("n_new", 0) for r in runs),
               "camp_wall_min": sum(r.get("wall_time_s", 0.0) for r in runs) / 60.0,

@@ -24,7 +24,9 @@ condition's K values), the simulated area there as a fraction of the best,
 the regret ``max S_sim - S_sim(K_opt)`` [rad], the rank correlation with
 ``S_sim`` over the whole sweep and over ``K in [2.5, 8]``, and the verdict:
 ``"holds"`` if the regret is within two combined errors, ``"fails"`` if not,
-``"untestable"`` if no K gives a simulated area above two errors, ``"no
+``"untestable"`` if no K gives a simulated area above two errors (or above
+:data:`MIN_CELLS` cells of the condition's finest sampling: a region of one
+or two cells, or starts, ranks nothing), ``"no
 choice"`` if Eq. (11) admits no K for the grasp type under the condition.
 The method's choice is the metric's largest ``S`` on the sampled K that lie
 in Eq. (11)'s range (all sampled K if none does), as the design tool
@@ -142,13 +144,30 @@ def condition_curves(name: str, *, records: dict[str, str | PathLike[str]] | Non
                                              and record_key(c, *k) in recs], grp))
             n_sims.append(sum(outcomes[-1].values()))
     out = {"name": cond.name, "factor": cond.factor, "label": cond.label, "setup": cond.setup, "group": grp.name,
-           "r_obj": grp.r_obj, "K": Ks, "sim": sim, "n_sims": n_sims, "outcomes": outcomes}
+           "r_obj": grp.r_obj, "K": Ks, "sim": sim, "n_sims": n_sims, "outcomes": outcomes,
+           "resolution": _resolution(cond, grp)}
     if metrics:
         out["metrics"] = _metric_areas(cond, grp, Ks)
         out["K_range"] = _k_range(grp, cond)
         if cond.setup != "plane":
             out["metrics_on_curve"] = _curve_metric_measures(cond, grp, Ks)
     return out
+
+
+def _resolution(cond, grp) -> float:
+    """The smallest area a condition resolves [rad]: a cell of its finest level, or a start of a curve."""
+    if cond.setup != "plane":
+        from .start_curves import start_curve
+
+        return start_curve(cond.setup, grp.finger(), grp.r_obj, n=N_CURVE).width
+    from .area import plane_grid
+
+    return plane_grid(grp.finger(), cond.mu, grp.r_obj, shift=grp.shift).cell_area(cond.levels)
+
+
+#: A largest simulated area below this many cells (or starts) of the condition's finest sampling
+#: leaves the condition untestable.
+MIN_CELLS = 3
 
 
 def _outcome_counts(recs: list[dict[str, Any]], grp) -> dict[str, int]:
@@ -306,6 +325,7 @@ def judge(curve: dict[str, Any], spread: dict[str, list[float]], grasp_type: str
     """
     grasp_type = choice_arg("grasp_type", grasp_type, JUDGED)
     Ks = real_list("K", curve["K"]).tolist()
+    res = float(curve.get("resolution", 0.0))
     ss = np.asarray(curve["sim"][grasp_type], dtype=float)
     se = np.asarray(curve["sim"][grasp_type + "_se"], dtype=float)
     err = np.array([math.hypot(s, _spread_at(spread, K)) for s, K in zip(se, Ks)])
@@ -321,7 +341,7 @@ def judge(curve: dict[str, Any], spread: dict[str, list[float]], grasp_type: str
         i = cand[int(np.argmax(c[cand]))]  # ties: the smallest K
         regret = smax - float(ss[i])
         r_err = math.hypot(err[i], err[i_max]) if i != i_max else 0.0
-        if not smax > 2.0 * err[i_max]:
+        if not smax > 2.0 * err[i_max] or smax < MIN_CELLS * res:
             v = "untestable"
         elif not in_range or c[i] <= 0:
             v = "no choice"
@@ -421,7 +441,8 @@ def patched(reference: dict[str, Any], curve: dict[str, Any]) -> dict[str, Any]:
     sim = {k: [pick(K, lambda c: c["sim"][k]) for K in Ks] for k in reference["sim"]}
     met = {gt: {m: [pick(K, lambda c: c["metrics"][gt][m]) for K in Ks] for m in reference["metrics"][gt]}
            for gt in reference["metrics"]}
-    return {"K": Ks, "sim": sim, "metrics": met, "K_range": reference["K_range"], "from_condition": list(curve["K"])}
+    return {"K": Ks, "sim": sim, "metrics": met, "K_range": reference["K_range"], "from_condition": list(curve["K"]),
+            "resolution": max(reference.get("resolution", 0.0), curve.get("resolution", 0.0))}
 
 
 def analyse_conditions(names: Sequence[str] | None = None, *, runs: Sequence[dict[str, Any]] = ()) -> dict[str, Any]:
