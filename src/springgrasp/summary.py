@@ -450,7 +450,8 @@ def condition_quotes(doc: dict[str, Any] | None = None) -> dict[str, Any]:
         ``tip_hi`` thresholds, ``n_seeds``, the onset's ``onset_K_lo``, ``onset_K_hi``, ``onset_step``,
         ``n_shifted`` K of the shifted grid, ``rest_K_lo``, ``rest_K_hi``, ``n_radii``, the band of the
         second rank correlation ``band_lo``, ``band_hi``); the campaign (``camp_closings``, ``camp_wall_min``,
-        ``camp_cpu_h``).
+        ``camp_cpu_h``); ``r1_coulomb_area_frac``: at r_obj = 1, S_sim at the Coulomb-aware area's own
+        maximiser over the best.
     """
     from .sim.verdict import load_conditions
 
@@ -482,6 +483,9 @@ def condition_quotes(doc: dict[str, Any] | None = None) -> dict[str, Any]:
               "onset_paper_flat": paper[on["K"].index(3.0)] / max(paper),
               "onset_paper_drop": 1.0 - paper[on["K"].index(3.0)] / max(paper),
               "onset_frac_3": s[on["K"].index(3.0)] / j["S_sim_max"]})
+    r1 = conds.get("r_obj 1")
+    if r1 is not None:
+        q["r1_coulomb_area_frac"] = r1["judged"]["3-point"]["metrics"]["coulomb"]["fraction_area"]
     out25 = ref["outcomes"][ref["K"].index(2.5)]
     q.update({"pinch_n": out25.get("2-point (on stop)", 0), "pinch_total": sum(out25.values()),
               "pinch_off": out25.get("2-point", 0)})

@@ -337,7 +337,8 @@ def conditions_table(doc: dict[str, Any], metric: str = "paper", grasp_type: str
     for name, c in doc["conditions"].items():
         j = c["judged"][grasp_type]
         m = j["metrics"][metric]
-        i_max = c["K"].index(j["K_opt_sim"]) if j["K_opt_sim"] is not None else None
+        Ks = c.get("on_reference", c)["K"]  # the sweep judged
+        i_max = Ks.index(j["K_opt_sim"]) if j["K_opt_sim"] is not None else None
         rows.append([name, j["K_opt_sim"], j["S_sim_max"], None if i_max is None else j["error"][i_max],
                      m["K_opt"], m["fraction"], _VERDICT_TEXT[m["verdict"]], m["K_opt_area"], m["fraction_area"],
                      m["spearman"], m["spearman_band"]])
@@ -366,8 +367,10 @@ def onset_table(doc: dict[str, Any], name: str = "onset", grasp_type: str = "3-p
     """
     c = doc["conditions"][name]
     j = c["judged"][grasp_type]
+    judged_K = c.get("on_reference", c)["K"]
+    err = [j["error"][judged_K.index(K)] for K in c["K"]]
     rows = [[K, s, e, n, c["metrics"][grasp_type]["paper"][i], c["metrics"][grasp_type]["coulomb"][i]]
-            for i, (K, s, e, n) in enumerate(zip(c["K"], c["sim"][grasp_type], j["error"], c["n_sims"]))]
+            for i, (K, s, e, n) in enumerate(zip(c["K"], c["sim"][grasp_type], err, c["n_sims"]))]
     return Table([Column("K", _K, ".4g"), Column("S_sim", "rad", ".4f"), Column("±", "rad", ".4f"),
                   Column("closings", fmt="d"), Column("paper's S", "rad", ".4f"), Column("Coulomb-aware S", "rad", ".4f")],
                  rows, caption=f"{name}: {c['label']}; {grasp_type} plane")
