@@ -190,3 +190,34 @@ def test_settable_states_split_at_the_release_angle():
         assert x["area_pressing"] + x["area_opening"] == pytest.approx(x["area_settable"], abs=1e-12)
     assert a["area_settable"] == pytest.approx(b["area_settable"], abs=1e-12)
     assert 0.0 < a["area_pressing"] < b["area_pressing"]
+
+
+def test_stored_verdicts_follow_from_the_records():
+    """The stored analysis is what the records give: the simulated areas of every condition
+    exactly (sums of cell areas from stored labels), the paper's areas of two conditions to 1e-9,
+    the Coulomb-aware ones to 5e-5 rad (about three cells of its 400-cell grid: a cell whose walk
+    ends on a knife edge may flip on another CPU), and every verdict from the rule."""
+    from springgrasp.sim.verdict import condition_curves, judge, load_conditions, patched, systematic_spread
+
+    doc = load_conditions()
+    assert not doc["missing"] and set(doc["conditions"]) == set(conditions())
+    fresh = {n: condition_curves(n, metrics=False) for n in doc["conditions"]}
+    for n, c in doc["conditions"].items():
+        assert fresh[n]["K"] == c["K"] and fresh[n]["n_sims"] == c["n_sims"], n
+        for k, v in c["sim"].items():
+            assert fresh[n]["sim"][k] == v, (n, k)
+    for n in ("r_obj 1.2", "on the palm"):
+        m = condition_curves(n)["metrics"]
+        for gt, cur in doc["conditions"][n]["metrics"].items():
+            for metric, vals in cur.items():
+                tol = 1e-9 if metric == "paper" else 5e-5
+                assert m[gt][metric] == pytest.approx(vals, abs=tol), (n, gt, metric)
+    # the verdicts follow from the stored curves by the stated rule
+    for gt in ("3-point", "4-point"):
+        sp = systematic_spread(doc["conditions"], gt)
+        assert sp["spread"] == pytest.approx(doc["systematic"][gt]["spread"], abs=1e-15)
+        for n, c in doc["conditions"].items():
+            cur = patched(doc["conditions"]["reference"], c) if conditions()[n].patch else c
+            again = judge(cur, sp, gt)
+            assert {m: v["verdict"] for m, v in again["metrics"].items()} == \
+                {m: v["verdict"] for m, v in c["judged"][gt]["metrics"].items()}, (n, gt)
