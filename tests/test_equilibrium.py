@@ -283,3 +283,10 @@ def test_fuzz_only_invalid_parameter_errors_and_no_silent_nan(theta2, p2, K, Ta,
     assert not np.isnan(q)
     assert not np.isnan(e)
     assert np.isfinite(q)
+
+
+def test_residual_refuses_a_motor_torque_that_overflows():
+    """A motor torque near the largest float would make the residual infinite: refused, naming Ta."""
+    with pytest.raises(InvalidParameterError) as ei:
+        equilibrium_residual(0.0, 0.0, None, "4-point", K=0.0, Ta=9.746282910202822e307, mu=1.0, r_obj=1.0)
+    assert ei.value.parameter == "Ta"

@@ -445,7 +445,7 @@ def _residual_coefficients(t2: NDArray[np.float64], grasp_type: str, g: FingerGe
     return ResidualCoefficients(grasp_type, t2, t1, A0, A1, B0, B1, ok)
 
 
-#: Largest admissible magnitude of ``K / Ta`` [1 / rad] and of ``p2`` [L]
+#: Largest admissible magnitude of ``K / Ta`` [1 / rad], of ``p2`` [L] and of ``Ta`` [N m]
 #: (beyond it the products in the residual overflow; physically meaningless anyway).
 MAX_MAGNITUDE = 1e12
 
@@ -507,6 +507,8 @@ def equilibrium_residual(
         raise InvalidParameterError("p2", f"must not exceed {MAX_MAGNITUDE:g} in magnitude")
     k = _k_over_ta(K, Ta)
     Ta_a = _arr("Ta", Ta, positive=True)
+    if not np.all(Ta_a <= MAX_MAGNITUDE):
+        raise InvalidParameterError("Ta", f"must not exceed {MAX_MAGNITUDE:g} N m (the residual would overflow)")
     t2b, p2b, kb, Tab = np.broadcast_arrays(t2, p2, k, Ta_a)
     co = residual_coefficients(t2b.ravel(), geometry, grasp_type, mu=mu, r_obj=r_obj, theta1_rule=theta1_rule)
     if strict:
