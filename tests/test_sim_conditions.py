@@ -151,31 +151,41 @@ def test_judge_decides_with_the_combined_error():
     sim = [0.0, 0.10, 0.20, 0.30]
     paper = [0.5, 0.4, 0.3, 0.2]  # peaks at K = 1: S_sim 0 there
     coul = [0.1, 0.2, 0.3, 0.29]  # peaks at K = 3: 0.1 below the best
-    no_spread = {"K": Ks, "spread": [0.0] * 4}
+    no_spread = {"K": Ks, "S_ref": sim, "protocol": [0.0] * 4, "labels": [0.0] * 4, "spread": [0.0] * 4,
+                 "n_variants": [1] * 4}
     j = judge(_curve(Ks, sim, paper, coul, se=[0.0, 0.01, 0.01, 0.01]), no_spread)
     assert j["K_opt_sim"] == 4.0 and j["metrics"]["paper"]["K_opt"] == 1.0
     assert j["metrics"]["paper"]["verdict"] == "fails" and j["metrics"]["paper"]["fraction"] == 0.0
     assert j["metrics"]["coulomb"]["verdict"] == "fails"
     assert j["metrics"]["coulomb"]["spearman"] == pytest.approx(0.8)
-    wide = {"K": Ks, "spread": [0.04] * 4}  # 2 * hypot(0.041, 0.041) > 0.1: within the error bars
+    # a protocol spread of 0.04 at the best K, scaled to each K's area: within the error bars
+    wide = dict(no_spread, protocol=[0.04] * 4)
     assert judge(_curve(Ks, sim, paper, coul, se=[0.0, 0.01, 0.01, 0.01]), wide)["metrics"]["coulomb"]["verdict"] == "holds"
     # the range excludes K = 1 and 2: the paper's design picks K = 3, the area alone still K = 1
     j = judge(_curve(Ks, sim, paper, coul, rng=(2.5, 10.0)), no_spread)
     assert j["metrics"]["paper"]["K_opt"] == 3.0 and j["metrics"]["paper"]["K_opt_area"] == 1.0
     assert j["metrics"]["paper"]["verdict_area"] == "fails"
-    # no K admitted, or nothing simulated
+    # no K admitted, none of the range simulated, or nothing simulated
     assert judge(_curve(Ks, sim, paper, coul, rng=None), no_spread)["metrics"]["paper"]["verdict"] == "no choice"
+    j = judge(_curve(Ks, sim, paper, coul, rng=(0.1, 0.5)), no_spread)
+    assert j["metrics"]["paper"]["verdict"] == "not sampled" and j["metrics"]["paper"]["verdict_area"] == "fails"
     assert judge(_curve(Ks, [0.0] * 4, paper, coul), no_spread)["metrics"]["paper"]["verdict"] == "untestable"
+    # the thresholds' spread of the condition's own closings widens its error bars
+    c = _curve(Ks, sim, paper, coul, se=[0.0, 0.01, 0.01, 0.01])
+    c["sim_tip"] = {"0.97": {"3-point": [0.0, 0.1, 0.2, 0.2]}}
+    assert judge(c, no_spread)["error"][3] == pytest.approx(math.hypot(0.01, 0.05))
 
 
 def test_systematic_spread_is_half_the_range_of_the_variants():
     from springgrasp.sim.verdict import systematic_spread
 
-    curves = {"reference": {"K": [1.0, 2.0], "sim": {"3-point": [0.1, 0.2]}},
-              "threshold 0.97": {"K": [1.0, 2.0], "sim": {"3-point": [0.05, 0.2]}},
-              "to rest": {"K": [2.0], "sim": {"3-point": [0.3]}}}
+    curves = {"reference": {"K": [1.0, 2.0], "sim": {"3-point": [0.1, 0.2]},
+                            "sim_tip": {"0.97": {"3-point": [0.05, 0.2]}}},
+              "to rest": {"K": [2.0], "sim": {"3-point": [0.3]}},
+              "Ta ramp": {"K": [1.0, 2.0], "sim": {"3-point": [0.1, 0.1]}}}
     sp = systematic_spread(curves)
-    assert sp["spread"] == pytest.approx([0.025, 0.05]) and sp["n_variants"] == [1, 2]
+    assert sp["protocol"] == pytest.approx([0.0, 0.1]) and sp["labels"] == pytest.approx([0.025, 0.0])
+    assert sp["spread"] == pytest.approx([0.025, 0.1]) and sp["n_variants"] == [1, 2]
     with pytest.raises(InvalidParameterError, match="curves"):
         systematic_spread({"to rest": curves["to rest"]})
 

@@ -450,7 +450,13 @@ def condition_quotes(doc: dict[str, Any] | None = None) -> dict[str, Any]:
         ``tip_hi`` thresholds, ``n_seeds``, the onset's ``onset_K_lo``, ``onset_K_hi``, ``onset_step``,
         ``n_shifted`` K of the shifted grid, ``rest_K_lo``, ``rest_K_hi``, ``n_radii``, the band of the
         second rank correlation ``band_lo``, ``band_hi``); the campaign (``camp_closings``, ``camp_wall_min``,
-        ``camp_cpu_h``); ``r1_coulomb_area_frac``: at r_obj = 1, S_sim at the Coulomb-aware area's own
+        ``camp_cpu_h``); ``c_{m}_other`` (and ``c4_...``): the conditions judged neither way;
+        ``ref_paper_band_drop``: the fall of the paper's S over the band; ``coul_frac_min``,
+        ``coul_frac_max``: the Coulomb-aware choice's fraction of the best across the reference, its
+        variants and pymunk; ``fixed_paper_frac``; on the palm, ``palm_paper_curve_max`` (the most starts
+        the paper's metric labels stable [rad]), ``palm_coulomb_curve_8`` and ``palm_sim_8`` at the reference's best K;
+        ``cell0_area`` [rad] of a level-0 cell; ``n_seeds_sim`` random states simulated per onset K;
+        ``r1_coulomb_area_frac``: at r_obj = 1, S_sim at the Coulomb-aware area's own
         maximiser over the best.
     """
     from .sim.verdict import load_conditions
@@ -464,6 +470,9 @@ def condition_quotes(doc: dict[str, Any] | None = None) -> dict[str, Any]:
                 for suffix, key in (("", "verdict"), ("a", "verdict_area")):
                     q[f"{pre}{suffix}_{m}_{v.replace(' ', '')}"] = sum(c["judged"][gt]["metrics"][m][key] == v
                                                                       for c in conds.values())
+    for pre, gt in (("c", "3-point"), ("c4", "4-point")):
+        for m in ("paper", "coulomb"):
+            q[f"{pre}_{m}_other"] = q["c_n"] - q[f"{pre}_{m}_holds"] - q[f"{pre}_{m}_fails"]
     ref = conds["reference"]
     j = ref["judged"]["3-point"]
     i_best = ref["K"].index(j["K_opt_sim"])
@@ -483,6 +492,27 @@ def condition_quotes(doc: dict[str, Any] | None = None) -> dict[str, Any]:
               "onset_paper_flat": paper[on["K"].index(3.0)] / max(paper),
               "onset_paper_drop": 1.0 - paper[on["K"].index(3.0)] / max(paper),
               "onset_frac_3": s[on["K"].index(3.0)] / j["S_sim_max"]})
+    # the reference's paper's S over the band, the Coulomb-aware choice across the variants and engines
+    pap = ref["metrics"]["3-point"]["paper"]
+    lo, hi = doc["K_band"]
+    q["ref_paper_band_drop"] = 1.0 - pap[ref["K"].index(hi)] / pap[ref["K"].index(lo)]
+    same_closing = ("reference", "threshold 0.97", "threshold 0.999", "to rest", "Ta ramp", "step", "pymunk")
+    fr = [conds[n]["judged"]["3-point"]["metrics"]["coulomb"]["fraction"] for n in same_closing if n in conds]
+    q.update({"coul_frac_min": min(fr), "coul_frac_max": max(fr)})
+    q["fixed_paper_frac"] = conds["fixed object"]["judged"]["3-point"]["metrics"]["paper"]["fraction"]
+    palm = conds.get("on the palm")
+    if palm is not None:
+        k8 = palm["K"].index(q["ref_K_best"])
+        q.update({"palm_paper_curve_max": max(palm["metrics_on_curve"]["3-point"]["paper"]),
+                  "palm_coulomb_curve_8": palm["metrics_on_curve"]["3-point"]["coulomb"][k8],
+                  "palm_sim_8": palm["sim"]["3-point"][k8]})
+    from .sim.area import plane_grid
+    from .sim.area_campaign import read_records
+    from .sim.conditions import GROUPS
+
+    q["cell0_area"] = plane_grid().cell_area(0)
+    _, recs = read_records(GROUPS["reference"].path())
+    q["n_seeds_sim"] = sum(1 for k in recs if k.startswith("mu=0.5|Ta=1.0|K=2.6|base|-1|"))
     r1 = conds.get("r_obj 1")
     if r1 is not None:
         q["r1_coulomb_area_frac"] = r1["judged"]["3-point"]["metrics"]["coulomb"]["fraction_area"]

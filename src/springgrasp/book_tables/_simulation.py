@@ -318,7 +318,15 @@ def metric_designs(designs: dict[str, Any]) -> Table:
 
 
 # ---------------------------------------------------------------------------------- conditions of the simulation
-_VERDICT_TEXT = {"holds": "holds", "fails": "fails", "untestable": "untestable", "no choice": "no K (Eq. 11)"}
+_VERDICT_TEXT = {"holds": "holds", "fails": "fails", "untestable": "untestable", "no choice": "no K (Eq. 11)",
+                 "not sampled": "range not simulated"}
+
+
+def _verdict_text(verdict: str, margin: float | None) -> str:
+    from ..sim.verdict import EDGE
+
+    edge = margin is not None and 1.0 / EDGE <= margin <= EDGE
+    return _VERDICT_TEXT[verdict] + (" (edge)" if edge else "")
 
 
 def conditions_table(doc: dict[str, Any], metric: str = "paper", grasp_type: str = "3-point") -> Table:
@@ -340,17 +348,20 @@ def conditions_table(doc: dict[str, Any], metric: str = "paper", grasp_type: str
         Ks = c.get("on_reference", c)["K"]  # the sweep judged
         i_max = Ks.index(j["K_opt_sim"]) if j["K_opt_sim"] is not None else None
         rows.append([name, j["K_opt_sim"], j["S_sim_max"], None if i_max is None else j["error"][i_max],
-                     m["K_opt"], m["fraction"], _VERDICT_TEXT[m["verdict"]], m["K_opt_area"], m["fraction_area"],
-                     m["spearman"], m["spearman_band"]])
+                     m["K_opt"], m["fraction"], _verdict_text(m["verdict"], m.get("margin")), m["K_opt_area"],
+                     m["fraction_area"], _verdict_text(m["verdict_area"], m.get("margin_area")), m["spearman"],
+                     m["spearman_band"]])
     lo, hi = doc["K_band"]
-    return Table([Column("condition", align="left"), Column("best K (sim)", _K, ".4g"),
+    return Table([Column("condition", align="left"), Column("best K", _K, ".4g"),
                   Column("max S_sim", "rad", ".3f"), Column("±", "rad", ".3f"),
-                  Column("K_opt", _K, ".4g"), Column("there / max", fmt=".2f"), Column("verdict", align="left"),
-                  Column("K_opt, area alone", _K, ".4g"), Column("there / max", fmt=".2f"),
-                  Column("ρ, all K", fmt="+.2f"), Column(f"ρ, K {lo:g}–{hi:g}", fmt="+.2f")], rows,
-                 caption=f"{_METRIC_NAMES.get(metric, metric)}, {grasp_type} plane. K_opt: the design's choice "
-                         "(within the range of Eq. 11); area alone: the largest S on every simulated K; ± combines "
-                         "the sampling standard error with the systematic spread (two of them decide a verdict)")
+                  Column("design K", _K, ".4g"), Column("/ max", fmt=".2f"), Column("verdict", align="left"),
+                  Column("area's K", _K, ".4g"), Column("/ max", fmt=".2f"), Column("verdict", align="left"),
+                  Column("ρ all", fmt="+.2f"), Column(f"ρ {lo:g}–{hi:g}", fmt="+.2f")], rows,
+                 caption=f"{_METRIC_NAMES.get(metric, metric)}, {grasp_type} plane. best K: the simulated optimum; "
+                         "design K: the design's choice (within the range of Eq. 11); area's K: the largest S on "
+                         "every simulated K; / max: S_sim there over the best; ± combines the sampling standard "
+                         "error with the systematic spread (two of them decide a verdict); (edge): the deciding "
+                         "quantity within a factor 1.25 of its threshold; ρ: rank correlation of S with S_sim")
 
 
 def onset_table(doc: dict[str, Any], name: str = "onset", grasp_type: str = "3-point") -> Table:
@@ -377,7 +388,7 @@ def onset_table(doc: dict[str, Any], name: str = "onset", grasp_type: str = "3-p
 
 
 def systematic_table(doc: dict[str, Any], grasp_type: str = "3-point") -> Table:
-    """``S_sim`` of the reference and its variants per K, and the systematic spread (half their range).
+    """``S_sim`` of the reference and of its variants per K, and the two parts of the systematic spread.
 
     Parameters
     ----------
@@ -395,11 +406,13 @@ def systematic_table(doc: dict[str, Any], grasp_type: str = "3-point") -> Table:
         for v in names:
             cv = doc["conditions"][v]
             row.append(cv["sim"][grasp_type][cv["K"].index(K)] if K in cv["K"] else None)
-        rows.append(row + [sp["spread"][i]])
+        rows.append(row + [sp["labels"][i], sp["protocol"][i] if sp["n_variants"][i] else None])
     return Table([Column("K", _K, ".4g"), Column("reference", "rad", ".3f")]
-                 + [Column(v, "rad", ".3f") for v in names] + [Column("spread", "rad", ".3f")], rows,
-                 caption=f"{grasp_type} plane: S_sim of the reference and of its variants of labels, settling and load")
-
+                 + [Column(v, "rad", ".3f") for v in names]
+                 + [Column("labels", "rad", ".3f"), Column("protocol", "rad", ".3f")], rows,
+                 caption=f"{grasp_type} plane: S_sim of the reference and of its variants; labels: half the range "
+                         "of the reference's own closings relabelled with the three thresholds; protocol: half the "
+                         "range over the reference, to rest, Ta ramp and step")
 
 
 def engine_agreement(doc: dict[str, Any]) -> Table:

@@ -11,26 +11,31 @@ designer maximises; for the set-ups on curves also the measure of the starts
 each metric labels stable
 (:func:`springgrasp.sim.start_curves.metric_curve_measure`).
 
-Error bars (:func:`systematic_spread`): the sampling standard error is
-combined with the *systematic* spread, half the range of ``S_sim`` at the
-same K across the reference and its variants of labels, settling and load
-protocol (fingertip threshold 0.97 / 0.999, every closing run to rest, the
-spring at full K with ``Ta`` ramped, both as steps: the choices of the
-simulation that are not physics of the gripper); a condition without its own
-variants takes the reference's spread at the nearest K.
+Error bars: the sampling standard error of a condition's ``S_sim`` is
+combined in quadrature with two systematic spreads, the choices of the
+simulation that are not physics of the gripper.  *Labels*: half the range of
+the condition's own ``S_sim`` over the fingertip thresholds 0.97, 0.99 and
+0.999 of ``L2`` (its own closings relabelled, on the cells its refinement
+made).  *Protocol* (:func:`systematic_spread`): half the range of ``S_sim`` at
+the same K across the reference and its variants that change the closing
+(every closing run to rest, the spring at full K with ``Ta`` ramped, both as
+steps), taken at the reference's nearest K with a variant (ties: the larger)
+and scaled down by the condition's ``S_sim`` over the reference's there
+when that is smaller (a condition with smaller areas gets a smaller spread;
+never a larger one than the reference's).
 
 :func:`judge` then gives, per metric, ``K_opt`` (its largest ``S`` on the
 condition's K values), the simulated area there as a fraction of the best,
 the regret ``max S_sim - S_sim(K_opt)`` [rad], the rank correlation with
 ``S_sim`` over the whole sweep and over ``K in [2.5, 8]``, and the verdict:
 ``"holds"`` if the regret is within two combined errors, ``"fails"`` if not,
+``"not sampled"`` if no simulated K lies in Eq. (11)'s range;
 ``"untestable"`` if no K gives a simulated area above two errors (or above
 :data:`MIN_CELLS` cells of the condition's finest sampling: a region of one
 or two cells, or starts, ranks nothing), ``"no
 choice"`` if Eq. (11) admits no K for the grasp type under the condition.
 The method's choice is the metric's largest ``S`` on the sampled K that lie
-in Eq. (11)'s range (all sampled K if none does), as the design tool
-chooses; the area's own maximiser on every sampled K is judged beside it.
+in Eq. (11)'s range, as the design tool chooses; the area's own maximiser on every sampled K is judged beside it.
 A tie goes to the smallest K.
 """
 from __future__ import annotations
@@ -55,6 +60,11 @@ __all__ = ["VARIANT_CONDITIONS", "K_BAND", "condition_curves", "systematic_sprea
 
 #: The conditions whose spread about the reference is the systematic error.
 VARIANT_CONDITIONS = ("threshold 0.97", "threshold 0.999", "to rest", "Ta ramp", "step")
+#: Of those, the ones that change the closing (settling and load), whose spread is carried to the
+#: other conditions; the thresholds are applied to every condition's own closings.
+PROTOCOL_CONDITIONS = ("to rest", "Ta ramp", "step")
+#: The other fingertip thresholds every condition is relabelled with.
+LABEL_TIPS = (0.97, 0.999)
 #: The band of K of the second rank correlation [N m/rad].
 K_BAND = (2.5, 8.0)
 #: Grasp types judged.
@@ -121,8 +131,11 @@ def condition_curves(name: str, *, records: dict[str, str | PathLike[str]] | Non
     cases = cond.cases()
     Ks = [float(k) for k in cond.K]
     sim: dict[str, list[float]] = {k: [] for gt in AREA_MASKS for k in (gt, gt + "_se")}
+    sim_tip: dict[str, dict[str, list[float]]] = {f"{t:g}": {gt: [] for gt in AREA_MASKS} for t in LABEL_TIPS}
     n_sims, outcomes = [], []
     if cond.setup != "plane":
+        from dataclasses import replace
+
         from .start_curves import curve_measure
 
         for c in cases:
@@ -130,6 +143,10 @@ def condition_curves(name: str, *, records: dict[str, str | PathLike[str]] | Non
             for gt in AREA_MASKS:
                 sim[gt].append(m["measure"][gt])
                 sim[gt + "_se"].append(m["se"][gt])
+            for t in LABEL_TIPS:
+                mt = curve_measure(cond.setup, replace(c, tip=t), path, geometry=grp.finger(), r_obj=grp.r_obj, n=N_CURVE)
+                for gt in AREA_MASKS:
+                    sim_tip[f"{t:g}"][gt].append(mt["measure"][gt])
             n_sims.append(m["n"])
             outcomes.append(m["outcomes"])
     else:
@@ -140,11 +157,14 @@ def condition_curves(name: str, *, records: dict[str, str | PathLike[str]] | Non
             for gt in AREA_MASKS:
                 sim[gt].append(a.area[gt])
                 sim[gt + "_se"].append(a.std_error[gt])
-            outcomes.append(_outcome_counts([recs[record_key(c, *k)] for k in a.leaves if a.labels[k] >= 0
-                                             and record_key(c, *k) in recs], grp))
+            leaf_recs = {k: recs[record_key(c, *k)] for k in a.leaves if record_key(c, *k) in recs}
+            outcomes.append(_outcome_counts(list(leaf_recs.values()), grp, c.tip))
             n_sims.append(sum(outcomes[-1].values()))
+            for t in LABEL_TIPS:
+                for gt, v in _relabelled(leaf_recs, t, cond, grp).items():
+                    sim_tip[f"{t:g}"][gt].append(v)
     out = {"name": cond.name, "factor": cond.factor, "label": cond.label, "setup": cond.setup, "group": grp.name,
-           "r_obj": grp.r_obj, "K": Ks, "sim": sim, "n_sims": n_sims, "outcomes": outcomes,
+           "r_obj": grp.r_obj, "K": Ks, "sim": sim, "sim_tip": sim_tip, "n_sims": n_sims, "outcomes": outcomes,
            "resolution": _resolution(cond, grp)}
     if metrics:
         out["metrics"] = _metric_areas(cond, grp, Ks)
@@ -165,12 +185,41 @@ def _resolution(cond, grp) -> float:
     return plane_grid(grp.finger(), cond.mu, grp.r_obj, shift=grp.shift).cell_area(cond.levels)
 
 
+#: A verdict whose margin (the deciding quantity over its threshold) lies within this factor of 1 is
+#: a knife edge: reported as such.
+EDGE = 1.25
+
 #: A largest simulated area below this many cells (or starts) of the condition's finest sampling
 #: leaves the condition untestable.
 MIN_CELLS = 3
 
 
-def _outcome_counts(recs: list[dict[str, Any]], grp) -> dict[str, int]:
+def _relabelled(leaf_recs: dict[tuple, dict[str, Any]], tip: float, cond, grp) -> dict[str, float]:
+    """Areas of the same leaves with the fingertip threshold ``tip`` (no new closing: the cells
+    are those the condition's own labels refined)."""
+    from .area import plane_grid, record_label
+    from .model import theta2_limits
+
+    g = grp.finger()
+    lim = theta2_limits(g)
+    plane = plane_grid(g, cond.mu, grp.r_obj, shift=grp.shift)
+    mode = "fixed" if grp.params.replace(**_variant(cond.variant)).fixed_object else "free"
+    out = {gt: 0.0 for gt in AREA_MASKS}
+    for k, r in leaf_recs.items():
+        lab = record_label(r, lim, g.L2, mode, tip_fraction=tip)
+        for gt, mask in AREA_MASKS.items():
+            if lab & mask:
+                out[gt] += plane.cell_area(k[0])
+    return out
+
+
+def _variant(name: str) -> dict[str, Any]:
+    from .area_campaign import VARIANTS
+
+    return VARIANTS[name]
+
+
+def _outcome_counts(recs: list[dict[str, Any]], grp, tip: float = TIP_FRACTION) -> dict[str, int]:
     """Outcomes of the closings of a condition's leaves, with the distal joint on its stop or the
     object held by the fingertip said."""
     from .model import theta2_limits
@@ -181,7 +230,7 @@ def _outcome_counts(recs: list[dict[str, Any]], grp) -> dict[str, int]:
     for r in recs:
         t2 = math.nan if r["t2"] is None else r["t2"]
         on_stop = math.isfinite(t2) and (t2 - lim[0] < math.radians(1) or lim[1] - t2 < math.radians(1))
-        at_tip = r["p2"] is not None and r["p2"] >= TIP_FRACTION * g.L2
+        at_tip = r["p2"] is not None and r["p2"] >= tip * g.L2
         kind = r["o"] + (" (on stop)" if on_stop else " (fingertip)" if at_tip else "")
         cnt[kind] = cnt.get(kind, 0) + 1
     return dict(sorted(cnt.items()))
@@ -255,40 +304,69 @@ def _k_range(grp, cond) -> dict[str, list[float] | None]:
 
 
 def systematic_spread(curves: dict[str, dict[str, Any]], grasp_type: str = "3-point") -> dict[str, list[float]]:
-    """Half the range of ``S_sim`` across the reference and its variants, per K of the reference [rad].
+    """The reference's systematic spread per K [rad], in its two parts.
+
+    ``protocol``: half the range of ``S_sim`` at the same K across the
+    reference and its variants that change the closing
+    (:data:`PROTOCOL_CONDITIONS`: run to rest, the spring at full K with
+    ``Ta`` ramped, both as steps); ``labels``: half the range across the
+    fingertip thresholds (:data:`LABEL_TIPS` and the default) applied to the
+    reference's own closings; ``spread`` combines them in quadrature.
 
     Parameters
     ----------
     curves : dict
         Condition name -> :func:`condition_curves`; must hold the reference
-        and those of :data:`VARIANT_CONDITIONS` that were run.
+        and those of :data:`PROTOCOL_CONDITIONS` that were run.
     grasp_type : str
         Key of ``AREA_MASKS``.
 
     Returns
     -------
     dict
-        ``{"K": [...], "spread": [...], "n_variants": [...]}`` (the K of the reference).
+        ``{"K", "S_ref", "protocol", "labels", "spread", "n_variants"}``, lists over the K of the reference.
     """
     grasp_type = choice_arg("grasp_type", grasp_type, tuple(AREA_MASKS))
     if REFERENCE not in curves:
         raise InvalidParameterError("curves", f"must hold the reference condition {REFERENCE!r}")
     ref = curves[REFERENCE]
-    spread, nvar = [], []
+    prot, nvar = [], []
     for i, K in enumerate(ref["K"]):
         vals = [ref["sim"][grasp_type][i]]
-        for v in VARIANT_CONDITIONS:
+        for v in PROTOCOL_CONDITIONS:
             cv = curves.get(v)
             if cv is not None and K in cv["K"]:
                 vals.append(cv["sim"][grasp_type][cv["K"].index(K)])
-        spread.append(0.5 * (max(vals) - min(vals)))
+        prot.append(0.5 * (max(vals) - min(vals)))
         nvar.append(len(vals) - 1)
-    return {"K": list(ref["K"]), "spread": spread, "n_variants": nvar}
+    labels = _label_spread(ref, grasp_type)
+    return {"K": list(ref["K"]), "S_ref": list(ref["sim"][grasp_type]), "protocol": prot, "labels": labels,
+            "spread": [math.hypot(a, b) for a, b in zip(prot, labels)], "n_variants": nvar}
 
 
-def _spread_at(spread: dict[str, list[float]], K: float) -> float:
-    Ks = np.asarray(spread["K"])
-    return float(spread["spread"][int(np.argmin(np.abs(Ks - K)))])
+def _label_spread(curve: dict[str, Any], grasp_type: str) -> list[float]:
+    """Half the range of a condition's own ``S_sim`` over the fingertip thresholds, per K [rad]."""
+    own = curve["sim"][grasp_type]
+    tips = curve.get("sim_tip", {})
+    out = []
+    for i, v in enumerate(own):
+        vals = [v] + [t[grasp_type][i] for t in tips.values()]
+        out.append(0.5 * (max(vals) - min(vals)))
+    return out
+
+
+def _protocol_at(spread: dict[str, list[float]], K: float, S: float) -> float:
+    """The reference's protocol spread at the K nearest to ``K`` that has a variant (ties: the larger
+    spread), scaled down by ``S / S_ref`` there for a condition whose area is smaller than the
+    reference's (never scaled up: where the reference's area is nearly 0, a ratio would be noise)."""
+    cand = [i for i, n in enumerate(spread["n_variants"]) if n > 0 and spread["K"][i] is not None]
+    if not cand:
+        return 0.0
+    d = min(abs(spread["K"][i] - K) for i in cand)
+    near = [i for i in cand if abs(abs(spread["K"][i] - K) - d) <= 1e-12]
+    i = max(near, key=lambda j: spread["protocol"][j])
+    s_ref = spread["S_ref"][i]
+    return float(spread["protocol"][i] * (min(1.0, S / s_ref) if s_ref > 0 else 1.0))
 
 
 def _spearman(a: Sequence[float], b: Sequence[float]) -> float | None:
@@ -320,7 +398,10 @@ def judge(curve: dict[str, Any], spread: dict[str, list[float]], grasp_type: str
         ``fraction`` (of the best; None if ``S_sim`` is 0 everywhere),
         ``regret`` [rad], ``regret_error`` [rad] and ``verdict`` of the
         method's choice (within Eq. 11's range), the same with the suffix
-        ``_area`` for the area's maximiser on every sampled K, ``spearman``
+        ``_area`` for the area's maximiser on every sampled K, ``margin``
+        (and ``margin_area``: the regret over two errors, or the largest area
+        over its threshold of testability where that is nearer 1; between
+        :data:`EDGE` and its inverse the verdict is a knife edge), ``spearman``
         and ``spearman_band`` (``K`` in :data:`K_BAND`).
     """
     grasp_type = choice_arg("grasp_type", grasp_type, JUDGED)
@@ -328,7 +409,9 @@ def judge(curve: dict[str, Any], spread: dict[str, list[float]], grasp_type: str
     res = float(curve.get("resolution", 0.0))
     ss = np.asarray(curve["sim"][grasp_type], dtype=float)
     se = np.asarray(curve["sim"][grasp_type + "_se"], dtype=float)
-    err = np.array([math.hypot(s, _spread_at(spread, K)) for s, K in zip(se, Ks)])
+    lab = _label_spread(curve, grasp_type)
+    prot = [_protocol_at(spread, K, S) for K, S in zip(Ks, ss)]
+    err = np.array([math.sqrt(a * a + b * b + c * c) for a, b, c in zip(se, lab, prot)])
     i_max = int(np.argmax(ss))
     smax = float(ss[i_max])
     band = [i for i, K in enumerate(Ks) if K_BAND[0] <= K <= K_BAND[1]]
@@ -337,31 +420,42 @@ def judge(curve: dict[str, Any], spread: dict[str, list[float]], grasp_type: str
     rng = curve.get("K_range", {}).get(grasp_type)
     inside = [] if rng is None else [i for i, K in enumerate(Ks) if rng[0] - 1e-9 <= K <= rng[1] + 1e-9]
     out["K_range"] = rng
-    def pick(c, cand, in_range):
+    def pick(c, cand, status=None):
         i = cand[int(np.argmax(c[cand]))]  # ties: the smallest K
         regret = smax - float(ss[i])
         r_err = math.hypot(err[i], err[i_max]) if i != i_max else 0.0
-        if not smax > 2.0 * err[i_max] or smax < MIN_CELLS * res:
-            v = "untestable"
-        elif not in_range or c[i] <= 0:
+        margin = None  # the deciding quantity over its threshold (near 1: a knife edge)
+        testable = min(smax / (2.0 * err[i_max]) if err[i_max] > 0 else math.inf,
+                       smax / (MIN_CELLS * res) if res > 0 else math.inf)
+        if status is not None:
+            v = status
+        elif c[i] <= 0:
             v = "no choice"
+        elif not smax > 2.0 * err[i_max] or smax < MIN_CELLS * res:
+            v = "untestable"
+            margin = testable
         else:
             v = "holds" if regret <= 2.0 * r_err else "fails"
-        return i, regret, r_err, v
+            margin = regret / (2.0 * r_err) if r_err > 0 else (math.inf if regret > 0 else 0.0)
+            if 1.0 / EDGE <= testable <= EDGE:  # testable by a hair: that is the edge
+                margin = testable
+        return i, regret, r_err, v, margin
 
+    status = "no choice" if rng is None else ("not sampled" if not inside else None)
     for m, cur in curve["metrics"][grasp_type].items():
         c = np.asarray(cur, dtype=float)
         # the method's choice: the largest S on the sampled K inside Eq. (11)'s range
-        i, regret, r_err, v = pick(c, inside or list(range(len(Ks))), rng is not None)
+        i, regret, r_err, v, mg = pick(c, inside or list(range(len(Ks))), status)
         # the area alone: the largest S on every sampled K
-        i_a, regret_a, r_err_a, v_a = pick(c, list(range(len(Ks))), True)
+        i_a, regret_a, r_err_a, v_a, mg_a = pick(c, list(range(len(Ks))))
         out["metrics"][m] = {
             "K_opt": Ks[i] if c[i] > 0 else None, "S_sim_at_K_opt": float(ss[i]),
             "fraction": float(ss[i] / smax) if smax > 0 else None, "regret": regret, "regret_error": r_err,
-            "verdict": v,
+            "verdict": v, "margin": None if mg is None or not math.isfinite(mg) else mg,
             "K_opt_area": Ks[i_a] if c[i_a] > 0 else None,
             "fraction_area": float(ss[i_a] / smax) if smax > 0 else None, "regret_area": regret_a,
             "regret_area_error": r_err_a, "verdict_area": v_a,
+            "margin_area": None if mg_a is None or not math.isfinite(mg_a) else mg_a,
             "spearman": _spearman(c, ss), "spearman_band": _spearman(c[band], ss[band])}
     return out
 
@@ -439,9 +533,12 @@ def patched(reference: dict[str, Any], curve: dict[str, Any]) -> dict[str, Any]:
         return get(src)[src["K"].index(K)]
 
     sim = {k: [pick(K, lambda c: c["sim"][k]) for K in Ks] for k in reference["sim"]}
+    sim_tip = {t: {gt: [pick(K, lambda c: c["sim_tip"][t][gt]) for K in Ks] for gt in reference["sim_tip"][t]}
+               for t in reference.get("sim_tip", {}) if t in curve.get("sim_tip", {})}
     met = {gt: {m: [pick(K, lambda c: c["metrics"][gt][m]) for K in Ks] for m in reference["metrics"][gt]}
            for gt in reference["metrics"]}
-    return {"K": Ks, "sim": sim, "metrics": met, "K_range": reference["K_range"], "from_condition": list(curve["K"]),
+    return {"K": Ks, "sim": sim, "sim_tip": sim_tip, "metrics": met, "K_range": reference["K_range"],
+            "from_condition": list(curve["K"]),
             "resolution": max(reference.get("resolution", 0.0), curve.get("resolution", 0.0))}
 
 
