@@ -54,6 +54,7 @@ from typing import Any, Sequence
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
+from .._docstrings import with_parameters
 from .._validation import choice_arg, int_arg, range_arg, real_array, real_scalar
 from ..equilibrium import _trajectory_invariant
 from ..errors import InvalidParameterError
@@ -88,6 +89,7 @@ def _terms(theta2: NDArray, K: float, Ta: float, g: FingerGeometry):
     return num1, num2, det
 
 
+@with_parameters
 def equilibrium_3pt(theta2: ArrayLike, K: float, Ta: float = 1.0, mu: float = 0.5,
                     geometry: FingerGeometry | None = None) -> NDArray[np.float64]:
     """Equilibrium contact point of the 3-point grasp, Eq. (17) [length]:
@@ -97,12 +99,7 @@ def equilibrium_3pt(theta2: ArrayLike, K: float, Ta: float = 1.0, mu: float = 0.
 
     Parameters
     ----------
-    theta2 : array_like
-        Distal joint angle [rad].
-    K : float
-        Spring stiffness [N m / rad].
-    Ta : float
-        Motor torque [N m].
+    <<theta2, K, Ta>>
     mu : float
         Friction coefficient; pass it negative for the opening-friction
         curve ``e(-mu)``.
@@ -126,6 +123,7 @@ def equilibrium_3pt(theta2: ArrayLike, K: float, Ta: float = 1.0, mu: float = 0.
         return -g.L1 * _friction_lever(th, mu) * num1 / num2
 
 
+@with_parameters
 def proximal_force_sign(theta2: ArrayLike, p2: ArrayLike, K: float, Ta: float = 1.0, mu: float = 0.5,
                         geometry: FingerGeometry | None = None) -> NDArray[np.float64]:
     """Sign of the proximal contact force ``F1`` of Eq. (5) with ``p1 > 0``
@@ -141,8 +139,7 @@ def proximal_force_sign(theta2: ArrayLike, p2: ArrayLike, K: float, Ta: float = 
         Motor torque [N m].
     mu : float or array_like
         Friction coefficient in ``G`` (negative for opening friction).
-    geometry : FingerGeometry, optional
-        Finger geometry; default :data:`springgrasp.TABLE1`.
+    <<geometry>>
 
     Returns
     -------
@@ -162,6 +159,7 @@ def _proximal_force_sign(th: NDArray, p2: NDArray, K: float, Ta: float, mu: Arra
         return np.sign((p2 * num2 + g.L1 * G * num1) / (p2 * det))  # numerator of F1, Eq. 5 (F1 p1)
 
 
+@with_parameters
 def distal_force_sign(theta2: ArrayLike, K: float, Ta: float = 1.0,
                       geometry: FingerGeometry | None = None) -> NDArray[np.float64]:
     """Sign of the distal contact force ``F2 = T2 / p2`` (Eqs. 5, 10); it does
@@ -169,14 +167,7 @@ def distal_force_sign(theta2: ArrayLike, K: float, Ta: float = 1.0,
 
     Parameters
     ----------
-    theta2 : array_like
-        Distal joint angle [rad].
-    K : float
-        Spring stiffness [N m / rad].
-    Ta : float
-        Motor torque [N m].
-    geometry : FingerGeometry, optional
-        Finger geometry; default :data:`springgrasp.TABLE1`.
+    <<theta2, K, Ta, geometry>>
 
     Returns
     -------
@@ -324,6 +315,7 @@ def follow(
     return {"outcome": out.reshape(shape).astype(str), "theta2": th.reshape(shape), "p2": pp.reshape(shape)}
 
 
+@with_parameters
 def coulomb_outcomes(theta2: Any, p2: Any, geometry: FingerGeometry | None, grasp_type: str, K: float, Ta: float = 1.0,
                      mu: float = 0.5, r_obj: float = 1.5, *, trajectory: str = "cylinder",
                      metric: str = "coulomb", theta2_range: Sequence[float] | None = None, tip: str = "sign",
@@ -342,18 +334,7 @@ def coulomb_outcomes(theta2: Any, p2: Any, geometry: FingerGeometry | None, gras
     ----------
     theta2, p2 : array_like
         Initial states [rad], [L].
-    geometry : FingerGeometry or None
-        ``None`` takes Table 1.
-    grasp_type : {"3-point", "4-point"}
-        Plane.
-    K : float
-        Spring stiffness [N m/rad].
-    Ta : float
-        Motor torque [N m].
-    mu : float
-        Friction coefficient (>= 0).
-    r_obj : float
-        Object radius [L].
+    <<geometry, grasp_type, K, Ta, mu, r_obj>>
     trajectory : {"cylinder", "fixed_point"}
         The distal phalanx sliding on the fixed cylinder of radius ``r_obj``
         (C2), or the contact point fixed in space (Eq. 18).

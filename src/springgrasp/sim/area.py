@@ -49,6 +49,7 @@ from typing import Any, Callable
 
 import numpy as np
 
+from .._docstrings import with_parameters
 from .._validation import choice_arg, int_arg, range_arg, real_scalar
 from ..errors import InvalidParameterError
 from ..geometry import FingerGeometry, load_geometry
@@ -449,6 +450,7 @@ def _feasible(theta2: float, p2: float, r_obj: float, gkey: tuple, fixed: bool =
     return initial_state(theta2, p2, load_geometry(dict(gkey)), r_obj, fixed_object=fixed).feasible
 
 
+@with_parameters
 def coulomb_labeler(geometry: FingerGeometry | None, grasp_type: str, K: float, Ta: float = 1.0, mu: float = 0.5,
                     r_obj: float = 1.5, *, metric: str = "coulomb",
                     trajectory: str = "cylinder", feasible_only: bool = False, object_mode: str = "free",
@@ -458,18 +460,7 @@ def coulomb_labeler(geometry: FingerGeometry | None, grasp_type: str, K: float, 
 
     Parameters
     ----------
-    geometry : FingerGeometry or None
-        ``None`` takes Table 1.
-    grasp_type : {"3-point", "4-point"}
-        Plane.
-    K : float
-        Spring stiffness [N m/rad].
-    Ta : float
-        Motor torque [N m].
-    mu : float
-        Friction coefficient.
-    r_obj : float
-        Object radius [L].
+    <<geometry, grasp_type, K, Ta, mu, r_obj>>
     metric : {"coulomb", "paper"}
         Sign rule of the friction.
     trajectory : {"cylinder", "fixed_point"}

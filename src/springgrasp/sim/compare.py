@@ -16,6 +16,7 @@ from typing import Any, Sequence
 
 import numpy as np
 
+from .._docstrings import with_parameters
 from .._validation import choice_arg, int_arg, real_list, real_scalar
 from ..errors import InvalidParameterError
 from ..geometry import FingerGeometry, load_geometry
@@ -83,6 +84,7 @@ def verdict(compare: dict[str, Any], S_sim_se: Sequence[float], K_values: Sequen
 METRICS = ("paper", "coulomb", "coulomb_feasible", "paper_feasible")
 
 
+@with_parameters
 def analytic_curves(geometry: FingerGeometry | None, K_values: Sequence[float], Ta: float = 1.0, mu: float = 0.5,
                     r_obj: float = 1.5, *, levels: int = 3,
                     object_mode: str = "free") -> dict[str, dict[str, list[float]]]:
@@ -105,16 +107,10 @@ def analytic_curves(geometry: FingerGeometry | None, K_values: Sequence[float], 
 
     Parameters
     ----------
-    geometry : FingerGeometry or None
-        ``None`` takes Table 1.
+    <<geometry>>
     K_values : sequence of float
         Stiffnesses [N m/rad].
-    Ta : float
-        Motor torque [N m].
-    mu : float
-        Friction coefficient.
-    r_obj : float
-        Object radius [L].
+    <<Ta, mu, r_obj>>
     levels : int
         Refinements of the adaptive areas.
     object_mode : {"free", "fixed"}

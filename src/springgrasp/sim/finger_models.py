@@ -14,16 +14,18 @@ from __future__ import annotations
 
 from typing import Any
 
+from .._docstrings import with_parameters
+
 __all__ = ["spring_joint", "has_linkage"]
 
 
+@with_parameters
 def has_linkage(geometry: Any) -> bool:
     """Whether the finger's model has the a-b-c bodies (the paper's and the four-bar finger).
 
     Parameters
     ----------
-    geometry : Finger
-        Any finger.
+    <<finger>>
 
     Returns
     -------
@@ -34,14 +36,14 @@ def has_linkage(geometry: Any) -> bool:
     return isinstance(geometry, FingerGeometry) or isinstance(getattr(geometry, "linkage", None), FingerGeometry)
 
 
+@with_parameters
 def spring_joint(geometry: Any) -> str:
     """Name (without the side prefix) of the hinge that carries the spring: ``"gamma"`` for the
     paper's finger, ``"theta2"`` for a spring at the distal joint.
 
     Parameters
     ----------
-    geometry : Finger
-        Any finger.
+    <<finger>>
 
     Returns
     -------

@@ -48,6 +48,7 @@ import math
 from dataclasses import dataclass, asdict, replace
 from typing import Any
 
+from .._docstrings import with_parameters
 from .._validation import choice_arg, int_arg, range_arg, real_array, real_scalar
 from ..errors import InvalidParameterError
 from ..geometry import FingerGeometry, load_geometry
@@ -204,14 +205,14 @@ class SimParams:
         return d
 
 
+@with_parameters
 def spring_reference(geometry: FingerGeometry | None = None) -> float:
     """``springref`` of the spring hinge ``q = phi2 - phi1`` [rad]:
     ``gamma_sign * (gamma0 - gamma_offset)`` (see the module docstring).
 
     Parameters
     ----------
-    geometry : FingerGeometry, optional
-        Finger geometry; default :data:`springgrasp.TABLE1`.
+    <<geometry>>
 
     Returns
     -------
