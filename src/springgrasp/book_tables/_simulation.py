@@ -11,7 +11,7 @@ from ._common import _GT3, _K, _METRIC_NAMES
 __all__ = [
     "campaign_setup", "agreement", "per_category", "equilibrium_error", "halving_campaign", "settable",
     "study_setup", "area_curve", "verdicts", "k_over_ta", "halving_study", "metric_designs", "conditions_table",
-    "onset_table", "systematic_table", "engine_agreement", "engine_areas", "engine_checks",
+    "conditions_correlations", "onset_table", "systematic_table", "engine_agreement", "engine_areas", "engine_checks",
 ]
 
 
@@ -319,7 +319,7 @@ def metric_designs(designs: dict[str, Any]) -> Table:
 
 # ---------------------------------------------------------------------------------- conditions of the simulation
 _VERDICT_TEXT = {"holds": "holds", "fails": "fails", "untestable": "untestable", "no choice": "no K (Eq. 11)",
-                 "not sampled": "range not simulated"}
+                 "not sampled": "range unsampled"}
 
 
 def _verdict_text(verdict: str, margin: float | None) -> str:
@@ -347,21 +347,45 @@ def conditions_table(doc: dict[str, Any], metric: str = "paper", grasp_type: str
         m = j["metrics"][metric]
         Ks = c.get("on_reference", c)["K"]  # the sweep judged
         i_max = Ks.index(j["K_opt_sim"]) if j["K_opt_sim"] is not None else None
+        area = "-" if m["K_opt_area"] is None else (
+            f"{m['K_opt_area']:.4g}: " + ("-" if m["fraction_area"] is None else f"{m['fraction_area']:.2f}")
+            + ", " + _verdict_text(m["verdict_area"], m.get("margin_area")))
         rows.append([name, j["K_opt_sim"], j["S_sim_max"], None if i_max is None else j["error"][i_max],
-                     m["K_opt"], m["fraction"], _verdict_text(m["verdict"], m.get("margin")), m["K_opt_area"],
-                     m["fraction_area"], _verdict_text(m["verdict_area"], m.get("margin_area")), m["spearman"],
-                     m["spearman_band"]])
+                     m["K_opt"], m["fraction"], _verdict_text(m["verdict"], m.get("margin")), area])
+    return Table([Column("condition", align="left"), Column("best K", fmt=".4g"),
+                  Column("max S_sim", fmt=".3f"), Column("±", fmt=".3f"),
+                  Column("design K", fmt=".4g"), Column("/ max", fmt=".2f"), Column("verdict", align="left"),
+                  Column("area alone", align="left")], rows,
+                 caption=f"{_METRIC_NAMES.get(metric, metric)}, {grasp_type} plane (K in {_K}, areas in rad). "
+                         "best K: the simulated optimum; design K: the design's choice (within the range of "
+                         "Eq. 11); / max: S_sim there over the best; area alone: the largest S on every simulated "
+                         "K, S_sim there over the best, its verdict; ± combines the sampling standard error with "
+                         "the systematic spread (two of them decide a verdict); (edge): the deciding quantity "
+                         "within a factor 1.25 of its threshold (the rank correlations are in the next table)")
+
+
+def conditions_correlations(doc: dict[str, Any], grasp_type: str = "3-point") -> Table:
+    """Per condition, the rank correlation of each metric's ``S(K)`` with ``S_sim(K)``, over the whole
+    sweep and over the band of :data:`springgrasp.sim.verdict.K_BAND`.
+
+    Parameters
+    ----------
+    doc : dict
+        :func:`springgrasp.sim.verdict.load_conditions`.
+    grasp_type : {"3-point", "4-point"}
+        The plane.
+    """
     lo, hi = doc["K_band"]
-    return Table([Column("condition", align="left"), Column("best K", _K, ".4g"),
-                  Column("max S_sim", "rad", ".3f"), Column("±", "rad", ".3f"),
-                  Column("design K", _K, ".4g"), Column("/ max", fmt=".2f"), Column("verdict", align="left"),
-                  Column("area's K", _K, ".4g"), Column("/ max", fmt=".2f"), Column("verdict", align="left"),
-                  Column("ρ all", fmt="+.2f"), Column(f"ρ {lo:g}–{hi:g}", fmt="+.2f")], rows,
-                 caption=f"{_METRIC_NAMES.get(metric, metric)}, {grasp_type} plane. best K: the simulated optimum; "
-                         "design K: the design's choice (within the range of Eq. 11); area's K: the largest S on "
-                         "every simulated K; / max: S_sim there over the best; ± combines the sampling standard "
-                         "error with the systematic spread (two of them decide a verdict); (edge): the deciding "
-                         "quantity within a factor 1.25 of its threshold; ρ: rank correlation of S with S_sim")
+    rows = []
+    for name, c in doc["conditions"].items():
+        ms = c["judged"][grasp_type]["metrics"]
+        rows.append([name, ms["paper"]["spearman"], ms["paper"]["spearman_band"], ms["coulomb"]["spearman"],
+                     ms["coulomb"]["spearman_band"]])
+    return Table([Column("condition", align="left"), Column("paper, all K", fmt="+.2f"),
+                  Column(f"paper, K {lo:g}–{hi:g}", fmt="+.2f"), Column("Coulomb-aware, all K", fmt="+.2f"),
+                  Column(f"Coulomb-aware, K {lo:g}–{hi:g}", fmt="+.2f")], rows,
+                 caption=f"{grasp_type} plane: Spearman rank correlation of each metric's S(K) with S_sim(K) "
+                         "(-: a constant curve)")
 
 
 def onset_table(doc: dict[str, Any], name: str = "onset", grasp_type: str = "3-point") -> Table:
