@@ -23,13 +23,15 @@ import json
 import os
 import sys
 
+from springgrasp.sim.conditions import K_FIXED, K_REFERENCE
+
 #: The sweeps of the stored campaign: (mu, Ta, K values, refinement levels).
-K_MAIN = (0.25, 0.5, 0.75, 1.0, 1.5, 2.0, 2.5, 3.0, 3.5, 4.0, 4.5, 5.0, 6.0, 6.5, 7.0, 7.5, 8.0, 8.5, 9.0, 10.0, 12.0, 15.0, 20.0)
+K_MAIN = K_REFERENCE
 SWEEPS = {
     "main": (0.5, 1.0, K_MAIN, 2, "base"),
     "mu": (0.2, 1.0, (0.5, 1.0, 2.0, 3.0, 4.0, 4.5, 5.0, 5.5, 6.0, 7.0, 8.0, 10.0), 1, "base"),
     "ta": (0.5, 1.5, tuple(1.5 * k for k in (1.0, 2.0, 3.0, 4.0, 6.0, 8.0, 10.0)), 1, "base"),
-    "fixed": (0.5, 1.0, (1.0, 2.0, 2.5, 3.0, 4.0, 5.0, 6.0, 7.0, 8.0, 10.0, 12.0, 15.0), 1, "fixed_object"),
+    "fixed": (0.5, 1.0, K_FIXED, 1, "fixed_object"),
 }
 #: Halving checks: K values (mu 0.5, Ta 1) and the level-0 checkerboard.
 HALVING_K = (2.5, 6.0, 8.0, 10.0)
@@ -91,7 +93,7 @@ def analyse(records, runs, out_path, bench=(), rerun=None):
     import numpy as np
 
     from springgrasp.sim.model import theta2_limits
-    from springgrasp.sim.area import record_label
+    from springgrasp.sim.area import outcome_kind, record_label
     from springgrasp.sim.area_campaign import VARIANTS, Case, campaign_areas, read_records
     from springgrasp.sim.compare import METRICS
 
@@ -120,10 +122,7 @@ def analyse(records, runs, out_path, bench=(), rerun=None):
             sw["n_sims"].append(len(rs))
             cnt = {}
             for r in rs:
-                t2 = math.nan if r["t2"] is None else r["t2"]
-                on_stop = math.isfinite(t2) and (t2 - lim[0] < math.radians(1) or lim[1] - t2 < math.radians(1))
-                at_tip = r["p2"] is not None and r["p2"] >= 0.99 * header["plane"]["L2"]
-                kind = r["o"] + (" (on stop)" if on_stop else " (fingertip)" if at_tip else "")
+                kind = outcome_kind(r, lim, header["plane"]["L2"])
                 cnt[kind] = cnt.get(kind, 0) + 1
             sw["outcomes"].append(cnt)
         for gt in ("3-point", "4-point", "3-point+tip", "4-point+tip"):

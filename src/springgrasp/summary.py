@@ -485,7 +485,9 @@ def condition_quotes(doc: dict[str, Any] | None = None) -> dict[str, Any]:
     on = conds["onset"]
     s = on["sim"]["3-point"]
     first = next(i for i, v in enumerate(s) if v > 0)
-    K_lib = next(K for K in on["K"] if round(K, 2) != K)
+    from .sim.conditions import K_ONSET
+
+    K_lib = next(K for K in on["K"] if K not in K_ONSET)  # the library's K_opt, added to the onset's grid
     paper = on["metrics"]["3-point"]["paper"]
     q.update({"onset_K_first": on["K"][first], "onset_K_last0": on["K"][first - 1] if first else None,
               "onset_K_lib": K_lib, "onset_S_lib": s[on["K"].index(K_lib)], "onset_S_3": s[on["K"].index(3.0)],
@@ -508,11 +510,12 @@ def condition_quotes(doc: dict[str, Any] | None = None) -> dict[str, Any]:
                   "palm_sim_8": palm["sim"]["3-point"][k8]})
     from .sim.area import plane_grid
     from .sim.area_campaign import read_records
-    from .sim.conditions import GROUPS
+    from .sim.conditions import GROUPS, condition_cases
 
     q["cell0_area"] = plane_grid().cell_area(0)
     _, recs = read_records(GROUPS["reference"].path())
-    q["n_seeds_sim"] = sum(1 for k in recs if k.startswith("mu=0.5|Ta=1.0|K=2.6|base|-1|"))
+    onset_case = next(c for c in condition_cases("onset")[1] if c.K == q["onset_K_last0"])
+    q["n_seeds_sim"] = sum(1 for k in recs if k.startswith(onset_case.sim_tag() + "|-1|"))
     r1 = conds.get("r_obj 1")
     if r1 is not None:
         q["r1_coulomb_area_frac"] = r1["judged"]["3-point"]["metrics"]["coulomb"]["fraction_area"]
@@ -534,7 +537,7 @@ def condition_quotes(doc: dict[str, Any] | None = None) -> dict[str, Any]:
     sp = doc["systematic"]["3-point"]
     k = max(range(len(sp["spread"])), key=lambda i: sp["spread"][i])
     q.update({"sys_max": sp["spread"][k], "sys_max_K": sp["K"][k]})
-    from .sim.conditions import K_ONSET, N_CURVE, conditions
+    from .sim.conditions import N_CURVE, conditions
 
     cs = conditions()
     q.update({"n_curve": N_CURVE, "tip_lo": cs["threshold 0.97"].tip, "tip_hi": cs["threshold 0.999"].tip,

@@ -57,7 +57,7 @@ from .analytic import coulomb_outcomes
 from .run import initial_state
 
 __all__ = ["BIT", "TIP_BIT", "AREA_MASKS", "TIP_FRACTION", "PlaneGrid", "plane_grid", "sim_label", "record_label",
-           "AreaResult", "adaptive_area", "seed_points", "coulomb_labeler"]
+           "outcome_kind", "AreaResult", "adaptive_area", "seed_points", "coulomb_labeler"]
 
 #: Label bit of each grasp type of the stability planes.
 BIT = {"3-point": 1, "4-point": 2}
@@ -261,6 +261,35 @@ def record_label(record: dict[str, Any], theta2_range: tuple[float, float], L2: 
     return sim_label(record["o"], t2, theta2_range, object_mode, q, tip_fraction=tip_fraction)
 
 
+def outcome_kind(record: dict[str, Any], theta2_range: tuple[float, float], L2: float, *,
+                 tip_fraction: float = TIP_FRACTION) -> str:
+    """The outcome of a stored record, saying whether the distal joint ended on its stop or the
+    object at the fingertip: ``"2-point (on stop)"``, ``"3-point (fingertip)"``, ``"3-point"``.
+
+    Parameters
+    ----------
+    record : dict
+        A record of :func:`springgrasp.sim.area_campaign.read_records`.
+    theta2_range : (float, float)
+        Joint limits [rad]; within 1 deg of one counts as on the stop.
+    L2 : float
+        Distal phalanx length [L].
+    tip_fraction : float
+        See :func:`sim_label`.
+
+    Returns
+    -------
+    str
+    """
+    theta2_range = range_arg("theta2_range", theta2_range)
+    L2 = real_scalar("L2", L2, positive=True)
+    tip_fraction = _tip_fraction(tip_fraction)
+    t2 = math.nan if record["t2"] is None else record["t2"]
+    on_stop = math.isfinite(t2) and (t2 - theta2_range[0] < _LIMIT_TOL or theta2_range[1] - t2 < _LIMIT_TOL)
+    at_tip = record["p2"] is not None and record["p2"] >= tip_fraction * L2
+    return record["o"] + (" (on stop)" if on_stop else " (fingertip)" if at_tip else "")
+
+
 @dataclass
 class AreaResult:
     """Result of :func:`adaptive_area`.
@@ -315,6 +344,10 @@ def _differs(labels, plane, l, i, j, mask=None):
     return False
 
 
+#: Seed of the random stream of :func:`seed_points`.
+SEED_STREAM = 20261217
+
+
 def seed_points(plane: PlaneGrid, n: int) -> list[tuple[float, float]]:
     """``n`` random states ``(theta2 [rad], p2 [L])`` of the plane's rectangle
     (uniform, numpy's PCG64 with seed :data:`SEED_STREAM`; the first ``m`` of
@@ -339,10 +372,6 @@ def seed_points(plane: PlaneGrid, n: int) -> list[tuple[float, float]]:
     n = int_arg("n", n, 0)
     u = np.random.default_rng(SEED_STREAM).random((n, 2))
     return [(plane.theta_lo + float(a) * (plane.theta_top - plane.theta_lo), float(b) * plane.L2) for a, b in u]
-
-
-#: Seed of the random stream of :func:`seed_points`.
-SEED_STREAM = 20261217
 
 
 def _adaptive(plane: PlaneGrid, specs: dict[str, tuple], label_fn) -> dict[str, AreaResult] | None:

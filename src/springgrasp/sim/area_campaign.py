@@ -190,6 +190,33 @@ def _header(plane: PlaneGrid, g: FingerGeometry, r_obj: float, params: SimParams
             "params": params.to_dict(), "variants": VARIANTS}
 
 
+def _records_of(path: Path, head: dict[str, Any]) -> tuple[dict[str, Any], dict[str, Any] | None, dict[str, Any]]:
+    """``head`` as JSON gives it back, the header and records already in ``path``; refuses a file of
+    other settings (a header that differs in anything but added variants)."""
+    head = json.loads(json.dumps(head))
+    old_head, done = read_records(path) if path.exists() else (None, {})
+    if old_head is not None:
+        same = all(old_head.get(k) == head[k] for k in head if k != "variants")
+        ov = old_head.get("variants", {})
+        if not same or any(head["variants"].get(k) != v for k, v in ov.items()):
+            raise InvalidParameterError("path", f"{str(path)!r} holds records of other settings (header differs)")
+    return head, old_head, done
+
+
+def _append_to(path: Path, head: dict[str, Any], old_head: dict[str, Any] | None):
+    """``path`` opened for appending records; the header written if the file is new or its variants grew."""
+    path.parent.mkdir(parents=True, exist_ok=True)
+    fh = open(path, "a", encoding="utf-8")
+    if old_head is None or old_head.get("variants") != head["variants"]:
+        _write_line(fh, head)
+    return fh
+
+
+def _write_line(fh, obj: dict[str, Any]) -> None:
+    fh.write(json.dumps(obj, separators=(",", ":")) + "\n")
+    fh.flush()
+
+
 def _pool_map(tasks, workers, on_result, executor=None):
     if executor is not None:
         for res in executor.map(_sim_task, tasks):
@@ -281,24 +308,13 @@ def run_area_campaign(
     if executor is not None and not isinstance(executor, Executor):
         raise InvalidParameterError("executor", f"must be a concurrent.futures.Executor, got {type(executor).__name__}")
     path = Path(path)
-    head = _header(plane, g, r_obj, p0)
-    old_head, done = read_records(path) if path.exists() else (None, {})
-    head = json.loads(json.dumps(head))
-    if old_head is not None:
-        same = all(old_head.get(k) == head[k] for k in head if k != "variants")
-        ov = old_head.get("variants", {})
-        if not same or any(head["variants"].get(k) != v for k, v in ov.items()):
-            raise InvalidParameterError("path", f"{str(path)!r} holds records of other settings (header differs)")
+    head, old_head, done = _records_of(path, _header(plane, g, r_obj, p0))
     if max_new == 0:  # a reading of the records (campaign_areas): nothing is written
         if old_head is None:
             raise InvalidParameterError("path", f"{str(path)!r} is not a records file")
         fh = open(os.devnull, "w", encoding="utf-8")
     else:
-        path.parent.mkdir(parents=True, exist_ok=True)
-        fh = open(path, "a", encoding="utf-8")
-        if old_head is None or old_head.get("variants") != head["variants"]:  # new file, or variants added
-            fh.write(json.dumps(head, separators=(",", ":")) + "\n")
-            fh.flush()
+        fh = _append_to(path, head, old_head)
     lim = theta2_limits(g)
     gd = g.to_dict()
     t0 = time.perf_counter()
@@ -332,8 +348,7 @@ def run_area_campaign(
         label = f"level {stats['level']}"
 
         def on_result(res):
-            fh.write(json.dumps(res, separators=(",", ":")) + "\n")
-            fh.flush()
+            _write_line(fh, res)
             done[res["key"]] = res
             stats["new"] += 1
             stats["cpu"] += res["w"]

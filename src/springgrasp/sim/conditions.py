@@ -36,13 +36,18 @@ from .start_curves import SETUPS, run_start_curves
 #: Starts per curve of the set-ups on curves.
 N_CURVE = 64
 
-__all__ = ["Group", "Condition", "GROUPS", "CONDITIONS", "REFERENCE", "K_ONSET", "run_conditions",
-           "condition_cases"]
+__all__ = ["Group", "Condition", "GROUPS", "CONDITIONS", "REFERENCE", "K_REFERENCE", "K_FIXED", "K_ONSET",
+           "conditions", "condition_cases", "run_conditions"]
 
 #: The stiffnesses of the onset of 3-point grasps: 2.40 to 3.00 in steps of
 #: 0.05, and the library's ``K_opt`` of the 3-point grasp (Table 1, mu 0.5,
 #: r_obj 1.5, Ta 1: 2.5806...).
 K_ONSET = tuple(round(2.40 + 0.05 * k, 2) for k in range(13))
+#: The stiffnesses of the reference (the main sweep of the stored area campaign, scripts/sim_area_campaign.py).
+K_REFERENCE = (0.25, 0.5, 0.75, 1.0, 1.5, 2.0, 2.5, 3.0, 3.5, 4.0, 4.5, 5.0, 6.0, 6.5, 7.0, 7.5, 8.0, 8.5, 9.0, 10.0,
+               12.0, 15.0, 20.0)
+#: The stiffnesses of the object held fixed (the campaign's ``fixed`` sweep).
+K_FIXED = (1.0, 2.0, 2.5, 3.0, 4.0, 5.0, 6.0, 7.0, 8.0, 10.0, 12.0, 15.0)
 #: The stiffnesses of the conditions that change one setting of the reference.
 K_CONDITION = (1.0, 2.0, 2.5, 3.0, 4.0, 6.0, 8.0, 10.0)
 #: The stiffnesses of the set-ups on curves.
@@ -171,7 +176,7 @@ class Condition:
         return [Case(self.mu, self.Ta, float(K), self.variant, self.levels, "all", self.tip, self.seeds) for K in self.K]
 
 
-def _k_opt_3pt(r_obj: float) -> tuple[float, ...]:
+def _k_opts(r_obj: float) -> tuple[float, ...]:
     """The library's ``K_opt`` of the 3- and 4-point grasps for ``r_obj`` (the
     finite ones), rounded to 4 decimals so that they name a case."""
     from ..design import design
@@ -182,18 +187,16 @@ def _k_opt_3pt(r_obj: float) -> tuple[float, ...]:
 
 
 def _conditions() -> dict[str, Condition]:
-    main_K = (0.25, 0.5, 0.75, 1.0, 1.5, 2.0, 2.5, 3.0, 3.5, 4.0, 4.5, 5.0, 6.0, 6.5, 7.0, 7.5, 8.0, 8.5, 9.0, 10.0,
-              12.0, 15.0, 20.0)
     c = [
-        Condition("reference", "reference", "reference", main_K, levels=2,
+        Condition("reference", "reference", "reference", K_REFERENCE, levels=2,
                   label="MuJoCo, object free, r_obj 1.5, joint ramp, threshold 0.99"),
-        Condition("onset", "onset", "reference", tuple(sorted(set(K_ONSET + _k_opt_3pt(1.5)[:1]))), levels=2, seeds=64,
+        Condition("onset", "onset", "reference", tuple(sorted(set(K_ONSET + _k_opts(1.5)[:1]))), levels=2, seeds=64,
                   patch=True,
                   label="K 2.40-3.00 by 0.05 and the library's K_opt, 64 random seeds per K"),
         Condition("shifted grid", "grid", "shifted", (2.5, 2.75), levels=2, seeds=64, patch=True,
                   label="the grid shifted by half a cell"),
         Condition("fixed object", "set-up", "reference",
-                  (1.0, 2.0, 2.5, 3.0, 4.0, 5.0, 6.0, 7.0, 8.0, 10.0, 12.0, 15.0), variant="fixed_object",
+                  K_FIXED, variant="fixed_object",
                   label="object held fixed in space (Eq. 18's assumption)"),
         Condition("on the palm", "set-up", "set-ups", K_SETUP, setup="palm",
                   label="object resting on the palm, distal phalanx touching (3-point start)"),
@@ -205,9 +208,9 @@ def _conditions() -> dict[str, Condition]:
         Condition("Ta ramp", "protocol", "reference", K_CONDITION, variant="ta_ramp",
                   label="spring at full K, only Ta ramped"),
         Condition("step", "protocol", "reference", K_CONDITION, variant="step", label="K and Ta as steps"),
-        Condition("threshold 0.97", "threshold", "reference", main_K, levels=2, tip=0.97,
+        Condition("threshold 0.97", "threshold", "reference", K_REFERENCE, levels=2, tip=0.97,
                   label="fingertip threshold 0.97 L2"),
-        Condition("threshold 0.999", "threshold", "reference", main_K, levels=2, tip=0.999,
+        Condition("threshold 0.999", "threshold", "reference", K_REFERENCE, levels=2, tip=0.999,
                   label="fingertip threshold 0.999 L2"),
     ]
     c.append(Condition("pymunk", "engine", "pymunk", K_CONDITION,
@@ -217,12 +220,13 @@ def _conditions() -> dict[str, Condition]:
     c.append(Condition("psi 60 deg", "reading", "psi=60", K_CONDITION,
                        label="psi measured from the other end of link c (phi3 offset -120 deg)"))
     for r in (1.0, 1.2, 1.8):
-        ks = tuple(sorted(set(K_CONDITION + _k_opt_3pt(r))))
+        ks = tuple(sorted(set(K_CONDITION + _k_opts(r))))
         c.append(Condition(f"r_obj {r:g}", "r_obj", f"r_obj={r:.1f}", ks, label=f"object radius {r:g} L"))
     return {x.name: x for x in c}
 
 
-#: The conditions of the design (built on first use: it calls the design tool).
+#: The conditions of the design, filled on the first call of :func:`conditions` (it calls the design
+#: tool); read them through that function.
 CONDITIONS: dict[str, Condition] = {}
 #: Name of the reference condition.
 REFERENCE = "reference"

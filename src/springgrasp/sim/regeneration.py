@@ -19,7 +19,6 @@ Units: angles [rad], ``p2`` and ``y`` [L] (Table 1's length unit).
 """
 from __future__ import annotations
 
-import json
 import math
 import random
 from concurrent.futures import Executor

@@ -23,7 +23,6 @@ rad of ``theta2`` (the 1-D counterpart of the area ``S_sim``).
 from __future__ import annotations
 
 import functools
-import json
 import math
 import time
 from concurrent.futures import Executor
@@ -38,8 +37,8 @@ from scipy.optimize import brentq
 from .._validation import choice_arg, int_arg, real_scalar
 from ..errors import InvalidParameterError
 from ..geometry import FingerGeometry, load_geometry
-from .area import AREA_MASKS, TIP_FRACTION, record_label
-from .area_campaign import STUDY_PARAMS, VARIANTS, Case, _pool_map, read_records
+from .area import AREA_MASKS, record_label
+from .area_campaign import STUDY_PARAMS, VARIANTS, Case, _append_to, _pool_map, _records_of, _write_line, read_records
 from .model import SimParams, theta2_limits
 from .run import _initial_state
 
@@ -205,12 +204,8 @@ def run_start_curves(setups: Iterable[str], cases: Iterable[Case], path: str | P
         raise InvalidParameterError("executor", f"must be a concurrent.futures.Executor, got {type(executor).__name__}")
     cases = list(cases)
     path = Path(path)
-    head = json.loads(json.dumps({"type": "header", "kind": "start curves", "geometry": g.to_dict(), "r_obj": r, "n": n,
-                                  "params": p0.to_dict(), "variants": VARIANTS}))
-    old, done = read_records(path) if path.exists() else (None, {})
-    if old is not None and any(old.get(k) != head[k] for k in head if k != "variants"):
-        raise InvalidParameterError("path", f"{str(path)!r} holds records of other settings (header differs)")
-    path.parent.mkdir(parents=True, exist_ok=True)
+    head, old, done = _records_of(path, {"type": "header", "kind": "start curves", "geometry": g.to_dict(), "r_obj": r,
+                                         "n": n, "params": p0.to_dict(), "variants": VARIANTS})
     t0 = time.perf_counter()
     tasks = []
     gd = g.to_dict()
@@ -223,14 +218,9 @@ def run_start_curves(setups: Iterable[str], cases: Iterable[Case], path: str | P
                 if ok and key not in done:
                     tasks.append((key, float(t), float(p), c.K, c.Ta, c.mu, r, gd, pd))
     stats = {"new": 0, "cpu": 0.0}
-    with open(path, "a", encoding="utf-8") as fh:
-        if old is None or old.get("variants") != head["variants"]:
-            fh.write(json.dumps(head, separators=(",", ":")) + "\n")
-            fh.flush()
-
+    with _append_to(path, head, old) as fh:
         def on_result(res):
-            fh.write(json.dumps(res, separators=(",", ":")) + "\n")
-            fh.flush()
+            _write_line(fh, res)
             stats["new"] += 1
             stats["cpu"] += res["w"]
             if progress is not None:

@@ -32,11 +32,11 @@ the regret ``max S_sim - S_sim(K_opt)`` [rad], the rank correlation with
 ``"not sampled"`` if no simulated K lies in Eq. (11)'s range;
 ``"untestable"`` if no K gives a simulated area above two errors (or above
 :data:`MIN_CELLS` cells of the condition's finest sampling: a region of one
-or two cells, or starts, ranks nothing), ``"no
-choice"`` if Eq. (11) admits no K for the grasp type under the condition.
+or two cells, or starts, ranks nothing), ``"no choice"`` if Eq. (11) admits
+no K for the grasp type under the condition.
 The method's choice is the metric's largest ``S`` on the sampled K that lie
-in Eq. (11)'s range, as the design tool chooses; the area's own maximiser on every sampled K is judged beside it.
-A tie goes to the smallest K.
+in Eq. (11)'s range, as the design tool chooses; the area's own maximiser on
+every sampled K is judged beside it.  A tie goes to the smallest K.
 """
 from __future__ import annotations
 
@@ -48,10 +48,10 @@ import numpy as np
 
 from .._stored import stored_path
 from .._validation import choice_arg, int_arg, real_list, real_scalar
-from ..geometry import FingerGeometry
 from ..errors import InvalidParameterError
+from ..geometry import FingerGeometry
 from .area import AREA_MASKS, TIP_FRACTION
-from .area_campaign import campaign_areas, read_records, record_key
+from .area_campaign import VARIANTS, campaign_areas, read_records, record_key
 from .conditions import GROUPS, N_CURVE, REFERENCE, conditions
 from .documents import read_document
 
@@ -203,7 +203,7 @@ def _relabelled(leaf_recs: dict[tuple, dict[str, Any]], tip: float, cond, grp) -
     g = grp.finger()
     lim = theta2_limits(g)
     plane = plane_grid(g, cond.mu, grp.r_obj, shift=grp.shift)
-    mode = "fixed" if grp.params.replace(**_variant(cond.variant)).fixed_object else "free"
+    mode = "fixed" if grp.params.replace(**VARIANTS[cond.variant]).fixed_object else "free"
     out = {gt: 0.0 for gt in AREA_MASKS}
     for k, r in leaf_recs.items():
         lab = record_label(r, lim, g.L2, mode, tip_fraction=tip)
@@ -213,25 +213,16 @@ def _relabelled(leaf_recs: dict[tuple, dict[str, Any]], tip: float, cond, grp) -
     return out
 
 
-def _variant(name: str) -> dict[str, Any]:
-    from .area_campaign import VARIANTS
-
-    return VARIANTS[name]
-
-
 def _outcome_counts(recs: list[dict[str, Any]], grp, tip: float = TIP_FRACTION) -> dict[str, int]:
-    """Outcomes of the closings of a condition's leaves, with the distal joint on its stop or the
-    object held by the fingertip said."""
+    """Counts of :func:`springgrasp.sim.area.outcome_kind` over the closings of a condition's leaves."""
+    from .area import outcome_kind
     from .model import theta2_limits
 
     g = grp.finger()
     lim = theta2_limits(g)
     cnt: dict[str, int] = {}
     for r in recs:
-        t2 = math.nan if r["t2"] is None else r["t2"]
-        on_stop = math.isfinite(t2) and (t2 - lim[0] < math.radians(1) or lim[1] - t2 < math.radians(1))
-        at_tip = r["p2"] is not None and r["p2"] >= tip * g.L2
-        kind = r["o"] + (" (on stop)" if on_stop else " (fingertip)" if at_tip else "")
+        kind = outcome_kind(r, lim, g.L2, tip_fraction=tip)
         cnt[kind] = cnt.get(kind, 0) + 1
     return dict(sorted(cnt.items()))
 
@@ -420,6 +411,7 @@ def judge(curve: dict[str, Any], spread: dict[str, list[float]], grasp_type: str
     rng = curve.get("K_range", {}).get(grasp_type)
     inside = [] if rng is None else [i for i, K in enumerate(Ks) if rng[0] - 1e-9 <= K <= rng[1] + 1e-9]
     out["K_range"] = rng
+
     def pick(c, cand, status=None):
         i = cand[int(np.argmax(c[cand]))]  # ties: the smallest K
         regret = smax - float(ss[i])
