@@ -103,7 +103,7 @@ sphinx:
       requirejs/require.js: {}
       html-manager/require-config.js: {}
       html-manager/embed-amd.js: {}
-    # Tables of results (springgrasp.tables) carry a MyST pipe table as text/markdown, which
+    # Tables of results (springgrasp.book.table) carry a MyST pipe table as text/markdown, which
     # the LaTeX builder prefers to text/plain (it cannot use text/html); myst-nb renders
     # text/markdown as CommonMark (no tables) unless told otherwise.
     nb_render_markdown_format: myst

@@ -16,7 +16,7 @@ import matplotlib.pyplot as plt
 import numpy as np
 
 from springgrasp import TABLE1, plotting
-from springgrasp import plotting_stability as ps
+from springgrasp.plotting import stability as ps
 
 
 def _png(fig) -> bytes:

@@ -274,7 +274,7 @@ def test_plotting_functions_return_axes_and_figures():
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
 
-    from springgrasp import plotting_stability as ps
+    from springgrasp.plotting import stability as ps
 
     ax = ps.plot_equilibrium_curves(None, "3-point", K=(1.0, 2.5))
     assert ax.get_lines()

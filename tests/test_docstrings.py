@@ -10,10 +10,10 @@ import pytest
 
 MODULES = [
     "springgrasp.geometry", "springgrasp.kinematics", "springgrasp.statics", "springgrasp.grasptypes",
-    "springgrasp.rbounds", "springgrasp.stiffness", "springgrasp.plotting", "springgrasp.plotting_stability",
+    "springgrasp.rbounds", "springgrasp.stiffness", "springgrasp.plotting", "springgrasp.plotting.stability",
     "springgrasp.widgets", "springgrasp.replication.paper", "springgrasp.replication.conventions",
     "springgrasp.replication.fits", "springgrasp.replication.report", "springgrasp.cli",
-    "springgrasp.cli.ranges", "springgrasp.cli.design", "springgrasp.finger_drawing", "springgrasp.widgets_fingers",
+    "springgrasp.cli.ranges", "springgrasp.cli.design", "springgrasp.plotting", "springgrasp.widgets.fingers",
 ]
 for optional in ("springgrasp.equilibrium", "springgrasp.stability", "springgrasp.design"):
     if importlib.util.find_spec(optional) is not None:

@@ -16,7 +16,7 @@ import pytest  # noqa: E402
 
 from springgrasp import TABLE1  # noqa: E402
 from springgrasp import plotting  # noqa: E402
-from springgrasp.drawing import draw_gripper_artists, finger_points  # noqa: E402
+from springgrasp.plotting.artists import draw_gripper_artists, finger_points  # noqa: E402
 from springgrasp.kinematics import solve_linkage  # noqa: E402
 
 SRC = Path(__file__).resolve().parent.parent / "src" / "springgrasp"
@@ -104,7 +104,7 @@ def test_draw_grasp_that_cannot_occur_returns_only_the_message():
 
 
 def test_simulation_gripper_returns_its_artists():
-    from springgrasp.sim.plotting import draw_gripper
+    from springgrasp.plotting.simulation import draw_gripper
 
     fig, ax = plt.subplots()
     t1, t2 = 1.1, 1.3
@@ -126,7 +126,6 @@ def _imports(path: Path) -> set[str]:
     return mods
 
 
-@pytest.mark.parametrize("module", ["plotting.py", "plotting_stability.py", "sim/plotting.py", "drawing.py",
-                                    "finger_drawing.py"])
+@pytest.mark.parametrize("module", ["plotting/statics.py", "plotting/stability.py", "plotting/simulation.py", "plotting/artists.py"])
 def test_figure_modules_do_not_import_the_explorers(module):
     assert not any("widgets" in m for m in _imports(SRC / module))

@@ -1,5 +1,13 @@
 """Layout: every module of the package imports on its own in a fresh interpreter,
-and the modules form no import cycle."""
+the modules form no import cycle, and no module imports a wing above its own.
+
+The wings, from the ground up: the model (every module at the root, ``stability``
+and ``replication``); the simulation (``sim``) and the command line (``cli``), which
+use the model; the figures (``plotting``), which draw the model and the simulation;
+the explorers (``widgets``) and the book's tables and quoted numbers (``book``),
+which use all of these.  Run ``python tests/test_imports.py`` to print the graph
+between the wings.
+"""
 from __future__ import annotations
 
 import ast
@@ -75,6 +83,46 @@ def test_no_import_cycle():
             visit(m)
 
 
+#: The floor of each wing; a module imports only from its own wing or from lower floors.
+FLOORS = {"model": 0, "sim": 1, "cli": 1, "plotting": 2, "widgets": 3, "book": 3}
+
+
+def wing(name: str) -> str:
+    """The wing of module ``name``: its subpackage of the root if that is a wing, else the model."""
+    parts = name.split(".")
+    return parts[1] if len(parts) > 1 and parts[1] in FLOORS else "model"
+
+
+def wing_graph() -> dict[str, set[str]]:
+    """Which wings each wing imports (its own left out)."""
+    graph: dict[str, set[str]] = {w: set() for w in FLOORS}
+    for m in ALL:
+        graph[wing(m)].update(wing(n) for n in _imports(m) if wing(n) != wing(m))
+    return graph
+
+
+def test_no_import_from_a_wing_above():
+    upward = sorted(f"{m} -> {n}" for m in ALL for n in _imports(m)
+                    if wing(n) != wing(m) and FLOORS[wing(n)] >= FLOORS[wing(m)])
+    assert not upward, "imports of a wing on the same floor or above:\n" + "\n".join(upward)
+
+
+def test_the_model_draws_nothing():
+    """Neither the model nor the simulation imports matplotlib at module level (a figure is
+    the plotting wing's)."""
+    drawing = []
+    for m in ALL:
+        if FLOORS[wing(m)] > 1:
+            continue
+        tree = ast.parse(_module_path(m).read_text(encoding="utf-8"))
+        for node in ast.walk(tree):
+            names = ([a.name for a in node.names] if isinstance(node, ast.Import)
+                     else [node.module or ""] if isinstance(node, ast.ImportFrom) else [])
+            if any(n.split(".")[0] == "matplotlib" for n in names):
+                drawing.append(f"{m}:{node.lineno}")
+    assert not drawing, drawing
+
+
 @pytest.mark.parametrize("name", ["springgrasp.cli", "springgrasp.cli._common", "springgrasp.cli.ranges",
                                   "springgrasp.cli.design", "springgrasp.replication.paper",
                                   "springgrasp.replication.conventions", "springgrasp.replication.fits",
@@ -82,3 +130,8 @@ def test_no_import_cycle():
 def test_imports_in_fresh_interpreter(name):
     proc = subprocess.run([sys.executable, "-c", f"import {name}"], capture_output=True, text=True)
     assert proc.returncode == 0, proc.stderr
+
+
+if __name__ == "__main__":
+    for w, deps in sorted(wing_graph().items(), key=lambda kv: (FLOORS[kv[0]], kv[0])):
+        print(f"floor {FLOORS[w]}  {w:9s} -> {', '.join(sorted(deps, key=FLOORS.get)) or '-'}")

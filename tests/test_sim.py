@@ -169,7 +169,7 @@ def test_tiny_campaign_roundtrip_and_figures(tmp_path):
     import matplotlib
 
     matplotlib.use("Agg")
-    from springgrasp.sim.plotting import plot_agreement, plot_history, plot_outcome_maps
+    from springgrasp.plotting.simulation import plot_agreement, plot_history, plot_outcome_maps
 
     doc = run_campaign([K3], theta2_deg=[math.degrees(T3), 100.0], p2_frac=[Q3], object_modes=("free",),
                        halving=False, fine_shape=(7, 6))

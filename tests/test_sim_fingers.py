@@ -122,7 +122,7 @@ def test_stored_fourbar_areas_follow_from_the_stored_records():
 
 def test_finger_sim_quotes_follow_from_the_document():
     from springgrasp.sim.compare import load_finger_study
-    from springgrasp.summary import finger_sim_quotes
+    from springgrasp.book.quotes import finger_sim_quotes
 
     doc = load_finger_study()
     q = finger_sim_quotes(doc)

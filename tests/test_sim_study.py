@@ -321,7 +321,7 @@ def test_area_figure_and_offline_animation():
     import matplotlib
 
     matplotlib.use("Agg")
-    from springgrasp.sim.plotting import animate_closing, plot_simulated_areas
+    from springgrasp.plotting.simulation import animate_closing, plot_simulated_areas
 
     fig = plot_simulated_areas(_tiny_study(), "3-point")
     assert len(fig.axes) == 1

@@ -1,4 +1,4 @@
-"""springgrasp.summary: the numbers the book's prose quotes are the library's
+"""springgrasp.book.quotes: the numbers the book's prose quotes are the library's
 computed or stored results."""
 from __future__ import annotations
 
@@ -7,7 +7,7 @@ import pytest
 import springgrasp as sg
 from springgrasp.design import design
 from springgrasp.replication import paper_value, stored_table
-from springgrasp.summary import (GLANCE_FORMATS, at_a_glance, example_quotes, replication_quotes,
+from springgrasp.book.quotes import (GLANCE_FORMATS, at_a_glance, example_quotes, replication_quotes,
                                  simulation_quotes)
 
 

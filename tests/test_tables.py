@@ -1,4 +1,4 @@
-"""springgrasp.tables (the Table renderings, quote) and springgrasp.book_tables
+"""springgrasp.book.table (the Table renderings, quote) and springgrasp.book
 (each table the book shows holds the library's values)."""
 from __future__ import annotations
 
@@ -12,10 +12,10 @@ import nbformat
 import pytest
 
 import springgrasp as sg
-from springgrasp import book_tables as bt
+from springgrasp import book as bt
 from springgrasp.design import design
 from springgrasp.replication import paper_value, stored_table
-from springgrasp.tables import Column, Table, format_value, quote
+from springgrasp.book.table import Column, Table, format_value, quote
 
 ROOT = Path(__file__).resolve().parent.parent
 

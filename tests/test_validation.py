@@ -163,7 +163,7 @@ SPECS: list[Spec] = [
          {"Ta": "positive", "mu": "nonneg", "r_obj": "positive", "mu_range": "range>=0|None",
           "r_obj_range": "range>0|None", "n_k": "int>=2|None", "samples": "int>=1"}),
     Spec("springgrasp.plotting.draw_finger", {"theta1": 1.2, "theta2": 0.5}, {"theta1": "real", "theta2": "real"}),
-    Spec("springgrasp.finger_drawing.draw_any_finger", {"theta1": 1.2, "theta2": 0.5}, {"theta1": "real", "theta2": "real"}),
+    Spec("springgrasp.plotting.draw_any_finger", {"theta1": 1.2, "theta2": 0.5}, {"theta1": "real", "theta2": "real"}),
     Spec("springgrasp.plotting.plot_mechanism", {"theta1": 1.2, "theta2": 0.5, "r_obj": 1.5},
          {"theta1": "real|None", "theta2": "real|None", "r_obj": "positive"}),
     Spec("springgrasp.plotting.draw_grasp", {"grasp_type": "4-point", "mu": 0.5, "r_obj": 1.5, "Ta": 1.0, "K": 1.0,
@@ -180,18 +180,18 @@ SPECS: list[Spec] = [
                                                      "r_obj": 1.5},
          {"K_values": "positive", "Ta": "positive", "mu": "real", "r_obj": "positive"}),
     # figures of the stability analysis
-    Spec("springgrasp.plotting_stability.plot_equilibrium_curves",
+    Spec("springgrasp.plotting.stability.plot_equilibrium_curves",
          {"grasp_type": "3-point", "K": [1.0], "Ta": 1.0, "mu": 0.5, "r_obj": 1.5},
          {"K": "positive", "Ta": "positive", "mu": "real", "r_obj": "positive"}),
-    Spec("springgrasp.plotting_stability.plot_stability_region",
+    Spec("springgrasp.plotting.stability.plot_stability_region",
          {"grasp_type": "3-point", "K": 1.0, "Ta": 1.0, "mu": 0.5, "r_obj": 1.5},
          {"K": "positive", "Ta": "positive", "mu": "real", "r_obj": "positive"}),
-    Spec("springgrasp.plotting_stability.plot_area_vs_k",
+    Spec("springgrasp.plotting.stability.plot_area_vs_k",
          {"grasp_type": "3-point", "mus": [0.5], "K": [1.0], "Ta": 1.0, "r_obj": 1.5},
          {"mus": "real", "K": "positive|None", "Ta": "positive", "r_obj": "positive"}),
-    Spec("springgrasp.plotting_stability.plot_area_curves", {"Ta": 1.0, "mu": 0.5, "r_obj": 1.5, "K": [1.0]},
+    Spec("springgrasp.plotting.stability.plot_area_curves", {"Ta": 1.0, "mu": 0.5, "r_obj": 1.5, "K": [1.0]},
          {"Ta": "positive", "mu": "real", "r_obj": "positive", "K": "positive|None"}),
-    Spec("springgrasp.plotting_stability.plot_methods_agreement",
+    Spec("springgrasp.plotting.stability.plot_methods_agreement",
          {"K": 1.0, "grasp_type": "3-point", "Ta": 1.0, "mu": 0.5, "r_obj": 1.5},
          {"K": "positive", "Ta": "positive", "mu": "real", "r_obj": "positive"}),
     # the engine, written against the shared signatures
@@ -330,12 +330,12 @@ SPECS: list[Spec] = [
     Spec("springgrasp.sim.regeneration.regenerate_sample", {"n": 1, "seed": 0},
          {"n": "int>=1", "seed": "int>=0", "tolerance": "positive", "perturbation": "nonneg"}),
     # the book's quoted numbers for another friction or object
-    *[Spec(f"springgrasp.summary.{f}", {"mu": 0.5, "r_obj": 1.5}, {"mu": "nonneg", "r_obj": "positive"})
+    *[Spec(f"springgrasp.book.quotes.{f}", {"mu": 0.5, "r_obj": 1.5}, {"mu": "nonneg", "r_obj": "positive"})
       for f in ("at_a_glance", "replication_quotes")],
     # drawing: the axes are not touched before the numbers are checked
-    Spec("springgrasp.sim.plotting.draw_gripper", {"theta1": 1.2, "theta2": 0.5, "y_obj": 2.0, "r_obj": 1.5},
+    Spec("springgrasp.plotting.simulation.draw_gripper", {"theta1": 1.2, "theta2": 0.5, "y_obj": 2.0, "r_obj": 1.5},
          {"theta1": "real", "theta2": "real", "y_obj": "real", "r_obj": "positive"}, args=(None,)),
-    Spec("springgrasp.sim.plotting.animate_closing", {"example": {"history": {}}, "r_obj": 1.5, "frames": 4},
+    Spec("springgrasp.plotting.simulation.animate_closing", {"example": {"history": {}}, "r_obj": 1.5, "frames": 4},
          {"r_obj": "positive", "frames": "int>=2", "figsize": "positive", "dpi": "int>=1"}),
 ]
 
@@ -368,7 +368,7 @@ RESULT_TYPES = {
     "FitSpec": "fit_specs", "StabilityRegion": "stability_region", "CurveSegments": "the equilibrium curve",
     "Lattice": "the residual tabulated by a GraspPlane", "InitialState": "initial_state", "SimResult": "simulate",
     "AreaResult": "adaptive_area", "RegenerationReport": "regenerate_sample", "StartCurve": "start_curve",
-    "GripperArtists": "draw_finger, draw_any_finger, sim.plotting.draw_gripper", "GraspArtists": "draw_grasp",
+    "GripperArtists": "draw_finger, draw_any_finger, plotting.simulation.draw_gripper", "GraspArtists": "draw_grasp",
     "ForceArrows": "draw_grasp",
 }
 
@@ -420,7 +420,7 @@ NOT_NUMERIC = {
     "coulomb_lattice": "kernel of the Coulomb-aware motion on a validated plane (trusted input)",
     "coulomb_motion": "kernel of the Coulomb-aware motion on a validated plane (trusted input)",
     "area_grid_coulomb": "kernel of the Coulomb-aware area on a validated plane (trusted input)",
-    # springgrasp.drawing: the shared figure elements, called by the figure functions after they validated
+    # springgrasp.plotting.artists: the shared figure elements, called by the figure functions after they validated
     "axes": "matplotlib axes or pyplot keywords", "figure_axes": "matplotlib axes or pyplot keywords",
     "finger_points": "kernel of the drawings (trusted pose and finger)",
     "draw_gripper_artists": "a drawing of trusted poses (the figure functions validate)",
@@ -496,9 +496,12 @@ def test_uniform_rejection(spec: Spec, name: str, rule: str, value: Any, no_mujo
 #: Modules that present the library's results in the book (tables, glued numbers): their functions take
 #: results of the library or its stored documents; those that take user numbers have a spec in SPECS.
 PRESENTATION = {
-    "springgrasp.book_tables": "a table of the book from results of the library or its stored documents",
-    "springgrasp.tables": "formatting of computed values (tables, glued numbers)",
-    "springgrasp.summary": "the numbers the book's prose quotes, from results of the library",
+    "springgrasp.book": "a table of the book from results of the library or its stored documents",
+    "springgrasp.book.table": "formatting of computed values (tables, glued numbers)",
+    "springgrasp.book.quotes": "the numbers the book's prose quotes, from results of the library",
+    "springgrasp.book.paper": "the tables of the chapters on the paper",
+    "springgrasp.book.simulation": "the tables of the simulation chapter",
+    "springgrasp.book.fingers": "the tables of the fingers chapter",
 }
 
 
@@ -527,7 +530,7 @@ def test_walk_finds_the_simulation_and_every_module_declares_all():
     public module says what it exports."""
     assert {"springgrasp.sim", "springgrasp.sim.model", "springgrasp.sim.run", "springgrasp.sim.outcome_map",
             "springgrasp.sim.area", "springgrasp.sim.area_campaign", "springgrasp.sim.compare",
-            "springgrasp.sim.regeneration", "springgrasp.sim.analytic", "springgrasp.sim.plotting",
+            "springgrasp.sim.regeneration", "springgrasp.sim.analytic", "springgrasp.plotting.simulation",
             "springgrasp.sim.pymunk_gripper", "springgrasp.sim.engines"} <= set(MODULES)
     assert not [m for m in MODULES if not hasattr(importlib.import_module(m), "__all__")]
     assert not [k for k in RESULT_TYPES if k in {s.qualname.rsplit(".", 1)[1] for s in SPECS}]
@@ -546,7 +549,7 @@ def test_specs_name_real_parameters():
 
 def test_valid_arguments_are_accepted(no_mujoco):
     """The base arguments of the specs are valid (so each rejection is caused by the bad value alone)."""
-    cheap = [s for s in SPECS if s.module not in ENGINE and s.module != "springgrasp.plotting_stability"
+    cheap = [s for s in SPECS if s.module not in ENGINE and s.module != "springgrasp.plotting.stability"
              and not s.qualname.endswith(("fit_hidden_parameters", "k_ranges_animation", "stability_animation", "solve_ratio_offsets",
                                           "design_result", "input_scan") + EXPENSIVE)]
     import matplotlib.pyplot as plt

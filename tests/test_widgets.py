@@ -62,7 +62,7 @@ def test_every_control_redraws_the_figure(name):
 def test_a_step_moves_the_gripper_drawn_and_adds_no_artist(name, control, value):
     """The explorer's gripper is the drawing module's (GraspArtists), moved in place to the new
     pose: the lines are the same objects with the new joint points, none is added."""
-    from springgrasp.drawing import finger_points
+    from springgrasp.plotting.artists import finger_points
 
     ex = getattr(widgets, name)().explorer
     ax = ex.axes[0]

@@ -12,7 +12,7 @@ import numpy as np  # noqa: E402
 import pytest  # noqa: E402
 
 import springgrasp as sg  # noqa: E402
-from springgrasp.finger_drawing import draw_any_finger  # noqa: E402
+from springgrasp.plotting import draw_any_finger  # noqa: E402
 
 pytest.importorskip("ipywidgets")
 
@@ -43,7 +43,7 @@ def test_drawing_shows_the_transmission_and_the_spring(finger, n_links, n_pulley
 
 
 def test_explorer_step_moves_the_drawn_artists_and_adds_none():
-    from springgrasp.widgets_fingers import finger_explorer
+    from springgrasp.widgets.fingers import finger_explorer
 
     ex = finger_explorer().explorer
     ax = ex.axes[0]
@@ -61,7 +61,7 @@ def test_explorer_step_moves_the_drawn_artists_and_adds_none():
 
 
 def test_explorer_switches_finger_and_reports_impossible_combinations():
-    from springgrasp.widgets_fingers import finger_explorer
+    from springgrasp.widgets.fingers import finger_explorer
 
     ex = finger_explorer().explorer
     assert ex.msg.value == "" and ex.image.value
@@ -85,7 +85,7 @@ def test_explorer_switches_finger_and_reports_impossible_combinations():
 
 
 def test_explorer_offers_a_given_finger():
-    from springgrasp.widgets_fingers import finger_explorer
+    from springgrasp.widgets.fingers import finger_explorer
 
     ex = finger_explorer(sg.TendonFinger(0.3, 0.15)).explorer
     assert ex.controls["kind"].value == "given" and ex.msg.value == ""

@@ -35,9 +35,9 @@ def _figures():
     import matplotlib.pyplot as plt
 
     from springgrasp import TABLE1, plotting
-    from springgrasp.finger_drawing import draw_any_finger
+    from springgrasp.plotting import draw_any_finger
     from springgrasp.fingers import FourBarFinger, TendonFinger
-    from springgrasp.sim.plotting import draw_gripper
+    from springgrasp.plotting.simulation import draw_gripper
 
     def one(draw, figsize=(5, 5)):
         def make():
@@ -65,7 +65,7 @@ def _figures():
 
 def _explorers():
     from springgrasp import widgets
-    from springgrasp.widgets_fingers import finger_explorer
+    from springgrasp.widgets.fingers import finger_explorer
 
     makers = {name: getattr(widgets, name) for name in (
         "statics_explorer", "bounds_explorer", "stability_explorer", "design_explorer", "ranges_explorer",
@@ -93,7 +93,7 @@ def render(out: Path) -> None:
             box.explorer.controls[control].value = value
             (out / f"{name}_step{i + 1}.png").write_bytes(box.explorer.image.value)
     from springgrasp.sim.compare import load_study
-    from springgrasp.sim.plotting import animate_closing
+    from springgrasp.plotting.simulation import animate_closing
 
     for i, png in enumerate(_player_frames(animate_closing(load_study()["examples"][0], frames=6))):
         (out / f"animate_closing_frame{i}.png").write_bytes(png)

@@ -20,8 +20,11 @@ The public API, by the paper's concepts:
   :mod:`springgrasp.design`;
 * replication of Section 5 (the paper's values, the convention search, the
   fits and the report): :mod:`springgrasp.replication`;
-* figures: :mod:`springgrasp.plotting`; notebook widgets: :mod:`springgrasp.widgets`;
-  command line: :mod:`springgrasp.cli`.
+* the simulated gripper: :mod:`springgrasp.sim`; command line: :mod:`springgrasp.cli`.
+
+Above the model, and never imported by it: the figures (:mod:`springgrasp.plotting`),
+the notebook explorers (:mod:`springgrasp.widgets`) and the book's tables and quoted
+numbers (:mod:`springgrasp.book`).
 
 Units
 -----

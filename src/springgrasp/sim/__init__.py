@@ -9,8 +9,10 @@
 * :mod:`springgrasp.sim.area` -- areas of labelled regions of the plane by adaptive refinement;
 * :mod:`springgrasp.sim.area_campaign` -- the resumable campaign of simulated areas ``S_sim(K)``;
 * :mod:`springgrasp.sim.compare` -- ``S_sim(K)`` against the analytic ``S(K)`` (the stored analysis);
-* :mod:`springgrasp.sim.documents` -- reading the stored documents;
-* :mod:`springgrasp.sim.plotting` -- the figures of the book chapter.
+* :mod:`springgrasp.sim.documents` -- reading the stored documents.
+
+The figures of the simulation chapter are :mod:`springgrasp.plotting.simulation`; this package
+draws nothing.
 
 Importing this package does not import :mod:`mujoco` or :mod:`pymunk`; building or running a
 model does (and raises :class:`ImportError` with a hint if it is missing).

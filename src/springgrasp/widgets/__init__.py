@@ -13,6 +13,8 @@ place (``set_data``) and sent to the browser as a PNG (an ``ipywidgets.Image``):
 * :func:`design_explorer` - ``S(K)``, the ``K`` ranges and the optimum against
   ``Ta`` and ``mu`` (Section 5);
 * :func:`ranges_explorer` - the ``K`` ranges of one's own finger (designer's guide);
+* :func:`finger_explorer` - the finger switched (the paper's, four-bar, tendon), its
+  ``K`` ranges and ``S(K)`` (fingers chapter);
 * :func:`simulation_explorer` - one simulated closing from a chosen initial state (simulation chapter).
 
 A control change recomputes only what it affects: every stage is cached on
@@ -27,17 +29,19 @@ Units: the sliders set ``Ta`` [N m], ``K`` [N m/rad], ``mu`` [1] and ``r_obj`` [
 
 The package: :mod:`~springgrasp.widgets.framework` (controls, the figure
 updated in place, the cache), :mod:`~springgrasp.widgets.explorers` (one per
-chapter) and :mod:`~springgrasp.widgets.players` (kernel-free players).
+chapter), :mod:`~springgrasp.widgets.fingers` (the finger switched) and
+:mod:`~springgrasp.widgets.players` (kernel-free players).
 """
 from __future__ import annotations
 
-from ..drawing import offline_jshtml
+from ..plotting.artists import offline_jshtml
 from .explorers import (bounds_explorer, design_explorer, ranges_explorer, simulation_explorer, stability_explorer,
                         statics_explorer)
+from .fingers import finger_explorer
 from .framework import safe_render
 from .players import k_ranges_animation, stability_animation
 
 __all__ = [
     "safe_render", "statics_explorer", "bounds_explorer", "stability_explorer", "design_explorer",
-    "ranges_explorer", "simulation_explorer", "k_ranges_animation", "stability_animation", "offline_jshtml",
+    "ranges_explorer", "simulation_explorer", "finger_explorer", "k_ranges_animation", "stability_animation", "offline_jshtml",
 ]

@@ -4,10 +4,10 @@ from __future__ import annotations
 import numpy as np
 
 from .._docstrings import with_sections
-from ..drawing import GRASP_COLORS, GraspArtists, draw_force_arrows, draw_gripper_artists
-from ..geometry import FingerGeometry, load_geometry
 from ..equilibrium import EQUILIBRIUM_GRASP_TYPES
+from ..geometry import FingerGeometry, load_geometry
 from ..grasptypes import GRASP_TYPES
+from ..plotting.artists import GRASP_COLORS, GraspArtists, draw_force_arrows, draw_gripper_artists
 from .framework import _Cache, _Explorer, _nice_limits, _slider, _sliders, _toggle
 
 __all__ = ["statics_explorer", "bounds_explorer", "stability_explorer", "design_explorer", "ranges_explorer",
@@ -31,7 +31,7 @@ _RETURNS = """
 # ----------------------------------------------------------------------------- the gripper
 def _gripper(ax) -> GraspArtists:
     """The explorers' gripper with the object and the contact forces, drawn
-    empty once and moved with ``update`` (:class:`springgrasp.drawing.GraspArtists`)."""
+    empty once and moved with ``update`` (:class:`springgrasp.plotting.artists.GraspArtists`)."""
     art = GraspArtists(ax, draw_gripper_artists(ax, "explorer", None, obj=(0.0, 1.0)), draw_force_arrows(ax))
     ax.set_aspect("equal", adjustable="box")
     ax.set_xlabel("x [L]")
@@ -50,7 +50,7 @@ def _move_gripper(art: GraspArtists, g: FingerGeometry, theta1: float, theta2: f
 
 def _grasp_state(g: FingerGeometry, grasp_type: str, bound: str, Ta: float, mu: float, r_obj: float):
     """Pose, K of Eq. (11) and contact forces at one R bound (as ``draw_grasp``), or the reason it cannot occur."""
-    from ..plotting import _bound_state
+    from ..plotting.statics import _bound_state
 
     st, reason = _bound_state(g, grasp_type, bound, None, Ta, mu, r_obj)
     if st is None:
@@ -200,7 +200,7 @@ class _BoundsExplorer(_Explorer):
 
     @staticmethod
     def _set(lines, bounds):
-        from ..plotting import R_CLIP
+        from ..plotting.statics import R_CLIP
 
         for gt, (lo_line, hi_line) in lines.items():
             pair = bounds[gt]
@@ -296,7 +296,7 @@ class _RegionArtists:
     @staticmethod
     def state(plane, setup, K: float, Ta: float):
         """Everything that depends on K / Ta: region mask, equilibrium curve, bounding trajectory."""
-        from ..plotting_stability import _region_lines
+        from ..plotting.stability import _region_lines
 
         inside = plane.in_region(setup["T"], setup["P"], K / Ta)
         e, reg, bounding, tang = _region_lines(plane, setup["th"], setup["co"], K, Ta)

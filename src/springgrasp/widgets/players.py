@@ -5,7 +5,7 @@ from __future__ import annotations
 import numpy as np
 
 from .._validation import choice_arg, real_array, real_scalar
-from ..drawing import offline_jshtml
+from ..plotting.artists import offline_jshtml
 from ..equilibrium import EQUILIBRIUM_GRASP_TYPES
 from ..geometry import TABLE1, FingerGeometry, load_geometry
 from .explorers import _RegionArtists

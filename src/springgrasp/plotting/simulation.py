@@ -8,9 +8,9 @@ from typing import Any
 import numpy as np
 
 from .._validation import int_arg, real_array, real_scalar
-from ..drawing import draw_gripper_artists, figure_axes, finger_points, offline_jshtml
 from ..errors import InvalidParameterError
-from .outcome_map import CATEGORIES, analytic_category, sim_category
+from ..sim.outcome_map import CATEGORIES, analytic_category, sim_category
+from .artists import draw_gripper_artists, figure_axes, finger_points, offline_jshtml
 
 __all__ = ["plot_outcome_maps", "plot_agreement", "plot_history", "plot_simulated_areas", "draw_gripper", "animate_closing", "CATEGORY_COLORS"]
 
@@ -299,7 +299,7 @@ def draw_gripper(ax, theta1: float, theta2: float, y_obj: float, *, geometry=Non
 
     Returns
     -------
-    springgrasp.drawing.GripperArtists
+    springgrasp.plotting.artists.GripperArtists
         The palm's, the fingers' and the object's artists (``obj``, ``lines``),
         and ``ax``; :func:`animate_closing` moves them with ``update``.
     """
@@ -319,7 +319,7 @@ def animate_closing(example: dict[str, Any], *, geometry=None, r_obj: float = 1.
     and ``y_obj`` of ``example["history"]`` (a stored simulation) and moved to
     the others frame by frame, with the time,
     the contacts carrying force and the grasp-state ``(theta2, p2 / L2)`` in the
-    title; converted with :func:`springgrasp.drawing.offline_jshtml`.
+    title; converted with :func:`springgrasp.plotting.artists.offline_jshtml`.
 
     Parameters
     ----------

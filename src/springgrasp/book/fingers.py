@@ -5,7 +5,7 @@ from typing import Any, Sequence
 
 import numpy as np
 
-from ..tables import Column, Table
+from .table import Column, Table
 from ._common import _K
 
 __all__ = [

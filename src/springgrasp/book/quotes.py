@@ -2,7 +2,7 @@
 
 :func:`at_a_glance` computes (with the library) or reads (from the stored data)
 every number of the introduction's summary, by name; the introduction glues
-them into its prose with :func:`springgrasp.tables.quote`.  Nothing here is
+them into its prose with :func:`springgrasp.book.table.quote`.  Nothing here is
 typed: the paper's values come from ``data/paper_values.json``, the model's
 from :func:`springgrasp.k_ranges` and :func:`springgrasp.design.design`, the
 search from ``data/reproduction.json``, the simulation from the stored study
@@ -56,11 +56,11 @@ def at_a_glance(mu: float = 0.5, r_obj: float = 1.5) -> dict[str, Any]:
         and its fraction of the best area), ``sim_K_best`` / ``sim_S_best``; the design
         tool's 3-point optimum with each metric, ``design_K_paper``, ``design_K_coulomb``.
     """
-    from .design import design
-    from .geometry import TABLE1
-    from .replication import paper_value, range_deviation, stored_design_table, stored_table
-    from .sim.compare import load_study
-    from .stiffness import k_ranges
+    from ..design import design
+    from ..geometry import TABLE1
+    from ..replication import paper_value, range_deviation, stored_design_table, stored_table
+    from ..sim.compare import load_study
+    from ..stiffness import k_ranges
 
     kr = k_ranges(TABLE1, Ta=1.0, mu=mu, r_obj=r_obj)
     table = stored_table()
@@ -118,7 +118,7 @@ def example_quotes(designs: dict[float, Any]) -> dict[str, Any]:
         ``paper_opt3_hi_scaled``: 1.5 times the upper end of the paper's 3-point range at
         Ta = 1, with ``paper_opt3_hi_Ta1p5`` the upper end it prints at Ta = 1.5 N m.
     """
-    from .replication import paper_optimum_ranges, range_deviation, stored_design_table
+    from ..replication import paper_optimum_ranges, range_deviation, stored_design_table
 
     st = stored_design_table()
     above3 = [range_deviation(designs[r["Ta"]].grasp_types[r["grasp_type"]].K_opt, *r["paper"])
@@ -143,8 +143,8 @@ def example_quotes(designs: dict[float, Any]) -> dict[str, Any]:
 
 def _eq14_consistent_r5_min(mu: float, r_obj: float) -> float:
     """R5min of Eq. (37) with C_F2 of Eq. (14) given the friction direction of Eq. (2)."""
-    from . import grasptypes, statics
-    from .geometry import TABLE1
+    from .. import grasptypes, statics
+    from ..geometry import TABLE1
 
     g = TABLE1
     pose = grasptypes.five_point_pose(g, r_obj=r_obj)
@@ -183,9 +183,9 @@ def replication_quotes(mu: float = 0.5, r_obj: float = 1.5) -> dict[str, Any]:
         ``k4min_rel``), ``r5min_consistent`` and ``r5max`` (Eq. 14 with the friction of
         Eq. 2), and ``k4min_model`` (K(R4min), default conventions) [N m/rad].
     """
-    from . import grasptypes, rbounds
-    from .geometry import TABLE1
-    from .replication import paper_optimum_ranges, read_data, stored_table
+    from .. import grasptypes, rbounds
+    from ..geometry import TABLE1
+    from ..replication import paper_optimum_ranges, read_data, stored_table
 
     table = stored_table()
     search = read_data("convention_search")
@@ -238,8 +238,8 @@ def replication_quotes(mu: float = 0.5, r_obj: float = 1.5) -> dict[str, Any]:
 
 def _t2_at_five_point(K: float, Ta: float, r_obj: float) -> float:
     """T2 [N m] of Eq. (10) at the 5-point pose of Table 1 for a spring K."""
-    from . import grasptypes, kinematics, statics
-    from .geometry import TABLE1
+    from .. import grasptypes, kinematics, statics
+    from ..geometry import TABLE1
 
     pose5 = grasptypes.five_point_pose(TABLE1, r_obj=r_obj)
     pose = kinematics.solve_linkage(float(pose5.theta1), float(pose5.theta2), TABLE1)
@@ -279,8 +279,8 @@ def simulation_quotes(doc: dict[str, Any], study: dict[str, Any]) -> dict[str, A
         ``coulomb_n_k_robust``: the sweep; ``coulomb_rounds``, ``coulomb_rounds_robust``: the
         refinement of the optimum).
     """
-    from .design import COULOMB_GRID, COULOMB_N_K, COULOMB_ROUNDS
-    from .geometry import TABLE1
+    from ..design import COULOMB_GRID, COULOMB_N_K, COULOMB_ROUNDS
+    from ..geometry import TABLE1
 
     cfg, S = doc["config"], doc["summary"]
     p = cfg["params"]
@@ -295,7 +295,7 @@ def simulation_quotes(doc: dict[str, Any], study: dict[str, Any]) -> dict[str, A
     ka, kb = sorted(agree, key=float)[-2:]
     eqe = S["equilibrium_error"]["fixed"]
     e16 = [v for e in eqe.values() for v in (e["eq16_4point_abs_over_L2"]["median"],) if v is not None]
-    from . import grasptypes
+    from .. import grasptypes
 
     main, mu, fixed = (study["sweeps"][k] for k in ("main", "mu", "fixed"))
     c3, m3 = main["compare"]["3-point"], mu["compare"]["3-point"]
@@ -369,7 +369,7 @@ def regeneration_quotes(doc: dict[str, Any] | None = None) -> dict[str, Any]:
         that changed), ``regp_diff_unsettled`` (of them, in closings that had not settled),
         ``regp_state``, ``regp_settled``, ``regp_settled_state``.
     """
-    from .sim.regeneration import END_STATE_FLOOR, PERTURBATION, load_regeneration
+    from ..sim.regeneration import END_STATE_FLOOR, PERTURBATION, load_regeneration
 
     doc = load_regeneration() if doc is None else doc
     base, pert = doc["runs"]
@@ -401,7 +401,7 @@ def finger_sim_quotes(doc: dict[str, Any] | None = None) -> dict[str, Any]:
         correlations with S_sim), ``fb_K_lo``, ``fb_K_hi`` (the K range with S_sim > 0), ``fb_S4_max``
         (the largest S_sim of the 4-point plane); ``fb_n`` closings; ``fb_ratio`` = ``fb_K_sim / fb_K_paper``.
     """
-    from .sim.compare import load_finger_study
+    from ..sim.compare import load_finger_study
 
     doc = load_finger_study() if doc is None else doc
     Ks, s3, se3 = doc["K"], doc["sim"]["3-point"], doc["sim"]["3-point_se"]
@@ -459,7 +459,7 @@ def condition_quotes(doc: dict[str, Any] | None = None) -> dict[str, Any]:
         ``r1_coulomb_area_frac``: at r_obj = 1, S_sim at the Coulomb-aware area's own
         maximiser over the best.
     """
-    from .sim.verdict import load_conditions
+    from ..sim.verdict import load_conditions
 
     doc = load_conditions() if doc is None else doc
     conds = doc["conditions"]
@@ -485,7 +485,7 @@ def condition_quotes(doc: dict[str, Any] | None = None) -> dict[str, Any]:
     on = conds["onset"]
     s = on["sim"]["3-point"]
     first = next(i for i, v in enumerate(s) if v > 0)
-    from .sim.conditions import K_ONSET
+    from ..sim.conditions import K_ONSET
 
     K_lib = next(K for K in on["K"] if K not in K_ONSET)  # the library's K_opt, added to the onset's grid
     paper = on["metrics"]["3-point"]["paper"]
@@ -508,9 +508,9 @@ def condition_quotes(doc: dict[str, Any] | None = None) -> dict[str, Any]:
         q.update({"palm_paper_curve_max": max(palm["metrics_on_curve"]["3-point"]["paper"]),
                   "palm_coulomb_curve_8": palm["metrics_on_curve"]["3-point"]["coulomb"][k8],
                   "palm_sim_8": palm["sim"]["3-point"][k8]})
-    from .sim.area import plane_grid
-    from .sim.area_campaign import read_records
-    from .sim.conditions import GROUPS, condition_cases
+    from ..sim.area import plane_grid
+    from ..sim.area_campaign import read_records
+    from ..sim.conditions import GROUPS, condition_cases
 
     q["cell0_area"] = plane_grid().cell_area(0)
     _, recs = read_records(GROUPS["reference"].path())
@@ -522,7 +522,7 @@ def condition_quotes(doc: dict[str, Any] | None = None) -> dict[str, Any]:
     out25 = ref["outcomes"][ref["K"].index(2.5)]
     q.update({"pinch_n": out25.get("2-point (on stop)", 0), "pinch_total": sum(out25.values()),
               "pinch_off": out25.get("2-point", 0)})
-    from .sim.verdict import settable_release
+    from ..sim.verdict import settable_release
 
     rel = settable_release(2.5, levels=3)
     q.update({"rel_area_pressing": rel["area_pressing"], "rel_area_opening": rel["area_opening"],
@@ -537,7 +537,7 @@ def condition_quotes(doc: dict[str, Any] | None = None) -> dict[str, Any]:
     sp = doc["systematic"]["3-point"]
     k = max(range(len(sp["spread"])), key=lambda i: sp["spread"][i])
     q.update({"sys_max": sp["spread"][k], "sys_max_K": sp["K"][k]})
-    from .sim.conditions import N_CURVE, conditions
+    from ..sim.conditions import N_CURVE, conditions
 
     cs = conditions()
     q.update({"n_curve": N_CURVE, "tip_lo": cs["threshold 0.97"].tip, "tip_hi": cs["threshold 0.999"].tip,

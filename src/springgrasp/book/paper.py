@@ -6,7 +6,7 @@ from typing import Any
 
 import numpy as np
 
-from ..tables import Column, Table
+from .table import Column, Table
 from ._common import _GT3, _GT4, _K, _f, _deg
 
 __all__ = [

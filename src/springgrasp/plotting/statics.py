@@ -3,7 +3,7 @@
 mu (Fig. 8) and the K ranges of the numerical example (Figs. 17, 20, 22).
 
 Every function takes an optional ``ax`` (or ``fig``); the drawings of the
-gripper return their artists (:mod:`springgrasp.drawing`), the plots what they
+gripper return their artists (:mod:`springgrasp.plotting.artists`), the plots what they
 drew on, so that the book only calls library code.
 
 Units: lengths on the axes in the unit L of the geometry; angles in degrees on the axes, [rad] as
@@ -16,16 +16,16 @@ from typing import Any, Sequence
 import numpy as np
 from numpy.typing import ArrayLike
 
-from ._validation import choice_arg, real_array, real_scalar
-from .geometry import FingerGeometry, load_geometry
-from .grasptypes import GRASP_TYPES
-from .drawing import (GRASP_COLORS, GraspArtists, GripperArtists, draw_force_arrows, draw_gripper_artists,
+from .._validation import choice_arg, real_array, real_scalar
+from ..geometry import Finger, FingerGeometry, load_geometry
+from ..grasptypes import GRASP_TYPES
+from ..kinematics import solve_linkage
+from ..statics import finger_statics
+from .artists import (GRASP_COLORS, GraspArtists, GripperArtists, draw_force_arrows, draw_gripper_artists,
                       finger_points)
-from .drawing import axes as _axes
-from .kinematics import solve_linkage
-from .statics import finger_statics
+from .artists import axes as _axes
 
-__all__ = ["draw_finger", "draw_grasp", "plot_mechanism", "plot_r_bounds", "plot_k_vs_r_obj", "plot_k_ranges"]
+__all__ = ["draw_finger", "draw_any_finger", "draw_grasp", "plot_mechanism", "plot_r_bounds", "plot_k_vs_r_obj", "plot_k_ranges"]
 
 #: R above this is drawn as absent in Fig. 7 (an upper bound that is not active, or its pole).
 R_CLIP = 3.0
@@ -65,7 +65,7 @@ def draw_finger(
 
     Returns
     -------
-    springgrasp.drawing.GripperArtists
+    springgrasp.plotting.artists.GripperArtists
         The palm's and the fingers' lines (``lines[("phalanges", 1.0)]`` runs
         O1, O2, tip of the right finger), and ``ax``; move them with its
         ``update``.
@@ -77,13 +77,53 @@ def _gripper_figure(style: str, theta1: Any, theta2: Any, g, ax, mirror: bool, c
                     **points: Any) -> GripperArtists:
     """The gripper alone at the pose ``(theta1, theta2)`` (validated here) in the look ``style``, on
     ``ax`` or a new figure: :func:`draw_finger` and
-    :func:`springgrasp.finger_drawing.draw_any_finger`; ``points``: options of :func:`finger_points`."""
+    :func:`springgrasp.plotting.draw_any_finger`; ``points``: options of :func:`finger_points`."""
     theta1 = real_scalar("theta1", theta1)
     theta2 = real_scalar("theta2", theta2)
     ax = _axes(ax, figsize=(5, 5))
     art = draw_gripper_artists(ax, style, g, finger_points(theta1, theta2, g, **points), mirror=mirror, color=color)
     _finger_axes(ax)
     return art
+
+
+def draw_any_finger(
+    theta1: float,
+    theta2: float,
+    geometry: Finger | None = None,
+    *,
+    ax=None,
+    mirror: bool = True,
+    color: str = "k",
+) -> GripperArtists:
+    """Draw the palm and both fingers of the symmetric gripper at the pose ``(theta1, theta2)``,
+    with the finger's transmission and spring.
+
+    Parameters
+    ----------
+    theta1, theta2 : float
+        Proximal phalanx angle from the palm and distal joint angle [rad].
+    geometry : Finger, optional
+        Any finger (the paper's, :class:`~springgrasp.fingers.FourBarFinger`,
+        :class:`~springgrasp.fingers.TendonFinger`); default :data:`springgrasp.TABLE1`.
+        A :class:`~springgrasp.fingers.NumericFinger` is drawn as its phalanges and a distal spring.
+    ax : matplotlib.axes.Axes, optional
+        Axes to draw on; a new figure if None.
+    mirror : bool, default True
+        Also draw the left finger, the mirror image about the symmetry line.
+    color : str, default "k"
+        Matplotlib colour of the palm and the phalanges.
+
+    Returns
+    -------
+    springgrasp.plotting.artists.GripperArtists
+        ``ax`` and the artists: the palm, and per drawn finger (``side`` +1
+        right, -1 left) ``lines[("phalanges", side)]`` (O1, O2, tip), the
+        transmission (``"linkage"``; a tendon finger's ``"tendon"``, ``"wrap"``,
+        ``"pulley 1"``, ``"pulley 2"``) and ``lines[("spring", side)]``; move
+        them with its ``update`` and ``finger_points(..., transmission=True)``
+        (:func:`springgrasp.plotting.artists.finger_points`).
+    """
+    return _gripper_figure("mechanism", theta1, theta2, load_geometry(geometry), ax, mirror, color, transmission=True)
 
 
 def _finger_axes(ax) -> None:
@@ -97,8 +137,8 @@ def _bound_state(g: FingerGeometry, grasp_type: str, bound: str, K: float | None
     """The pose of one R bound, its K (given, else Eq. 11 at the bound) and the
     contact forces of Eq. (5) there (trusted input); or None and the reason the
     grasp type cannot occur."""
-    from .rbounds import _r_bounds
-    from .stiffness import _k_ranges
+    from ..rbounds import _r_bounds
+    from ..stiffness import _k_ranges
 
     b = _r_bounds(g, np.asarray(mu), np.asarray(r_obj), "derived")[grasp_type][bound]
     if not bool(b.feasible):
@@ -159,7 +199,7 @@ def draw_grasp(
 
     Returns
     -------
-    springgrasp.drawing.GraspArtists
+    springgrasp.plotting.artists.GraspArtists
         The gripper's artists (the object's circle ``gripper.obj``), the force
         arrows and ``ax``, whose title states the grasp type, the pose and the
         forces; where the grasp type cannot occur, only ``message``, the
@@ -218,7 +258,7 @@ def plot_r_bounds(
     -------
     matplotlib.axes.Axes
     """
-    from .rbounds import _r_bounds, _variant
+    from ..rbounds import _r_bounds, _variant
 
     g = load_geometry(geometry)
     mu = real_scalar("mu", mu, nonnegative=True)
@@ -276,7 +316,7 @@ def plot_k_vs_r_obj(
     """
     import matplotlib.pyplot as plt
 
-    from .stiffness import _k_ranges
+    from ..stiffness import _k_ranges
 
     g = load_geometry(geometry)
     mu_values = real_array("mu_values", mu_values, nonnegative=True)
@@ -349,7 +389,7 @@ def plot_k_ranges(
     -------
     matplotlib.axes.Axes
     """
-    from .stiffness import _k_ranges
+    from ..stiffness import _k_ranges
 
     g = load_geometry(geometry)
     mu = real_scalar("mu", mu, nonnegative=True)
@@ -423,7 +463,7 @@ def plot_mechanism(
 
     from matplotlib.patches import Arc, Circle, FancyArrowPatch
 
-    from ._validation import real_scalar
+    from .._validation import real_scalar
 
     g = load_geometry(geometry)
     r = real_scalar("r_obj", r_obj, positive=True)

@@ -10,9 +10,9 @@ Units: ``theta2_rest`` [deg], ``K`` [N m/rad], ``mu`` [1], ``r_obj`` [L]; ``Ta =
 """
 from __future__ import annotations
 
-from .drawing import GRASP_COLORS, draw_gripper_artists, finger_points
-from .geometry import Finger
-from .widgets.framework import _Explorer
+from ..geometry import Finger
+from ..plotting.artists import GRASP_COLORS, draw_gripper_artists, finger_points
+from .framework import _Explorer
 
 __all__ = ["finger_explorer"]
 
@@ -21,12 +21,12 @@ TENDON_R1 = 0.3
 
 
 def _finger(kind: str, given: Finger, theta2_rest_deg: float, ratio: float) -> Finger:
-    from .fingers import FourBarFinger, TendonFinger
+    from ..fingers import FourBarFinger, TendonFinger
 
     if kind == "given":
         return given
     if kind == "paper":
-        from .geometry import TABLE1
+        from ..geometry import TABLE1
 
         return TABLE1
     if kind == "four-bar":
@@ -80,8 +80,8 @@ class _FingerExplorer(_Explorer):
         self._bars_key = None
 
     def _update(self, changed, kind, grasp_type, theta2_rest_deg, ratio, mu, r_obj) -> str | None:
-        from .design import optimal_stiffness
-        from .stiffness import k_ranges
+        from ..design import optimal_stiffness
+        from ..stiffness import k_ranges
 
         self.controls["theta2_rest_deg"].disabled = kind not in ("four-bar", "tendon")
         self.controls["ratio"].disabled = kind != "tendon"

@@ -17,14 +17,14 @@ from typing import Any, Sequence
 import numpy as np
 from numpy.typing import ArrayLike
 
-from .drawing import GRASP_COLORS
-from .drawing import axes as _axes
-from .grasptypes import GRASP_TYPES
-from .equilibrium import EQUILIBRIUM_GRASP_TYPES, Theta1Rule, c_zero_trajectory, residual_coefficients, trajectory
-from ._validation import real_array, real_scalar
-from .errors import InvalidParameterError
-from .geometry import FingerGeometry, load_geometry
-from .stability import STABLE, GraspPlane
+from .._validation import real_array, real_scalar
+from ..equilibrium import EQUILIBRIUM_GRASP_TYPES, Theta1Rule, c_zero_trajectory, residual_coefficients, trajectory
+from ..errors import InvalidParameterError
+from ..geometry import FingerGeometry, load_geometry
+from ..grasptypes import GRASP_TYPES
+from ..stability import STABLE, GraspPlane
+from .artists import GRASP_COLORS
+from .artists import axes as _axes
 
 __all__ = [
     "plot_equilibrium_curves",
@@ -461,14 +461,14 @@ def plot_methods_agreement(
 
 # --------------------------------------------------------------------------- paper figures
 def _fig_design(Ta: float, **kw):
-    from .design import design
+    from ..design import design
 
     d = design(Ta=Ta, n_k=kw.pop("n_k", 201))
     return d
 
 
 def _paper_opt(Ta: float) -> dict[str, tuple[float, float]]:
-    from .replication.paper import paper_optimum_ranges
+    from ..replication.paper import paper_optimum_ranges
 
     return paper_optimum_ranges(Ta)
 

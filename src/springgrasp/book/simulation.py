@@ -5,7 +5,7 @@ from typing import Any
 
 import numpy as np
 
-from ..tables import Column, Table
+from .table import Column, Table
 from ._common import _GT3, _K, _METRIC_NAMES
 
 __all__ = [

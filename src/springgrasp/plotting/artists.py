@@ -2,10 +2,9 @@
 helper, the joint points of the finger, the artists of the gripper and of the
 contact forces, and the offline (kernel-free) player.
 
-The figure modules (:mod:`springgrasp.plotting`,
-:mod:`springgrasp.plotting_stability`, :mod:`springgrasp.sim.plotting`,
-:mod:`springgrasp.finger_drawing`) and the explorers (:mod:`springgrasp.widgets`,
-:mod:`springgrasp.widgets_fingers`) draw with these: a figure function returns
+The figure modules (:mod:`springgrasp.plotting.statics`,
+:mod:`springgrasp.plotting.stability`, :mod:`springgrasp.plotting.simulation`)
+and the explorers (:mod:`springgrasp.widgets`) draw with these: a figure function returns
 the artists it drew, and an explorer moves the same artists (``set_data``,
 ``set_center``) instead of drawing them again.
 """
@@ -17,7 +16,7 @@ from typing import Any
 
 import numpy as np
 
-from .geometry import Finger, FingerGeometry
+from ..geometry import Finger, FingerGeometry
 
 __all__ = ["GRASP_COLORS", "axes", "figure_axes", "finger_points", "GRIPPER_STYLES", "GripperArtists", "draw_gripper_artists",
            "ForceArrows", "draw_force_arrows", "GraspArtists", "offline_jshtml"]
@@ -121,7 +120,7 @@ def finger_points(theta1: float, theta2: float, g: Finger, *, linkage: bool = Tr
     dict
         Point name -> ``array([x, y])`` (a polyline: ``array([[x, y], ...])``).
     """
-    from .kinematics import _linkage_of, _solve_linkage
+    from ..kinematics import _linkage_of, _solve_linkage
 
     o1 = np.array([g.L0, 0.0])
     o2 = o1 + g.L1 * _e(theta1)
@@ -152,9 +151,9 @@ def finger_points(theta1: float, theta2: float, g: Finger, *, linkage: bool = Tr
 #: (else each part for both fingers); ``object_first``: the object under the
 #: fingers.  ``"figure"`` is :func:`springgrasp.plotting.draw_finger` and
 #: ``draw_grasp``, ``"explorer"`` the explorers' gripper, ``"simulation"`` the
-#: stored closings of :mod:`springgrasp.sim.plotting`, ``"mechanism"`` any
+#: stored closings of :mod:`springgrasp.plotting.simulation`, ``"mechanism"`` any
 #: finger with its transmission and spring
-#: (:func:`springgrasp.finger_drawing.draw_any_finger`).
+#: (:func:`springgrasp.plotting.draw_any_finger`).
 GRIPPER_STYLES = {
     "figure": dict(
         palm=dict(color="k", lw=4, solid_capstyle="butt"),

@@ -13,7 +13,7 @@ myst-nb renders ``text/latex`` as a displayed equation, not as a table.
 Markdown cell, and listed with a fixed format so that the drift gate sees it.
 
 The tables the chapters show are built by the functions of
-:mod:`springgrasp.book_tables`.
+:mod:`springgrasp.book`.
 """
 from __future__ import annotations
 
