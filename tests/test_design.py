@@ -171,8 +171,7 @@ def test_reproduction_rows_are_current():
             assert rows[(Ta, gt)]["model_unconstrained"] == pytest.approx(Ta * k1, rel=1e-4)
 
 
-def test_design_with_lead_k_ranges():
-    pytest.importorskip("springgrasp.stiffness")
+def test_design_searches_within_the_k_ranges():
     d = design(Ta=1.0, n_k=41)
     for grasp_type in ("3-point", "4-point", "5-point"):
         m = d.grasp_types[grasp_type]
@@ -192,7 +191,6 @@ def _cli(argv, capsys):
 
 
 def test_cli_design_json_contract(capsys):
-    pytest.importorskip("springgrasp.stiffness")
     code, out, err = _cli(["design", "--ta", "1", "--mu", "0.5", "--r-obj", "1.5", "--json", "--n-k", "11"], capsys)
     assert code == 0 and err == ""
     res = json.loads(out)
@@ -212,7 +210,6 @@ def test_cli_design_json_contract(capsys):
 
 
 def test_cli_design_robust_json(capsys):
-    pytest.importorskip("springgrasp.stiffness")
     code, out, err = _cli(["design", "--json", "--mu-range", "0.4", "0.6", "--r-obj-range", "1.3", "1.5",
                            "--samples", "2", "--n-k", "21"], capsys)
     assert code == 0 and err == ""
@@ -225,7 +222,6 @@ def test_cli_design_robust_json(capsys):
 
 
 def test_cli_design_table(capsys):
-    pytest.importorskip("springgrasp.stiffness")
     code, out, err = _cli(["design", "--n-k", "11"], capsys)
     assert code == 0 and err == ""  # no progress bar when stderr is not a terminal
     assert "4-point" in out and "K_opt" in out

@@ -1,23 +1,20 @@
-"""Every public function documents every parameter (numpydoc), in the style of
-python-control's docstring test: a new parameter without documentation fails CI."""
+"""Every public function of every module of the package documents every parameter
+(numpydoc), in the style of python-control's docstring test: a new parameter without
+documentation fails CI."""
 from __future__ import annotations
 
 import importlib
 import inspect
+import pkgutil
 import re
 
 import pytest
 
-MODULES = [
-    "springgrasp.geometry", "springgrasp.kinematics", "springgrasp.statics", "springgrasp.grasptypes",
-    "springgrasp.rbounds", "springgrasp.stiffness", "springgrasp.plotting", "springgrasp.plotting.stability",
-    "springgrasp.widgets", "springgrasp.replication.paper", "springgrasp.replication.conventions",
-    "springgrasp.replication.fits", "springgrasp.replication.report", "springgrasp.cli",
-    "springgrasp.cli.ranges", "springgrasp.cli.design", "springgrasp.plotting", "springgrasp.widgets.fingers",
-]
-for optional in ("springgrasp.equilibrium", "springgrasp.stability", "springgrasp.design"):
-    if importlib.util.find_spec(optional) is not None:
-        MODULES.append(optional)
+import springgrasp
+
+#: Every module of the package (walked, so a new module is guarded without being listed).
+MODULES = sorted(m.name for m in pkgutil.walk_packages(springgrasp.__path__, "springgrasp.")
+                 if not m.name.endswith("__main__") and not any(p.startswith("_") for p in m.name.split(".")))
 
 
 def _public_functions():

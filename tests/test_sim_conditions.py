@@ -123,8 +123,22 @@ def test_shifted_grid_samples_the_same_plane():
         plane_grid(shift=1.0)
 
 
+#: The setting each factor of the design changes (besides the sampling: K, levels, seeds, patch).
+FACTOR_SETTINGS = {"r_obj": {"r_obj"}, "grid": {"shift"}, "set-up": {"variant", "setup"}, "settling": {"variant"},
+                   "protocol": {"variant"}, "threshold": {"tip"}, "engine": {"params"}, "reading": {"geometry"}}
+
+
+def _settings(c) -> dict:
+    """What a condition runs under, apart from the sampling (K, levels, seeds, patch)."""
+    g = GROUPS[c.group]
+    return {"r_obj": g.r_obj, "shift": g.shift, "geometry": g.geometry, "params": g.params, "variant": c.variant,
+            "tip": c.tip, "mu": c.mu, "Ta": c.Ta, "setup": c.setup}
+
+
 def test_conditions_are_one_change_each():
-    """Every condition names its records group, and the reference's closings are the stored campaign's."""
+    """Every condition names its records group; each changes exactly one setting of the reference,
+    the one its factor names (the onset only samples the reference more finely); the reference's
+    closings are the stored campaign's."""
     conds = conditions()
     assert set(AREA_MASKS) >= {"3-point", "4-point"}
     for name, c in conds.items():
@@ -132,6 +146,14 @@ def test_conditions_are_one_change_each():
         assert grp is GROUPS[c.group] and len(cases) == len(c.K)
     ref = conds["reference"]
     assert ref.variant == "base" and GROUPS[ref.group].r_obj == 1.5 and GROUPS[ref.group].shift == 0.0
+    base = _settings(ref)
+    for name, c in conds.items():
+        changed = {k for k, v in _settings(c).items() if v != base[k]}
+        if c.factor in ("reference", "onset"):
+            assert not changed, name
+        else:
+            assert len(changed) == 1 and changed <= FACTOR_SETTINGS[c.factor], (name, changed)
+    assert GROUPS["pymunk"].params == GROUPS["reference"].params.replace(engine="pymunk")
     with pytest.raises(InvalidParameterError, match="name"):
         condition_cases("nonsense")
 

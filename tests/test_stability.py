@@ -208,22 +208,40 @@ def test_classify_outcomes(planes):
     # high on the left: F1 > 0, the finger straightens to the joint limit
     out, fin = plane.classify(0.5, 1.5, K)
     assert out == LIMIT_LOW and fin == pytest.approx(0.0)
-    # below the curve but above the bounding trajectory: slides off the tip
+    # just above the bounding trajectory C*, left of the region: with this soft spring the
+    # distal joint opens to its lower limit (no state of this plane reaches the tip at K = 2)
     t3 = reg.theta_i2 + 0.3 * (reg.theta_i3 - reg.theta_i2)
-    out, _ = plane.classify(t3, float(trajectory(t3, reg.C_star)) + 0.02, K)
-    assert out in (TIP, LIMIT_LOW)
+    out, fin = plane.classify(t3, float(trajectory(t3, reg.C_star)) + 0.02, K)
+    assert out == LIMIT_LOW and fin == pytest.approx(0.0)
     # C < 0 is outside the plane
     out, _ = plane.classify(2.2, 0.3, K)
     assert out == OUTSIDE
 
 
-def test_base_outcome_on_c_zero():
-    """On the C = 0 trajectory above the curve the contact runs into the joint O2."""
+def test_stiff_spring_slides_off_the_tip(planes):
+    """With a stiff spring (K = 10 N m/rad) the same kind of start, just above the bounding
+    trajectory C* left of the region, closes the distal joint until the contact leaves the tip."""
+    plane = planes["3-point"]
+    K = 10.0
+    reg = plane.region(K)
+    t3 = reg.theta_i2 + 0.3 * (reg.theta_i3 - reg.theta_i2)
+    for dp in (0.02, 0.05, 0.1):
+        out, fin = plane.classify(t3, float(trajectory(t3, reg.C_star)) + dp, K)
+        assert out == TIP and fin > t3
+
+
+def test_c_zero_boundary():
+    """On the C = 0 trajectory (the plane's edge, p1 = 0) above the curve: with a stiff spring
+    (K = 10 N m/rad) every state is stable; with a soft one (K = 0.5) the outcome alternates
+    between reaching the joint O2 and stable from one theta2 to the next (the edge runs along the
+    lattice), a knife edge, so only the two are asserted there."""
     plane = GraspPlane(None, "3-point", 0.0)
-    t = 1.9
-    p = -2 * TABLE1.L1 * math.cos(t)
-    out, fin = plane.classify(t, p, 10.0)
-    assert out in (BASE, STABLE)
+    ts = np.linspace(1.6, 2.3, 8)
+    p = -2 * TABLE1.L1 * np.cos(ts)
+    out, _ = plane.classify(ts, p, 10.0)
+    assert (out == STABLE).all()
+    out, _ = plane.classify(ts, p, 0.5)
+    assert set(out.tolist()) == {BASE, STABLE}
 
 
 def test_in_region_matches_classification(planes):

@@ -80,8 +80,13 @@ def test_vectorised_matches_scalar_calls():
 
 def test_object_too_large_is_a_result_not_an_error():
     res = k_ranges(TABLE1, mu=0.5, r_obj=50.0)
-    assert not res["5-point"].feasible
-    assert "r_obj" in str(res["5-point"].reason) or str(res["5-point"].reason)
+    assert not any(res[gt].feasible for gt in GRASP_TYPES)
+    # each reason names the size limit that r_obj exceeds, with its equation
+    assert str(res["5-point"].reason).startswith("R_min: r_obj > r_obj,5 = ")
+    assert str(res["5-point"].reason).endswith("(Eq. 24): theta1 + theta2 < pi/2")
+    assert str(res["4-point"].reason) == "R_min: no enveloping pose: |r_obj - L0| > L1 (Eq. 40)"
+    assert str(res["3-point"].reason) == "R_min: r_obj > r_obj,3 = 2 (Eq. 30)"
+    assert str(res["2-point"].reason) == "R_min: r_obj >= r_obj,3 (Eq. 31) = 2"
 
 
 @pytest.mark.parametrize("kwargs,name", [

@@ -52,9 +52,6 @@ MODULES = _public_modules()
 ENGINE = ("springgrasp.stability", "springgrasp.design", "springgrasp.equilibrium", "springgrasp.sim.analytic")
 
 
-#: (function, parameter) pairs that do not follow the rule yet (none).
-NOT_YET: set[str] = set()
-
 
 @dataclass
 class Spec:
@@ -468,11 +465,7 @@ def _cases():
     for spec in SPECS:
         for name, rule in spec.rules.items():
             for value in _bad_values(rule):
-                marks = []
-                if f"{spec.qualname.split('springgrasp.')[-1]}:{name}" in NOT_YET:
-                    marks.append(pytest.mark.xfail(strict=False, reason="sim.analytic does not validate this parameter by the rule yet"))
-                yield pytest.param(spec, name, rule, value, id=f"{spec.qualname.split('springgrasp.')[-1]}-{name}-{value!r}",
-                                   marks=marks)
+                yield pytest.param(spec, name, rule, value, id=f"{spec.qualname.split('springgrasp.')[-1]}-{name}-{value!r}")
 
 
 @pytest.fixture

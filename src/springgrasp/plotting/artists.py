@@ -332,7 +332,19 @@ class ForceArrows:
 
 
 def draw_force_arrows(ax, n: int = 4) -> ForceArrows:
-    """``n`` hidden force arrows (:class:`ForceArrows`) on ``ax``."""
+    """``n`` hidden force arrows (:class:`ForceArrows`) on ``ax``.
+
+    Parameters
+    ----------
+    ax : matplotlib.axes.Axes
+        Axes to draw on.
+    n : int, default 4
+        Number of arrows (one per contact force drawn).
+
+    Returns
+    -------
+    ForceArrows
+    """
     return ForceArrows(ax, tuple(ax.annotate("", xy=(0, 0), xytext=(0, 0), visible=False,
                                              arrowprops=dict(arrowstyle="->", color="tab:red", lw=1.5))
                                  for _ in range(n)))

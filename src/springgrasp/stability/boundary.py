@@ -611,6 +611,22 @@ def area_rows(planes: list[PlaneSetup], pid: NDArray[np.intp], k: NDArray[np.flo
 
     The planes must be of one finger (same ``L1``, ``L2``) and have tables of
     the same length.
+
+    Parameters
+    ----------
+    planes : list of PlaneSetup
+        The grasp-state planes of one finger.
+    pid : ndarray of int
+        Index into ``planes`` of each row.
+    k : ndarray of float
+        ``K / Ta`` of each row [1/rad].
+    n_gauss : int, default 24
+        Gauss-Legendre nodes per interval of ``sqrt(C)``.
+
+    Returns
+    -------
+    ndarray
+        The area ``S`` of each row [rad].
     """
     if k.size == 0:
         return np.empty(0)
@@ -673,14 +689,41 @@ def area(plane: PlaneSetup, k: NDArray[np.float64], n_gauss: int = 24) -> NDArra
 
 
 def curve_segments(plane: PlaneSetup, k: NDArray[np.float64]) -> CurveSegments:
-    """The equilibrium curve inside D for every ``K / Ta`` in ``k`` (trusted input)."""
+    """The equilibrium curve inside D for every ``K / Ta`` in ``k`` (trusted input).
+
+    Parameters
+    ----------
+    plane : PlaneSetup
+        The grasp-state plane.
+    k : ndarray of float
+        ``K / Ta`` values [1/rad].
+
+    Returns
+    -------
+    CurveSegments
+    """
     k = np.atleast_1d(np.asarray(k, dtype=float))
     return _curve(_rows([plane], np.zeros(k.size, np.intp), k))
 
 
 def basins(plane: PlaneSetup, k: float, C: NDArray[np.float64]):
     """``(lo, hi, nonempty)`` of the basins of the trajectories ``C`` at one
-    ``K / Ta`` (trusted input; see :func:`_basins`)."""
+    ``K / Ta`` (trusted input; see :func:`_basins`).
+
+    Parameters
+    ----------
+    plane : PlaneSetup
+        The grasp-state plane.
+    k : float
+        ``K / Ta`` [1/rad].
+    C : ndarray of float
+        Invariants of the motion (Eq. 18) [L^2].
+
+    Returns
+    -------
+    (ndarray, ndarray, ndarray)
+        ``theta2`` bounds [rad] of each basin and whether it is nonempty, shaped as ``C``.
+    """
     C = np.asarray(C, dtype=float)
     R = _rows([plane], np.zeros(1, np.intp), np.array([float(k)]))
     cf = C.ravel()

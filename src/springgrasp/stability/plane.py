@@ -180,7 +180,20 @@ class PlaneSetup:
 
 def trajectory_ends(plane: PlaneSetup, C: NDArray[np.float64]):
     """Left and right ends of the trajectories ``C > 0`` inside D and their ``p2``:
-    ``(thL, pL, thR, pR, tip)`` (``tip``: the right end is at ``p2 = L2``)."""
+    ``(thL, pL, thR, pR, tip)`` (``tip``: the right end is at ``p2 = L2``).
+
+    Parameters
+    ----------
+    plane : PlaneSetup
+        The grasp-state plane.
+    C : ndarray of float
+        Invariants of the motion (Eq. 18) [L^2], positive.
+
+    Returns
+    -------
+    tuple of ndarray
+        ``theta2`` [rad] and ``p2`` [L] of the left and right ends, and ``tip``.
+    """
     L1, L2 = plane.L1, plane.L2
     thL = np.full_like(C, plane.theta_lo)
     pL = _traj(L1 * np.cos(thL), C)
