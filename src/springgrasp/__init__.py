@@ -15,6 +15,9 @@ The public API, by the paper's concepts:
 * grasp types (Eqs. 19-32): :func:`object_size_limits`, :func:`grasp_feasibility`;
 * R bounds (Eqs. 33-62): :func:`r_bounds`;
 * stiffness ranges (Section 4.1): :func:`k_ranges`;
+* the 3-point grasp with the object on the palm (friction inside the cone, the palm
+  reaction; beyond the paper): :func:`springgrasp.palm.palm_grasps`, and what a
+  designed spring will do (:mod:`springgrasp.outlook`);
 * equilibrium, stability regions and design (Sections 4.2, 5): the modules
   :mod:`springgrasp.equilibrium`, :mod:`springgrasp.stability`,
   :mod:`springgrasp.design`;

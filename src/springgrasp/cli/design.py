@@ -170,6 +170,7 @@ def design_result(geometry, Ta: float, mu: float, r_obj: float, mu_range=None, r
     """
     from .._validation import choice_arg
     from ..design import DESIGN_GRASP_TYPES, design, robust_design
+    from ..outlook import design_outlook
     from ..stability import METRICS
 
     geometry = load_geometry(geometry)
@@ -204,6 +205,9 @@ def design_result(geometry, Ta: float, mu: float, r_obj: float, mu_range=None, r
     out["modes"] = out["grasp_types"]  # copy kept for one release
     out["best_grasp_type"] = d.best_grasp_type
     out["best_mode"] = out["best_grasp_type"]  # copy kept for one release
+    outlook = design_outlook(d)
+    out["setup"] = outlook.setup
+    out["outlook"] = outlook.to_dict()
     if robust:
         rob: dict[str, Any] = {}
         for gt in DESIGN_GRASP_TYPES:
@@ -231,6 +235,22 @@ def design_result(geometry, Ta: float, mu: float, r_obj: float, mu_range=None, r
             "grasp_type_mean": rd.grasp_type_mean,
         }
     return out
+
+
+def _print_outlook(o: dict[str, Any]) -> None:
+    """The outlook of the picks (:mod:`springgrasp.outlook`) as text."""
+    ivs = o["palm_K_intervals"]
+    where = ", ".join(f"[{_fmt(a)}, {_fmt(b) if b is not None else 'inf'}]" for a, b in ivs) or "none"
+    print(f"\nSet-up the area assumes: {o['setup']}.  K with a 3-point grasp on the palm: {where}")
+    lo, hi = o["mu_sensitivity"]
+    print(f"{'grasp':8s} {'K_opt':>9s} {'palm':>7s} {'K_opt(mu=' + format(lo, 'g') + ')':>15s} "
+          f"{'K_opt(mu=' + format(hi, 'g') + ')':>15s}")
+    for gt, e in o["grasp_types"].items():
+        print(f"{gt:8s} {_fmt(e['K_opt']):>9s} {_fmt(e['palm_window']):>7s} {_fmt(e['K_opt_mu_minus_0.1']):>15s} "
+              f"{_fmt(e['K_opt_mu_plus_0.1']):>15s}")
+    print("palm: measure of the 3-point grasps on the palm at K_opt [rad of theta2]")
+    for w in o["warnings"]:
+        print(f"warning: {w}")
 
 
 def run(args: argparse.Namespace) -> int:
@@ -266,6 +286,7 @@ def run(args: argparse.Namespace) -> int:
         print(f"{gt:8s} {_fmt(e['K_min']):>9s} {_fmt(e['K_max']):>9s} {_fmt(e['K_opt']):>9s} {_fmt(e['S_max']):>8s}  {note}")
     print("K in N m / rad; S in rad (area in the plane theta2 x p2/L2, "
           + ("boundary integral of Eq. 63)" if res["metric"] == "paper" else f"Coulomb-aware rule, {_grid_words()})"))
+    _print_outlook(res["outlook"])
     if "robust" in res:
         rb = res["robust"]
         print(f"\nRobust design over mu in {res['inputs']['mu_range'] or [mu]} and r_obj in {res['inputs']['r_obj_range'] or [r_obj]}"
