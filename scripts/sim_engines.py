@@ -8,6 +8,7 @@ Usage::
     python scripts/sim_engines.py --throughput OUT [--n 40]     # sims per second per core, both engines
     python scripts/sim_engines.py --link-mass OUT2 [--workers 2]  # links of other masses (pymunk)
     python scripts/sim_engines.py --summary --throughput-file OUT --link-mass-file OUT2 [--notes NOTES.json]
+    python scripts/sim_engines.py --end-states   # only the end-state comparison of the stored summary
 
 ``--campaign`` simulates with pymunk (``STUDY_PARAMS`` with ``engine="pymunk"``) the curve
 ``S_sim(K)`` (mu 0.5, Ta 1, levels 1) and the halving checks (the level-0 checkerboard at
@@ -330,7 +331,18 @@ def engine_summary(records, bench, notes, *, K_curve, halving_K, levels) -> dict
                    "K_curve": list(K_curve), "levels": levels,
                    "plane": pl.to_dict(), "records": Path(records).name},
         "agreement": agreement, "S_sim": S, "halving": halving, "decide_check": decide, "throughput": bench or {}, "notes": list(notes),
+        "end_states": end_states(records),
     }
+
+
+def end_states(records=RECORDS) -> dict:
+    """The end states of every closing both engines simulated (springgrasp.sim.engines.end_state_comparison)."""
+    from springgrasp.sim.area_campaign import default_records_path, read_records
+    from springgrasp.sim.engines import end_state_comparison
+
+    _, mj = read_records(default_records_path())
+    _, pm = read_records(records)
+    return end_state_comparison(mj, pm)
 
 
 def main(argv=None) -> int:
@@ -345,7 +357,13 @@ def main(argv=None) -> int:
     ap.add_argument("--summary", action="store_true")
     ap.add_argument("--throughput-file", default=None)
     ap.add_argument("--notes", default=None, help="JSON file: a list of notes for the summary (default NOTES)")
+    ap.add_argument("--end-states", action="store_true",
+                    help="recompute only the end-state comparison of the stored summary from the records")
     a = ap.parse_args(argv)
+    if a.end_states:
+        doc = json.loads(SUMMARY.read_text(encoding="utf-8"))
+        doc["end_states"] = end_states()
+        SUMMARY.write_text(json.dumps(doc, indent=1) + "\n", encoding="utf-8")
     if a.campaign:
         print(json.dumps(campaign(a.workers), indent=1))
     if a.nodecide:
