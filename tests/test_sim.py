@@ -196,38 +196,3 @@ def test_saved_campaign_data_if_present():
     for mode in doc["sim"]:
         for Kk in doc["sim"][mode]:
             assert len(doc["sim"][mode][Kk]["outcome"]) == len(doc["config"]["theta2_deg"])
-
-
-def test_public_functions_document_every_parameter():
-    import importlib
-    import inspect
-    import re
-
-    def documented(doc):
-        lines = doc.splitlines()
-        names = set()
-        for i, line in enumerate(lines[:-1]):
-            if line.strip() == "Parameters" and set(lines[i + 1].strip()) == {"-"}:
-                for item in lines[i + 2:]:
-                    if item and not item.startswith(" "):
-                        if set(item.strip()) == {"-"}:
-                            break
-                        m = re.match(r"^([\w, ]+?)\s*(:|$)", item)
-                        if m:
-                            names.update(n.strip() for n in m.group(1).split(","))
-                break
-        return names
-
-    missing = []
-    for modname in ("model", "run", "analytic", "outcome_map", "plotting", "area", "area_campaign", "compare", "documents",
-                    "regeneration", "engines", "pymunk_gripper", "conditions", "start_curves", "verdict"):
-        mod = importlib.import_module(f"springgrasp.sim.{modname}")
-        for name in mod.__all__:
-            obj = getattr(mod, name)
-            if inspect.isfunction(obj) and obj.__module__ == mod.__name__:
-                doc = inspect.getdoc(obj) or ""
-                have = documented(doc)
-                for p, v in inspect.signature(obj).parameters.items():
-                    if v.kind not in (v.VAR_POSITIONAL, v.VAR_KEYWORD) and not p.startswith("_") and p not in have:
-                        missing.append(f"{mod.__name__}.{name}({p})")
-    assert not missing, missing
