@@ -334,6 +334,12 @@ SPECS: list[Spec] = [
          {"theta1": "real", "theta2": "real", "y_obj": "real", "r_obj": "positive"}, args=(None,)),
     Spec("springgrasp.plotting.simulation.animate_closing", {"example": {"history": {}}, "r_obj": 1.5, "frames": 4},
          {"r_obj": "positive", "frames": "int>=2", "figsize": "positive", "dpi": "int>=1"}),
+    Spec("springgrasp.hold.pull_out_curve", G | {"grasp_type": "3-point", "K": 1.0, "Ta": 1.0, "mu": 0.5, "r_obj": 1.5},
+         {"K": "nonneg", "Ta": "positive", "mu": "nonneg", "r_obj": "positive", "step": "positive|None",
+          "span": "positive|None"}),
+    Spec("springgrasp.hold.hold_force", G | {"grasp_type": "3-point", "K": 1.0, "Ta": 1.0, "mu": 0.5, "r_obj": 1.5},
+         {"K": "nonneg", "Ta": "positive", "mu": "nonneg", "r_obj": "positive", "step": "positive|None",
+          "span": "positive|None"}),
 ]
 
 
@@ -367,11 +373,13 @@ RESULT_TYPES = {
     "AreaResult": "adaptive_area", "RegenerationReport": "regenerate_sample", "StartCurve": "start_curve",
     "GripperArtists": "draw_finger, draw_any_finger, plotting.simulation.draw_gripper", "GraspArtists": "draw_grasp",
     "ForceArrows": "draw_grasp",
+    "PullOutCurve": "pull_out_curve", "PullOutArtists": "plot_pull_out",
 }
 
 #: Public functions whose parameters are not numbers (or are results of other
 #: functions, not user input), with the reason.
 NOT_NUMERIC = {
+    "plot_pull_out": "a PullOutCurve (a result of pull_out_curve)",
     "Finger": "the base class of the finger kinds (no parameters; the kinds have specs)",
     "load_geometry": "a geometry source (FingerGeometry, mapping or path); its values go through FingerGeometry",
     "loop_closure_residual": "takes a LinkagePose (a result of solve_linkage)",
