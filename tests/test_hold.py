@@ -246,8 +246,10 @@ def test_plot_draws_each_grasp_and_the_hold_force_and_updates():
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
 
+    from springgrasp.plotting.hold import plot_pull_out
+
     c = pull_out_curve(FINGERS["four-bar"], "4-point", 0.42)
-    art = c.plot()
+    art = plot_pull_out(c)
     assert np.isfinite(art.lines["4-point"].get_ydata()).any() and np.isfinite(art.lines["2-point"].get_ydata()).any()
     assert art.hold.get_ydata()[0] == pytest.approx(c.hold_force)
     art.update(pull_out_curve(sg.TABLE1, "3-point", 0.42))

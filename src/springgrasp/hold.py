@@ -118,6 +118,10 @@ class PullOutCurve:
         A sentence on the end (why there is no curve, if there is none).
     finger : dict
         The finger (``to_dict`` of it, or its kind).
+
+    Notes
+    -----
+    :func:`springgrasp.plotting.hold.plot_pull_out` draws it.
     """
 
     grasp_type: str
@@ -194,13 +198,6 @@ class PullOutCurve:
         return cls(grasp_type=data["grasp_type"], direction=data["direction"], K=float(data["K"]), Ta=float(data["Ta"]),
                    mu=float(data["mu"]), r_obj=float(data["r_obj"]), grasp=tuple(data["grasp"]), end=data["end"],
                    reason=data["reason"], finger=dict(data.get("finger", {})), **arr)
-
-    def plot(self, ax=None, **kw):
-        """Draw the curve (:func:`springgrasp.plotting_hold.plot_pull_out`); returns its artists."""
-        from .plotting_hold import plot_pull_out
-
-        return plot_pull_out(self, ax=ax, **kw)
-
 
 # --------------------------------------------------------------------------- the finger's statics
 class _Finger:
@@ -539,12 +536,14 @@ def _start_four(f: _Finger, on_palm: bool):
 
 
 # --------------------------------------------------------------------------- the pull
-def _joint_range(g: Finger) -> tuple[float, float]:
-    """``theta2`` range of the search for starts [rad]: the simulation's joint limits."""
-    from .sim.model import theta2_limits
+#: Range of the distal joint [rad]: straight (the stop of the simulated finger) to 178 deg; where the
+#: transmission cannot be assembled inside it (the paper's and the four-bar linkage) it is cut there.
+THETA2_RANGE = (1e-3, math.radians(178.0))
 
-    lo, hi = theta2_limits(g)
-    return max(lo, 1e-3), hi
+
+def _joint_range(g: Finger) -> tuple[float, float]:
+    """``theta2`` range of the search for starts and of the pull [rad] (:data:`THETA2_RANGE`)."""
+    return THETA2_RANGE
 
 
 class _Curve:

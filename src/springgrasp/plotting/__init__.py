@@ -9,7 +9,9 @@
 * :mod:`~springgrasp.plotting.stability` -- the grasp-state plane, the stability
   regions, ``S(K)`` and the design (Sections 4.2-5; Figs. 9-23);
 * :mod:`~springgrasp.plotting.simulation` -- the simulated gripper, its outcome
-  maps and ``S_sim(K)`` (the simulation chapter).
+  maps and ``S_sim(K)`` (the simulation chapter);
+* :mod:`~springgrasp.plotting.hold` -- the pull-out curve and the hold force
+  (:mod:`springgrasp.hold`).
 
 The functions of ``statics`` and ``stability`` are also names of this package
 (``springgrasp.plotting.plot_mechanism``).  Importing it imports matplotlib only

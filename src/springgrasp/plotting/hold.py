@@ -7,7 +7,7 @@ from typing import Any
 
 import numpy as np
 
-from .drawing import GRASP_COLORS, axes as _axes
+from .artists import GRASP_COLORS, axes as _axes
 
 __all__ = ["PullOutArtists", "plot_pull_out"]
 
