@@ -65,3 +65,20 @@ def test_the_command_states_the_setup_and_the_window(tmp_path, capsys):
     assert main(["design", "--ta", "1", "--mu", "0.5", "--r-obj", "1.5", "--geometry", str(f)]) == 0
     text = capsys.readouterr().out
     assert "Set-up the area assumes: fixed" in text and "lifts the object into a pinch" in text
+
+
+def test_ranges_command_takes_the_setup(tmp_path, capsys):
+    f = tmp_path / "f.json"
+    f.write_text(json.dumps({"type": "four-bar"}))
+    assert main(["ranges", "--ta", "1", "--mu", "0.5", "--r-obj", "1.5", "--geometry", str(f), "--json",
+                 "--setup", "palm"]) == 0
+    res = json.loads(capsys.readouterr().out)
+    assert res["setup"] == "palm"
+    lo, hi = palm_k_interval(sg.FourBarFinger())[0]
+    assert (res["grasp_types"]["3-point"]["K_min"], res["grasp_types"]["3-point"]["K_max"]) == pytest.approx((lo, hi))
+    assert main(["ranges", "--ta", "1", "--mu", "0.5", "--r-obj", "1.5", "--json"]) == 0
+    assert json.loads(capsys.readouterr().out)["setup"] == "fixed"
+    with pytest.raises(SystemExit) as exc:
+        main(["ranges", "--ta", "1", "--mu", "0.5", "--r-obj", "1.5", "--setup", "held"])
+    assert exc.value.code == 2
+    assert "--setup" in capsys.readouterr().err

@@ -229,3 +229,40 @@ def test_empty_window_says_why():
     w = palm_grasps(sg.FourBarFinger(), K=0.4)
     assert w.empty and "palm to pull" in w.reason
     assert "friction" in palm_grasps(None, K=1.0).reason
+
+
+# --------------------------------------------------------------------------- k_ranges(setup=...)
+def test_k_ranges_fixed_is_the_paper_default():
+    a, b = sg.k_ranges(None), sg.k_ranges(None, setup="fixed")
+    for gt in a:
+        np.testing.assert_array_equal(a[gt].K_min, b[gt].K_min)
+        np.testing.assert_array_equal(a[gt].K_max, b[gt].K_max)
+
+
+@pytest.mark.parametrize("name", ["paper", "four-bar"])
+def test_k_ranges_palm_is_the_hull_of_the_palm_interval(name):
+    finger = FINGERS[name]
+    kr = sg.k_ranges(finger, Ta=2.0, setup="palm")["3-point"]
+    ivs = palm_k_interval(finger, Ta=2.0)
+    assert bool(kr.feasible) and float(kr.K_min) == ivs[0][0] and float(kr.K_max) == ivs[-1][1]
+    # at each limiting pose R = T2 / T1 of the transmission at that K
+    for b, K in (("R_min", kr.K_at_R_min), ("R_max", kr.K_at_R_max)):
+        p = kr.poses[b]
+        m11, m12, m21, m22, dg, _ = sg.equilibrium.transmission_torques(float(p["theta1"]), float(p["theta2"]), finger)
+        T1, T2 = 2.0 * m11 + m12 * float(K) * dg, 2.0 * m21 + m22 * float(K) * dg
+        assert float(kr.__getattribute__(b)) == pytest.approx(float(T2 / T1), rel=1e-12)
+    assert float(kr.R_min) <= float(kr.R_max)
+    for gt in ("2-point", "4-point", "5-point"):
+        other = sg.k_ranges(finger, setup="palm")[gt]
+        assert not bool(other.feasible) and "not derived" in str(other.reason)
+
+
+def test_k_ranges_palm_broadcasts_and_says_why():
+    kr = sg.k_ranges(None, mu=[0.3, 0.5], r_obj=[[1.2], [50.0]], setup="palm")["3-point"]
+    assert kr.K_min.shape == (2, 2)
+    assert kr.feasible.tolist() == [[True, True], [False, False]]
+    assert "palm" in str(kr.reason[1, 0]) and str(kr.reason[0, 0]) == ""
+    tendon = sg.k_ranges(FINGERS["tendon"], setup="palm")["3-point"]
+    assert not bool(tendon.feasible) and "no K >= 0" in str(tendon.reason)
+    with pytest.raises(InvalidParameterError, match="setup"):
+        sg.k_ranges(None, setup="held")

@@ -360,6 +360,36 @@ def palm_k_interval(geometry: Finger | None = None, Ta: float = 1.0, mu: float =
     return tuple((float(a * Ta), float(b * Ta)) for a, b in ivs)
 
 
+def _limits(g: Finger, Ta: float, mu: float, r: float, n: int = N_CURVE) -> dict:
+    """The ``K`` hull of :func:`palm_k_interval` with the poses that attain its ends (trusts its input).
+
+    Returns ``{"feasible", "K_min", "K_max", "gaps", "lower", "upper", "reason"}``; ``lower`` and
+    ``upper`` hold ``theta1``, ``theta2`` [rad], ``p2`` [L], ``dgamma`` [rad] and ``R = T2 / T1``
+    [1] at the pose whose interval ends the hull.
+    """
+    c = _palm_curve(g, r, n)
+    lo, hi = _k_bounds(c, g.L1, mu)
+    good = lo <= hi
+    if not good.any():
+        if not c.geo_ok.any():
+            fn, lam, F_palm, _, _ = (a[0] for a in _conditions(c, g.L1, mu, np.array([1.0])))
+            return {"feasible": False, "reason": _why_empty(c, fn, lam, F_palm, mu)}
+        return {"feasible": False, "reason": "no K >= 0 gives a 3-point grasp on the palm: at every pose of the "
+                f"palm curve equilibrium needs fn <= 0, more friction than mu = {mu:g} or a palm that pulls"}
+    i_lo = int(np.flatnonzero(good)[np.argmin(lo[good])])
+    i_hi = int(np.flatnonzero(good)[np.argmax(hi[good])])
+
+    def pose(i: int, k: float) -> dict:
+        m11, m12, m21, m22, dg, _ = _transmission_torques(np.array([c.theta1[i]]), np.array([c.theta2[i]]), g)
+        T1, T2 = c.T1a[i] + c.T1k[i] * k, c.T2a[i] + c.T2k[i] * k
+        return {"theta1": float(c.theta1[i]), "theta2": float(c.theta2[i]), "p2": float(c.p2[i]),
+                "dgamma": float(dg[0]), "R": float(T2 / T1) if np.isfinite(k) and T1 != 0 else float("nan")}
+
+    ivs = palm_k_interval(g, Ta, mu, r, n=n)
+    return {"feasible": True, "K_min": float(lo[i_lo] * Ta), "K_max": float(hi[i_hi] * Ta), "gaps": len(ivs) - 1,
+            "lower": pose(i_lo, float(lo[i_lo])), "upper": pose(i_hi, float(hi[i_hi])), "reason": ""}
+
+
 def _k_bounds(c: _Curve, L1: float, mu: float) -> tuple[NDArray[np.float64], NDArray[np.float64]]:
     """Per pose, the interval ``[lo, hi]`` of ``k = K / Ta >= 0`` satisfying P1-P3 (``lo > hi``: none).
 

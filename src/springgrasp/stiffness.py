@@ -25,6 +25,7 @@ from .geometry import Finger, FingerGeometry, load_geometry
 from .kinematics import _j2_entries, _solve_linkage, wrap_angle
 from .grasptypes import GRASP_TYPES
 from .rbounds import _r_bounds, _variant
+from .palm import _limits as _palm_limits, setup_arg
 from .statics import _stiffness_for_ratio, _stiffness_for_transmission
 
 __all__ = ["KRange", "k_ranges", "k_at_bound"]
@@ -219,6 +220,7 @@ def k_ranges(
     r_obj: ArrayLike = 1.5,
     *,
     variant: str = "derived",
+    setup: str = "fixed",
 ) -> dict[str, KRange]:
     """Stiffness range of every grasp type (Section 4.1, Eq. 11, Fig. 8).
 
@@ -235,6 +237,17 @@ def k_ranges(
     variant : {"derived", "printed"}
         R bounds re-derived from the contact constraints (default) or as
         printed in the paper (see :mod:`springgrasp.rbounds`).
+    setup : {"fixed", "palm"}
+        ``"fixed"`` (default): the paper's ranges -- the object held in space and
+        the 3-point friction at the ``+mu`` end of the cone (Eqs. 35, 43, 55).
+        ``"palm"``: the object free on the symmetry line with the palm present;
+        the 3-point range is then the ``K`` at which a 3-point grasp *on the
+        palm* exists with static friction anywhere inside the cone and a palm
+        that pushes (:func:`springgrasp.palm.palm_k_interval`; its hull, with
+        ``R_min``, ``R_max`` = ``T2 / T1`` and the poses at the two limiting
+        states).  The 2-, 4- and 5-point ranges are not derived for this
+        set-up (with friction inside the cone their statics are indeterminate):
+        they come back not feasible, with that reason.
 
     Returns
     -------
@@ -252,7 +265,52 @@ def k_ranges(
     Ta_a = real_array("Ta", Ta, positive=True)
     mu_a = real_array("mu", mu, nonnegative=True)
     r_a = real_array("r_obj", r_obj, positive=True)
+    if setup_arg(setup) == "palm":
+        return _palm_k_ranges(g, Ta_a, mu_a, r_a)
     return _k_ranges(g, Ta_a, mu_a, r_a, _variant(variant))
+
+
+_MSG_PALM_ONLY_3 = ("not derived here: with static friction anywhere inside the cone this "
+                    "grasp type's statics are indeterminate (the palm set-up is derived for the 3-point grasp)")
+
+
+def _palm_k_ranges(g: Finger, Ta_a: NDArray, mu_a: NDArray, r_a: NDArray) -> dict[str, KRange]:
+    """Kernel of :func:`k_ranges` with ``setup="palm"``: trusts its input."""
+    Ta_b, mu_b, r_b = np.broadcast_arrays(Ta_a, mu_a, r_a)
+    shape = Ta_b.shape
+    nan = np.full(shape, np.nan)
+    keys = ("K_min", "K_max", "K_at_R_min", "K_at_R_max", "R_min", "R_max")
+    vals = {k: nan.copy() for k in keys}
+    pose_keys = ("theta1", "theta2", "p1", "p2", "gamma")
+    poses = {b: {k: nan.copy() for k in pose_keys} for b in ("R_min", "R_max")}
+    feas = np.zeros(shape, bool)
+    why = np.full(shape, "", dtype=object)
+    for idx in np.ndindex(shape):
+        lim = _palm_limits(g, float(Ta_b[idx]), float(mu_b[idx]), float(r_b[idx]))
+        if not lim["feasible"]:
+            why[idx] = lim["reason"]
+            continue
+        feas[idx] = True
+        vals["K_min"][idx], vals["K_max"][idx] = lim["K_min"], lim["K_max"]
+        ends = sorted(((lim["lower"], lim["K_min"]), (lim["upper"], lim["K_max"])),
+                      key=lambda e: (np.nan_to_num(e[0]["R"], nan=np.inf), e[1]))
+        for b, (pose, K) in zip(("R_min", "R_max"), ends):
+            vals["K_at_" + b][idx], vals[b][idx] = K, pose["R"]
+            for k in ("theta1", "theta2", "p2"):
+                poses[b][k][idx] = pose[k]
+            poses[b]["gamma"][idx] = pose["dgamma"] + g.gamma0
+    out: dict[str, KRange] = {}
+    for gt in GRASP_TYPES:
+        if gt == "3-point":
+            out[gt] = KRange(gt, vals["K_min"], vals["K_max"], vals["K_at_R_min"], vals["K_at_R_max"],
+                             vals["R_min"], vals["R_max"], feas, feas & (vals["K_min"] >= 0), poses,
+                             (("3-point on the palm", np.where(feas, 0, 1), why.astype(str)),))
+        else:
+            no = np.zeros(shape, bool)
+            out[gt] = KRange(gt, nan, nan, nan, nan, nan, nan, no, no,
+                             {b: {k: nan for k in pose_keys} for b in ("R_min", "R_max")},
+                             (("palm set-up", np.ones(shape, int), np.full(shape, _MSG_PALM_ONLY_3)),))
+    return out
 
 
 def _k_ranges(g: FingerGeometry, Ta_a: NDArray, mu_a: NDArray, r_a: NDArray, variant: str) -> dict[str, KRange]:
