@@ -51,7 +51,12 @@ range, then a refinement of the best point instead of the bounded search.
 * ``K_peak`` is the best of the range's points and of the wide sweep's points outside the range
   (21 over ``[0, K_wide]``).
 
-The 5-point area (Eq. 15) does not depend on K and is the paper's under both metrics.
+``metric="palm"`` is the area of the 3-point plane from which the closing, with the object
+free on the symmetry line and the palm present, ends in a 3-point grasp on the palm
+(:func:`springgrasp.stability.palm_motion.area_grid_palm`, the cells of :data:`COULOMB_GRID`);
+it is found as the Coulomb-aware optimum is, and on the 4-point plane it is the Coulomb-aware area.
+
+The 5-point area (Eq. 15) does not depend on K and is the paper's under every metric.
 
 Robust design
 -------------
@@ -120,7 +125,12 @@ COULOMB_ROUNDS = (4, 3)
 
 
 def _area(plane: GraspPlane, K: NDArray[np.float64], Ta: float, metric: str = "paper") -> NDArray[np.float64]:
-    if metric == "coulomb" and plane.grasp_type != "5-point":
+    if metric == "palm" and plane.grasp_type == "3-point":
+        from .stability import palm_motion as _palm
+
+        n_theta, n_p, levels, _ = COULOMB_GRID
+        return _palm.area_grid_palm(plane, np.asarray(K, dtype=float) / Ta, n_theta, n_p, levels)
+    if metric in ("coulomb", "palm") and plane.grasp_type != "5-point":
         from .stability import motion as _motion
 
         n_theta, n_p, levels, n_steps = COULOMB_GRID
@@ -490,9 +500,9 @@ def design(
         ``feasible``, ``reason`` (default: :func:`springgrasp.stiffness.k_ranges`).
     progress : callable, optional
         Called as ``progress(done, total)``.
-    metric : {"paper", "coulomb"}
-        The area ``S(K)`` that is maximised: the paper's Eq. (63), or the
-        Coulomb-aware area (module docstring).  Default ``"paper"``.
+    metric : {"paper", "coulomb", "palm"}
+        The area ``S(K)`` that is maximised: the paper's Eq. (63), the
+        Coulomb-aware area or the palm-aware one (module docstring).  Default ``"paper"``.
     """
     g, Ta, mu, r_obj, rule, metric, n_k = _conditions(geometry, Ta, mu, r_obj, theta1_rule, metric, n_k, robust=False)
     K_wide = 10.0 * Ta if K_wide is None else real_scalar("K_wide", K_wide, positive=True)
@@ -536,7 +546,7 @@ def _design_grasp_type(grasp_type, entry, Ta, mu, r_obj, g, theta1_rule, n_k, K_
             return GraspTypeDesign(grasp_type, False, why, nan, nan, (nan, nan), nan, nan, none, none, nan, nan, nan)
     feas, kmin, kmax, reason = _range_of(entry) if entry is not None else (False, nan, nan, "")
     lo, hi = (max(kmin, 0.0), kmax) if feas else (nan, nan)
-    coulomb = metric == "coulomb" and grasp_type != "5-point"
+    coulomb = metric != "paper" and grasp_type != "5-point"  # a step function of K: refined, not searched
     # one vectorised evaluation for the wide sweep and the sweep over the range; the
     # Coulomb-aware design takes the wide sweep outside the range only (inside, the range's
     # own points count)
@@ -686,7 +696,7 @@ def robust_design(
         :func:`springgrasp.stiffness.k_ranges` (the default).
     progress : callable, optional
         ``progress(done, total)``.
-    metric : {"paper", "coulomb"}
+    metric : {"paper", "coulomb", "palm"}
         The area of every sample and of the nominal design (see :func:`design`).
     """
     g, Ta, mu, r_obj, rule, metric, n_k = _conditions(geometry, Ta, mu, r_obj, theta1_rule, metric, n_k, robust=True)
@@ -758,7 +768,7 @@ def _robust_design(g: FingerGeometry, Ta: float, mu: float, r_obj: float, mus: N
             mu_s, r_s = float(M[idx]), float(Rr[idx])
             if gt == "5-point":
                 key: tuple = ("5",)
-            elif gt == "3-point" and g._theta1_free and theta1_rule in (None, "palm", "tangent"):
+            elif gt == "3-point" and g._theta1_free and theta1_rule in (None, "palm", "tangent") and metric != "palm":
                 key = (mu_s,)
             else:
                 key = (mu_s, r_s)
@@ -785,7 +795,7 @@ def _robust_design(g: FingerGeometry, Ta: float, mu: float, r_obj: float, mus: N
             pid, kk = np.nonzero(need)
             if gt == "5-point" or all(_boundary._constant(p) for p in plane_list):
                 vals = np.full(pid.size, float(_boundary.area(plane_list[0], np.array(K[0] / Ta))))
-            elif metric == "coulomb":  # one grid evaluation per plane over the K it needs
+            elif metric != "paper":  # one grid evaluation per plane over the K it needs
                 vals = np.empty(pid.size)
                 for q in np.unique(pid):
                     sel = pid == q
@@ -823,7 +833,7 @@ def _robust_design(g: FingerGeometry, Ta: float, mu: float, r_obj: float, mus: N
             interval = (ilo, ihi) if ilo <= ihi else (math.nan, math.nan)
         else:
             interval = (math.nan, math.nan)
-        if metric == "coulomb" and gt != "5-point" and Kc.size > 1:
+        if metric != "paper" and gt != "5-point" and Kc.size > 1:
             # both curves refined together (module docstring), the ends of the robust interval
             # (the worst case is 0 outside it) evaluated first
             ends = np.array([e for e in interval if math.isfinite(e) and Klo <= e <= Khi and not np.any(Kc == e)])

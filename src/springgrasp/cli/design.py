@@ -4,7 +4,7 @@ Usage::
 
     springgrasp design --ta TA --mu MU --r-obj R [--geometry FILE.json] [--json]
                        [--mu-range LO HI] [--r-obj-range LO HI] [--n-k N]
-                       [--metric paper|coulomb]
+                       [--metric paper|coulomb|palm]
 
 With ``--json`` the output is one JSON object whose ``"grasp_types"`` maps
 ``"3-point"``, ``"4-point"``, ``"5-point"`` to ``"K_min"``, ``"K_max"`` (the K
@@ -14,8 +14,8 @@ depend on K, the midpoint of the range), ``"S_max"`` [rad] and the sampled
 curve ``"S_of_K"`` (lists ``"K"`` and ``"S"``).  ``--mu-range`` and/or
 ``--r-obj-range`` add the robust design (``"robust"``).  ``"best_grasp_type"``
 names the grasp type with the largest area, ``"metric"`` the area used:
-``"paper"`` (default; Eq. 63) or ``"coulomb"`` (the Coulomb-aware area of
-:mod:`springgrasp.design`, which predicts the simulated gripper: a grid refined
+``"paper"`` (default; Eq. 63), ``"coulomb"`` or ``"palm"`` (the Coulomb-aware and the
+palm-aware area of :mod:`springgrasp.design`: a grid refined
 at the region's boundary, 21 K per range and a refinement of the optimum, whose
 spacing ``"K_opt_step"`` [N m/rad] says how far ``K_opt`` is resolved).  The keys ``"modes"`` and
 ``"best_mode"`` are copies of ``"grasp_types"`` and ``"best_grasp_type"``
@@ -69,9 +69,10 @@ def add_parser(subparsers: Any) -> argparse.ArgumentParser:
                    help="points of the K sweep (default 401, robust 201; with --metric coulomb 21, robust 21)")
     p.add_argument("--samples", type=count("--samples"), default=5,
                    help="samples per range in the robust design (default 5)")
-    p.add_argument("--metric", choices=("paper", "coulomb"), default="paper",
+    p.add_argument("--metric", choices=("paper", "coulomb", "palm"), default="paper",
                    help="area maximised: 'paper' (Eq. 63, default) or 'coulomb' (Coulomb friction, cylinder "
-                        "trajectory, release where F2 <= 0: the rule that predicts the simulation)")
+                        "trajectory, release where F2 <= 0) or 'palm' (the object free with the palm present: "
+                        "the closings that end in a 3-point grasp on the palm)")
     p.set_defaults(func=run)
     return p
 
@@ -114,6 +115,10 @@ def _progress_for(args: argparse.Namespace):
 
 
 # --------------------------------------------------------------------------- result
+#: The rule of each grid metric, in words.
+_RULE = {"coulomb": "Coulomb-aware", "palm": "palm-aware"}
+
+
 def _grid_words() -> str:
     """The grid of the Coulomb-aware area, in words."""
     from ..design import COULOMB_GRID
@@ -165,7 +170,7 @@ def design_result(geometry, Ta: float, mu: float, r_obj: float, mu_range=None, r
         Samples per range in the robust design.
     progress : callable, optional
         ``progress(done, total)``.
-    metric : {"paper", "coulomb"}
+    metric : {"paper", "coulomb", "palm"}
         Area maximised (see :func:`springgrasp.design.design`).
     """
     from .._validation import choice_arg
@@ -190,7 +195,7 @@ def design_result(geometry, Ta: float, mu: float, r_obj: float, mu_range=None, r
         "geometry": geometry.to_dict(),
         "metric": metric,
         "method": ("S by the boundary integral (method a) of springgrasp.stability" if metric == "paper" else
-                   "S by the Coulomb-aware rule (springgrasp.stability.stability_area, method='grid', metric='coulomb', "
+                   f"S by the {_RULE[metric]} rule (springgrasp.stability.stability_area, method='grid', metric='{metric}', "
                    f"{_grid_words()}); K_opt refined around the best of the sweep")
                   + "; K ranges from springgrasp.stiffness.k_ranges",
         "units": {"K": "N m / rad", "S": "rad (area in the plane theta2 [rad] x p2 / L2)"},
@@ -285,7 +290,7 @@ def run(args: argparse.Namespace) -> int:
         note = e.get("reason", e.get("note", ""))
         print(f"{gt:8s} {_fmt(e['K_min']):>9s} {_fmt(e['K_max']):>9s} {_fmt(e['K_opt']):>9s} {_fmt(e['S_max']):>8s}  {note}")
     print("K in N m / rad; S in rad (area in the plane theta2 x p2/L2, "
-          + ("boundary integral of Eq. 63)" if res["metric"] == "paper" else f"Coulomb-aware rule, {_grid_words()})"))
+          + ("boundary integral of Eq. 63)" if res["metric"] == "paper" else f"{_RULE[res['metric']]} rule, {_grid_words()})"))
     _print_outlook(res["outlook"])
     if "robust" in res:
         rb = res["robust"]

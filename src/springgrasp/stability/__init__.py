@@ -222,9 +222,10 @@ def grasp_plane(
 
 #: Methods of :func:`stability_area`.
 METHODS = ("boundary", "grid")
-#: Stability metrics of method (b): ``"paper"`` (the paper's construction) or
-#: ``"coulomb"`` (Coulomb sign rule, cylinder trajectory, release test).
-METRICS = ("paper", "coulomb")
+#: Stability metrics of method (b): ``"paper"`` (the paper's construction),
+#: ``"coulomb"`` (Coulomb sign rule, cylinder trajectory, release test) or ``"palm"``
+#: (the object free with the palm present, 3-point plane: :mod:`springgrasp.stability.palm_motion`).
+METRICS = ("paper", "coulomb", "palm")
 
 
 def _k_over_ta(K: ArrayLike, Ta: Any) -> tuple[NDArray[np.float64], float]:
@@ -283,14 +284,17 @@ def stability_area(
         only one method (a) computes); ``"coulomb"`` follows the motion with
         the Coulomb sign rule, on the trajectories of a distal phalanx sliding
         on the cylinder of radius ``r_obj``, and ends it where ``F2 <= 0``
-        (3- and 4-point grasps).
+        (3- and 4-point grasps); ``"palm"`` counts the states whose motion,
+        with the object free on the symmetry line and the palm present, ends
+        in a 3-point grasp on the palm (3-point plane only;
+        :mod:`springgrasp.stability.palm_motion`).
     n_gauss : int
         Method (a): Gauss-Legendre nodes per interval of ``sqrt(C)``.
     n_theta, n_p, n_steps : int
         Method (b): grid cells and lattice steps (``n_steps`` defaults to
         ``4 n_theta``).
     levels : int
-        Method (b) with ``metric="coulomb"``: splits of the cells at the
+        Method (b) with ``metric="coulomb"`` or ``"palm"``: splits of the cells at the
         region's boundary (default 0, the plain grid count; see
         :func:`springgrasp.stability.motion.area_grid_coulomb`).
     """
@@ -298,8 +302,8 @@ def stability_area(
     method = choice_arg("method", method, METHODS)
     metric = choice_arg("metric", metric, METRICS)
     levels = int_arg("levels", levels, 0)
-    if levels and not (method == "grid" and metric == "coulomb"):
-        raise InvalidParameterError("levels", "the cells are split with method='grid', metric='coulomb' only")
+    if levels and not (method == "grid" and metric != "paper"):
+        raise InvalidParameterError("levels", "the cells are split with method='grid', metric='coulomb' or 'palm' only")
     if levels > 6:
         raise InvalidParameterError("levels", "must be <= 6 (each level doubles the boundary's cells)")
     plane = GraspPlane(geometry, grasp_type, mu, r_obj, theta1_rule=theta1_rule)
@@ -316,6 +320,10 @@ def stability_area(
     n_steps = 4 * n_theta if n_steps is None else int_arg("n_steps", n_steps, 4)
     if metric == "coulomb":
         return motion.area_grid_coulomb(plane, k, n_theta, n_p, n_steps, levels)
+    if metric == "palm":
+        from . import palm_motion
+
+        return palm_motion.area_grid_palm(plane, k, n_theta, n_p, levels)
     return motion.area_grid(plane, k, n_theta, n_p, n_steps)
 
 

@@ -877,16 +877,19 @@ def _held(plane: PlaneSetup, lat: Lattice, ks: NDArray, n_theta: int, n_p: int, 
 
 
 def _refined_area(plane: PlaneSetup, ks: NDArray, n_theta: int, n_p: int, n_steps: int, levels: int,
-                  rooks: bool = True) -> tuple[NDArray[np.float64], list[int]]:
+                  rooks: bool = True, held=None) -> tuple[NDArray[np.float64], list[int]]:
     """Area of :func:`area_grid_coulomb` for the ``K / Ta`` of ``ks``, and the cells
     classified at each level (summed over ``ks``).  ``rooks=False``: the last split
     classifies the quarters like the others (then the count is that of the grid
-    ``2^levels`` times as fine wherever no feature is missed)."""
-    lat = coulomb_lattice(plane, ks, n_steps=n_steps)
+    ``2^levels`` times as fine wherever no feature is missed).  ``held(ks, n_theta, n_p,
+    row, i, j)``: another motion's test of :func:`_held` (default: the Coulomb-aware one)."""
+    if held is None:
+        lat = coulomb_lattice(plane, ks, n_steps=n_steps)
+        held = lambda *a: _held(plane, lat, *a)  # noqa: E731
     nk = ks.size
     cell = (plane.theta_top - plane.theta_lo) / (n_theta * n_p)  # [rad] in the plane (theta2, p2 / L2)
     I, J = np.meshgrid(np.arange(n_theta), np.arange(n_p), indexing="ij")
-    lab = _held(plane, lat, ks, n_theta, n_p, None, I.ravel(), J.ravel()).reshape(nk, n_theta, n_p)
+    lab = held(ks, n_theta, n_p, None, I.ravel(), J.ravel()).reshape(nk, n_theta, n_p)
     area = np.count_nonzero(lab, axis=(1, 2)) * cell
     counts = [int(lab.size)]
     if levels == 0:
@@ -902,7 +905,7 @@ def _refined_area(plane: PlaneSetup, ks: NDArray, n_theta: int, n_p: int, n_step
         r_ = np.repeat(r_, 4)
         i_ = m * np.repeat(i_, 4) + np.tile(a, i_.size)
         j_ = m * np.repeat(j_, 4) + np.tile(b, j_.size)
-        h_ = _held(plane, lat, ks, nt, npp, r_, i_, j_)
+        h_ = held(ks, nt, npp, r_, i_, j_)
         counts.append(int(r_.size))
         area += np.bincount(r_, weights=h_ * cell, minlength=nk)
         if lev == levels:
