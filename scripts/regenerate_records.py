@@ -11,6 +11,13 @@ Usage::
     python scripts/regenerate_records.py --sample 500 [--perturb 1e-12] [--workers 2] [--seed 0]
     python scripts/regenerate_records.py --sample 500 --store   # both runs, into data/sim_regeneration.json
     python scripts/regenerate_records.py --check-ranges         # tests/data/sim_check_ranges.json
+    python scripts/regenerate_records.py --all-files --sample 100 --store   # every records file
+
+``--all-files`` re-simulates a random sample of ``--sample`` records of every stored records file
+(``--files NAME ...`` only those, replacing their entries in the stored document) from the stored
+starts and, with ``--store``, writes ``data/sim_regeneration_files.json``: per file the counts of
+springgrasp.sim.regeneration.RegenerationReport, the knife edges (a distal contact within
+KNIFE_EDGE_P2 = 1e-3 L of the distal joint, stored or new) counted apart, and every changed outcome.
 
 ``--check-ranges`` stores, for the small sample the tests re-simulate in CI
 (springgrasp.sim.regeneration.check_sample), the range of every closing over 32 perturbed
@@ -61,7 +68,11 @@ def main(argv=None) -> int:
                     help="store the perturbed ranges of the CI sample in tests/data/sim_check_ranges.json")
     ap.add_argument("--store", action="store_true",
                     help=f"run from the stored starts and from starts {PERTURBATION:g} away; write data/sim_regeneration.json")
+    ap.add_argument("--all-files", action="store_true", help="a sample of every stored records file")
+    ap.add_argument("--files", nargs="+", default=None, metavar="NAME", help="with --all-files: only these files")
     args = ap.parse_args(argv)
+    if args.all_files:
+        return all_files(args)
     if args.check_ranges:
         header, recs = read_records()
         keys = check_sample(recs, header)
@@ -93,6 +104,44 @@ def main(argv=None) -> int:
         path = DATA / "sim_regeneration.json"
         path.write_text(json.dumps(out, indent=1) + "\n")
         print(f"wrote {path}", file=sys.stderr)
+    return 0
+
+
+def all_files(args) -> int:
+    from springgrasp.sim.regeneration import KNIFE_EDGE_P2, records_files, regenerate_files
+
+    path = DATA / "sim_regeneration_files.json"
+    names = args.files or records_files()
+    t0 = time.time()
+
+    def progress(name, rep):
+        print(f"--- {name} ({time.time() - t0:.0f} s)\n{rep.summary()}\n"
+              f"knife edges: {rep.n_knife_edge_same_outcome}/{rep.n_knife_edge} same outcome; decided off the "
+              f"edges: {rep.n_decided_off_edge_same_outcome}/{rep.n_decided_off_edge}", flush=True)
+        for d in rep.differing:
+            print(f"    {d['key']}: {d['stored']} -> {d['new']} (settled {d['settled']}, p2/L2 {d['p2_over_L2']}, "
+                  f"knife edge {d['knife_edge']}, decided {d['decided']})", flush=True)
+
+    with ProcessPoolExecutor(args.workers) if args.workers > 1 else _Serial() as ex:
+        res = regenerate_files(args.sample, seed=args.seed, names=names, executor=ex if args.workers > 1 else None,
+                               progress=progress)
+    if not args.store:
+        return 0
+    doc = json.loads(path.read_text()) if args.files and path.exists() else {"files": {}}
+    doc.update({"_about": "Written by scripts/regenerate_records.py --all-files --store: a random sample of every "
+                          "stored records file re-simulated from its stored starts (springgrasp.sim.regeneration."
+                          "regenerate_files); a knife edge is a record whose distal contact, stored or new, lies "
+                          "within knife_edge_p2 of the distal joint.",
+                "machine": machine(), "sample": args.sample, "seed": args.seed, "knife_edge_p2": KNIFE_EDGE_P2})
+    doc["files"].update(res["files"])
+    tot = {}
+    for d in doc["files"].values():
+        for k, v in d.items():
+            if k.startswith("n_") and k != "n_records":
+                tot[k] = tot.get(k, 0) + v
+    doc["total"] = tot
+    path.write_text(json.dumps(doc, indent=1) + "\n")
+    print(f"wrote {path}", file=sys.stderr)
     return 0
 
 

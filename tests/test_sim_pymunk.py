@@ -33,8 +33,6 @@ def _joint_torques(theta1, theta2, K, Ta=1.0):
 @pytest.mark.parametrize("call, name", [
     (lambda: SimParams(engine="bullet"), "engine"),
     (lambda: SimParams(engine=None), "engine"),
-    (lambda: simulate(1.0, 1.0, __import__("springgrasp.fingers", fromlist=["x"]).FourBarFinger(), K=1.0, params=PM),
-     "engine"),
     (lambda: simulate(1.0, 1.0, None, K=1.0, params=PM.replace(object_free_x=True)), "object_free_x"),
 ])
 def test_invalid_engine_settings_name_the_parameter(call, name):
@@ -172,3 +170,48 @@ def test_stored_engine_comparison_matches_the_records():
     assert doc["throughput"]["pymunk"]["sims_per_cpu_s"] > 0 and doc["throughput"]["mujoco"]["sims_per_cpu_s"] > 0
     with pytest.raises(InvalidParameterError):
         load_engine_comparison(TABLE1.__class__.__name__ + ".missing.json")
+
+
+@pytest.mark.parametrize("finger, K", [(__import__("springgrasp").FourBarFinger(theta2_rest_deg=60.0), 1.0),
+                                       (__import__("springgrasp").TendonFinger(r1=0.3, r2=0.15), 0.5)],
+                         ids=["four-bar", "tendon"])
+def test_pymunk_fingers_rest_where_the_transmission_balances_the_spring(finger, K):
+    """The four-bar and the tendon finger in pymunk, theta1 locked and nothing touching: the distal
+    joint comes to rest where the transmission's T2 = m21 Ta + m22 K dgamma vanishes (Eqs. T2, T3;
+    the four-bar with a rest angle of 60 deg, so that the root is inside the joint range).
+    Measured: 6e-11 rad (four-bar), 4e-10 rad (tendon)."""
+    import dataclasses
+
+    from scipy.optimize import brentq
+
+    from springgrasp.equilibrium import transmission_torques
+    from springgrasp.kinematics import solve_linkage
+    from springgrasp.sim.finger_models import has_linkage
+    from springgrasp.sim.pymunk_gripper import PymunkGripper
+    from springgrasp.sim.run import _initial_state
+
+    t1, Ta = 0.9, 1.0
+    init = dataclasses.replace(_initial_state(0.6, 1.0, finger, 0.1, True), theta1=t1)
+    if has_linkage(finger):
+        pose = solve_linkage(t1, 0.6, finger)
+        init = dataclasses.replace(init, phi1=float(pose.phi1), gamma=float(pose.gamma))
+    grip = PymunkGripper(finger, K, 0.5, 0.1, SimParams(fixed_object=True), (0.0, 50.0), init)
+    grip.space.add(grip.pm.RotaryLimitJoint(grip.space.static_body, grip.b_prox, t1, t1))
+    grip.set_load(K, Ta)
+    grip.step(20000)
+    assert grip.max_speed() < 1e-6
+    T2 = lambda x: float((lambda m: m[2] * Ta + m[3] * K * m[4])(transmission_torques(t1, x, finger)))  # noqa: E731
+    assert grip.theta2() == pytest.approx(brentq(T2, 0.05, 3.0), abs=1e-6)
+    assert grip.theta1() == pytest.approx(t1, abs=1e-9)
+
+
+@pytest.mark.parametrize("finger", [__import__("springgrasp").FourBarFinger(),
+                                    __import__("springgrasp").TendonFinger(r1=0.3, r2=0.15)], ids=["four-bar", "tendon"])
+def test_pymunk_closing_runs_for_the_other_fingers(finger):
+    from springgrasp.sim.model import theta2_limits
+    from springgrasp.sim.run import OUTCOMES
+
+    r = simulate(1.2, 1.5, finger, K=0.5, params=STUDY)
+    assert r.outcome in OUTCOMES and r.outcome != "infeasible"
+    lo, hi = theta2_limits(finger)
+    assert lo - 1e-3 <= r.theta2 <= hi + 1e-3 and 0.0 < r.p2 <= finger.L2 + 1e-3

@@ -145,8 +145,8 @@ class SimParams:
         Physics engine of the closing: MuJoCo (soft convex contacts, the
         linkage as bodies with an equality constraint; this module) or pymunk
         (2-D rigid bodies, hard contacts, an impulse solver, the linkage closed
-        by a pivot joint; :mod:`springgrasp.sim.pymunk_gripper`, the paper's
-        finger only).  ``impratio`` is MuJoCo's only; ``contact_timeconst`` is
+        by a pivot joint; :mod:`springgrasp.sim.pymunk_gripper`, every finger
+        of :mod:`springgrasp.fingers`).  ``impratio`` is MuJoCo's only; ``contact_timeconst`` is
         also the time constant with which pymunk corrects joint drift and
         contact overlap.  Default "mujoco".
     """

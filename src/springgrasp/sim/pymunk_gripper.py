@@ -32,9 +32,19 @@ most ``collision_slop`` = 1e-4 L (far below the 0.02 L2 that separates a fingert
 the solver pushes it apart; joint drift and contact overlap decay with MuJoCo's constraint time
 constant; ``iterations`` = 30: on 60 closings (20 level-0 cells at K = 2.5, 6, 8) 10, 30 and 60
 iterations, and 30 with half the time step, give the same outcomes and labels (30 costs 13 % more
-than 10).  Only the paper's finger
-(:class:`~springgrasp.geometry.FingerGeometry`) is built.  :func:`springgrasp.sim.run.simulate` runs
-the closing (``SimParams(engine="pymunk")``).
+than 10).
+
+The other fingers of :mod:`springgrasp.fingers`, as in :mod:`springgrasp.sim.finger_models`:
+
+* the four-bar finger: the paper's bodies for its linkage (``d = 0``), the rotary spring between
+  links a and b at stiffness 0 (its damper stays), and the torsion spring on the distal joint
+  instead, ``K (theta2 - theta2_rest)`` (Eq. T3);
+* the tendon finger: the two phalanges only; the tendon's tension ``Ta / r1`` as the joint torques
+  it gives, ``Ta`` at the proximal and ``Ta r2 / r1`` at the distal joint (Eq. T2: body torques
+  ``Ta (1 - r2 / r1)`` on the proximal and ``Ta r2 / r1`` on the distal phalanx), and the torsion
+  spring on the distal joint.
+
+:func:`springgrasp.sim.run.simulate` runs the closing (``SimParams(engine="pymunk")``).
 """
 from __future__ import annotations
 
@@ -45,6 +55,7 @@ import numpy as np
 
 from ..errors import InvalidParameterError
 from ..geometry import FingerGeometry
+from .finger_models import has_linkage
 from .model import SimParams, spring_reference, theta2_limits
 
 __all__ = ["SOLVER"]
@@ -79,8 +90,6 @@ class PymunkGripper:
         except ImportError as exc:  # pragma: no cover - depends on the environment
             raise ImportError("the pymunk engine needs pymunk: pip install springgrasp[sim]") from exc
 
-        if not isinstance(g, FingerGeometry):
-            raise InvalidParameterError("engine", f"the pymunk engine builds the paper's finger only, not a {g.kind} finger")
         if p.object_free_x:
             raise InvalidParameterError("object_free_x", "the pymunk engine holds the object on the symmetry line")
         sv = dict(SOLVER if solver is None else solver)
@@ -103,14 +112,17 @@ class PymunkGripper:
         fin_filter = pymunk.ShapeFilter(categories=_FINGER, mask=_OBJECT)
         obj_filter = pymunk.ShapeFilter(categories=_OBJECT, mask=_FINGER)
         self.sides = ("R",) if p.fixed_object else ("R", "L")
-        ref = spring_reference(g)
-        q_gamma = g.gamma_sign * (init.gamma - g.gamma_offset)
-        q_gamma = ref + math.remainder(q_gamma - ref, 2 * math.pi)
+        lk = g if isinstance(g, FingerGeometry) else getattr(g, "linkage", None) if has_linkage(g) else None
+        ref = q_gamma = math.nan
+        if lk is not None:
+            ref = spring_reference(lk)
+            q_gamma = lk.gamma_sign * (init.gamma - lk.gamma_offset)
+            q_gamma = ref + math.remainder(q_gamma - ref, 2 * math.pi)
         self.springs, self.motors, self.fingers = [], [], {}
         self.loop_pins = []
         for s in self.sides:
             sg = 1.0 if s == "R" else -1.0
-            self.fingers[s] = self._finger(sg, g, p, init.theta1, init.theta2, init.phi1, init.phi1 + q_gamma, ref,
+            self.fingers[s] = self._finger(sg, g, lk, p, init.theta1, init.theta2, init.phi1, init.phi1 + q_gamma, ref,
                                            c, t, fin_filter, static)
         # the object
         if p.fixed_object:
@@ -142,16 +154,15 @@ class PymunkGripper:
                 con.error_bias = self._jbias
         self.space.add(*constraints)
 
-    def _finger(self, sg, g, p, t1, t2, phi1, phi2, ref, c, t, filt, static):
-        """One finger; ``sg = -1`` mirrors it about the symmetry line (x -> -x, angle -> pi - angle)."""
+    def _finger(self, sg, g, lk, p, t1, t2, phi1, phi2, ref, c, t, filt, static):
+        """One finger; ``sg = -1`` mirrors it about the symmetry line (x -> -x, angle -> pi - angle);
+        ``lk`` is its a-b-c linkage (None: the tendon finger)."""
         pm = self.pm
         ang = (lambda a: a) if sg > 0 else (lambda a: math.pi - a)
         mir = lambda v: (sg * v[0], v[1])  # noqa: E731 - world points
         loc = lambda v: (v[0], sg * v[1])  # noqa: E731 - body points
         O1 = (g.L0, 0.0)
         O2 = (g.L0 + g.L1 * math.cos(t1), g.L1 * math.sin(t1))
-        M = (g.L0 + g.d * math.cos(g.alpha), g.d * math.sin(g.alpha))
-        A = (M[0] + g.a * math.cos(phi1), M[1] + g.a * math.sin(phi1))
         rho = p.density
         # phalanges: boxes L x t x 1 (the MJCF's depth), the inner face on the body's x axis
         def phalanx(L, pos, angle, extra=None):
@@ -173,9 +184,26 @@ class PymunkGripper:
             self.space.add(body, shape)
             return body, shape
 
-        Bc = (g.c * math.cos(g.psi), g.psi_sign * g.c * math.sin(g.psi))  # end of link c, distal frame
-        mc, Ic = _bar(g.c, t, rho)
+        lo, hi = self.theta2_range
         prox, prox_shape = phalanx(g.L1, O1, t1)
+        out = {"prox": prox, "prox_shape": prox_shape, "sg": sg}
+        if lk is None:  # the tendon finger: the phalanges, the tendon's joint torques and the distal spring
+            dist, dist_shape = phalanx(g.L2, O2, t1 + t2)
+            self._add(pm.PivotJoint(static, prox, mir(O1), (0.0, 0.0)),
+                      pm.PivotJoint(prox, dist, (g.L1, 0.0), (0.0, 0.0)),
+                      pm.RotaryLimitJoint(prox, dist, lo if sg > 0 else -hi, hi if sg > 0 else -lo))
+            spring = pm.DampedRotarySpring(dist, prox, sg * g.theta2_rest, 0.0, 0.0)  # theta2 (Eq. T3)
+            self.space.add(spring,
+                           pm.DampedRotarySpring(static, prox, 0.0, 0.0, c),  # theta1
+                           pm.DampedRotarySpring(prox, dist, 0.0, 0.0, c))  # theta2
+            self.springs.append(spring)
+            k2 = g.r2 / g.r1
+            self.motors += [(prox, sg * (1.0 - k2)), (dist, sg * k2)]  # joint torques Ta, Ta r2 / r1 (Eq. T2)
+            return out | {"dist": dist, "dist_shape": dist_shape}
+        M = (lk.L0 + lk.d * math.cos(lk.alpha), lk.d * math.sin(lk.alpha))
+        A = (M[0] + lk.a * math.cos(phi1), M[1] + lk.a * math.sin(phi1))
+        Bc = (lk.c * math.cos(lk.psi), lk.psi_sign * lk.c * math.sin(lk.psi))  # end of link c, distal frame
+        mc, Ic = _bar(lk.c, t, rho)
         dist, dist_shape = phalanx(g.L2, O2, t1 + t2, (mc, Ic, np.array(Bc) / 2))
 
         def link(length, pos, angle):
@@ -187,14 +215,13 @@ class PymunkGripper:
             self.space.add(body)
             return body
 
-        la = link(g.a, M, phi1)
-        lb = link(g.b, A, phi2)
-        lo, hi = self.theta2_range
-        loop = pm.PivotJoint(lb, dist, (g.b, 0.0), loc(Bc))
+        la = link(lk.a, M, phi1)
+        lb = link(lk.b, A, phi2)
+        loop = pm.PivotJoint(lb, dist, (lk.b, 0.0), loc(Bc))
         self._add(pm.PivotJoint(static, prox, mir(O1), (0.0, 0.0)),
                   pm.PivotJoint(prox, dist, (g.L1, 0.0), (0.0, 0.0)),
                   pm.PivotJoint(static, la, mir(M), (0.0, 0.0)),
-                  pm.PivotJoint(la, lb, (g.a, 0.0), (0.0, 0.0)),
+                  pm.PivotJoint(la, lb, (lk.a, 0.0), (0.0, 0.0)),
                   loop,
                   pm.RotaryLimitJoint(prox, dist, lo if sg > 0 else -hi, hi if sg > 0 else -lo))
         spring = pm.DampedRotarySpring(lb, la, sg * ref, 0.0, c)  # q = phi2 - phi1 (relative angle b - a)
@@ -202,11 +229,15 @@ class PymunkGripper:
                        pm.DampedRotarySpring(static, prox, 0.0, 0.0, c),  # theta1
                        pm.DampedRotarySpring(prox, dist, 0.0, 0.0, c),  # theta2
                        pm.DampedRotarySpring(static, la, 0.0, 0.0, c))  # phi1
-        self.springs.append(spring)
+        if isinstance(g, FingerGeometry):
+            self.springs.append(spring)
+        else:  # the four-bar finger: the spring on the distal joint (Eq. T3), the a-b hinge only damped
+            distal = pm.DampedRotarySpring(dist, prox, sg * g.theta2_rest, 0.0, 0.0)
+            self.space.add(distal)
+            self.springs.append(distal)
         self.motors.append((la, sg))
         self.loop_pins.append(loop)
-        return {"prox": prox, "dist": dist, "a": la, "b": lb, "prox_shape": prox_shape, "dist_shape": dist_shape,
-                "sg": sg}
+        return out | {"dist": dist, "a": la, "b": lb, "dist_shape": dist_shape}
 
     # ------------------------------------------------------------------ the interface of run.simulate
     def set_load(self, stiffness: float, torque: float) -> None:
@@ -219,8 +250,8 @@ class PymunkGripper:
         """``n`` time steps, the motor torque applied at each (pymunk clears forces after a step)."""
         sp, dt = self.space, self.dt
         for _ in range(n):
-            for body, sg in self.motors:
-                body.torque = sg * self._torque
+            for body, share in self.motors:
+                body.torque = share * self._torque
             sp.step(dt)
         self.time += n * dt
 
@@ -245,8 +276,11 @@ class PymunkGripper:
         """Largest joint speed [rad/s] (and object speed along the groove [L/s], rolling speed [rad/s])."""
         v = []
         for f in self.fingers.values():
-            wp, wd, wa, wb = (f[k].angular_velocity for k in ("prox", "dist", "a", "b"))
-            v += [wp, wd - wp, wa, wb - wa]
+            wp, wd = f["prox"].angular_velocity, f["dist"].angular_velocity
+            v += [wp, wd - wp]
+            if "a" in f:
+                wa, wb = f["a"].angular_velocity, f["b"].angular_velocity
+                v += [wa, wb - wa]
         if self.obj.body_type == self.pm.Body.DYNAMIC:
             v += [self.obj.velocity.y, self.obj.angular_velocity]
         return float(max(abs(x) for x in v))

@@ -30,11 +30,12 @@ from typing import Any, Sequence
 from .._stored import document_loader, stored_path
 from .._validation import int_arg, real_scalar
 from .run import SimParams, theta2_limits
-from .area import _LIMIT_TOL, TIP_FRACTION, PlaneGrid, record_label
+from ..geometry import load_geometry
+from .area import _LIMIT_TOL, TIP_FRACTION, PlaneGrid, record_label, seed_points
 from .area_campaign import VARIANTS, _sim_task, default_records_path, read_records
 
 __all__ = ["DECISION_MARGIN", "THETA_MARGIN", "PERTURBATION", "END_STATE_FIELDS", "END_STATE_FLOOR",
-           "stored_resolution", "is_decided", "resimulate", "perturbed_range", "check_sample",
+           "KNIFE_EDGE_P2", "stored_resolution", "is_decided", "is_knife_edge", "record_start", "resimulate", "perturbed_range", "check_sample",
            "RegenerationReport", "regenerate_sample",
            "default_regeneration_path", "load_regeneration"]
 
@@ -51,6 +52,11 @@ THETA_MARGIN = math.radians(0.5)
 PERTURBATION = 1e-12
 #: End-state fields of a record.
 END_STATE_FIELDS = ("t1", "t2", "p2", "y")
+#: A closing that ends with the distal contact closer than this to the distal joint [L] is a knife
+#: edge between a 4-point grasp and a pinch: a contact on the proximal phalanx as well or not
+#: depends on the last ulp (a record of ``sim_conditions_r1.2.jsonl`` stored 4-point with
+#: ``p2 = 7.8e-5`` regenerates as 2-point).  Such records are counted apart.
+KNIFE_EDGE_P2 = 1e-3
 #: Resolution of a stored end state of order 1: records keep 9 significant digits
 #: (:func:`stored_resolution` gives it for any value) [rad, L].
 END_STATE_FLOOR = 1e-8
@@ -111,15 +117,61 @@ def is_decided(record: dict[str, Any], theta2_range: tuple[float, float], L2: fl
     return True
 
 
+def record_start(key: str, header: dict[str, Any]) -> tuple[float, float, float, float, float, str]:
+    """The start and the case of a stored closing, from its key and its file's header.
+
+    A key of the area campaign (:func:`~springgrasp.sim.area_campaign.record_key`) names a cell
+    of the header's plane (its ``shift`` included) or, at level -1, a seed of
+    :func:`~springgrasp.sim.area.seed_points`; a key of the start curves
+    (:func:`~springgrasp.sim.start_curves.run_start_curves`) names a start of the curve of its
+    set-up.
+
+    Parameters
+    ----------
+    key : str
+        The record's key.
+    header : dict
+        The header of its file.
+
+    Returns
+    -------
+    (theta2, p2, mu, Ta, K, variant)
+        Initial distal angle [rad], contact [L], friction, motor torque [N m], stiffness
+        [N m/rad] and settings variant.
+    """
+    parts = key.split("|")
+    if header.get("kind") == "start curves":
+        from .start_curves import start_curve
+
+        setup, k = parts[0], int(parts[5])
+        mu, Ta, K = (float(s.split("=")[1]) for s in parts[1:4])
+        cur = start_curve(setup, load_geometry(header["geometry"]), header["r_obj"], n=header["n"])
+        return float(cur.theta2[k]), float(cur.p2[k]), mu, Ta, K, parts[4]
+    mu, Ta, K = (float(s.split("=")[1]) for s in parts[:3])
+    lev, i, j = (int(s) for s in parts[4:7])
+    plane = PlaneGrid(**header["plane"])
+    t, p = seed_points(plane, i + 1)[i] if lev == -1 else plane.centre(lev, i, j)
+    return t, p, mu, Ta, K, parts[3]
+
+
+def is_knife_edge(record: dict[str, Any]) -> bool:
+    """Whether a record ends with its distal contact within :data:`KNIFE_EDGE_P2` of the distal joint.
+
+    Parameters
+    ----------
+    record : dict
+        A record of :func:`~springgrasp.sim.area_campaign.read_records` (or of a re-simulation).
+
+    Returns
+    -------
+    bool
+    """
+    return record.get("p2") is not None and record["p2"] < KNIFE_EDGE_P2
+
+
 def _task(record: dict[str, Any], header: dict[str, Any], dt: float = 0.0, dp: float = 0.0,
           k_scale: float = 1.0) -> tuple:
-    parts = record["key"].split("|")
-    mu, Ta, K = (float(s.split("=")[1]) for s in parts[:3])
-    variant = parts[3]
-    lev, i, j = (int(s) for s in parts[4:7])
-    pl = header["plane"]
-    plane = PlaneGrid(pl["theta_lo"], pl["theta_top"], pl["L1"], pl["L2"], pl["n_theta"], pl["n_p"])
-    t, p = plane.centre(lev, i, j)
+    t, p, mu, Ta, K, variant = record_start(record["key"], header)
     pdict = SimParams(**header["params"]).replace(**VARIANTS[variant]).to_dict()
     return (record["key"], t + dt, p + dp, K * k_scale, Ta, mu, header["r_obj"], header["geometry"], pdict)
 
@@ -256,7 +308,13 @@ class RegenerationReport:
     max_difference : dict
         Field -> largest ``|new - stored|`` over the sample (settled runs only, and all runs).
     differing : list of dict
-        The records whose outcome changed: key, stored and new outcome, settled, ``p2 / L2``.
+        The records whose outcome changed: key, stored and new outcome, settled, ``p2 / L2``,
+        whether stored or new is a knife edge (:func:`is_knife_edge`) and whether it was decided.
+    n_knife_edge, n_knife_edge_same_outcome : int
+        Records whose stored or new end state is a knife edge, and those of them that gave the
+        stored outcome.
+    n_decided_off_edge, n_decided_off_edge_same_outcome : int
+        Decided records that are not knife edges, and those of them that gave the stored outcome.
     """
 
     n: int
@@ -270,6 +328,10 @@ class RegenerationReport:
     perturbation: float
     max_difference: dict[str, dict[str, float]] = field(default_factory=dict)
     differing: list[dict[str, Any]] = field(default_factory=list)
+    n_knife_edge: int = 0
+    n_knife_edge_same_outcome: int = 0
+    n_decided_off_edge: int = 0
+    n_decided_off_edge_same_outcome: int = 0
 
     def to_dict(self) -> dict[str, Any]:
         """The report as JSON-ready data."""
@@ -328,19 +390,28 @@ def regenerate_sample(n: int, *, seed: int = 0, path: str | PathLike[str] | None
     sample = [recs[k] for k in keys]
     tasks = [_task(r, header, perturbation, perturbation) for r in sample]
     new = list(executor.map(_sim_task, tasks)) if executor is not None else [_sim_task(t) for t in tasks]
-    lim = theta2_limits()
-    L2 = header["plane"]["L2"]
+    g = load_geometry(header["geometry"])
+    lim, L2 = theta2_limits(g), g.L2
     rep = RegenerationReport(len(sample), 0, 0, 0, 0, 0, 0, tolerance, perturbation,
                              {f: {"settled": 0.0, "all": 0.0} for f in END_STATE_FIELDS})
     for old, nw in zip(sample, new):
         same = old["o"] == nw["o"]
         rep.n_same_outcome += same
-        if is_decided(old, lim, L2):
+        decided, edge = is_decided(old, lim, L2), is_knife_edge(old) or is_knife_edge(nw)
+        if decided:
             rep.n_decided += 1
             rep.n_decided_same_outcome += same
+        if edge:
+            rep.n_knife_edge += 1
+            rep.n_knife_edge_same_outcome += same
+        elif decided:
+            rep.n_decided_off_edge += 1
+            rep.n_decided_off_edge_same_outcome += same
         if not same:
             rep.differing.append({"key": old["key"], "stored": old["o"], "new": nw["o"], "settled": old["s"],
-                                  "p2_over_L2": None if old["p2"] is None else old["p2"] / L2})
+                                  "p2_over_L2": None if old["p2"] is None else old["p2"] / L2,
+                                  "new_p2_over_L2": None if nw["p2"] is None else nw["p2"] / L2,
+                                  "knife_edge": edge, "decided": decided})
         d = {f: (0.0 if old[f] is None and nw[f] is None else
                  math.inf if old[f] is None or nw[f] is None else abs(nw[f] - old[f])) for f in END_STATE_FIELDS}
         within = all(v <= tolerance for v in d.values())
@@ -353,6 +424,58 @@ def regenerate_sample(n: int, *, seed: int = 0, path: str | PathLike[str] | None
             for f, v in d.items():
                 rep.max_difference[f]["settled"] = max(rep.max_difference[f]["settled"], v)
     return rep
+
+
+def records_files() -> list[str]:
+    """Names of every stored records file (the JSON-lines files of the package's data)."""
+    from .._stored import STORED
+
+    return sorted(n for n in STORED if n.endswith(".jsonl"))
+
+
+def regenerate_files(n: int, *, seed: int = 0, names: Sequence[str] | None = None,
+                     executor: Executor | None = None, progress: Any = None) -> dict[str, Any]:
+    """Re-simulate a random sample of ``n`` records of every stored records file.
+
+    Parameters
+    ----------
+    n : int
+        Sample size per file (at most its number of records).
+    seed : int
+        Seed of each file's sample.
+    names : sequence of str, optional
+        File names (default :func:`records_files`).
+    executor : concurrent.futures.Executor, optional
+        Where to run the simulations.
+    progress : callable, optional
+        ``progress(name, report)`` after each file.
+
+    Returns
+    -------
+    dict
+        ``"files"``: file name -> ``{"n_records": int, "n_records_knife_edge": int (stored records
+        that are knife edges, :func:`is_knife_edge`), **RegenerationReport.to_dict()}``, and
+        ``"total"``: the counts summed over the files.
+    """
+    n = int_arg("n", n, 1)
+    seed = int_arg("seed", seed, 0)
+    names = records_files() if names is None else list(names)
+    out: dict[str, Any] = {"files": {}}
+    tot: dict[str, int] = {}
+    for name in names:
+        path = stored_path(name)
+        _, recs = read_records(path)
+        rep = regenerate_sample(n, seed=seed, path=path, executor=executor)
+        d = {"n_records": len(recs), "n_records_knife_edge": sum(is_knife_edge(r) for r in recs.values()),
+             **rep.to_dict()}
+        out["files"][name] = d
+        for k, v in d.items():
+            if k.startswith("n_") and k != "n_records":
+                tot[k] = tot.get(k, 0) + v
+        if progress is not None:
+            progress(name, rep)
+    out["total"] = tot
+    return out
 
 
 def default_regeneration_path() -> Path:

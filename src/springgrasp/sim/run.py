@@ -400,9 +400,7 @@ def simulate(
     Raises
     ------
     InvalidParameterError
-        On invalid input (the message names the parameter); ``engine`` if
-        ``params.engine`` is ``"pymunk"`` and the finger is not the paper's
-        (:class:`~springgrasp.geometry.FingerGeometry`), ``object_free_x`` if the
+        On invalid input (the message names the parameter); ``object_free_x`` if the
         pymunk engine is asked to let the object leave the symmetry line.
     ImportError
         If the engine's package (MuJoCo or pymunk) is not installed.
@@ -419,8 +417,6 @@ def simulate(
         raise InvalidParameterError("params", f"must be a SimParams, got {type(p).__name__}")
     record_every = int_arg("record_every", record_every, 1)
     if p.engine == "pymunk":
-        if not isinstance(g, FingerGeometry):
-            raise InvalidParameterError("engine", f"the pymunk engine builds the paper's finger only, not a {g.kind} finger")
         if p.object_free_x:
             raise InvalidParameterError("object_free_x", "the pymunk engine holds the object on the symmetry line")
     init = _initial_state(theta2, p2, g, r_obj, p.fixed_object)
