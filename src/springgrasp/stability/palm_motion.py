@@ -136,9 +136,19 @@ class PalmCurve:
 
 
 def _stops(g) -> tuple[float, float]:
-    from ..sim.model import theta2_limits
+    """The joint stops of ``theta2`` of the simulated finger [rad] (cached per finger)."""
+    try:
+        key = (type(g).__name__, repr(sorted(g.to_dict().items())))
+    except (AttributeError, TypeError):  # a finger that does not describe itself
+        key = (type(g).__name__, id(g))
+    if key not in _STOPS:
+        from ..sim.model import theta2_limits
 
-    return theta2_limits(g)
+        _STOPS[key] = theta2_limits(g)
+    return _STOPS[key]
+
+
+_STOPS: dict[tuple, tuple[float, float]] = {}
 
 
 def _torque_factors(t1: NDArray[np.float64], t2: NDArray[np.float64], g):
@@ -402,6 +412,33 @@ def palm_outcomes(plane: PlaneSetup, theta2: NDArray[np.float64], p2: NDArray[np
     return out[0] if scalar else out
 
 
+_FIELDS = ("feasible", "eject", "a2", "b2", "w0", "w1", "land")
+
+
+def _cell_starts(plane: PlaneSetup, n_theta: int, n_p: int, flat: NDArray[np.int64]) -> _Starts:
+    """:func:`_starts` of the centres of the cells ``flat = i n_p + j`` of the ``n_theta x n_p``
+    grid of the plane's rectangle, computed once per cell and kept on the plane (nothing here
+    depends on ``K``, and the design evaluates the same cells at many ``K``)."""
+    cache = plane.__dict__.setdefault("_palm_cells", {}).setdefault((n_theta, n_p), {})
+    u, inv = np.unique(flat, return_inverse=True)
+    keys = cache.get("keys", np.empty(0, np.int64))
+    pos = np.searchsorted(keys, u)
+    have = (pos < keys.size) & (keys[np.minimum(pos, max(keys.size - 1, 0))] == u) if keys.size else np.zeros(u.size, bool)
+    new = u[~have]
+    if new.size:
+        ht = (plane.theta_top - plane.theta_lo) / n_theta
+        st = _starts(plane, plane.theta_lo + (new // n_p + 0.5) * ht, (new % n_p + 0.5) * (plane.L2 / n_p),
+                     abs(plane.mu))
+        allk = np.concatenate([keys, new])
+        order = np.argsort(allk, kind="stable")
+        cache["keys"] = keys = allk[order]
+        for f in _FIELDS:
+            cache[f] = np.concatenate([cache.get(f, getattr(st, f)[:0]), getattr(st, f)])[order]
+        pos = np.searchsorted(keys, u)
+    idx = pos[inv]
+    return _Starts(*(cache[f][idx] for f in _FIELDS))
+
+
 class _PalmHeld:
     """The ``held`` test of :func:`springgrasp.stability.motion._refined_area` for the palm-aware
     motion: whether the centre of cell ``(i, j)`` lies in D and ends in :data:`PALM_GRASP`."""
@@ -410,7 +447,6 @@ class _PalmHeld:
         self.plane = plane
         self.mu = abs(plane.mu)
         self._ends: tuple[bytes, NDArray[np.int8]] | None = None
-        self._base: dict[tuple[int, int], _Starts] = {}
 
     def ends(self, ks: NDArray[np.float64]) -> NDArray[np.int8]:
         key = ks.tobytes()
@@ -423,19 +459,8 @@ class _PalmHeld:
         t = pl.theta_lo + (i + 0.5) * ((pl.theta_top - pl.theta_lo) / n_theta)
         p = (j + 0.5) * (pl.L2 / n_p)
         dom = p * p + 2.0 * pl.L1 * p * np.cos(t) >= 0.0  # the paper's domain, as S_sim's cells
-        ends = self.ends(ks)
-        if row is None:
-            key = (n_theta, n_p)
-            if key not in self._base:
-                self._base[key] = _starts(pl, t, p, self.mu)
-            st = self._base[key]
-            return (_outcomes(st, ends, ks, None) == PALM_GRASP) & dom
-        flat = i.astype(np.int64) * n_p + j
-        u, inv = np.unique(flat, return_inverse=True)
-        su = _starts(pl, pl.theta_lo + (u // n_p + 0.5) * ((pl.theta_top - pl.theta_lo) / n_theta),
-                     (u % n_p + 0.5) * (pl.L2 / n_p), self.mu)
-        st = _Starts(*(getattr(su, f)[inv] for f in ("feasible", "eject", "a2", "b2", "w0", "w1", "land")))
-        return (_outcomes(st, ends, ks, row) == PALM_GRASP) & dom
+        st = _cell_starts(pl, n_theta, n_p, i.astype(np.int64) * n_p + j)
+        return (_outcomes(st, self.ends(ks), ks, row) == PALM_GRASP) & dom
 
 
 def area_grid_palm(plane: PlaneSetup, k: NDArray[np.float64], n_theta: int = 80, n_p: int = 40,
