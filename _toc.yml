@@ -16,6 +16,7 @@ parts:
       - file: book/replication
       - file: book/designer
       - file: book/simulation
+      - file: book/palm
   - caption: Back matter
     chapters:
       - file: book/nomenclature

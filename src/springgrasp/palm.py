@@ -63,7 +63,8 @@ from .equilibrium import MAX_MU, _transmission_torques
 from .errors import InvalidParameterError
 from .geometry import Finger, load_geometry
 
-__all__ = ["SETUPS", "TIP", "PalmWindow", "palm_grasps", "palm_k_interval", "palm_window_measure", "setup_arg"]
+__all__ = ["SETUPS", "TIP", "PalmWindow", "palm_grasps", "palm_k_interval", "palm_window_measure", "palm_window_map",
+           "setup_arg"]
 
 #: Set-ups of the object: ``"fixed"`` -- held in space (the paper's assumption,
 #: the friction of Eq. 2 as printed); ``"palm"`` -- free on the symmetry line,
@@ -321,6 +322,32 @@ def palm_window_measure(geometry: Finger | None = None, K: ArrayLike = 2.5, Ta: 
     c = _palm_curve(g, r, n)
     ok = _conditions(c, g.L1, mu, Ks.ravel() / Ta)[-1]
     return (ok.sum(axis=-1) * c.width).reshape(Ks.shape)
+
+
+def palm_window_map(geometry: Finger | None = None, K: ArrayLike = 2.5, Ta: float = 1.0, mu: float = 0.5,
+                    r_obj: float = 1.5, *, n: int = 401) -> tuple[NDArray[np.float64], NDArray[np.bool_]]:
+    """Which states of the palm curve are 3-point grasps on the palm, at many ``K`` at once.
+
+    Parameters
+    ----------
+    geometry, Ta, mu, r_obj, n : see :func:`palm_grasps`
+    K : array_like
+        Spring stiffnesses [N m/rad], ``>= 0``, a 1-D sequence.
+
+    Returns
+    -------
+    theta2 : ndarray (n,)
+        The samples of the palm curve [rad].
+    ok : ndarray of bool (len(K), n)
+        ``ok[i, j]``: the state ``theta2[j]`` is a 3-point grasp on the palm at ``K[i]``.
+    """
+    g, _, Ta, mu, r = _inputs(geometry, 0.0, Ta, mu, r_obj)
+    Ks = real_array("K", K, nonnegative=True)
+    if Ks.ndim != 1:
+        raise InvalidParameterError("K", "must be a 1-D sequence of stiffnesses here")
+    n = int_arg("n", n, 8)
+    c = _palm_curve(g, r, n)
+    return c.theta2, _conditions(c, g.L1, mu, Ks / Ta)[-1]
 
 
 def palm_k_interval(geometry: Finger | None = None, Ta: float = 1.0, mu: float = 0.5, r_obj: float = 1.5, *,

@@ -21,10 +21,12 @@ from __future__ import annotations
 
 from .fingers import *  # noqa: F401,F403
 from .fingers import __all__ as _fingers_all
+from .palm import *  # noqa: F401,F403
+from .palm import __all__ as _palm_all
 from .paper import *  # noqa: F401,F403
 from .paper import __all__ as _paper_all
 from .simulation import *  # noqa: F401,F403
 from .simulation import __all__ as _simulation_all
 from .table import Column, Table, quote
 
-__all__ = ["Column", "Table", "quote"] + _paper_all + _simulation_all + _fingers_all
+__all__ = ["Column", "Table", "quote"] + _paper_all + _simulation_all + _fingers_all + _palm_all
