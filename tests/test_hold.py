@@ -15,7 +15,7 @@ from scipy.optimize import brentq
 
 import springgrasp as sg
 from springgrasp.errors import InvalidParameterError
-from springgrasp.hold import HOLD_GRASP_TYPES, PullOutCurve, hold_force, pull_out_curve
+from springgrasp.hold import HOLD_GRASP_TYPES, THETA2_RANGE, PullOutCurve, hold_force, pull_out_curve
 from springgrasp.kinematics import solve_linkage, wrap_angle
 
 
@@ -177,6 +177,15 @@ def test_every_point_touches_and_keeps_friction_inside_the_cone(name, grasp_type
         assert abs(g2) < 1e-9
         if c.grasp[i] == "4-point":
             assert abs(g1) < 1e-9
+        elif t2 == THETA2_RANGE[0]:  # on the distal stop: the first row of (H1), slipping, the stop pushes
+            st = sg.finger_statics(t1, t2, 1.0, c.p2[i], g, K=K, Ta=1.0, mu=0.0)
+            phi = t1 + t2
+            ok = []
+            for lam in (-mu, mu):
+                F2 = float(st["T1"]) / (c.p2[i] + g.L1 * (math.cos(t2) + lam * math.sin(t2)))
+                F = -2 * F2 * (math.cos(phi) + lam * math.sin(phi))
+                ok.append(F2 > 0 and c.p2[i] * F2 >= float(st["T2"]) and abs(F - c.force[i]) < 1e-9)
+            assert any(ok)
         else:
             assert g1 > -1e-9
             st = sg.finger_statics(t1, t2, 1.0, c.p2[i], g, K=K, Ta=1.0, mu=0.0)

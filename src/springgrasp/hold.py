@@ -41,7 +41,9 @@ The grasp at each point of the curve:
   Where ``F1`` falls to 0 the proximal contact opens (4 -> 2-point).
 * ``"2-point"``: the distal phalanges alone, the object off the palm.  The finger has one
   degree of freedom left at a given ``Y``; it rolls while (H1) needs ``|lambda2| <= mu``, and
-  slides on the edge of the friction cone beyond.  Where the proximal phalanx reaches the
+  slides on the edge of the friction cone beyond.  Where the distal joint reaches its stop
+  (straight, as in the simulation) the finger turns as one body, the contact slips as the
+  kinematics say and only the first row of (H1) holds, until the stop would have to pull.  Where the proximal phalanx reaches the
   object the grasp becomes a 4-point one; where it reaches the palm (pushed towards it), a
   3-point one and the curve ends.
 
@@ -73,7 +75,7 @@ from .equilibrium import MAX_MAGNITUDE, _mu, _transmission_torques
 from .errors import InvalidParameterError
 from .geometry import Finger, load_geometry
 
-__all__ = ["PULL_DIRECTIONS", "HOLD_GRASP_TYPES", "PullOutCurve", "pull_out_curve", "hold_force"]
+__all__ = ["PULL_DIRECTIONS", "HOLD_GRASP_TYPES", "THETA2_RANGE", "PullOutCurve", "pull_out_curve", "hold_force"]
 
 #: Directions of the pull: away from the palm, or towards it (a push).
 PULL_DIRECTIONS = ("away", "towards")
@@ -670,12 +672,69 @@ def _two_point_pull(f: _Finger, cv: _Curve, t2: float, y: float, lo: float, hi: 
             return cv, "reach", "the distal contact reaches the distal joint"
         if F2 <= 0:
             return cv, "open", "the distal contact opens (its normal force falls to zero)"
-        if not lo <= x <= hi:
-            return cv, "joint", "the distal joint reaches its limit"
+        if x < lo:  # the distal joint reaches its stop (straight): the finger turns as one body
+            return _stop_pull(f, cv, y, lo, hi, dy, y_span - abs(y - y0))
+        if x > hi:
+            return cv, "joint", "the distal joint reaches its upper limit"
         if f.proximal_gap(t1, y_new) < 0:  # the proximal phalanx reaches the object
             return _four_point_pull(f, cv, y_new, lo, hi, dy, y_span - abs(y_new - y0), first="4-point")
         cv.add(y_new, force, "2-point", t1, x, nan, p2)
         t2_prev, t2, y, roll = t2, x, y_new, roll_new
+    return cv, "range", f"the grasp holds over the whole pull of {y_span:g} L"
+
+
+def _stop_state(f: _Finger, t2: float, Y: float):
+    """The distal joint on its stop at ``theta2``, the distal phalanx touching the object at height
+    ``Y``: the contact slips as the kinematics say, and (H1) without its ``theta2`` row gives
+    ``F2``; the stop's torque ``p2 F2 - T2`` must push (>= 0).  Returns ``(force, F2, stop torque,
+    p2, theta1, ok)``."""
+    nan = math.nan
+
+    def pose(y):
+        arg = (f.r - f.L1 * math.sin(t2)) / math.hypot(f.L0, y)
+        if not abs(arg) <= 1.0:
+            return None
+        phi = math.atan2(f.L0, y) + math.acos(arg)
+        return phi, -f.L0 * math.cos(phi) + y * math.sin(phi) - f.L1 * math.cos(t2)
+
+    h = 1e-7 * max(1.0, f.r)
+    now, up, down = pose(Y), pose(Y + h), pose(Y - h)
+    if now is None or up is None or down is None:
+        return nan, nan, nan, nan, nan, False
+    phi, p2 = now
+    slip = f.s * ((up[1] - f.r * up[0]) - (down[1] - f.r * down[0]))  # rate of p2 - r phi
+    lam = -f.mu * math.copysign(1.0, slip) if slip != 0.0 else 0.0
+    t1 = phi - t2
+    T1, T2, ok = f.torques1(t1, t2)
+    if not ok:
+        return nan, nan, nan, p2, t1, False
+    F2 = T1 / (p2 + f.L1 * math.cos(t2) + lam * f.L1 * math.sin(t2))  # Eq. H1, theta1 row
+    force = -2.0 * f.s * F2 * (math.cos(phi) + lam * math.sin(phi))  # Eq. H2
+    return force, F2, p2 * F2 - T2, p2, t1, True
+
+
+def _stop_pull(f: _Finger, cv: _Curve, y: float, lo: float, hi: float, dy: float, y_span: float):
+    """Follow the distal contacts with the distal joint on its stop at ``lo`` (trusted input)."""
+    y0 = y
+    while abs(y - y0) < y_span:
+        y_new = y + f.s * dy
+        if y_new < f.r:
+            return cv, "palm", "the object reaches the palm (3-point grasp), which carries any push"
+        force, F2, stop, p2, t1, ok = _stop_state(f, lo, y_new)
+        if not ok:
+            return cv, "reach", "the distal phalanx can no longer reach the object (or the transmission is singular)"
+        if p2 >= f.L2:
+            return cv, "tip", "the distal contact reaches the fingertip"
+        if p2 <= 0:
+            return cv, "reach", "the distal contact reaches the distal joint"
+        if F2 <= 0:
+            return cv, "open", "the distal contact opens (its normal force falls to zero)"
+        if stop < 0:  # the distal joint leaves its stop
+            return _two_point_pull(f, cv, lo + 1e-9, y, lo, hi, dy, y_span - abs(y - y0))
+        if f.proximal_gap(t1, y_new) < 0:
+            return _four_point_pull(f, cv, y_new, lo, hi, dy, y_span - abs(y_new - y0), first="4-point")
+        cv.add(y_new, force, "2-point", t1, lo, math.nan, p2)
+        y = y_new
     return cv, "range", f"the grasp holds over the whole pull of {y_span:g} L"
 
 
