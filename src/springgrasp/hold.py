@@ -663,6 +663,11 @@ def _two_point_pull(f: _Finger, cv: _Curve, t2: float, y: float, lo: float, hi: 
             if x is None:
                 return cv, "snap", "the finger's equilibrium branch ends (the finger snaps to another state)"
             c = f.two_point1(x, y_new)
+            # a sliding equilibrium holds only if a slip beyond it is pushed back: the friction it
+            # needs and the rolling invariant change the same way with theta2 (otherwise it snaps)
+            up, dn = f.two_point1(x + 1e-6, y_new), f.two_point1(x - 1e-6, y_new)
+            if (up[0] - dn[0]) * (up[1] - dn[1]) < 0:
+                return cv, "snap", "the finger's sliding equilibrium becomes unstable (the finger snaps away)"
         lam, roll_new, force, F2, p2, t1, phi, ok = c
         if not ok:
             return cv, "reach", "the distal phalanx can no longer reach the object (or the transmission is singular)"
