@@ -121,7 +121,7 @@ def _check_virtual_work(g, curve: PullOutCurve, K: float, Ta: float, r: float, n
 def test_virtual_work_at_zero_friction(name, grasp_type, K, start, grasps):
     """F = 2 dU/dY (relative to |F|, or to 1 % of Ta / r_obj where F is smaller), 1e-6."""
     g = FINGERS[name]
-    curve = pull_out_curve(g, grasp_type, K, Ta=1.0, mu=0.0, r_obj=1.5, start=start)
+    curve = pull_out_curve(g, grasp_type, K, Ta=1.0, mu=0.0, r_obj=1.5, start=start, follow_unstable=True)
     assert curve.feasible and curve.y_obj.size >= 8, curve.reason
     assert set(grasps) <= set(curve.grasp)
     assert _check_virtual_work(g, curve, K, 1.0, 1.5) < 1e-6
@@ -264,3 +264,21 @@ def test_plot_draws_each_grasp_and_the_hold_force_and_updates():
     art.update(pull_out_curve(sg.TABLE1, "3-point", 0.42))
     assert "equilibrium" in art.message.get_text() and len(art.hold.get_ydata()) == 0
     plt.close("all")
+
+
+@pytest.mark.parametrize("name, K", [("paper", 3.0), ("paper", 5.0), ("paper", 2.0), ("four-bar", 0.42),
+                                     ("four-bar", 0.8), ("four-bar", 1.5), ("tendon", 0.42)])
+def test_the_3_point_start_lies_in_the_palm_window(name, K):
+    """The start of a 3-point pull is a state of springgrasp.palm.palm_grasps's window (computed
+    there on its own curve), and there is none where that window is empty."""
+    from springgrasp.palm import palm_grasps
+
+    g = FINGERS[name]
+    c = pull_out_curve(g, "3-point", K)
+    w = palm_grasps(g, K)
+    if not w.intervals:
+        assert not c.feasible
+        return
+    assert c.feasible, c.reason
+    tol = math.pi / w.theta2.size  # one cell of the window's curve
+    assert any(a - tol <= c.theta2[0] <= b + tol for a, b in w.intervals)

@@ -53,7 +53,8 @@ snaps (``"snap"``), or the distal phalanx can no longer reach the object (``"rea
 
 The starting state of each grasp type is its equilibrium with the pull force zero that needs
 the least friction: the frictionless one (``lambda = 0``) where one exists, the one of least
-``|lambda|`` inside the cone otherwise (the smallest ``theta2`` of several).  No start is
+``|lambda|`` inside the cone otherwise (the smallest ``theta2`` of several), with the contacts
+off the fingertip (``p2 < 0.99 L2``).  No start is
 a result that says why (:attr:`PullOutCurve.reason`).  The equilibria are followed as they
 are, whether or not a small disturbance would make the finger leave them.
 
@@ -87,6 +88,9 @@ ENDS = ("tip", "open", "snap", "reach", "joint", "palm", "range", "no equilibriu
 #: reaches its limit, where the model stops following the grasp: its hold force is then a lower bound.
 RELEASES = ("tip", "open", "snap", "reach")
 
+#: A start's contact lies before this fraction of L2 (from it on the contact is at the fingertip, the
+#: rule of the simulated area, :data:`springgrasp.sim.area.TIP_FRACTION`); the pull goes on to L2.
+TIP_FRACTION = 0.99
 _STEPS_PER_RADIUS = 400  # pull step: r_obj / 400
 _NEWTON_H = 1e-7
 
@@ -210,6 +214,7 @@ class _Finger:
         self.g, self.K, self.Ta, self.mu, self.r, self.s = g, K, Ta, mu, r, s
         self.L0, self.L1, self.L2 = g.L0, g.L1, g.L2
         self.table = None if theta2_range is None else _table(g, K, Ta, *theta2_range)
+        self.follow_unstable = False
 
     def torques(self, t1, t2):
         """Joint torques ``T1, T2`` [N m] of the transmission at ``(theta1, theta2)`` and where it is regular."""
@@ -436,7 +441,8 @@ def _start_palm(f: _Finger, lo: float, hi: float):
     lam = st["lam"]
     lift = -2.0 * (st["F2"] * np.cos(st["phi"]) + st["F2"] * lam * np.sin(st["phi"]))  # palm force (away pull 0)
     gaps = np.array([f.proximal_gap(t1, f.r) if np.isfinite(t1) else -1.0 for t1 in st["theta1"]])
-    adm = (st["ok"] & (st["F2"] > 0) & (st["p2"] > 0) & (st["p2"] < f.L2) & (gaps >= 0) & (st["theta1"] > 0))
+    adm = (st["ok"] & (st["F2"] > 0) & (st["p2"] > 0) & (st["p2"] < TIP_FRACTION * f.L2) & (gaps >= 0)
+           & (st["theta1"] > 0))
     if not adm.any():
         return None, "the distal phalanx touches the object on the palm nowhere with a positive contact force"
     okl = adm & (np.abs(lam) <= f.mu) & (lift >= 0)
@@ -469,7 +475,7 @@ def _start_pinch(f: _Finger, lo: float, hi: float):
             p2 = f.L1 * G * T2 / (T1 - T2)  # Eq. 17 with the friction lambda
             Y = (p2 + f.L0 * np.cos(phi) + f.L1 * np.cos(th)) / math.sin(phi)
             res = f.L0 * math.sin(phi) + Y * math.cos(phi) + f.L1 * np.sin(th) - f.r
-        good = ok & np.isfinite(res) & (p2 > 0) & (p2 < f.L2) & (Y > f.r) & (T2 > 0) & (t1 > 0)
+        good = ok & np.isfinite(res) & (p2 > 0) & (p2 < TIP_FRACTION * f.L2) & (Y > f.r) & (T2 > 0) & (t1 > 0)
         for i in np.flatnonzero(good[:-1] & good[1:] & (np.sign(res[:-1]) != np.sign(res[1:]))):
             w = res[i] / (res[i] - res[i + 1])
             t2 = float(th[i] + w * (th[i + 1] - th[i]))
@@ -488,7 +494,7 @@ def _start_pinch(f: _Finger, lo: float, hi: float):
                 if np.max(np.abs(d)) < 1e-13:
                     break
             st = f.two_point(t2, y)
-            if not (bool(st["ok"]) and 0 < float(st["p2"]) < f.L2 and y > f.r and float(st["F2"]) > 0
+            if not (bool(st["ok"]) and 0 < float(st["p2"]) < TIP_FRACTION * f.L2 and y > f.r and float(st["F2"]) > 0
                     and f.proximal_gap(float(st["theta1"]), y) >= 0):
                 continue
             if best is None or t2 < best[0]:
@@ -503,7 +509,7 @@ def _start_four(f: _Finger, on_palm: bool):
     """The 4-point start (the height ``Y`` with zero pull, least friction) or the 5-point one."""
     if on_palm:
         st = f.four_point(f.r, 0.0, 0.0)
-        if not (bool(st["ok"][0]) and 0 < st["p1"][0] < f.L1 and 0 < st["p2"][0] < f.L2 and st["F1"][0] > 0
+        if not (bool(st["ok"][0]) and 0 < st["p1"][0] < f.L1 and 0 < st["p2"][0] < TIP_FRACTION * f.L2 and st["F1"][0] > 0
                 and st["F2"][0] > 0):
             return None, "the object on the palm cannot touch both phalanges with positive contact forces"
         # the palm force with no pull, at the friction that needs the least palm force
@@ -513,7 +519,8 @@ def _start_four(f: _Finger, on_palm: bool):
         return f.r, ""
     ys = f.r + np.linspace(0.0, f.L1 + f.L2, 801)[1:]
     st = f.four_point(ys, np.zeros_like(ys), np.zeros_like(ys))
-    good = st["ok"] & (st["p1"] > 0) & (st["p1"] < f.L1) & (st["p2"] > 0) & (st["p2"] < f.L2) & (st["F1"] > 0) & (st["F2"] > 0)
+    good = (st["ok"] & (st["p1"] > 0) & (st["p1"] < f.L1) & (st["p2"] > 0) & (st["p2"] < TIP_FRACTION * f.L2)
+            & (st["F1"] > 0) & (st["F2"] > 0))
     R = st["force"] / f.s  # force of an away pull, frictionless
     for i in np.flatnonzero(good[:-1] & good[1:] & (R[:-1] <= 0) & (R[1:] > 0)):  # stable: resists the pull
         lo_, hi_ = float(ys[i]), float(ys[i + 1])
@@ -666,7 +673,7 @@ def _two_point_pull(f: _Finger, cv: _Curve, t2: float, y: float, lo: float, hi: 
             # a sliding equilibrium holds only if a slip beyond it is pushed back: the friction it
             # needs and the rolling invariant change the same way with theta2 (otherwise it snaps)
             up, dn = f.two_point1(x + 1e-6, y_new), f.two_point1(x - 1e-6, y_new)
-            if (up[0] - dn[0]) * (up[1] - dn[1]) < 0:
+            if not f.follow_unstable and (up[0] - dn[0]) * (up[1] - dn[1]) < 0:
                 return cv, "snap", "the finger's sliding equilibrium becomes unstable (the finger snaps away)"
         lam, roll_new, force, F2, p2, t1, phi, ok = c
         if not ok:
@@ -760,7 +767,7 @@ def _inputs(geometry, grasp_type, K, Ta, mu, r_obj, direction):
 
 def pull_out_curve(geometry, grasp_type: str, K: float, Ta: float = 1.0, mu: float = 0.5, r_obj: float = 1.5, *,
                    direction: str = "away", start=None, step: float | None = None,
-                   span: float | None = None) -> PullOutCurve:
+                   span: float | None = None, follow_unstable: bool = False) -> PullOutCurve:
     """The quasi-static pull-out curve of a grasp at constant motor torque (see the module
     docstring for the model, Eqs. H1-H2).
 
@@ -791,6 +798,10 @@ def pull_out_curve(geometry, grasp_type: str, K: float, Ta: float = 1.0, mu: flo
         Step of the object's height [L], > 0; default ``r_obj / 400``.
     span : float, optional
         Longest pull [L], > 0; default ``2 (L1 + L2)``.
+    follow_unstable : bool
+        Follow a sliding 2-point equilibrium also where a slip beyond it would not be pushed back
+        (the finger would snap away; a check of the statics along the whole branch).  Default False:
+        the curve ends there (``end == "snap"``).
 
     Returns
     -------
@@ -809,6 +820,9 @@ def pull_out_curve(geometry, grasp_type: str, K: float, Ta: float = 1.0, mu: flo
     y_span = 2.0 * (g.L1 + g.L2) if span is None else real_scalar("span", span, positive=True)
     lo, hi = _joint_range(g)
     f = _Finger(g, K, Ta, mu, r_obj, 1.0 if direction == "away" else -1.0, (lo, hi))
+    if not isinstance(follow_unstable, bool):
+        raise InvalidParameterError("follow_unstable", f"must be True or False, got {follow_unstable!r}")
+    f.follow_unstable = follow_unstable
     if start is not None:
         arr = real_array("start", start)
         if arr.shape != (2,):
