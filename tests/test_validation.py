@@ -337,6 +337,19 @@ SPECS: list[Spec] = [
     Spec("springgrasp.hold.pull_out_curve", G | {"grasp_type": "3-point", "K": 1.0, "Ta": 1.0, "mu": 0.5, "r_obj": 1.5},
          {"K": "nonneg", "Ta": "positive", "mu": "nonneg", "r_obj": "positive", "step": "positive|None",
           "span": "positive|None"}),
+    Spec("springgrasp.grasp_map.grasp_map", G | {"K": 4.0, "Ta": 1.0, "mu": 0.5, "r_range": (1.4, 1.6), "n_r": 2,
+                                                 "n_theta": 4, "n_p": 4},
+         {"K": "nonneg", "Ta": "positive", "mu": "nonneg", "r_range": "range>0", "n_r": "int>=1",
+          "n_theta": "int>=4", "n_p": "int>=4"}),
+    Spec("springgrasp.grasp_map.hold_area", G | {"K": 4.0, "Ta": 1.0, "mu": 0.5, "r_obj": 1.5, "n_theta": 4, "n_p": 4},
+         {"Ta": "positive", "mu": "nonneg", "r_obj": "positive", "n_theta": "int>=4", "n_p": "int>=4"}),
+    Spec("springgrasp.sim.pull.simulate_pull", G | {"theta1": 1.2, "theta2": 1.8, "y_obj": 1.5, "K": 4.0, "Ta": 1.0,
+                                                    "mu": 0.5, "r_obj": 1.5},
+         {"theta1": "real", "theta2": "real", "y_obj": "real", "K": "nonneg", "Ta": "positive", "mu": "nonneg",
+          "r_obj": "positive", "speed": "positive", "settle": "nonneg", "window": "positive", "span": "positive",
+          "lost": "positive", "stiffness": "positive"}),
+    Spec("springgrasp.sim.pull.pull_case", {"name": "paper", "grasp_type": "3-point", "K": 1.0},
+         {"K": "nonneg", "Ta": "positive", "mu": "nonneg", "r_obj": "positive"}),
     Spec("springgrasp.hold.hold_force", G | {"grasp_type": "3-point", "K": 1.0, "Ta": 1.0, "mu": 0.5, "r_obj": 1.5},
          {"K": "nonneg", "Ta": "positive", "mu": "nonneg", "r_obj": "positive", "step": "positive|None",
           "span": "positive|None"}),
@@ -358,7 +371,7 @@ def _plane():
 
 #: Public functions that run simulations or long computations with valid arguments, or need a drawing surface:
 #: their rejections are tested, their valid arguments are not run here (tests/test_sim*.py run them).
-EXPENSIVE = ("run_campaign", "run_area_campaign", "run_conditions", "run_start_curves", "analytic_curves", "draw_gripper", "animate_closing", "setup_bound",
+EXPENSIVE = ("simulate_pull", "pull_case", "run_campaign", "run_area_campaign", "run_conditions", "run_start_curves", "analytic_curves", "draw_gripper", "animate_closing", "setup_bound",
              "resimulate", "regenerate_sample", "perturbed_range", "at_a_glance",
              "replication_quotes")
 
@@ -373,13 +386,16 @@ RESULT_TYPES = {
     "AreaResult": "adaptive_area", "RegenerationReport": "regenerate_sample", "StartCurve": "start_curve",
     "GripperArtists": "draw_finger, draw_any_finger, plotting.simulation.draw_gripper", "GraspArtists": "draw_grasp",
     "ForceArrows": "draw_grasp",
-    "PullOutCurve": "pull_out_curve", "PullOutArtists": "plot_pull_out",
+    "PullOutCurve": "pull_out_curve", "PullOutArtists": "plot_pull_out", "HoldArea": "hold_area", "SimPull": "simulate_pull",
+    "GraspMap": "grasp_map",
 }
 
 #: Public functions whose parameters are not numbers (or are results of other
 #: functions, not user input), with the reason.
 NOT_NUMERIC = {
     "plot_pull_out": "a PullOutCurve (a result of pull_out_curve)",
+    "compare_pull": "a PullOutCurve and a SimPull (results)", "default_pull_path": "no parameters",
+    "plot_grasp_map": "a GraspMap (a result of grasp_map)", "grasp_map_image": "a GraspMap (a result of grasp_map)",
     "Finger": "the base class of the finger kinds (no parameters; the kinds have specs)",
     "load_geometry": "a geometry source (FingerGeometry, mapping or path); its values go through FingerGeometry",
     "loop_closure_residual": "takes a LinkagePose (a result of solve_linkage)",

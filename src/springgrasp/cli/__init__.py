@@ -1,6 +1,7 @@
 """Command line: ``springgrasp ranges`` (K ranges per grasp type, Section 4.1,
-module :mod:`springgrasp.cli.ranges`) and ``springgrasp design`` (stiffness
-design, Section 5, module :mod:`springgrasp.cli.design`).
+module :mod:`springgrasp.cli.ranges`), ``springgrasp design`` (stiffness
+design, Section 5, module :mod:`springgrasp.cli.design`) and ``springgrasp grasp-map``
+(the ability to grasp over a range of objects, :mod:`springgrasp.cli.grasp_map`).
 
 Bad input exits with status 2 and one line on stderr naming the offending
 parameter; no traceback, never NaN in the output.
@@ -12,7 +13,7 @@ import sys
 from typing import Sequence
 
 from ..errors import InvalidParameterError
-from . import design, ranges
+from . import design, grasp_map, ranges
 from ._common import Parser, check_common, error
 from .ranges import ranges_result
 
@@ -25,6 +26,7 @@ def build_parser() -> argparse.ArgumentParser:
     sub = parser.add_subparsers(dest="command", required=True, parser_class=Parser)
     ranges.add_parser(sub)
     design.add_parser(sub)
+    grasp_map.add_parser(sub)
     return parser
 
 

@@ -1,4 +1,5 @@
-"""Figures of the ability to hold: the pull-out curve (:mod:`springgrasp.hold`)."""
+"""Figures of the ability to hold and to grasp: the pull-out curve (:mod:`springgrasp.hold`) and the
+map of the objects grasped (:mod:`springgrasp.grasp_map`)."""
 from __future__ import annotations
 
 import math
@@ -9,7 +10,7 @@ import numpy as np
 
 from .artists import GRASP_COLORS, axes as _axes
 
-__all__ = ["PullOutArtists", "plot_pull_out"]
+__all__ = ["PullOutArtists", "plot_pull_out", "MAP_COLORS", "grasp_map_image", "plot_grasp_map"]
 
 
 @dataclass
@@ -100,3 +101,82 @@ def plot_pull_out(curve, ax=None, *, legend: bool = True) -> PullOutArtists:
         ax.legend(handles=[ln for ln in lines.values() if np.isfinite(ln.get_ydata()).any()] + [hold], fontsize=8,
                   loc="best")
     return art
+
+
+#: Colour of each outcome of the grasp map (the grasps in their grasp-type colours, the losses grey).
+MAP_COLORS = {"3-point": GRASP_COLORS["3-point"], "pinch": GRASP_COLORS["2-point"], "tip": "0.55",
+              "ejected": "0.7", "released": "0.82", "other": "0.9"}
+
+
+def grasp_map_image(gmap, n_y: int = 40):
+    """The grid of the grasp-map figure: per radius (row) and bin of the starting height of the
+    object (column) the outcome that most of its starts end in (ties: the first in
+    :data:`springgrasp.grasp_map.MAP_OUTCOMES`), -1 where there is no start.
+
+    Parameters
+    ----------
+    gmap : springgrasp.grasp_map.GraspMap
+    n_y : int
+        Bins of the starting height.
+
+    Returns
+    -------
+    image : ndarray of int (n_r, n_y)
+        Index into ``MAP_OUTCOMES``, or -1.
+    edges : ndarray (n_y + 1,)
+        Bin edges of the starting height [L].
+    """
+    from ..grasp_map import MAP_OUTCOMES
+
+    ys = [y for y in gmap.y_start if y.size]
+    lo = min((float(y.min()) for y in ys), default=0.0)
+    hi = max((float(y.max()) for y in ys), default=1.0)
+    edges = np.linspace(lo, hi + 1e-9, n_y + 1)
+    img = np.full((gmap.radii.size, n_y), -1, dtype=int)
+    for i, (y, out) in enumerate(zip(gmap.y_start, gmap.outcome)):
+        if not y.size:
+            continue
+        b = np.clip(np.searchsorted(edges, y, side="right") - 1, 0, n_y - 1)
+        counts = np.zeros((n_y, len(MAP_OUTCOMES)), dtype=int)
+        for k, name in enumerate(MAP_OUTCOMES):
+            np.add.at(counts[:, k], b[out == name], 1)
+        has = counts.sum(axis=1) > 0
+        img[i, has] = np.argmax(counts[has], axis=1)
+    return img, edges
+
+
+def plot_grasp_map(gmap, ax=None, *, n_y: int = 40):
+    """The ability to grasp: object radius against the starting height of the object, coloured by
+    the grasp most of the starts there end in (:func:`grasp_map_image`).
+
+    Parameters
+    ----------
+    gmap : springgrasp.grasp_map.GraspMap
+    ax : matplotlib.axes.Axes, optional
+        Axes to draw on; default a new figure.
+    n_y : int
+        Bins of the starting height.
+
+    Returns
+    -------
+    matplotlib.image.AxesImage
+        The image (its axes is ``.axes``).
+    """
+    from matplotlib.colors import ListedColormap
+    from matplotlib.patches import Patch
+
+    from ..grasp_map import MAP_OUTCOMES
+
+    ax = _axes(ax, figsize=(6, 3.8))
+    img, edges = grasp_map_image(gmap, n_y)
+    cmap = ListedColormap(["white"] + [MAP_COLORS[o] for o in MAP_OUTCOMES])
+    r = gmap.radii
+    dr = (r[1] - r[0]) if r.size > 1 else 0.1
+    im = ax.imshow(img + 1, origin="lower", aspect="auto", cmap=cmap, vmin=0, vmax=len(MAP_OUTCOMES),
+                   interpolation="nearest", extent=(edges[0], edges[-1], r[0] - dr / 2, r[-1] + dr / 2))
+    ax.set_xlabel("starting height of the object's centre above the palm [L]")
+    ax.set_ylabel("object radius r_obj [L]")
+    present = set(img.ravel().tolist())
+    ax.legend(handles=[Patch(color=MAP_COLORS[o], label=o) for k, o in enumerate(MAP_OUTCOMES) if k in present],
+              fontsize=8, loc="upper left", bbox_to_anchor=(1.01, 1.0))
+    return im
