@@ -280,3 +280,14 @@ def test_cli_offers_the_palm_metric(capsys):
     assert main(["design", "--metric", "palm", "--json"]) == 0
     out = json.loads(capsys.readouterr().out)
     assert out["metric"] == "palm" and "palm-aware" in out["method"]
+
+
+def test_tip_fraction_moves_rests_between_the_labels():
+    """A lower fingertip threshold turns 3-point rests near the tip into fingertip holds, never the reverse."""
+    plane = _plane()
+    T, P, _ = plane.grid(40, 40)
+    a = pm.palm_outcomes(plane, T, P, 8.0)
+    b = pm.palm_outcomes(plane, T, P, 8.0, tip_fraction=0.97)
+    d = a != b
+    assert d.any() and np.all((a[d] == pm.PALM_GRASP) & (b[d] == pm.PALM_TIP))
+

@@ -255,7 +255,8 @@ def _palm_curve(g, r: float) -> PalmCurve:
     return PalmCurve(t2, t1, phi, p2, feas, p2 - r * phi, m1, m1k, m2, m2k, open_step, (lo, hi))
 
 
-def _palm_walk(cur: PalmCurve, ks: NDArray[np.float64], mu: float, L1: float, L2: float):
+def _palm_walk(cur: PalmCurve, ks: NDArray[np.float64], mu: float, L1: float, L2: float,
+               tip_fraction: float = _TIP_FRACTION):
     """The walk along the palm curve (rows ``ks`` x lattice points) of a state that arrives
     on the palm at each lattice point: the lattice point where it ends (``n``: off the
     curve) and its outcome code (the rest it slides to, or why it does not rest)."""
@@ -294,15 +295,16 @@ def _palm_walk(cur: PalmCurve, ks: NDArray[np.float64], mu: float, L1: float, L2
     end = nxt[:, :n]
     lo, hi = cur.stops
     on_stop = (t2 - lo < _STOP_TOL) | (hi - t2 < _STOP_TOL)
-    label = np.where(on_stop, AT_STOP, np.where(p2 >= _TIP_FRACTION * L2, PALM_TIP, PALM_GRASP))
+    label = np.where(on_stop, AT_STOP, np.where(p2 >= tip_fraction * L2, PALM_TIP, PALM_GRASP))
     code = np.where(rest, label, np.where(~cur.feasible, SLID_OFF, np.where(~(T2 > 0), RELEASED, LIFTED)))
     code = np.concatenate([code, np.full((ks.size, 1), SLID_OFF)], axis=1).astype(np.int8)
     return end, np.take_along_axis(code, end, axis=1)
 
 
-def _palm_ends(cur: PalmCurve, ks: NDArray[np.float64], mu: float, L1: float, L2: float) -> NDArray[np.int8]:
+def _palm_ends(cur: PalmCurve, ks: NDArray[np.float64], mu: float, L1: float, L2: float,
+               tip_fraction: float = _TIP_FRACTION) -> NDArray[np.int8]:
     """The outcome codes of :func:`_palm_walk`."""
-    return _palm_walk(cur, ks, mu, L1, L2)[1]
+    return _palm_walk(cur, ks, mu, L1, L2, tip_fraction)[1]
 
 
 @dataclass(frozen=True)
@@ -383,7 +385,7 @@ def _outcomes(st: _Starts, ends: NDArray[np.int8], ks: NDArray[np.float64], rows
 
 
 def palm_outcomes(plane: PlaneSetup, theta2: NDArray[np.float64], p2: NDArray[np.float64],
-                  k: float | NDArray[np.float64]) -> NDArray[np.int8]:
+                  k: float | NDArray[np.float64], tip_fraction: float = _TIP_FRACTION) -> NDArray[np.int8]:
     """Outcome codes (:data:`PALM_OUTCOME_NAMES`) of the palm-aware motion from states
     ``(theta2, p2)`` (trusted float arrays of one shape) at ``k = K / Ta`` (module docstring).
 
@@ -395,6 +397,8 @@ def palm_outcomes(plane: PlaneSetup, theta2: NDArray[np.float64], p2: NDArray[np
         Initial states [rad], [L].
     k : float or ndarray (nk,)
         ``K / Ta`` [1/rad].
+    tip_fraction : float
+        A rest from ``p2 = tip_fraction L2`` on is held by the fingertip (default 0.99, that of ``S_sim``).
 
     Returns
     -------
@@ -407,7 +411,7 @@ def palm_outcomes(plane: PlaneSetup, theta2: NDArray[np.float64], p2: NDArray[np
     ks = np.atleast_1d(np.asarray(k, dtype=float))
     mu = abs(plane.mu)
     st = _starts(plane, t.ravel(), p.ravel(), mu)
-    ends = _palm_ends(palm_curve(plane), ks, mu, plane.L1, plane.L2)
+    ends = _palm_ends(palm_curve(plane), ks, mu, plane.L1, plane.L2, tip_fraction)
     out = _outcomes(st, ends, ks, None).reshape((ks.size,) + t.shape)
     return out[0] if scalar else out
 
@@ -425,7 +429,7 @@ def _cell_starts(plane: PlaneSetup, n_theta: int, n_p: int, flat: NDArray[np.int
     pos = np.searchsorted(keys, u)
     have = (pos < keys.size) & (keys[np.minimum(pos, max(keys.size - 1, 0))] == u) if keys.size else np.zeros(u.size, bool)
     new = u[~have]
-    if new.size:
+    if new.size or "keys" not in cache:
         ht = (plane.theta_top - plane.theta_lo) / n_theta
         st = _starts(plane, plane.theta_lo + (new // n_p + 0.5) * ht, (new % n_p + 0.5) * (plane.L2 / n_p),
                      abs(plane.mu))
@@ -443,15 +447,17 @@ class _PalmHeld:
     """The ``held`` test of :func:`springgrasp.stability.motion._refined_area` for the palm-aware
     motion: whether the centre of cell ``(i, j)`` lies in D and ends in :data:`PALM_GRASP`."""
 
-    def __init__(self, plane: PlaneSetup):
+    def __init__(self, plane: PlaneSetup, tip_fraction: float = _TIP_FRACTION):
         self.plane = plane
         self.mu = abs(plane.mu)
+        self.tip_fraction = tip_fraction
         self._ends: tuple[bytes, NDArray[np.int8]] | None = None
 
     def ends(self, ks: NDArray[np.float64]) -> NDArray[np.int8]:
         key = ks.tobytes()
         if self._ends is None or self._ends[0] != key:
-            self._ends = (key, _palm_ends(palm_curve(self.plane), ks, self.mu, self.plane.L1, self.plane.L2))
+            self._ends = (key, _palm_ends(palm_curve(self.plane), ks, self.mu, self.plane.L1, self.plane.L2,
+                                          self.tip_fraction))
         return self._ends[1]
 
     def __call__(self, ks, n_theta, n_p, row, i, j):
@@ -464,7 +470,7 @@ class _PalmHeld:
 
 
 def area_grid_palm(plane: PlaneSetup, k: NDArray[np.float64], n_theta: int = 80, n_p: int = 40,
-                   levels: int = 2) -> NDArray[np.float64]:
+                   levels: int = 2, tip_fraction: float = _TIP_FRACTION) -> NDArray[np.float64]:
     """Area of the states of the 3-point plane from which the palm-aware motion ends in a
     3-point grasp on the palm [rad] (trusted input; vectorised over ``k``).
 
@@ -483,6 +489,9 @@ def area_grid_palm(plane: PlaneSetup, k: NDArray[np.float64], n_theta: int = 80,
         Cells of the base grid.
     levels : int
         Splits of the cells at the region's boundary.
+    tip_fraction : float
+        A rest from ``p2 = tip_fraction L2`` on is held by the fingertip, not counted (default
+        0.99, that of ``S_sim``).
     """
     from .._validation import choice_arg
     from .motion import _refined_area
@@ -491,7 +500,7 @@ def area_grid_palm(plane: PlaneSetup, k: NDArray[np.float64], n_theta: int = 80,
     k = np.asarray(k, dtype=float)
     flat = k.ravel()
     out = np.empty(flat.size)
-    held = _PalmHeld(plane)
+    held = _PalmHeld(plane, tip_fraction)
     chunk = max(1, 200_000 // (n_theta * n_p))
     for a in range(0, flat.size, chunk):
         out[a:a + chunk] = _refined_area(plane, flat[a:a + chunk], n_theta, n_p, 0, levels, held=held)[0]
