@@ -118,12 +118,24 @@ class _Explorer:
         The static part (axes, ticks, labels, legends) is drawn only when the
         axis limits or a static artist changed, and cached; the artists in
         ``dynamic`` are drawn over it on every call (blitting)."""
+        from matplotlib.image import AxesImage
         from PIL import Image
 
         canvas = self.fig.canvas
         key = (self.epoch,) + tuple((ax.get_xlim(), ax.get_ylim()) for ax in self.axes)
         if key != self._bg_key:
-            canvas.draw()  # animated (dynamic) artists are skipped
+            # The dynamic artists are animated, which canvas.draw() skips, except that
+            # matplotlib < 3.11 still draws an animated AxesImage (Axes.draw keeps
+            # images): hidden here, they stay out of the background on every version.
+            # (Only images: a hidden title would be placed off the axes.)
+            shown = [a for a in self.dynamic if isinstance(a, AxesImage) and a.get_visible()]
+            for a in shown:
+                a.set_visible(False)
+            try:
+                canvas.draw()
+            finally:
+                for a in shown:
+                    a.set_visible(True)
             self._bg = canvas.copy_from_bbox(self.fig.bbox)
             self._bg_key = key
         else:
