@@ -4,6 +4,7 @@
 Usage::
 
     python scripts/sim_pull.py [--workers 2] [--out src/springgrasp/data/sim_pull.json]
+    python scripts/sim_pull.py --reanalyse     # the comparisons again from the stored pulls (no simulation)
 
 Runs every case of ``springgrasp.sim.pull.PULL_CASES`` in MuJoCo (a slow pull at constant Ta from
 the analytic curve's first state) and writes the document read by ``springgrasp.sim.pull``:
@@ -22,7 +23,8 @@ ROOT = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(ROOT / "src"))
 
 from springgrasp import _json  # noqa: E402
-from springgrasp.sim.pull import PULL_CASES, PULL_SETTINGS, PULL_TARGETS, default_pull_path, pull_case  # noqa: E402
+from springgrasp.sim.pull import (PULL_CASES, PULL_SETTINGS, PULL_TARGETS, compare_records,  # noqa: E402
+                                  default_pull_path, pull_case, within_targets)
 
 
 def _one(case):
@@ -33,9 +35,20 @@ def main(argv=None) -> int:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--workers", type=int, default=2)
     ap.add_argument("--out", type=Path, default=default_pull_path())
+    ap.add_argument("--reanalyse", action="store_true", help="recompute the comparisons of the stored pulls")
     args = ap.parse_args(argv)
-    with ProcessPoolExecutor(args.workers) as pool:
-        records = list(pool.map(_one, PULL_CASES))
+    if args.reanalyse:
+        import json
+
+        records = json.loads(args.out.read_text(encoding="utf-8"))["cases"]
+        for r in records:
+            if "sim" in r:
+                st = r["sim"]["settings"]
+                r["comparison"] = compare_records(r["analytic"], r["sim"], r["r_obj"], st["speed"] * st["window"])
+                r["within_targets"] = within_targets(r["comparison"])
+    else:
+        with ProcessPoolExecutor(args.workers) as pool:
+            records = list(pool.map(_one, PULL_CASES))
     for r in records:
         c = r.get("comparison")
         print(f'{r["finger"]:8s} {r["grasp_type"]:7s} K={r["K"]:<5g} '

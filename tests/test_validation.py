@@ -395,6 +395,7 @@ RESULT_TYPES = {
 NOT_NUMERIC = {
     "plot_pull_out": "a PullOutCurve (a result of pull_out_curve)",
     "compare_pull": "a PullOutCurve and a SimPull (results)", "default_pull_path": "no parameters",
+    "compare_records": "stored summaries of two pulls", "within_targets": "a comparison (compare_records)",
     "plot_grasp_map": "a GraspMap (a result of grasp_map)", "grasp_map_image": "a GraspMap (a result of grasp_map)",
     "Finger": "the base class of the finger kinds (no parameters; the kinds have specs)",
     "load_geometry": "a geometry source (FingerGeometry, mapping or path); its values go through FingerGeometry",

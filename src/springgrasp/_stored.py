@@ -37,6 +37,7 @@ STORED = {
     "sim_engines.json": "python scripts/sim_engines.py --throughput BENCH.json --link-mass LINKS.json, then python "
                         "scripts/sim_engines.py --summary --throughput-file BENCH.json --link-mass-file LINKS.json",
     "sim_regeneration.json": "python scripts/regenerate_records.py --sample 500 --store",
+    "sim_pull.json": "python scripts/sim_pull.py",
     **{f"sim_conditions_{g}.jsonl": "python scripts/sim_conditions.py" for g in ("r1.0", "r1.2", "r1.8", "shifted", "setups", "branch", "psi60")},
     "sim_conditions.json": "python scripts/sim_conditions.py --analyse src/springgrasp/data/sim_conditions.json "
                            "--runs LOG (after the campaign, python scripts/sim_conditions.py --log LOG)",

@@ -26,7 +26,7 @@ from .finger_models import has_linkage
 from .model import SimParams
 from .run import InitialState, _classify, _FORCE_TOL, _MujocoGripper
 
-__all__ = ["SimPull", "simulate_pull", "compare_pull", "pull_case", "default_pull_path", "PULL_CASES", "PULL_FINGERS",
+__all__ = ["SimPull", "simulate_pull", "compare_pull", "compare_records", "within_targets", "LASTING_WINDOWS", "pull_case", "default_pull_path", "PULL_CASES", "PULL_FINGERS",
            "PULL_SETTINGS", "PULL_TARGETS"]
 
 
@@ -237,16 +237,65 @@ def simulate_pull(geometry, theta1: float, theta2: float, y_obj: float, K: float
     return SimPull(np.asarray(ys), np.asarray(fs), grasps, released, time.perf_counter() - wall0, direction)
 
 
-def compare_pull(curve, sim: SimPull) -> dict[str, Any]:
+#: A change of grasp in a simulated pull counts once the new grasp lasts this many windows
+#: (MuJoCo's contacts chatter: a contact that carries little force flickers on and off).
+LASTING_WINDOWS = 5
+
+
+def _lasting_change(changes: list, first: str, to: str, min_gap: float) -> float | None:
+    """Displacement of the first change ``first -> to`` after which the grasp stays ``to`` for
+    ``min_gap`` [L] (to the next change, or to the end)."""
+    for i, c in enumerate(changes):
+        if c["from"] == first and c["to"] == to:
+            nxt = changes[i + 1]["displacement"] if i + 1 < len(changes) else math.inf
+            if nxt - c["displacement"] >= min_gap:
+                return c["displacement"]
+    return None
+
+
+def compare_records(analytic: dict[str, Any], sim: dict[str, Any], r_obj: float, window_length: float) -> dict[str, Any]:
+    """The comparison of :func:`compare_pull` from the stored summaries of both pulls.
+
+    Parameters
+    ----------
+    analytic : dict
+        ``hold_force`` [N m / L] and ``changes`` (of :attr:`springgrasp.hold.PullOutCurve.changes`).
+    sim : dict
+        ``hold_force`` and ``changes`` (of :attr:`SimPull.changes`).
+    r_obj : float
+        Object radius [L].
+    window_length : float
+        Pull per averaging window [L].
+
+    Returns
+    -------
+    dict
+        As :func:`compare_pull`.
+    """
+    ha, hs = analytic["hold_force"], sim["hold_force"]
+    out = {"hold_analytic": ha, "hold_sim": hs, "hold_rel_diff": (hs - ha) / ha if ha else None}
+    ca = analytic["changes"]
+    out["change"] = {"from": ca[0]["from"], "to": ca[0]["to"]} if ca else None
+    da = ca[0]["displacement"] if ca else None
+    ds = _lasting_change(sim["changes"], ca[0]["from"], ca[0]["to"], LASTING_WINDOWS * window_length) if ca else None
+    out.update(change_analytic=da, change_sim=ds,
+               change_diff_r=(ds - da) / r_obj if da is not None and ds is not None else None)
+    return out
+
+
+def compare_pull(curve, sim: SimPull, window_length: float) -> dict[str, Any]:
     """The simulated pull against the analytic curve: the peak forces and their relative
-    difference, and the displacement of the first change of grasp in each and their difference
-    in units of ``r_obj``.
+    difference, and the displacement of the first change of grasp in each (in the simulation,
+    the first after which the new grasp lasts :data:`LASTING_WINDOWS` windows) and their
+    difference in units of ``r_obj``.
 
     Parameters
     ----------
     curve : springgrasp.hold.PullOutCurve
         The analytic curve the simulation started from.
     sim : SimPull
+    window_length : float
+        Pull per averaging window of the simulation [L] (``speed * window``).
 
     Returns
     -------
@@ -255,20 +304,8 @@ def compare_pull(curve, sim: SimPull) -> dict[str, Any]:
         change of the analytic curve, ``{"from", "to"}``), ``change_analytic``, ``change_sim`` [L]
         and ``change_diff_r`` [1] (None where there is no change).
     """
-    ha, hs = curve.hold_force, sim.hold_force
-    out = {"hold_analytic": ha, "hold_sim": hs, "hold_rel_diff": (hs - ha) / ha if ha else None}
-    ca = curve.changes
-    out["change"] = {"from": ca[0]["from"], "to": ca[0]["to"]} if ca else None
-    da = ca[0]["displacement"] if ca else None
-    ds = None
-    if ca:
-        for c in sim.changes:
-            if c["from"] == ca[0]["from"] and c["to"] == ca[0]["to"]:
-                ds = c["displacement"]
-                break
-    out.update(change_analytic=da, change_sim=ds,
-               change_diff_r=(ds - da) / curve.r_obj if da is not None and ds is not None else None)
-    return out
+    return compare_records({"hold_force": curve.hold_force, "changes": curve.changes},
+                           {"hold_force": sim.hold_force, "changes": sim.changes}, curve.r_obj, window_length)
 
 
 #: The stored pull-outs: (finger, grasp type, K) at Ta 1, mu 0.5, r_obj 1.5; each finger at three K
@@ -288,6 +325,21 @@ PULL_SETTINGS = {"speed": 0.003, "settle": 5.0, "window": 0.5, "lost": 3.0, "sti
 #: Targets of the comparison: the peak force [1, relative] and the displacement of the first
 #: change of grasp [1, in units of r_obj].
 PULL_TARGETS = {"hold_rel_diff": 0.05, "change_diff_r": 0.02}
+
+
+def within_targets(comparison: dict[str, Any]) -> dict[str, bool]:
+    """Whether a comparison (:func:`compare_records`) meets each of :data:`PULL_TARGETS` (None
+    where it does not apply: a pull without a change of grasp).
+
+    Parameters
+    ----------
+    comparison : dict
+
+    Returns
+    -------
+    dict of str to bool or None
+    """
+    return {k: (None if comparison[k] is None else bool(abs(comparison[k]) <= tol)) for k, tol in PULL_TARGETS.items()}
 
 
 def default_pull_path():
@@ -350,9 +402,9 @@ def pull_case(name: str, grasp_type: str, K: float, *, Ta: float = 1.0, mu: floa
     rec["sim"] = {"hold_force": sim.hold_force, "changes": sim.changes, "released": sim.released,
                   "release_displacement": float(sim.displacement[held[-1]]) if held else None,
                   "wall_time": round(sim.wall_time, 1), "settings": opts}
-    cmp_ = compare_pull(curve, sim)
+    cmp_ = compare_pull(curve, sim, opts["speed"] * opts["window"])
     rec["comparison"] = cmp_
-    rec["within_targets"] = {k: (cmp_[k] is not None and abs(cmp_[k]) <= tol) for k, tol in PULL_TARGETS.items()}
+    rec["within_targets"] = within_targets(cmp_)
     rec["curves"] = {"analytic": {"displacement": _thin(curve.displacement), "force": _thin(curve.force)},
                      "sim": {"displacement": _thin(sim.displacement), "force": _thin(sim.force)}}
     return rec
