@@ -451,6 +451,21 @@ NOT_NUMERIC = {
 }
 
 
+# The palm (springgrasp.palm), what a design will do (springgrasp.outlook), their figure and explorer.
+_PALM = {"Ta": "positive", "mu": "nonneg", "r_obj": "positive", "n": "int>=8"}
+SPECS += [
+    Spec("springgrasp.palm.palm_grasps", {"geometry": None, "K": 3.0, "n": 64}, {"K": "nonneg"} | _PALM),
+    Spec("springgrasp.palm.palm_window_measure", {"geometry": None, "K": [1.0, 3.0], "n": 64}, {"K": "nonneg"} | _PALM),
+    Spec("springgrasp.palm.palm_window_map", {"geometry": None, "K": [1.0, 3.0], "n": 64}, {"K": "nonneg"} | _PALM),
+    Spec("springgrasp.palm.palm_k_interval", {"geometry": None, "n": 64}, dict(_PALM)),
+    Spec("springgrasp.plotting.palm.plot_palm_window", {"geometry": None, "K": [1.0, 3.0]},
+         {"Ta": "positive", "mu": "nonneg", "r_obj": "positive"}),
+]
+RESULT_TYPES |= {"PalmWindow": "palm_grasps", "PickOutlook": "design_outlook", "Outlook": "design_outlook"}
+NOT_NUMERIC |= {"setup_arg": "a set-up name (str)", "design_outlook": "a Design (a result of design)",
+                "palm_explorer": "geometry only"}
+
+
 def _bad_values(rule: str) -> list[Any]:
     base = rule.split("|")[0]
     values = NOT_REAL + NOT_FINITE if base != "pose" else list(NOT_REAL)
@@ -520,6 +535,7 @@ PRESENTATION = {
     "springgrasp.book.paper": "the tables of the chapters on the paper",
     "springgrasp.book.simulation": "the tables of the simulation chapter",
     "springgrasp.book.fingers": "the tables of the fingers chapter",
+    "springgrasp.book.palm": "the tables and quoted numbers of the palm chapter",
 }
 
 
