@@ -92,8 +92,8 @@ PALM_GRASP, PALM_TIP, LIFTED, EJECTED, RELEASED, SLID_OFF, AT_STOP, INFEASIBLE, 
 PALM_OUTCOME_NAMES = {PALM_GRASP: "3-point", PALM_TIP: "tip", LIFTED: "lifted", EJECTED: "ejected",
                       RELEASED: "release", SLID_OFF: "slid off", AT_STOP: "limit", INFEASIBLE: "infeasible",
                       NO_LANDING: "no landing"}
-#: Points of the lattice of the palm curve over the joint stops.
-PALM_N = 2049
+#: Points of the lattice of the palm curve: over the joint stops to find where it can be set up, then over that span.
+PALM_N = 1025
 #: Contacts from this fraction of L2 on are at the fingertip (as :data:`springgrasp.sim.area.TIP_FRACTION`).
 _TIP_FRACTION = 0.99
 #: Within this of a joint stop a rest counts as on the stop [rad] (as :func:`springgrasp.sim.area.sim_label`).
@@ -103,7 +103,7 @@ _STOP_TOL = math.radians(1.0)
 @dataclass(frozen=True)
 class PalmCurve:
     """The palm curve of a plane: the states with the object resting on the palm
-    (``Y = r_obj``) at ``PALM_N`` values of ``theta2`` over the joint stops.
+    (``Y = r_obj``) at ``PALM_N`` values of ``theta2`` over the span where they can be set up.
 
     Attributes
     ----------
@@ -135,12 +135,48 @@ class PalmCurve:
     stops: tuple[float, float]
 
 
+def _finger_key(g) -> tuple:
+    """A key of the finger for the caches of this module."""
+    try:
+        return (type(g).__name__, repr(sorted(g.to_dict().items())))
+    except (AttributeError, TypeError):  # a finger that does not describe itself: not cached
+        return None
+
+
+def _plane_key(plane: PlaneSetup):
+    """:func:`_finger_key` of the plane's finger (kept on the plane)."""
+    if "_palm_finger_key" not in plane.__dict__:
+        plane.__dict__["_palm_finger_key"] = _finger_key(plane.geometry)
+    return plane.__dict__["_palm_finger_key"]
+
+
+#: Most recently used set-ups (finger, r_obj, cells) whose K- and mu-independent data are kept:
+#: the robust design evaluates every friction at every radius.
+_SHARED_MAX = 32
+_SHARED: dict[tuple, dict] = {}
+
+
+def _shared(key: tuple) -> dict:
+    """The cache entry of ``key`` (the least recently used entry beyond :data:`_SHARED_MAX` is dropped;
+    a fresh one, not kept, for a finger without a key)."""
+    if key[1] is None:
+        return {}
+    d = _SHARED.pop(key, None)
+    if d is None:
+        d = {}
+        if len(_SHARED) >= _SHARED_MAX:
+            _SHARED.pop(next(iter(_SHARED)))
+    _SHARED[key] = d
+    return d
+
+
 def _stops(g) -> tuple[float, float]:
     """The joint stops of ``theta2`` of the simulated finger [rad] (cached per finger)."""
-    try:
-        key = (type(g).__name__, repr(sorted(g.to_dict().items())))
-    except (AttributeError, TypeError):  # a finger that does not describe itself
-        key = (type(g).__name__, id(g))
+    key = _finger_key(g)
+    if key is None:
+        from ..sim.model import theta2_limits
+
+        return theta2_limits(g)
     if key not in _STOPS:
         from ..sim.model import theta2_limits
 
@@ -230,15 +266,25 @@ def palm_curve(plane: PlaneSetup) -> PalmCurve:
     -------
     PalmCurve
     """
-    cache = plane.__dict__.setdefault("_palm_curve", {})
+    cache = _shared(("curve", _plane_key(plane), plane.r_obj))
     if "curve" not in cache:
         cache["curve"] = _palm_curve(plane.geometry, plane.r_obj)
     return cache["curve"]
 
 
 def _palm_curve(g, r: float) -> PalmCurve:
+    """The palm curve on :data:`PALM_N` points of the ``theta2`` span where it can be set up (found
+    on as many points over the joint stops), with one point beyond each end of the span."""
     lo, hi = _stops(g)
-    t2 = np.linspace(lo, hi, PALM_N)
+    scan = _palm_points(g, r, np.linspace(lo, hi, PALM_N), (lo, hi))
+    f = np.flatnonzero(scan.feasible)
+    if f.size < 2:
+        return scan
+    a, b = scan.theta2[max(f[0] - 1, 0)], scan.theta2[min(f[-1] + 1, PALM_N - 1)]
+    return _palm_points(g, r, np.linspace(a, b, PALM_N), (lo, hi))
+
+
+def _palm_points(g, r: float, t2: NDArray[np.float64], stops: tuple[float, float]) -> PalmCurve:
     # the object at (0, r) tangent to the distal line: theta1 of equilibrium.theta1_palm_contact
     arg = (r - g.L1 * np.sin(t2)) / np.hypot(g.L0, r)
     reach = np.abs(arg) <= 1.0
@@ -246,13 +292,13 @@ def _palm_curve(g, r: float) -> PalmCurve:
     t1 = phi - t2
     O2x, O2y = g.L0 + g.L1 * np.cos(t1), g.L1 * np.sin(t1)
     p2 = np.where(reach, -O2x * np.cos(phi) + (r - O2y) * np.sin(phi), np.nan)
-    on = reach & (p2 > 0) & (p2 < g.L2)
+    on = reach & (p2 > 0) & (p2 < g.L2) & (t2 >= stops[0]) & (t2 <= stops[1])
     feas = on & _closes(t1, t2, g) & _clear_of_proximal(t2, np.where(on, p2, 0.0), g, r)
     m1, m1k, m2, m2k = _torque_factors(t1, t2, g)
     feas &= np.isfinite(m1) & np.isfinite(m1k) & np.isfinite(m2) & np.isfinite(m2k)
     dt1 = np.gradient(t1, t2)
     open_step = np.where(dt1 < 0, 1, -1).astype(np.intp)
-    return PalmCurve(t2, t1, phi, p2, feas, p2 - r * phi, m1, m1k, m2, m2k, open_step, (lo, hi))
+    return PalmCurve(t2, t1, phi, p2, feas, p2 - r * phi, m1, m1k, m2, m2k, open_step, stops)
 
 
 def _palm_walk(cur: PalmCurve, ks: NDArray[np.float64], mu: float, L1: float, L2: float,
@@ -322,6 +368,14 @@ class _Starts:
 
 
 def _starts(plane: PlaneSetup, t: NDArray[np.float64], p: NDArray[np.float64], mu: float) -> _Starts:
+    """:class:`_Starts` of the states ``(t, p)`` with the friction ``mu``."""
+    d = _free_starts(plane, t, p)
+    eject = np.cos(d["phi"]) - mu * np.sin(d["phi"]) > 0
+    return _Starts(d["feasible"], eject, d["a2"], d["b2"], d["w0"], d["w1"], d["land"])
+
+
+def _free_starts(plane: PlaneSetup, t: NDArray[np.float64], p: NDArray[np.float64]) -> dict:
+    """The fields of :class:`_Starts` that do not depend on the friction, and ``phi`` [rad]."""
     g, r = plane.geometry, plane.r_obj
     cur = palm_curve(plane)
     t1, Y, feas = start_states(g, r, t, p)
@@ -333,7 +387,6 @@ def _starts(plane: PlaneSetup, t: NDArray[np.float64], p: NDArray[np.float64], m
     Py = g.L1 * np.sin(t1s) + p * sphi  # height of the contact above the palm
     w0 = p * sphi * m1 - Py * m2  # W = w0 + k w1 (module docstring)
     w1 = p * sphi * m1k - Py * m2k
-    eject = np.cos(phi) - mu * sphi > 0
     # landing: the feasible palm point with the same p2 - r phi (the rolling invariant)
     land = np.full(t.shape, -1, dtype=np.intp)
     f = np.flatnonzero(cur.feasible)
@@ -349,7 +402,7 @@ def _starts(plane: PlaneSetup, t: NDArray[np.float64], p: NDArray[np.float64], m
             jj = np.clip(j, 1, qs.size - 1)
             near = np.where(np.abs(qs[jj] - c0) <= np.abs(c0 - qs[jj - 1]), jj, jj - 1)  # the nearer of the pair
             land = np.where(inside, f[near if inc else qs.size - 1 - near], -1)
-    return _Starts(feas, eject, m2, m2k, w0, w1, land)
+    return {"feasible": feas, "phi": phi, "a2": m2, "b2": m2k, "w0": w0, "w1": w1, "land": land}
 
 
 def _outcomes(st: _Starts, ends: NDArray[np.int8], ks: NDArray[np.float64], rows: NDArray[np.intp] | None):
@@ -416,14 +469,16 @@ def palm_outcomes(plane: PlaneSetup, theta2: NDArray[np.float64], p2: NDArray[np
     return out[0] if scalar else out
 
 
-_FIELDS = ("feasible", "eject", "a2", "b2", "w0", "w1", "land")
+_FIELDS = ("feasible", "phi", "a2", "b2", "w0", "w1", "land")
 
 
 def _cell_starts(plane: PlaneSetup, n_theta: int, n_p: int, flat: NDArray[np.int64]) -> _Starts:
     """:func:`_starts` of the centres of the cells ``flat = i n_p + j`` of the ``n_theta x n_p``
-    grid of the plane's rectangle, computed once per cell and kept on the plane (nothing here
-    depends on ``K``, and the design evaluates the same cells at many ``K``)."""
-    cache = plane.__dict__.setdefault("_palm_cells", {}).setdefault((n_theta, n_p), {})
+    grid of the plane's rectangle, computed once per cell and finger, object and grid (nothing
+    here depends on ``K`` or, but for the ejection test, on ``mu``: the design evaluates the
+    same cells at many ``K``, the robust design at many ``mu``)."""
+    cache = _shared(("cells", _plane_key(plane), plane.r_obj, plane.theta_lo, plane.theta_top, plane.L2,
+                     n_theta, n_p))
     u, inv = np.unique(flat, return_inverse=True)
     keys = cache.get("keys", np.empty(0, np.int64))
     pos = np.searchsorted(keys, u)
@@ -431,16 +486,16 @@ def _cell_starts(plane: PlaneSetup, n_theta: int, n_p: int, flat: NDArray[np.int
     new = u[~have]
     if new.size or "keys" not in cache:
         ht = (plane.theta_top - plane.theta_lo) / n_theta
-        st = _starts(plane, plane.theta_lo + (new // n_p + 0.5) * ht, (new % n_p + 0.5) * (plane.L2 / n_p),
-                     abs(plane.mu))
+        st = _free_starts(plane, plane.theta_lo + (new // n_p + 0.5) * ht, (new % n_p + 0.5) * (plane.L2 / n_p))
         allk = np.concatenate([keys, new])
         order = np.argsort(allk, kind="stable")
         cache["keys"] = keys = allk[order]
         for f in _FIELDS:
-            cache[f] = np.concatenate([cache.get(f, getattr(st, f)[:0]), getattr(st, f)])[order]
+            cache[f] = np.concatenate([cache.get(f, st[f][:0]), st[f]])[order]
         pos = np.searchsorted(keys, u)
-    idx = pos[inv]
-    return _Starts(*(cache[f][idx] for f in _FIELDS))
+    d = {f: cache[f][pos[inv]] for f in _FIELDS}
+    eject = np.cos(d["phi"]) - abs(plane.mu) * np.sin(d["phi"]) > 0
+    return _Starts(d["feasible"], eject, d["a2"], d["b2"], d["w0"], d["w1"], d["land"])
 
 
 class _PalmHeld:
