@@ -17,6 +17,7 @@ parts:
       - file: book/designer
       - file: book/simulation
       - file: book/palm
+      - file: book/holding
   - caption: Back matter
     chapters:
       - file: book/nomenclature

@@ -39,3 +39,36 @@ def test_bench_pull_out_curve(benchmark, step):
     benchmark.group = "pull-out curve, four-bar 3-point K 0.8"
     c = benchmark.pedantic(lambda: pull_out_curve(sg.FourBarFinger(), "3-point", 0.8, step=step), rounds=5, iterations=1)
     assert c.feasible
+
+
+@pytest.mark.parametrize("impl", ["baseline: a new figure per change", "explorer"])
+def test_bench_hold_explorer_change(benchmark, impl):
+    """One change of K in the explorer (the curve computed, the artists moved, the PNG blitted)
+    against drawing a new figure of the same curve and rendering it to PNG."""
+    import io
+
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    from springgrasp.plotting.hold import plot_pull_out
+    from springgrasp.widgets import hold_explorer
+
+    benchmark.group = "hold explorer, one change of K (four-bar, 3-point)"
+    values = iter(np.tile([0.62, 0.7, 0.78, 0.86], 50))
+    if impl == "explorer":
+        e = hold_explorer().explorer
+
+        def change():
+            e.controls["K"].value = float(next(values))
+            return e.msg.value
+    else:
+        def change():
+            c = pull_out_curve(sg.FourBarFinger(), "3-point", float(next(values)), step=1.5 / 100)
+            art = plot_pull_out(c)
+            buf = io.BytesIO()
+            art.ax.figure.savefig(buf, format="png", dpi=72)
+            plt.close(art.ax.figure)
+            return ""
+    assert benchmark.pedantic(change, rounds=8, iterations=1) == ""

@@ -10,7 +10,8 @@ import numpy as np
 
 from .artists import GRASP_COLORS, axes as _axes
 
-__all__ = ["PullOutArtists", "plot_pull_out", "MAP_COLORS", "grasp_map_image", "plot_grasp_map"]
+__all__ = ["PullOutArtists", "plot_pull_out", "MAP_COLORS", "grasp_map_image", "plot_grasp_map", "plot_pull_comparison",
+           "plot_hold_area"]
 
 
 @dataclass
@@ -180,3 +181,70 @@ def plot_grasp_map(gmap, ax=None, *, n_y: int = 40):
     ax.legend(handles=[Patch(color=MAP_COLORS[o], label=o) for k, o in enumerate(MAP_OUTCOMES) if k in present],
               fontsize=8, loc="upper left", bbox_to_anchor=(1.01, 1.0))
     return im
+
+
+def plot_pull_comparison(doc, cases, axes=None):
+    """Stored pull-outs: the analytic curve against the simulated one (MuJoCo), one panel per case.
+
+    Parameters
+    ----------
+    doc : dict
+        The document of :func:`springgrasp.sim.pull.default_pull_path` (``scripts/sim_pull.py``).
+    cases : sequence of (str, str, float)
+        ``(finger, grasp_type, K)`` of the panels.
+    axes : sequence of matplotlib.axes.Axes, optional
+        One per case; default a new figure with the panels in a row.
+
+    Returns
+    -------
+    list of matplotlib.axes.Axes
+    """
+    import matplotlib.pyplot as plt
+
+    if axes is None:
+        _, axes = plt.subplots(1, len(cases), figsize=(4.2 * len(cases), 3.4), squeeze=False)
+        axes = list(axes[0])
+    by = {(r["finger"], r["grasp_type"], r["K"]): r for r in doc["cases"]}
+    for ax, key in zip(axes, cases):
+        r = by[tuple(key)]
+        a, s = r["curves"]["analytic"], r["curves"]["sim"]
+        ax.plot(a["displacement"], a["force"], color="k", lw=2, label="analytic (springgrasp.hold)")
+        ax.plot(s["displacement"], s["force"], color="tab:orange", lw=1.2, label="MuJoCo")
+        ax.axhline(0.0, color="0.6", lw=0.8)
+        c = r["comparison"]
+        ax.set_title(f"{r['finger']}, {r['grasp_type']}, K = {r['K']:g}\nhold {c['hold_analytic']:.3f} vs "
+                     f"{c['hold_sim']:.3f} ({100 * c['hold_rel_diff']:+.1f} %)", fontsize=9)
+        ax.set_xlabel("displacement [L]")
+    axes[0].set_ylabel("pull force [N m / L]")
+    axes[0].legend(fontsize=8)
+    return list(axes)
+
+
+def plot_hold_area(areas, ax=None):
+    """``S_hold(K)`` beside the palm-aware area ``S(K)`` and the pinch area, for one or more fingers.
+
+    Parameters
+    ----------
+    areas : dict of str to springgrasp.grasp_map.HoldArea
+        Label -> the areas of a finger.
+    ax : matplotlib.axes.Axes, optional
+
+    Returns
+    -------
+    (matplotlib.axes.Axes, matplotlib.axes.Axes)
+        The axes of the areas [rad] and its twin of ``S_hold`` [rad N m / L].
+    """
+    ax = _axes(ax, figsize=(7, 3.8))
+    bx = ax.twinx()
+    for i, (label, h) in enumerate(areas.items()):
+        color = f"C{i}"
+        ax.plot(h.K, h.S, color=color, lw=1.5, ls="--", label=f"{label}: S (3-point on the palm)")
+        ax.plot(h.K, h.S_pinch, color=color, lw=1.0, ls=":", label=f"{label}: pinch area")
+        bx.plot(h.K, h.S_hold, color=color, lw=2.2, label=f"{label}: S_hold")
+    ax.set_xlabel("K [N m/rad]")
+    ax.set_ylabel("area [rad]")
+    bx.set_ylabel("S_hold [rad N m / L]")
+    h1, l1 = ax.get_legend_handles_labels()
+    h2, l2 = bx.get_legend_handles_labels()
+    ax.legend(h1 + h2, l1 + l2, fontsize=7, loc="upper left", bbox_to_anchor=(1.12, 1.0))
+    return ax, bx

@@ -16,7 +16,8 @@ place (``set_data``) and sent to the browser as a PNG (an ``ipywidgets.Image``):
 * :func:`finger_explorer` - the finger switched (the paper's, four-bar, tendon), its
   ``K`` ranges and ``S(K)`` (fingers chapter);
 * :func:`simulation_explorer` - one simulated closing from a chosen initial state (simulation chapter);
-* :func:`palm_explorer` - the 3-point grasps on the palm against ``K``, ``mu`` and ``r_obj`` (palm chapter).
+* :func:`palm_explorer` - the 3-point grasps on the palm against ``K``, ``mu`` and ``r_obj`` (palm chapter);
+* :func:`hold_explorer` - the pull-out curve of a grasp and its hold force (chapter on grasping and holding).
 
 A control change recomputes only what it affects: every stage is cached on
 the values it depends on (the grasp-state plane on ``(grasp_type, mu, r_obj)``,
@@ -40,10 +41,11 @@ from .explorers import (bounds_explorer, design_explorer, ranges_explorer, simul
                         statics_explorer)
 from .fingers import finger_explorer
 from .framework import safe_render
+from .hold import hold_explorer
 from .palm import palm_explorer
 from .players import k_ranges_animation, stability_animation
 
 __all__ = [
     "safe_render", "statics_explorer", "bounds_explorer", "stability_explorer", "design_explorer",
-    "ranges_explorer", "simulation_explorer", "finger_explorer", "palm_explorer", "k_ranges_animation", "stability_animation", "offline_jshtml",
+    "ranges_explorer", "simulation_explorer", "finger_explorer", "palm_explorer", "hold_explorer", "k_ranges_animation", "stability_animation", "offline_jshtml",
 ]
