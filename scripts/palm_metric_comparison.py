@@ -2,7 +2,8 @@
 """The palm-aware metric against the stored simulated areas: S_palm(K) beside S_sim(K).
 
 For every stored sweep of S_sim of the 3-point plane (the paper's finger: each condition of
-``data/sim_conditions.json``; the classic four-bar: ``data/sim_area_fourbar.json``) the
+``data/sim_conditions.json`` and the mu and Ta sweeps of ``data/sim_area.json``; the classic
+four-bar: ``data/sim_area_fourbar.json``) the
 palm-aware area (``springgrasp.stability.palm_motion``, the design's cells: 80 x 40 split
 twice) is evaluated at the sweep's K with the condition's finger, friction, motor torque,
 object radius and fingertip threshold.  A sweep on a curve of starts (the object on the palm,
@@ -19,7 +20,9 @@ or touching both phalanges) is compared as a measure along the curve, the starts
   ``fraction_of_best`` of the sweep's K on either side of each (``bracket``);
 * ``palm_range``: the argmax of ``S_palm`` over the 3-point range with the object on the palm
   (``springgrasp.stiffness.k_ranges(..., setup="palm")``, 201 points) and its bracket;
-* ``applies``: False where the simulated set-up is not the metric's (the object held in space).
+* ``applies``: False where the simulated set-up is not the metric's (the object held in space);
+* ``picks_simulated`` (the reference and the four-bar): ``S_sim`` simulated at the picks by
+  ``scripts/palm_design_closings.py`` (its records in ``data/sim_palm_design*_records.jsonl``).
 
 Usage::
 
@@ -179,6 +182,14 @@ def build():
             kind = f"curve: {c['setup']}"
         applies = cd.variant != "fixed_object"
         docs.append(_entry(name, c["label"], "paper", g, cd.Ta, cd.mu, r, cd.tip, c["K"], S_sim, S_palm, applies, kind))
+    study = json.loads((DATA / "sim_area.json").read_text())
+    for name in ("mu", "ta"):  # the reference's other sweeps (sim_area_records.jsonl)
+        sw = study["sweeps"][name]
+        r = study["config"]["r_obj"]
+        S_palm = _area(None, sw["mu"], r, np.asarray(sw["K"], float) / sw["Ta"], 0.99)
+        docs.append(_entry(f"sweep {name}", f"MuJoCo, object free, r_obj {r:g}, mu {sw['mu']:g}, Ta {sw['Ta']:g} N m",
+                           "paper", None, sw["Ta"], sw["mu"], r, 0.99, sw["K"], sw["sim"]["3-point"], S_palm, True,
+                           "plane"))
     fb = json.loads((DATA / "sim_area_fourbar.json").read_text())
     g = sg.FourBarFinger(**{k: v for k, v in fb["finger"].items() if k != "type"})
     S_palm = _area(g, fb["mu"], fb["r_obj"], np.asarray(fb["K"], float) / fb["Ta"], 0.99)

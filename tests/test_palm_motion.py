@@ -203,16 +203,36 @@ def _records(name):
     return head, [json.loads(x) for x in lines[1:] if '"key"' in x]
 
 
+def _palm_starts(g, r, n):
+    """The starts of springgrasp.sim.start_curves.start_curve("palm", g, r, n=n) from the palm
+    curve's closed form (the scan of 801 joint angles and the cells of its feasible span), each
+    checked against the simulation's own set-up at the ends of the span and at a few starts."""
+    from springgrasp.sim.start_curves import _SCAN, _start
+
+    lo, hi = theta2_limits(g)
+    scan = np.linspace(lo, hi, _SCAN)
+    ok = pm._palm_points(g, r, scan, (lo, hi)).feasible
+    i0, i1 = np.flatnonzero(ok)[[0, -1]]
+    for i in (i0 - 1, i0, i1, i1 + 1):
+        assert _start("palm", float(scan[i]), g, r)[1] == bool(ok[i])
+    step = scan[1] - scan[0]
+    a, b = max(lo, scan[i0] - 0.5 * step), min(hi, scan[i1] + 0.5 * step)
+    th = a + (np.arange(n) + 0.5) * (b - a) / n
+    pts = pm._palm_points(g, r, th, (lo, hi))
+    for k in (0, n // 2, n - 1):
+        p2, feas = _start("palm", float(th[k]), g, r)
+        assert feas == bool(pts.feasible[k]) and p2 == pytest.approx(pts.p2[k], abs=1e-9)
+    return th, pts.p2, pts.feasible
+
+
 def test_palm_starts_agree_with_the_simulation():
     """The stored MuJoCo closings from the palm (the object resting on it, distal contact;
     13 K of Table 1): the motion ends in a 3-point grasp on the palm exactly where the
     simulation does in all but at most 2 of the 832 starts (1 measured), and at rest where
     the simulation rests (within 2.5 deg of theta2, the median within 0.05 deg)."""
-    from springgrasp.sim.start_curves import start_curve
-
     head, recs = _records("sim_conditions_setups.jsonl")
     g = TABLE1
-    cur = start_curve("palm", g, head["r_obj"], n=head["n"])
+    th, p2, feas = _palm_starts(g, head["r_obj"], head["n"])
     lim = theta2_limits(g)
     pc = pm.palm_curve(_plane())
     n = bad = 0
@@ -225,8 +245,9 @@ def test_palm_starts_agree_with_the_simulation():
     for (mu, Ta, K), rows in by.items():
         plane = _plane(mu=mu)
         idx = np.array([k for k, _ in rows])
-        o = pm.palm_outcomes(plane, cur.theta2[idx], cur.p2[idx], K / Ta)
-        st = pm._starts(plane, cur.theta2[idx], cur.p2[idx], mu)
+        assert feas[idx].all()
+        o = pm.palm_outcomes(plane, th[idx], p2[idx] * (1 + 1e-12), K / Ta)
+        st = pm._starts(plane, th[idx], p2[idx] * (1 + 1e-12), mu)
         end, _ = pm._palm_walk(pc, np.array([K / Ta]), mu, plane.L1, plane.L2)
         for oo, (_, d), land in zip(o, rows, st.land):
             sim3 = record_label(d, lim, g.L2) == 1
@@ -237,7 +258,7 @@ def test_palm_starts_agree_with_the_simulation():
     assert n == 832
     assert bad <= 2
     dth = np.degrees(np.abs(dth))
-    assert dth.max() < 2.5 and np.median(dth) < 0.05  # measured 1.94 deg and 0.009 deg
+    assert dth.max() < 2.5 and np.median(dth) < 0.05  # measured 1.99 deg and 0.012 deg
 
 
 @pytest.mark.parametrize("name, stored, sweep", [
@@ -291,3 +312,19 @@ def test_tip_fraction_moves_rests_between_the_labels():
     d = a != b
     assert d.any() and np.all((a[d] == pm.PALM_GRASP) & (b[d] == pm.PALM_TIP))
 
+
+
+def test_stored_comparison_follows_from_the_library():
+    """data/palm_metric.json (scripts/palm_metric_comparison.py) holds the library's S_palm of the
+    reference sweep and of the four-bar (within three of the finest cells: knife-edge cells may
+    flip between machines), and its rank correlations follow from its areas."""
+    from scipy.stats import spearmanr
+
+    doc = json.loads(stored_path("palm_metric.json").read_text())
+    cell = (2.3005 / 80) * (1 / 40) / 16
+    by = {e["name"]: e for e in doc["sweeps"]}
+    for name, g in (("reference", None), ("four-bar", FOUR_BAR)):
+        e = by[name]
+        S = pm.area_grid_palm(_plane(g, e["mu"], e["r_obj"]), np.array(e["K"]) / e["Ta"])
+        np.testing.assert_allclose(S, e["S_palm"], rtol=0, atol=3 * cell)
+        assert e["spearman"] == pytest.approx(spearmanr(e["S_palm"], e["S_sim"]).statistic, abs=1e-12)

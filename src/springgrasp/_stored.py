@@ -41,6 +41,8 @@ STORED = {
     **{f"sim_conditions_{g}.jsonl": "python scripts/sim_conditions.py" for g in ("r1.0", "r1.2", "r1.8", "shifted", "setups", "branch", "psi60")},
     "sim_conditions.json": "python scripts/sim_conditions.py --analyse src/springgrasp/data/sim_conditions.json "
                            "--runs LOG (after the campaign, python scripts/sim_conditions.py --log LOG)",
+    "palm_metric.json": "python scripts/palm_metric_comparison.py",
+    **{f"sim_palm_design{f}_records.jsonl": "python scripts/palm_design_closings.py" for f in ("", "_fourbar")},
     "sim_area.json": "python scripts/sim_area_campaign.py --analyse src/springgrasp/data/sim_area.json "
                      "--runs SUMMARIES (after the campaign, python scripts/sim_area_campaign.py --summary SUMMARY)",
 }
