@@ -27,7 +27,8 @@ def _add_link(app, pagename, templatename, context, doctree):
     context["body"] = (
         f'<p class="live-link"><a class="reference external" href="{href}">'
         "Run this chapter live in the browser</a> (JupyterLite: Python and the explorers in this "
-        "browser, nothing installed, no server; the first start takes about half a minute)</p>\n"
+        "browser, nothing to install, no server; the first start loads Python and its packages "
+        "(tens of megabytes) into the browser)</p>\n"
         + context["body"])
 
 
