@@ -10,10 +10,11 @@
 #     `dependencies` (--set oldest), or at the versions Pyodide 0.27.7 carries
 #     (--set pyodide: numpy 2.0.2, scipy 1.14.1, matplotlib 3.8.4), binary wheels only;
 #   * the test tools (pytest, hypothesis, ipywidgets, nbval, ...) and everything else at
-#     the versions of requirements-lock.txt (used as constraints);
+#     the versions of requirements-lock.txt (used as constraints), and pymunk (a small
+#     extra whose tests do not skip without it);
 #   * springgrasp itself, editable, --no-deps.
-# Then pytest runs tests/ (not the notebooks). The simulation extras (MuJoCo, pymunk,
-# distributed) are not installed, so the tests that simulate skip themselves;
+# Then pytest runs tests/ (not the notebooks). MuJoCo and distributed are not installed,
+# so the tests that simulate with MuJoCo skip themselves;
 # tests/test_optional_dependencies.py, which counts those skips against an install
 # that has the extras, is left out, and so is the one test that runs Sphinx's LaTeX
 # builder (book tooling, not the library). Extra arguments go to pytest (default: -n 2).
@@ -68,7 +69,7 @@ rm -rf "$VENV"
 export PIP_DISABLE_PIP_VERSION_CHECK=1
 echo "run_min_versions: $VENV ($("$PYTHON" --version)): ${pins[*]}"
 "$VENV/bin/python" -m pip install --quiet --only-binary :all: -c "$tmp/constraints.txt" "${pins[@]}" \
-  pytest pytest-xdist hypothesis pytest-benchmark ipywidgets nbval nbformat PyYAML pillow setuptools wheel \
+  pytest pytest-xdist hypothesis pytest-benchmark ipywidgets nbval nbformat PyYAML pillow setuptools wheel pymunk \
   2>&1 | grep -v "is ignored" || true
 "$VENV/bin/python" -m pip install --quiet --no-deps --no-build-isolation -e .
 "$VENV/bin/python" -m pip check
