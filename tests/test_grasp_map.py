@@ -101,3 +101,32 @@ def test_the_figure_colours_each_start_by_its_grasp():
     im = plot_grasp_map(m)
     assert im.get_array().shape == (4, 40)
     plt.close("all")
+
+
+def test_the_hold_objective_designs_the_3_point_grasp_for_s_hold():
+    from springgrasp.design import design
+
+    area = design(FOUR_BAR, metric="palm")
+    hold = design(FOUR_BAR, metric="palm", objective="hold")
+    a, h = area.grasp_types["3-point"], hold.grasp_types["3-point"]
+    lo, hi = a.K_search
+    assert h.K_search == a.K_search and lo <= h.K_opt <= hi
+    ref = hold_area(FOUR_BAR, np.linspace(lo, hi, 21))
+    assert h.S_max == pytest.approx(float(ref.S_hold.max()), rel=1e-12)
+    assert h.K_opt == pytest.approx(float(ref.K[np.argmax(ref.S_hold)]))
+    assert "S_hold" in h.note
+    assert (hold.grasp_types["4-point"].K_opt, hold.grasp_types["4-point"].S_max) == (
+        area.grasp_types["4-point"].K_opt, area.grasp_types["4-point"].S_max)
+    with pytest.raises(InvalidParameterError) as err:
+        design(FOUR_BAR, objective="grip")
+    assert err.value.parameter == "objective"
+
+
+def test_cli_design_objective(capsys, tmp_path):
+    f = tmp_path / "f.json"
+    f.write_text('{"type": "four-bar"}')
+    assert main(["design", "--geometry", str(f), "--metric", "palm", "--objective", "hold", "--json"]) == 0
+    d = json.loads(capsys.readouterr().out)
+    assert d["objective"] == "hold" and "S_hold" in d["grasp_types"]["3-point"]["note"]
+    assert main(["design", "--objective", "hold", "--mu-range", "0.3", "0.6"]) == 2
+    assert "objective" in capsys.readouterr().err

@@ -396,7 +396,7 @@ NOT_NUMERIC = {
     "plot_pull_out": "a PullOutCurve (a result of pull_out_curve)",
     "compare_pull": "a PullOutCurve and a SimPull (results)", "default_pull_path": "no parameters",
     "compare_records": "stored summaries of two pulls", "within_targets": "a comparison (compare_records)",
-    "plot_grasp_map": "a GraspMap (a result of grasp_map)", "plot_hold_area": "HoldArea results (hold_area)",
+    "plot_grasp_map": "a GraspMap (a result of grasp_map)", "hold_objective": "a Design (a result of design)", "plot_hold_area": "HoldArea results (hold_area)",
     "plot_pull_comparison": "a stored document of pull-outs and case labels", "hold_explorer": "a finger (validated by load_geometry)", "grasp_map_image": "a GraspMap (a result of grasp_map)",
     "Finger": "the base class of the finger kinds (no parameters; the kinds have specs)",
     "load_geometry": "a geometry source (FingerGeometry, mapping or path); its values go through FingerGeometry",

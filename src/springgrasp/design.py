@@ -475,6 +475,7 @@ def design(
     ranges: Mapping[str, Any] | None = None,
     progress: Progress | None = None,
     metric: str = "paper",
+    objective: str = "area",
 ) -> Design:
     """The design procedure of Section 5 for one set of conditions.
 
@@ -503,10 +504,20 @@ def design(
     metric : {"paper", "coulomb", "palm"}
         The area ``S(K)`` that is maximised: the paper's Eq. (63), the
         Coulomb-aware area or the palm-aware one (module docstring).  Default ``"paper"``.
+    objective : {"area", "hold"}
+        What the 3-point grasp type's ``K_opt`` maximises: its area (default) or the hold-weighted
+        area ``S_hold`` of the palm-aware motion over the same range
+        (:func:`springgrasp.grasp_map.hold_objective`).
     """
     g, Ta, mu, r_obj, rule, metric, n_k = _conditions(geometry, Ta, mu, r_obj, theta1_rule, metric, n_k, robust=False)
     K_wide = 10.0 * Ta if K_wide is None else real_scalar("K_wide", K_wide, positive=True)
-    return _design(g, Ta, mu, r_obj, rule, n_k, K_wide, ranges, progress, metric=metric)
+    objective = choice_arg("objective", objective, ("area", "hold"))
+    d = _design(g, Ta, mu, r_obj, rule, n_k, K_wide, ranges, progress, metric=metric)
+    if objective == "hold":
+        from .grasp_map import hold_objective
+
+        d = hold_objective(d)
+    return d
 
 
 def _design(g: FingerGeometry, Ta: float, mu: float, r_obj: float, rule: Theta1Rule, n_k: int, K_wide: float,

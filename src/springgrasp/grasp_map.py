@@ -34,7 +34,7 @@ from .errors import InvalidParameterError
 from .geometry import load_geometry
 from .hold import hold_force
 
-__all__ = ["MAP_OUTCOMES", "HoldArea", "hold_area", "GraspMap", "grasp_map"]
+__all__ = ["MAP_OUTCOMES", "HoldArea", "hold_area", "GraspMap", "grasp_map", "hold_objective"]
 
 #: The end of a closing, as the map names it.
 MAP_OUTCOMES = ("3-point", "pinch", "tip", "ejected", "released", "other")
@@ -305,3 +305,39 @@ def grasp_map(geometry, K: float, Ta: float = 1.0, mu: float = 0.5, r_range=(1.0
         outs.append(out)
     finger = g.to_dict() if hasattr(g, "to_dict") else {"type": g.kind}
     return GraspMap(radii, K, Ta, mu, share, hold, n_starts, ys, outs, finger)
+
+
+def hold_objective(d, n_k: int = 21):
+    """A design (:class:`springgrasp.design.Design`) with its 3-point grasp type designed for
+    ``S_hold`` instead of its area: ``S_hold(K)`` (:func:`hold_area`) sampled at ``n_k`` points of
+    the searched range ``K_search``, ``K_opt`` the first largest, ``S_max`` its value
+    [rad N m / L] (``K``, ``S`` the sampled curve); ``K_peak``, ``S_peak`` NaN (no wide sweep).
+    The other grasp types and ``best_grasp_type`` stay those of the area.
+
+    Parameters
+    ----------
+    d : springgrasp.design.Design
+    n_k : int
+        Samples of ``S_hold`` over the range (>= 2).
+
+    Returns
+    -------
+    springgrasp.design.Design
+    """
+    import dataclasses
+
+    n_k = int_arg("n_k", n_k, 2)
+    gtd = d.grasp_types.get("3-point")
+    if gtd is None or not gtd.feasible:
+        return d
+    lo, hi = gtd.K_search
+    Ks = np.linspace(lo, hi, n_k) if hi > lo else np.array([lo])
+    h = hold_area(d.geometry, Ks, d.Ta, d.mu, d.r_obj)
+    i = int(np.argmax(h.S_hold))
+    step = (hi - lo) / (n_k - 1) if hi > lo else math.nan
+    note = ("objective hold: K_opt maximises S_hold = H3 S_3 + H2 S_2 [rad N m / L] over "
+            f"{Ks.size} samples of the range (springgrasp.grasp_map.hold_area)")
+    new = dataclasses.replace(gtd, K_opt=float(Ks[i]), S_max=float(h.S_hold[i]), K=Ks, S=h.S_hold, resolution=step,
+                              K_peak=math.nan, S_peak=math.nan, note=(gtd.note + "; " if gtd.note else "") + note,
+                              K_opt_step=step)
+    return dataclasses.replace(d, grasp_types={**d.grasp_types, "3-point": new})

@@ -73,6 +73,9 @@ def add_parser(subparsers: Any) -> argparse.ArgumentParser:
                    help="area maximised: 'paper' (Eq. 63, default) or 'coulomb' (Coulomb friction, cylinder "
                         "trajectory, release where F2 <= 0) or 'palm' (the object free with the palm present: "
                         "the closings that end in a 3-point grasp on the palm)")
+    p.add_argument("--objective", choices=("area", "hold"), default="area",
+                   help="what the 3-point K_opt maximises: its area (default) or S_hold, the area weighted by the "
+                        "hold force of the grasp each closing ends in (nominal design only)")
     p.set_defaults(func=run)
     return p
 
@@ -153,7 +156,8 @@ def _grasp_type_entry(md) -> dict[str, Any]:
 
 
 def design_result(geometry, Ta: float, mu: float, r_obj: float, mu_range=None, r_obj_range=None,
-                  n_k: int | None = None, samples: int = 5, progress=None, metric: str = "paper") -> dict[str, Any]:
+                  n_k: int | None = None, samples: int = 5, progress=None, metric: str = "paper",
+                  objective: str = "area") -> dict[str, Any]:
     """The JSON-ready result of ``springgrasp design`` (see the module docstring).
 
     Parameters
@@ -172,6 +176,8 @@ def design_result(geometry, Ta: float, mu: float, r_obj: float, mu_range=None, r
         ``progress(done, total)``.
     metric : {"paper", "coulomb", "palm"}
         Area maximised (see :func:`springgrasp.design.design`).
+    objective : {"area", "hold"}
+        What the 3-point ``K_opt`` maximises (see :func:`springgrasp.design.design`; nominal design only).
     """
     from .._validation import choice_arg
     from ..design import DESIGN_GRASP_TYPES, design, robust_design
@@ -188,12 +194,16 @@ def design_result(geometry, Ta: float, mu: float, r_obj: float, mu_range=None, r
     mu_range = None if mu_range is None else range_arg("mu_range", mu_range, nonnegative=True)
     r_obj_range = None if r_obj_range is None else range_arg("r_obj_range", r_obj_range, positive=True)
     robust = mu_range is not None or r_obj_range is not None
+    objective = choice_arg("objective", objective, ("area", "hold"))
+    if objective == "hold" and robust:
+        raise InvalidParameterError("objective", "'hold' designs the nominal conditions only (no --mu-range/--r-obj-range)")
     out: dict[str, Any] = {
         "inputs": {"Ta": Ta, "mu": mu, "r_obj": r_obj,
                    "mu_range": list(mu_range) if mu_range is not None else None,
                    "r_obj_range": list(r_obj_range) if r_obj_range is not None else None},
         "geometry": geometry.to_dict(),
         "metric": metric,
+        "objective": objective,
         "method": ("S by the boundary integral (method a) of springgrasp.stability" if metric == "paper" else
                    f"S by the {_RULE[metric]} rule (springgrasp.stability.stability_area, method='grid', metric='{metric}', "
                    f"{_grid_words()}); K_opt refined around the best of the sweep")
@@ -201,7 +211,8 @@ def design_result(geometry, Ta: float, mu: float, r_obj: float, mu_range=None, r
         "units": {"K": "N m / rad", "S": "rad (area in the plane theta2 [rad] x p2 / L2)"},
     }
     if not robust:
-        d = design(Ta=Ta, mu=mu, r_obj=r_obj, geometry=geometry, n_k=n_k, progress=progress, metric=metric)
+        d = design(Ta=Ta, mu=mu, r_obj=r_obj, geometry=geometry, n_k=n_k, progress=progress, metric=metric,
+                   objective=objective)
     else:
         rd = robust_design(Ta=Ta, mu=mu, r_obj=r_obj, mu_range=mu_range, r_obj_range=r_obj_range, geometry=geometry,
                            n_mu=samples, n_r=samples, n_k=n_k, progress=progress, metric=metric)
@@ -278,7 +289,7 @@ def run(args: argparse.Namespace) -> int:
         geometry = load_geometry(args.geometry)
         res = design_result(geometry, Ta, mu, r_obj, getattr(args, "mu_range", None), getattr(args, "r_obj_range", None),
                             getattr(args, "n_k", None), getattr(args, "samples", 5), progress=_progress_for(args),
-                            metric=getattr(args, "metric", "paper"))
+                            metric=getattr(args, "metric", "paper"), objective=getattr(args, "objective", "area"))
     except InvalidParameterError as exc:
         return error(flag_of(exc))
     if args.json:
