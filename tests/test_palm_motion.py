@@ -328,3 +328,39 @@ def test_stored_comparison_follows_from_the_library():
         S = pm.area_grid_palm(_plane(g, e["mu"], e["r_obj"]), np.array(e["K"]) / e["Ta"])
         np.testing.assert_allclose(S, e["S_palm"], rtol=0, atol=3 * cell)
         assert e["spearman"] == pytest.approx(spearmanr(e["S_palm"], e["S_sim"]).statistic, abs=1e-12)
+
+
+@pytest.mark.parametrize("g, K, codes", [
+    (TABLE1, 6.0, (pm.PALM_GRASP, pm.LIFTED, pm.RELEASED)),
+    (FOUR_BAR, 1.0, (pm.PALM_GRASP,)), (FOUR_BAR, 0.3, (pm.LIFTED, pm.RELEASED))], ids=["paper", "four-bar", "four-bar soft"])
+def test_live_closings_end_as_the_motion_says(g, K, codes):
+    """MuJoCo closings (the area campaign's settings) from a state deep inside each of the
+    motion's main regions: it lands and rests on the palm, it lifts the object into a pinch,
+    the spring releases the distal contact.  A state is deep inside when its four neighbours
+    on the 48 x 48 grid share its outcome (the middle such state in raster order)."""
+    from markers import MUJOCO_MISSING
+
+    if MUJOCO_MISSING:
+        pytest.skip(MUJOCO_MISSING)
+    from springgrasp.sim.area import sim_label
+    from springgrasp.sim.area_campaign import STUDY_PARAMS
+    from springgrasp.sim.run import simulate
+
+    plane = _plane(g)
+    T, P, _ = plane.grid(48, 48)
+    o = pm.palm_outcomes(plane, T, P, K)
+    pad = np.pad(o, 1, constant_values=-1)
+    deep = np.ones(o.shape, bool)
+    for a, b in ((-1, 0), (1, 0), (0, -1), (0, 1)):
+        deep &= pad[1 + a:1 + a + 48, 1 + b:1 + b + 48] == o
+    lim = theta2_limits(g)
+    for code in codes:
+        cells = np.argwhere(deep & (o == code))
+        i, j = cells[len(cells) // 2]
+        res = simulate(float(T[i, j]), float(P[i, j]), g, K, params=STUDY_PARAMS)
+        got = sim_label(res.outcome, res.theta2, lim, "free", res.p2 / g.L2)
+        assert got == (1 if code == pm.PALM_GRASP else 0), (pm.PALM_OUTCOME_NAMES[code], res.outcome, res.y_obj)
+        if code == pm.PALM_GRASP:
+            assert res.y_obj == pytest.approx(plane.r_obj, abs=1e-2)  # on the palm
+        if code == pm.LIFTED:
+            assert res.outcome == "2-point" and res.y_obj > plane.r_obj + 0.1  # a pinch above the palm
