@@ -4,6 +4,7 @@ from __future__ import annotations
 import json
 import math
 
+import numpy as np
 import pytest
 
 import springgrasp as sg
@@ -82,3 +83,25 @@ def test_ranges_command_takes_the_setup(tmp_path, capsys):
         main(["ranges", "--ta", "1", "--mu", "0.5", "--r-obj", "1.5", "--setup", "held"])
     assert exc.value.code == 2
     assert "--setup" in capsys.readouterr().err
+
+
+def test_the_palm_metric_searches_the_palm_range():
+    d = design(sg.FourBarFinger(), metric="palm")
+    md = d.grasp_types["3-point"]
+    (lo, hi), = palm_k_interval(sg.FourBarFinger())
+    assert (md.K_min, md.K_max) == (lo, hi)
+    assert lo <= md.K_opt <= hi
+    assert not design_outlook(d, sensitivity=False).picks["3-point"].pinches_on_a_palm
+    # the other grasp types keep Eq. (11)'s ranges
+    assert d.grasp_types["4-point"].K_min == design(sg.FourBarFinger()).grasp_types["4-point"].K_min
+
+
+def test_a_pick_next_to_a_cliff_of_the_area_is_flagged():
+    d = design(None, metric="palm")
+    p = design_outlook(d, sensitivity=False).picks["3-point"]
+    md = d.grasp_types["3-point"]
+    assert math.isfinite(p.cliff) and abs(p.cliff - p.K_opt) <= 1.5 * md.resolution
+    assert float(np.interp(p.cliff, md.K, md.S)) < 0.5 * md.S_max
+    assert any("knife edge" in w for w in design_outlook(d, sensitivity=False).warnings())
+    smooth = design_outlook(design(None, metric="coulomb"), sensitivity=False).picks["3-point"]
+    assert math.isnan(smooth.cliff)

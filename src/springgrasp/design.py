@@ -55,6 +55,9 @@ range, then a refinement of the best point instead of the bounded search.
 free on the symmetry line and the palm present, ends in a 3-point grasp on the palm
 (:func:`springgrasp.stability.palm_motion.area_grid_palm`, the cells of :data:`COULOMB_GRID`);
 it is found as the Coulomb-aware optimum is, and on the 4-point plane it is the Coulomb-aware area.
+Its 3-point range is that of the palm set-up: the K at which a 3-point grasp on the palm exists
+(:func:`springgrasp.stiffness.k_ranges` with ``setup="palm"``), since outside it no closing can
+end in one; the 4- and 5-point grasps keep Eq. (11)'s ranges.
 
 The 5-point area (Eq. 15) does not depend on K and is the paper's under every metric.
 
@@ -443,11 +446,18 @@ class Design:
     metric: str = "paper"
 
 
-def _k_ranges(geometry: FingerGeometry, mu: Any, r_obj: Any, Ta: float) -> Mapping[str, Any]:
-    from .stiffness import _k_ranges as _stiffness_k_ranges  # Section 4.1, Eq. 11 (kernel: input validated here)
+def _k_ranges(geometry: FingerGeometry, mu: Any, r_obj: Any, Ta: float, metric: str = "paper") -> Mapping[str, Any]:
+    """The K ranges the design searches: Eq. (11)'s (Section 4.1); with ``metric="palm"`` the 3-point
+    range is that of the palm set-up (the K with a 3-point grasp on the palm, ``k_ranges(setup="palm")``),
+    the other grasp types keep Eq. (11)'s (their palm set-up is not derived)."""
+    from .stiffness import _k_ranges as _stiffness_k_ranges, _palm_k_ranges  # kernels: input validated here
 
-    return _stiffness_k_ranges(geometry, np.asarray(Ta, dtype=float), np.asarray(mu, dtype=float),
-                               np.asarray(r_obj, dtype=float), "derived")
+    args = (geometry, np.asarray(Ta, dtype=float), np.asarray(mu, dtype=float), np.asarray(r_obj, dtype=float))
+    out = _stiffness_k_ranges(*args, "derived")
+    if metric == "palm":
+        out = dict(out)
+        out["3-point"] = _palm_k_ranges(*args)["3-point"]
+    return out
 
 
 def _range_of(entry: Any, idx: tuple = ()) -> tuple[bool, float, float, str]:
@@ -525,7 +535,7 @@ def _design(g: FingerGeometry, Ta: float, mu: float, r_obj: float, rule: Theta1R
             planes: Mapping[str, GraspPlane | None] | None = None, metric: str = "paper") -> Design:
     """Kernel of :func:`design` (trusted input)."""
     if ranges is None:
-        ranges = _k_ranges(g, mu, r_obj, Ta)
+        ranges = _k_ranges(g, mu, r_obj, Ta, metric)
     out: dict[str, GraspTypeDesign] = {}
     total = len(DESIGN_GRASP_TYPES)
     for n, gt in enumerate(DESIGN_GRASP_TYPES):
@@ -737,7 +747,7 @@ def _robust_design(g: FingerGeometry, Ta: float, mu: float, r_obj: float, mus: N
                    rs: NDArray[np.float64], theta1_rule: Theta1Rule, n_k: int, ranges_fn, progress,
                    metric: str = "paper") -> RobustDesign:
     """Kernel of :func:`robust_design` (trusted input)."""
-    rf = ranges_fn if ranges_fn is not None else _k_ranges
+    rf = ranges_fn if ranges_fn is not None else (lambda *a: _k_ranges(*a, metric))
     M, Rr = np.meshgrid(mus, rs, indexing="ij")
     ranges = rf(g, M, Rr, Ta)
     nominal_ranges = rf(g, mu, r_obj, Ta)

@@ -21,6 +21,8 @@ import math
 from dataclasses import dataclass
 from typing import Any
 
+import numpy as np
+
 from ._validation import real_scalar
 from .palm import palm_grasps, palm_k_interval
 
@@ -52,6 +54,9 @@ class PickOutlook:
     K_opt_mu_minus, K_opt_mu_plus : float
         ``K_opt`` of the same metric at ``mu - 0.1`` (at least 0) and ``mu + 0.1`` [N m/rad]
         (NaN where the grasp type has no pick there).
+    cliff : float
+        The sampled ``K`` within one and a half sweep steps of ``K_opt`` at which the area falls below
+        half of ``S_max`` [N m/rad]: ``K_opt`` is a knife edge (NaN when there is none).
     """
 
     grasp_type: str
@@ -62,6 +67,7 @@ class PickOutlook:
     range_reaches_nonpositive: bool
     K_opt_mu_minus: float
     K_opt_mu_plus: float
+    cliff: float = math.nan
 
     @property
     def pinches_on_a_palm(self) -> bool:
@@ -74,7 +80,8 @@ class PickOutlook:
         return {"K_opt": f(self.K_opt), "palm_window": self.palm_window, "palm_window_empty": self.pinches_on_a_palm,
                 "palm_reason": self.palm_reason, "at_range_end": self.at_range_end or None,
                 "range_reaches_nonpositive": self.range_reaches_nonpositive,
-                "K_opt_mu_minus_0.1": f(self.K_opt_mu_minus), "K_opt_mu_plus_0.1": f(self.K_opt_mu_plus)}
+                "K_opt_mu_minus_0.1": f(self.K_opt_mu_minus), "K_opt_mu_plus_0.1": f(self.K_opt_mu_plus),
+                "knife_edge_at": f(self.cliff)}
 
 
 @dataclass(frozen=True)
@@ -115,6 +122,10 @@ class Outlook:
             if p.at_range_end:
                 out.append(f"{gt} K_opt = {p.K_opt:.4g} sits on the {p.at_range_end} end of its K range: "
                            "the area is largest there, so the range, not the area, chose it")
+            if math.isfinite(p.cliff):
+                out.append(f"{gt} K_opt = {p.K_opt:.4g} is a knife edge: the area falls below half its maximum at "
+                           f"K = {p.cliff:.4g}; a spring a little off the design loses the grasp (see K_opt at "
+                           "mu -+ 0.1, or design robustly with --mu-range)")
             if p.range_reaches_nonpositive:
                 out.append(f"{gt}: the K range reaches K <= 0; it was searched on K >= 0 only")
         return out
@@ -139,6 +150,17 @@ def _end_of(md) -> str:
     if hi - md.K_opt <= tol:
         return "upper"
     return ""
+
+
+def _cliff_of(md) -> float:
+    """The sampled K next to ``K_opt`` where the area falls below half of ``S_max`` (NaN if none)."""
+    if not md.feasible or md.grasp_type == "5-point" or not md.K.size or not md.S_max > 0:
+        return math.nan
+    near = np.abs(md.K - md.K_opt) <= 1.5 * md.resolution
+    low = near & (md.S < 0.5 * md.S_max)
+    if not low.any():
+        return math.nan
+    return float(md.K[low][np.argmin(np.abs(md.K[low] - md.K_opt))])
 
 
 def design_outlook(d, *, sensitivity: bool = True) -> Outlook:
@@ -173,6 +195,6 @@ def design_outlook(d, *, sensitivity: bool = True) -> Outlook:
             meas, why = 0.0, ""
         ko = {m: (float(o[gt].K_opt) if o[gt].feasible else math.nan) for m, o in other.items()}
         picks[gt] = PickOutlook(gt, K, meas, why, _end_of(md), bool(md.feasible and md.K_min <= 0.0),
-                                ko.get(mu_m, math.nan), ko.get(mu_p, math.nan))
+                                ko.get(mu_m, math.nan), ko.get(mu_p, math.nan), _cliff_of(md))
     return Outlook(d.metric, SETUP_OF_METRIC.get(d.metric, "fixed"),
                    palm_k_interval(d.geometry, d.Ta, d.mu, d.r_obj), picks, mu_m, mu_p)
