@@ -1,7 +1,7 @@
 #!/usr/bin/env python
 """Write tests/data/golden_baseline.json: what the library gave, before the stability
 engine was vectorised (revision baseline.BASELINE_REV), on the inputs of the same-answer
-tests of tests/test_stability.py.  Run once; the tests compare the current library with it.
+tests of tests/stability/.  Run once; the tests compare the current library with it.
 
 Usage::
 
@@ -47,7 +47,7 @@ def main() -> int:
     st = submodule(BASELINE_REV, "stability")
     de = submodule(BASELINE_REV, "design")
     out = {"_about": f"Outputs of springgrasp at revision {BASELINE_REV} (before the stability engine was vectorised) "
-                     "on the inputs of the same-answer tests (tests/test_stability.py); written by "
+                     "on the inputs of the same-answer tests (tests/stability/); written by "
                      "benchmarks/make_golden.py. Areas in rad, K in N m/rad (Ta = 1).",
            "revision": BASELINE_REV, "area": {}, "area_dense": {}, "motion": {}, "region": {}}
     t, p = motion_states()

@@ -78,7 +78,7 @@ def main(argv=None) -> int:
         keys = check_sample(recs, header)
         t0 = time.time()
         out = {"_about": "Written by scripts/regenerate_records.py --check-ranges: for the stored S_sim records that "
-                         "tests/test_sim_study.py re-simulates, the range of each closing over 32 starts 1e-12 away "
+                         "tests/sim/test_regeneration.py re-simulates, the range of each closing over 32 starts 1e-12 away "
                          "and K (1 +- 4 ulp) (springgrasp.sim.regeneration.perturbed_range).",
                "machine": machine(), "perturbation": PERTURBATION,
                "records": {k: {"record": recs[k], **perturbed_range(recs[k], header)} for k in keys}}

@@ -142,6 +142,7 @@ def test_every_stored_file_is_listed_with_its_command():
     assert on_disk == set(STORED), (sorted(on_disk - set(STORED)), sorted(set(STORED) - on_disk))
 
 
+@pytest.mark.slow
 def test_wheel_ships_the_stored_files(installed):
     shipped = {p.name for p in (installed / "springgrasp" / "data").iterdir()}
     assert shipped == set(STORED)
@@ -150,6 +151,7 @@ def test_wheel_ships_the_stored_files(installed):
         assert hashlib.sha256(a.read_bytes()).digest() == hashlib.sha256(b.read_bytes()).digest(), name
 
 
+@pytest.mark.slow
 def test_installed_loaders_give_the_source_tree_results(installed, tmp_path):
     there = _run(LOAD, installed, tmp_path)
     here = _digests_here()
@@ -161,6 +163,7 @@ def test_installed_loaders_give_the_source_tree_results(installed, tmp_path):
         assert [sha, size] == here[key], key
 
 
+@pytest.mark.slow
 def test_installed_loaders_name_a_missing_file_and_its_command(installed, tmp_path):
     broken = tmp_path / "site"
     shutil.copytree(installed, broken)

@@ -1,5 +1,5 @@
-"""The gripper in pymunk (springgrasp.sim.pymunk_gripper): statics at rest, loop closure, halving,
-the stored comparison with MuJoCo.  A few seconds of simulation."""
+"""springgrasp.sim.pymunk_gripper: the gripper in pymunk, statics at rest, loop closure, halving, the
+stored records regenerated."""
 from __future__ import annotations
 
 import math
@@ -7,16 +7,21 @@ import math
 import numpy as np
 import pytest
 
-from markers import requires_pymunk  # noqa: E402
+from springgrasp import TABLE1, InvalidParameterError
+from springgrasp.sim import SimParams, simulate, theta2_limits
+from springgrasp.sim.analytic import equilibrium_3pt
+from springgrasp.sim.area_campaign import STUDY_PARAMS
 
-from springgrasp import TABLE1, InvalidParameterError  # noqa: E402
-from springgrasp.sim import SimParams, simulate, theta2_limits  # noqa: E402
-from springgrasp.sim.analytic import equilibrium_3pt  # noqa: E402
-from springgrasp.sim.area_campaign import STUDY_PARAMS  # noqa: E402
+from markers import requires_pymunk
+
 
 PM = SimParams(engine="pymunk")
+
+
 STUDY = STUDY_PARAMS.replace(engine="pymunk")
-# a state that settles in a 3-point grasp held by static friction (K = 4.5), as in test_sim.py
+
+
+# a state that settles in a 3-point grasp held by static friction (K = 4.5), as in tests/sim/test_run.py
 T3, Q3, K3 = math.radians(79.2857142857), 0.6875 * 2.0, 4.5
 
 
@@ -33,6 +38,8 @@ def _joint_torques(theta1, theta2, K, Ta=1.0):
 @pytest.mark.parametrize("call, name", [
     (lambda: SimParams(engine="bullet"), "engine"),
     (lambda: SimParams(engine=None), "engine"),
+    (lambda: simulate(1.0, 1.0, __import__("springgrasp.fingers", fromlist=["x"]).FourBarFinger(), K=1.0, params=PM),
+     "engine"),
     (lambda: simulate(1.0, 1.0, None, K=1.0, params=PM.replace(object_free_x=True)), "object_free_x"),
 ])
 def test_invalid_engine_settings_name_the_parameter(call, name):
@@ -59,7 +66,7 @@ def test_statics_at_rest_balance_the_joint_torques():
 
 @requires_pymunk
 def test_three_point_grasp_in_the_friction_band_with_the_loop_closed():
-    """The state of test_sim.py's 3-point grasp ends, as with MuJoCo, in a 3-point grasp whose contact
+    """The state of tests/sim/test_run.py's 3-point grasp ends, as with MuJoCo, in a 3-point grasp whose contact
     lies in the static-friction band of Eq. 17, and the a-b-c loop stays closed to 1e-6 L all along."""
     r = simulate(T3, Q3, None, K=K3, params=PM)
     assert r.outcome == "3-point" and r.settled
@@ -125,51 +132,6 @@ def test_stored_pymunk_records_are_regenerated():
     assert {"3-point", "2-point"} <= set(picked)
     for rec in picked.values():
         assert resimulate(rec, header)["o"] == rec["o"], rec["key"]
-
-
-def test_stored_engine_comparison_matches_the_records():
-    """The stored summary's cell counts are those of the two records files, and its areas are those
-    its records give (no simulation)."""
-    from springgrasp.sim.area import record_label
-    from springgrasp.sim.area_campaign import Case, read_records, record_key
-    from springgrasp.sim.engines import default_pymunk_records_path, load_engine_comparison
-
-    doc = load_engine_comparison()
-    _, mj = read_records()
-    _, pm = read_records(default_pymunk_records_path())
-    lim, L2 = theta2_limits(), TABLE1.L2
-    for Ks, ag in doc["agreement"].items():
-        c = Case(0.5, 1.0, float(Ks))
-        same_o = same_l = n = 0
-        for key, rec in pm.items():
-            if not key.startswith(c.tag() + "|0|"):
-                continue
-            other = mj.get(key)
-            if other is None:
-                continue
-            n += 1
-            same_o += rec["o"] == other["o"]
-            same_l += record_label(rec, lim, L2) == record_label(other, lim, L2)
-        assert (n, same_o, same_l) == (ag["n"], ag["same_outcome"], ag["same_label"]), Ks
-        assert sum(ag["label_confusion"].values()) == n
-        assert record_key(c, 0, 0, 0).startswith(c.tag())
-    for variant, per_K in doc["halving"].items():  # the halving checks: every change is reported
-        for Ks, h in per_K.items():
-            changed, n = [], 0
-            for key, rec in pm.items():
-                base_key = key.replace(f"|{variant}|", "|base|")
-                if key.startswith(Case(0.5, 1.0, float(Ks), variant).tag() + "|0|") and base_key in pm:
-                    n += 1
-                    if record_label(rec, lim, L2) != record_label(pm[base_key], lim, L2):
-                        changed.append([int(x) for x in key.split("|")[-2:]])
-            assert n == h["n"] and sorted(changed) == sorted(h["label_changed"]), (variant, Ks)
-    for Ks, row in doc["S_sim"].items():
-        for eng in ("pymunk", "mujoco"):
-            assert 0.0 <= row[eng]["3-point"] <= row[eng]["3-point+tip"]
-            assert row[eng]["3-point_se"] >= 0.0
-    assert doc["throughput"]["pymunk"]["sims_per_cpu_s"] > 0 and doc["throughput"]["mujoco"]["sims_per_cpu_s"] > 0
-    with pytest.raises(InvalidParameterError):
-        load_engine_comparison(TABLE1.__class__.__name__ + ".missing.json")
 
 
 @pytest.mark.parametrize("finger, K", [(__import__("springgrasp").FourBarFinger(theta2_rest_deg=60.0), 1.0),

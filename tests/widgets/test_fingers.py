@@ -1,18 +1,18 @@
-"""The finger explorer and the drawing of any finger: they build, every control redraws the
-figure or shows a one-line message, and the drawing shows each finger's transmission."""
+"""springgrasp.widgets.fingers: the finger explorer builds, switches finger, and reports impossible
+combinations in one line."""
 from __future__ import annotations
 
 import io
 
 import matplotlib
+import numpy as np
+import pytest
+
+import springgrasp as sg
+
 
 matplotlib.use("Agg")
 
-import numpy as np  # noqa: E402
-import pytest  # noqa: E402
-
-import springgrasp as sg  # noqa: E402
-from springgrasp.plotting import draw_any_finger  # noqa: E402
 
 pytest.importorskip("ipywidgets")
 
@@ -21,25 +21,6 @@ def _pixels(data: bytes) -> np.ndarray:
     from PIL import Image
 
     return np.asarray(Image.open(io.BytesIO(data)).convert("RGB"))
-
-
-@pytest.mark.parametrize("finger, n_links, n_pulleys", [(sg.TABLE1, 1, 0), (sg.FourBarFinger(), 1, 0),
-                                                         (sg.TendonFinger(0.3, 0.15), 2, 2)])
-def test_drawing_shows_the_transmission_and_the_spring(finger, n_links, n_pulleys):
-    art = draw_any_finger(1.2, 1.0, finger, mirror=False)
-    names = {name for name, _ in art.lines}
-    assert art.sides == (1.0,) and "phalanges" in names and "spring" in names
-    assert len(names & {"linkage", "tendon", "wrap"}) == n_links
-    assert len(names & {"pulley 1", "pulley 2"}) == n_pulleys
-    x, y = art.lines[("phalanges", 1.0)].get_data()
-    np.testing.assert_allclose([x[1], y[1]], [finger.L0 + finger.L1 * np.cos(1.2), finger.L1 * np.sin(1.2)],
-                               rtol=0, atol=1e-12)
-    np.testing.assert_allclose([x[2], y[2]], [finger.L0 + finger.L1 * np.cos(1.2) + finger.L2 * np.cos(2.2),
-                                              finger.L1 * np.sin(1.2) + finger.L2 * np.sin(2.2)], rtol=0, atol=1e-12)
-    spring = art.lines[("spring", 1.0)].get_xydata()
-    centre = (np.array([x[1], y[1]]) if not isinstance(finger, sg.FingerGeometry)
-              else art.lines[("linkage", 1.0)].get_xydata()[2])  # the paper's spring sits at the a-b joint A
-    assert np.max(np.hypot(*(spring - centre).T)) < 0.5 * finger.L1
 
 
 def test_explorer_step_moves_the_drawn_artists_and_adds_none():

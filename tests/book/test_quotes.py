@@ -1,14 +1,29 @@
-"""springgrasp.book.quotes: the numbers the book's prose quotes are the library's
-computed or stored results."""
+"""springgrasp.book.quotes: the numbers the prose quotes are the library's and its stored documents'."""
 from __future__ import annotations
 
+import numpy as np
 import pytest
 
 import springgrasp as sg
+from springgrasp.book.quotes import GLANCE_FORMATS, at_a_glance, example_quotes, replication_quotes, simulation_quotes
 from springgrasp.design import design
 from springgrasp.replication import paper_value, stored_table
-from springgrasp.book.quotes import (GLANCE_FORMATS, at_a_glance, example_quotes, replication_quotes,
-                                 simulation_quotes)
+
+from markers import requires_mujoco
+
+
+@requires_mujoco
+def test_finger_sim_quotes_follow_from_the_document():
+    from springgrasp.sim.compare import load_finger_study
+    from springgrasp.book.quotes import finger_sim_quotes
+
+    doc = load_finger_study()
+    q = finger_sim_quotes(doc)
+    s3 = doc["sim"]["3-point"]
+    assert q["fb_S_sim"] == max(s3) and q["fb_S_next"] <= q["fb_S_sim"]
+    assert q["fb_K_paper"] == doc["K"][int(np.argmax(doc["analytic"]["3-point"]["paper"]))]
+    assert q["fb_K_lo"] <= q["fb_K_sim"] <= q["fb_K_hi"]
+    assert q["fb_ratio"] == pytest.approx(q["fb_K_sim"] / q["fb_K_paper"])
 
 
 @pytest.fixture(scope="module")

@@ -1,4 +1,5 @@
-"""The command line: contract of ``springgrasp ranges`` and its error behaviour."""
+"""The command line: contract of ``springgrasp ranges`` (springgrasp.cli.ranges) and its error
+behaviour."""
 from __future__ import annotations
 
 import json
@@ -6,11 +7,12 @@ import subprocess
 import sys
 
 import pytest
-from hypothesis import given
-from hypothesis import strategies as st
+from hypothesis import given, strategies as st
 
 from springgrasp.cli import main
+
 from independent import assert_no_nan as _no_nan
+
 
 MODES = ("2-point", "3-point", "4-point", "5-point")
 

@@ -1,8 +1,7 @@
-"""springgrasp.book.table (the Table renderings, quote) and springgrasp.book
-(each table the book shows holds the library's values)."""
+"""The book's notebooks: at least twenty tables of results, folded code in the results chapters, the
+drift gate passes a stored table and fails a perturbed digit, the LaTeX builder gets a real table."""
 from __future__ import annotations
 
-import math
 import re
 import subprocess
 import sys
@@ -12,94 +11,10 @@ import nbformat
 import pytest
 
 import springgrasp as sg
-from springgrasp import book as bt
-from springgrasp.design import design
-from springgrasp.replication import paper_value, stored_table
-from springgrasp.book.table import Column, Table, format_value, quote
+from springgrasp.book.table import Column, Table
+
 
 ROOT = Path(__file__).resolve().parent.parent
-
-
-def _table() -> Table:
-    return Table([Column("grasp", align="left"), Column("K_min", "N m/rad", ".3f"), Column("rel", fmt="+.1%")],
-                 [["3-point", 2.41147, -0.55], ["4-point", None, 0.1]], caption="c", notes="n")
-
-
-def test_three_renderings_hold_the_same_cells():
-    t = _table()
-    assert t.cells == [["3-point", "2.411", "-55.0%"], ["4-point", "-", "+10.0%"]]
-    text = repr(t)
-    assert "K_min [N m/rad]" in text and "2.411" in text and text.splitlines()[0] == "c"
-    html = t._repr_html_()
-    assert "<table" in html and "K<sub>min</sub>" in html and "[N m/rad]" in html
-    assert "\u221255.0%" in html  # typographic minus in numbers
-    md = t._repr_markdown_()
-    rows = [line for line in md.splitlines() if line.startswith("|")]
-    assert rows[0] == "| grasp | $K_{min}$ [N m/rad] | rel |"
-    assert rows[1] == "|:---|---:|---:|"
-    assert rows[2] == "| 3-point | 2.411 | -55.0% |"
-
-
-def test_no_latex_repr():
-    """myst-nb renders text/latex as a displayed equation: a table must offer Markdown instead."""
-    assert not hasattr(_table(), "_repr_latex_")
-
-
-def test_a_row_of_the_wrong_length_is_refused():
-    with pytest.raises(ValueError, match="2 values for 3 columns"):
-        Table([Column("a"), Column("b"), Column("c")], [[1, 2]])
-
-
-def test_format_value():
-    assert format_value(None) == "-"
-    assert format_value(float("nan"), ".2f") == "-"
-    assert format_value(True) == "yes"
-    assert format_value(3, "d") == "3"
-    assert format_value(0.12345, ".2%") == "12.35%"
-
-
-def test_quote_rounds_lists_and_refuses_bad_names():
-    q = quote({"a": 8.890908071028871, "n": 11520, "s": "x"}, {"a": ".2f", "n": ",d"})
-    assert q == {"a": 8.89091, "n": 11520, "s": "x"}
-    assert repr(q) == "a = 8.89\nn = 11,520\ns = x"
-    with pytest.raises(ValueError, match="identifier"):
-        quote({"a b": 1.0})
-    with pytest.raises(TypeError):
-        quote({"a": [1, 2]})
-
-
-def test_headline_holds_the_paper_and_the_live_model():
-    t = bt.headline()
-    rows = {(r[0], r[1]): r for r in t.rows}
-    r = rows[("K5 min", 1.0)]
-    kr = sg.k_ranges(sg.TABLE1, Ta=1.0, mu=0.5, r_obj=1.5)["5-point"]
-    assert r[3] == paper_value("K5_min_Ta1")
-    assert r[4] == pytest.approx(float(kr.K_at_R_min))
-    assert r[5] == pytest.approx(float(kr.K_at_R_min) / paper_value("K5_min_Ta1") - 1)
-    assert len(t.rows) == len(stored_table()["rows"])
-
-
-def test_design_table_holds_the_design():
-    d = {Ta: design(Ta=Ta, mu=0.5, r_obj=1.5, n_k=51) for Ta in (1.0,)}
-    t = bt.design_table(d)
-    m = d[1.0].grasp_types["3-point"]
-    row = next(r for r in t.rows if r[1] == "3-point")
-    assert row[2:] == [m.K_min, m.K_max, m.K_opt, m.S_max]
-
-
-def test_k_ranges_table_marks_the_negative_stiffness():
-    t = bt.k_ranges_table()
-    row = next(r for r in t.rows if r[0] == "4-point")
-    assert row[1] < 0 and "not a spring" in row[3]
-    assert next(r for r in t.rows if r[0] == "2-point")[1] is None
-
-
-def test_every_book_table_has_units_or_is_text():
-    """A numeric column names its unit unless it is a count, a ratio or a fraction."""
-    for t in (bt.k_ranges_table(), bt.size_limits(), bt.r_bounds_table(), bt.consistency()):
-        for c in t._cols:
-            if c.align == "right" and isinstance(c.fmt, str) and c.fmt[-1] in "fg" and c.unit is None:
-                assert re.search(r"R|ratio|/|error|K/Ta", c.name), c.name
 
 
 # ------------------------------------------------------------------------------ the book's tables
@@ -152,6 +67,7 @@ def _nbval(path: Path) -> subprocess.CompletedProcess:
                           timeout=300)
 
 
+@pytest.mark.slow
 def test_the_drift_gate_passes_the_stored_table_and_fails_a_perturbed_digit(tmp_path):
     path, i = _small_notebook(tmp_path)
     ok = _nbval(path)
@@ -167,6 +83,7 @@ def test_the_drift_gate_passes_the_stored_table_and_fails_a_perturbed_digit(tmp_
     assert "8.892" in bad.stdout or "mismatch" in bad.stdout.lower()
 
 
+@pytest.mark.slow
 def test_the_latex_builder_gets_a_real_table(tmp_path):
     """myst-nb ranks text/markdown above text/plain for the latex builder (text/html is not
     among its types): with the book's nb_render_markdown_format a Table output becomes a LaTeX

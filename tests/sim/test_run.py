@@ -1,4 +1,5 @@
-"""Fast tests of springgrasp.sim (MuJoCo): a few simulations, well under a minute."""
+"""springgrasp.sim.run: initial states, closings in MuJoCo (a few simulations), early decision and bad
+input."""
 from __future__ import annotations
 
 import math
@@ -6,19 +7,21 @@ import math
 import numpy as np
 import pytest
 
-from markers import requires_mujoco  # noqa: E402
+from springgrasp import TABLE1, InvalidParameterError
+from springgrasp.sim import SimParams, build_mjcf, initial_state, simulate, theta2_limits
+from springgrasp.sim.analytic import equilibrium_3pt, follow
+from springgrasp.sim.area import sim_label
+from springgrasp.sim.area_campaign import STUDY_PARAMS
+from springgrasp.sim.outcome_map import analytic_category, run_campaign, sim_category
+
+from markers import requires_mujoco
+
 
 try:
     import mujoco
 except ModuleNotFoundError:  # the tests that simulate are skipped (requires_mujoco)
     mujoco = None
 
-from springgrasp import TABLE1, InvalidParameterError  # noqa: E402
-from springgrasp.sim import SimParams, build_mjcf, initial_state, simulate, spring_reference, theta2_limits  # noqa: E402
-from springgrasp.sim.analytic import distal_force_sign, equilibrium_3pt, follow, proximal_force_sign  # noqa: E402
-from springgrasp.sim.outcome_map import (  # noqa: E402
-    analytic_category, default_data_path, load_campaign, run_campaign, save_campaign, sim_category,
-)
 
 # a state that settles in a 3-point grasp held by static friction (K = 4.5)
 T3, Q3, K3 = math.radians(79.2857142857), 0.6875, 4.5
@@ -26,28 +29,6 @@ T3, Q3, K3 = math.radians(79.2857142857), 0.6875, 4.5
 
 def _model(K=2.0, **kw):
     return mujoco.MjModel.from_xml_string(build_mjcf(K=K, mu=0.5, r_obj=1.5, params=SimParams(**kw)))
-
-
-@requires_mujoco
-def test_model_structure_and_spring():
-    m = _model(K=2.0)
-    assert (m.nq, m.nv, m.neq, m.nu) == (10, 10, 2, 2)
-    j = mujoco.mj_name2id(m, mujoco.mjtObj.mjOBJ_JOINT, "R_gamma")
-    assert m.jnt_stiffness[j] == pytest.approx(2.0)
-    assert m.qpos_spring[m.jnt_qposadr[j]] == pytest.approx(spring_reference(TABLE1)) == pytest.approx(TABLE1.gamma0)
-    assert np.allclose(m.opt.gravity, 0.0)
-
-
-@requires_mujoco
-def test_spring_torque_sign_matches_eq6():
-    """The hinge force on q = phi2 - phi1 = gamma is -K (gamma - gamma0): the
-    generalised force conjugate to q2 = phi1 - phi2 is +K (gamma - gamma0) = Tk (Eq. 6)."""
-    m = _model(K=3.0)
-    d = mujoco.MjData(m)
-    j = mujoco.mj_name2id(m, mujoco.mjtObj.mjOBJ_JOINT, "R_gamma")
-    d.qpos[m.jnt_qposadr[j]] = TABLE1.gamma0 + 0.1
-    mujoco.mj_forward(m, d)
-    assert d.qfrc_spring[m.jnt_dofadr[j]] == pytest.approx(-0.3)
 
 
 @requires_mujoco
@@ -111,25 +92,6 @@ def test_invalid_input_names_the_parameter(call, name):
     assert exc.value.parameter == name
 
 
-def test_analytic_equilibrium_is_the_zero_of_F1():
-    th = np.radians(np.linspace(80, 110, 7))
-    e = equilibrium_3pt(th, 2.0, 1.0, 0.5)
-    ok = (e > 0.05) & (e < 1.95)
-    assert ok.sum() >= 3
-    above = proximal_force_sign(th[ok], e[ok] * 1.02, 2.0)
-    below = proximal_force_sign(th[ok], e[ok] * 0.98, 2.0)
-    assert np.all(above * below < 0)
-    assert np.all(distal_force_sign(th[ok], 2.0) > 0)
-    # on the falling side of the hump (theta2 = 105 deg) the equilibrium attracts:
-    # a state just above it closes onto it and stops there
-    for f in (1.05, 0.95):
-        out = follow(th[5], e[5] * f, K=2.0, trajectory="fixed_point")
-        assert str(out["outcome"]) == "stable"
-        assert float(out["p2"]) == pytest.approx(float(equilibrium_3pt(out["theta2"], 2.0, 1.0, 0.5)), abs=0.01)
-    # on the rising side (theta2 = 90 deg) it repels: above it the state closes until F2 = 0 (release)
-    assert str(follow(th[2], e[2] * 1.05, K=2.0)["outcome"]) == "release"
-
-
 @requires_mujoco
 def test_three_point_grasp_and_halving():
     """One closing that settles in a 3-point grasp (palm + distal phalanges);
@@ -164,35 +126,19 @@ def test_release_to_the_stop():
     assert sim_category(r.outcome, r.theta2, theta2_limits()) == analytic_category("release") == "limit"
 
 
+try:
+    import mujoco
+except ModuleNotFoundError:  # the tests that simulate are skipped (requires_mujoco)
+    mujoco = None
+
+
 @requires_mujoco
-def test_tiny_campaign_roundtrip_and_figures(tmp_path):
-    import matplotlib
-
-    matplotlib.use("Agg")
-    from springgrasp.plotting.simulation import plot_agreement, plot_history, plot_outcome_maps
-
-    doc = run_campaign([K3], theta2_deg=[math.degrees(T3), 100.0], p2_frac=[Q3], object_modes=("free",),
-                       halving=False, fine_shape=(7, 6))
-    path = save_campaign(doc, tmp_path / "c.json")
-    back = load_campaign(path)
-    ag = back["summary"]["agreement"]["free"][f"{K3:g}"]
-    assert ag["cylinder_coulomb"]["n_feasible"] == 1
-    assert ag["cylinder_coulomb"]["category_agreement"] == 1.0
-    assert back["sim"]["free"][f"{K3:g}"]["outcome"][1][0] == "infeasible"
-    plot_outcome_maps(back, "free", "paper")
-    plot_agreement(back)
-    plot_history(back["examples"][0])
-    with pytest.raises(InvalidParameterError):
-        plot_outcome_maps(back, "fixed")
-    with pytest.raises(InvalidParameterError):
-        load_campaign(tmp_path / "missing.json")
-
-
-def test_saved_campaign_data_if_present():
-    path = default_data_path()
-    doc = load_campaign(path)
-    s = doc["summary"]
-    assert set(s) >= {"agreement", "equilibrium_error", "time_per_sim", "halving"}
-    for mode in doc["sim"]:
-        for Kk in doc["sim"][mode]:
-            assert len(doc["sim"][mode][Kk]["outcome"]) == len(doc["config"]["theta2_deg"])
+def test_decided_run_keeps_the_outcome():
+    """Ending once the outcome is decided changes neither outcome nor label (two states)."""
+    lim = theta2_limits()
+    for t, p, K in ((math.radians(79.29), 1.375, 4.5), (math.radians(40.7), 1.6, 1.0)):
+        full = simulate(t, p, None, K=K)
+        short = simulate(t, p, None, K=K, params=STUDY_PARAMS)
+        assert short.outcome == full.outcome
+        assert sim_label(short.outcome, short.theta2, lim) == sim_label(full.outcome, full.theta2, lim)
+        assert short.sim_time <= full.sim_time

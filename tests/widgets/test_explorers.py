@@ -1,21 +1,23 @@
-"""The notebook explorers: they build, every control redraws the figure, an
-impossible combination shows a one-line message instead of the figure, and a
-control change recomputes only what it affects (caches, in-place artists)."""
+"""springgrasp.widgets.explorers: they build, every control redraws the figure, an impossible
+combination shows a one-line message instead of the figure, and a step moves the artists drawn."""
 from __future__ import annotations
 
 import io
 
 import matplotlib
+import numpy as np
+import pytest
+
+from springgrasp import TABLE1, widgets
+
+from markers import requires_mujoco
+
 
 matplotlib.use("Agg")
 
-import numpy as np  # noqa: E402
-import pytest  # noqa: E402
-
-from markers import requires_mujoco  # noqa: E402
-from springgrasp import TABLE1, widgets  # noqa: E402
 
 pytest.importorskip("ipywidgets")
+
 
 EXPLORERS = ["statics_explorer", "bounds_explorer", "stability_explorer", "design_explorer", "ranges_explorer"]
 
@@ -170,19 +172,6 @@ def test_stability_region_matches_the_library():
     ex.controls["K"].value = 3.0
     S = stability_area(TABLE1, "3-point", 3.0, Ta=1.0, mu=0.5, r_obj=1.5)
     assert ex.S_point.get_ydata()[0] == pytest.approx(float(S), rel=1e-9)
-
-
-def test_animation_html():
-    html = widgets.k_ranges_animation(Ta_values=(0.5, 1.0))
-    assert "<script" in html and "animation" in html.lower()
-    # no stylesheet or script from the network (the book must work offline)
-    assert "http://" not in html and "https://" not in html and "fa fa-" not in html
-
-
-def test_stability_animation_is_offline_with_one_frame_per_K():
-    html = widgets.stability_animation(K_values=(1.0, 2.5, 4.0))
-    assert "<script" in html and "http://" not in html and "https://" not in html and "fa fa-" not in html
-    assert html.count("data:image/png;base64") == 3
 
 
 @requires_mujoco
