@@ -21,6 +21,8 @@ or touching both phalanges) is compared as a measure along the curve, the starts
 * ``palm_range``: the argmax of ``S_palm`` over the 3-point range with the object on the palm
   (``springgrasp.stiffness.k_ranges(..., setup="palm")``, 201 points) and its bracket;
 * ``applies``: False where the simulated set-up is not the metric's (the object held in space);
+* ``rest_offset`` (the reference and the four-bar): per K, the quantiles of the motion's rest
+  ``p2`` minus the simulated end ``p2`` [L2] over the closings both end on the palm;
 * ``picks_simulated`` (the reference and the four-bar): ``S_sim`` simulated at the picks by
   ``scripts/palm_design_closings.py`` (its records in ``data/sim_palm_design*_records.jsonl``).
 
@@ -162,6 +164,42 @@ def measured_picks(finger, K_sim_best):
              "fraction_of_best": areas[c.tag()].area["3-point"] / K_sim_best} for c in cases]
 
 
+def rest_offsets(records, g, mu=0.5, Ta=1.0):
+    """Per K of a records file (level >= 0 cells, variant ``base``): over the closings that end in
+    a 3-point grasp in the simulation and land on the palm in the motion, the quantiles (10, 50,
+    90 %) of the motion's rest ``p2`` minus the simulated end ``p2``, in units of L2 (negative:
+    the simulated contact slid further towards the tip)."""
+    from springgrasp.sim.area import plane_grid
+    from springgrasp.sim.area_campaign import read_records
+    from springgrasp.stability import palm_motion as pm
+
+    head, recs = read_records(DATA / records)
+    r = head["r_obj"]
+    grid = plane_grid(g, mu, r, n_theta=head["plane"]["n_theta"], n_p=head["plane"]["n_p"])
+    plane = _plane(g, mu, r)
+    cur = pm.palm_curve(plane)
+    by = {}
+    for key, d in recs.items():
+        pa = key.split("|")
+        lev = int(pa[4])
+        if (pa[0], pa[1], pa[3]) != (f"mu={mu}", f"Ta={Ta}", "base") or lev < 0 or d["o"] != "3-point":
+            continue
+        by.setdefault(float(pa[2][2:]), []).append((grid.centre(lev, int(pa[5]), int(pa[6])), d["p2"]))
+    out = {}
+    for K, rows in sorted(by.items()):
+        t = np.array([x[0][0] for x in rows])
+        p = np.array([x[0][1] for x in rows])
+        sim_p2 = np.array([x[1] for x in rows])
+        st = pm._starts(plane, t, p, mu)
+        end, _ = pm._palm_walk(cur, np.array([K / Ta]), mu, plane.L1, plane.L2)
+        e = np.where(st.land >= 0, end[0, np.maximum(st.land, 0)], cur.theta2.size)
+        ok = e < cur.theta2.size
+        if ok.any():
+            d = (cur.p2[e[ok]] - sim_p2[ok]) / plane.L2
+            out[repr(K)] = {"n": int(ok.sum()), "quantiles_10_50_90": [float(v) for v in np.percentile(d, [10, 50, 90])]}
+    return out
+
+
 def build():
     import springgrasp as sg
     from springgrasp.sim.conditions import GROUPS, N_CURVE, conditions
@@ -197,6 +235,8 @@ def build():
                        fb["mu"], fb["r_obj"], 0.99, fb["K"], fb["sim"]["3-point"], S_palm, True, "plane"))
     for e, finger in ((docs[0], "paper"), (docs[-1], "four-bar")):
         e["picks_simulated"] = measured_picks(finger, max(e["S_sim"]))
+    docs[0]["rest_offset"] = rest_offsets("sim_area_records.jsonl", sg.TABLE1)
+    docs[-1]["rest_offset"] = rest_offsets("sim_area_fourbar_records.jsonl", g)
     return {"_about": "The palm-aware metric (springgrasp.stability.palm_motion, metric='palm') against the stored "
                       "simulated areas S_sim of the 3-point plane; written by scripts/palm_metric_comparison.py",
             "cells": {"n_theta": 80, "n_p": 40, "levels": 2}, "sweeps": docs}
