@@ -66,6 +66,7 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass, field
+from functools import lru_cache
 from typing import Any, Mapping
 
 import numpy as np
@@ -369,26 +370,43 @@ class _Finger:
 _TABLE_POINTS = 8001
 
 
+@lru_cache(maxsize=16)
+def _transmission_table(g: Finger, lo: float, hi: float):
+    """The K-independent parts of the joint torques on the knots of :func:`_table`,
+    ``(theta2, m11, m12 Delta, m21, m22 Delta, ok)``, or None if the transmission depends on
+    ``theta1`` (cached per finger: a finger is an immutable value)."""
+    th = np.linspace(lo - 0.02, hi + 0.02, _TABLE_POINTS)
+    rows = []
+    for t1 in (0.3, 0.9, 1.5):
+        m11, m12, m21, m22, dg, ok = _transmission_torques(np.full_like(th, t1), th, g)
+        rows.append((m11, m12 * dg, m21, m22 * dg, ok))
+    first = rows[0]
+    ok = first[4]
+    for other in rows[1:]:
+        if not np.array_equal(other[4], ok):
+            return None
+        for a, b in zip(first[:4], other[:4]):
+            scale = np.abs(a[ok]).max(initial=1.0)
+            if np.abs(a[ok] - b[ok]).max(initial=0.0) > 1e-12 * scale:
+                return None
+    return (th,) + first
+
+
 def _table(g: Finger, K: float, Ta: float, lo: float, hi: float):
     """The joint torques tabulated in ``theta2`` alone, if the finger's transmission does not depend
     on ``theta1`` (tested at three ``theta1``: the paper's finger with ``d = 0``, the four-bar and the
     tendon finger): ``theta2 -> (T1, T2, ok)`` by four-point Lagrange interpolation on knots about
     0.02 deg apart (error of order ``h^4``, 1e-14 relative where the transmission is smooth).
     None otherwise (the transmission is then evaluated at every call)."""
-    th = np.linspace(lo - 0.02, hi + 0.02, _TABLE_POINTS)
-    rows = []
-    for t1 in (0.3, 0.9, 1.5):
-        m11, m12, m21, m22, dg, ok = _transmission_torques(np.full_like(th, t1), th, g)
-        Tk = K * dg  # Eq. 6
-        rows.append((Ta * m11 + m12 * Tk, Ta * m21 + m22 * Tk, ok))  # Eqs. T1-T3
-    T1, T2, ok = rows[0]
-    for other in rows[1:]:
-        if not np.array_equal(other[2], ok):
-            return None
-        scale = np.abs(T1[ok]).max(initial=1.0) + np.abs(T2[ok]).max(initial=1.0)
-        if np.abs(other[0][ok] - T1[ok]).max(initial=0.0) > 1e-12 * scale or \
-                np.abs(other[1][ok] - T2[ok]).max(initial=0.0) > 1e-12 * scale:
-            return None
+    try:
+        tab = _transmission_table(g, lo, hi)
+    except TypeError:  # a finger that cannot be hashed: no cache
+        tab = _transmission_table.__wrapped__(g, lo, hi)
+    if tab is None:
+        return None
+    th, m11, m12d, m21, m22d, ok = tab
+    T1 = Ta * m11 + K * m12d  # Eqs. 6, T1-T3
+    T2 = Ta * m21 + K * m22d
     idx = np.flatnonzero(ok)
     if idx.size < 4:
         return None
@@ -532,14 +550,13 @@ def _start_four(f: _Finger, on_palm: bool):
                 hi_ = mid
         return 0.5 * (lo_ + hi_), ""
     # with friction: a height whose static friction range holds the object with no pull
-    if f.mu > 0:
-        best = None
-        for i in np.flatnonzero(good):
-            v = [float(f.four_point(ys[i], a, b)["force"][0]) for a in (-f.mu, f.mu) for b in (-f.mu, f.mu)]
-            if min(v) <= 0 <= max(v) and (best is None or abs(R[i]) < best[1]):
-                best = (float(ys[i]), abs(R[i]))
-        if best is not None:
-            return best[0], ""
+    if f.mu > 0 and good.any():
+        one = np.ones_like(ys)
+        v = np.array([f.four_point(ys, a * one, b * one)["force"] for a in (-f.mu, f.mu) for b in (-f.mu, f.mu)])
+        held = good & (v.min(axis=0) <= 0) & (v.max(axis=0) >= 0)
+        if held.any():
+            i = int(np.flatnonzero(held)[np.argmin(np.abs(R[held]))])
+            return float(ys[i]), ""
     return None, ("no height off the palm at which the object touching both phalanges is in equilibrium "
                   f"with mu = {f.mu:g} and no pull")
 
@@ -643,6 +660,13 @@ def _four_bad(f: _Finger, st, lo: float, hi: float):
     return None
 
 
+def _unstable(f: _Finger, t2: float, y: float) -> bool:
+    """A sliding equilibrium at ``(theta2, Y)`` holds only if a slip beyond it is pushed back: the
+    friction it needs and the rolling invariant change the same way with ``theta2``."""
+    up, dn = f.two_point1(t2 + 1e-6, y), f.two_point1(t2 - 1e-6, y)
+    return (up[0] - dn[0]) * (up[1] - dn[1]) < 0
+
+
 def _two_point_pull(f: _Finger, cv: _Curve, t2: float, y: float, lo: float, hi: float, dy: float, y_span: float):
     """Follow the distal contacts alone from ``(theta2, Y)``: rolling while the friction holds,
     sliding on the edge of the cone beyond (trusted input)."""
@@ -650,14 +674,25 @@ def _two_point_pull(f: _Finger, cv: _Curve, t2: float, y: float, lo: float, hi: 
     y0 = y
     roll = f.two_point1(t2, y)[1]
     t2_prev = t2
+    edge = None  # the edge of the cone the contact slid on in the last step (None: it rolled)
     while abs(y - y0) < y_span:
         y_new = y + s * dy
         if y_new < f.r:
             return cv, "palm", "the object reaches the palm (3-point grasp), which carries any push"
         guess = 2.0 * t2 - t2_prev  # predictor: the last step's change again
-        x = f.newton1(lambda t: f.two_point1(t, y_new)[1] - roll, guess)  # roll (no slip)
         c = None
-        if x is not None:
+        if edge is not None:  # still sliding on that edge if the slip keeps its sign (friction opposes it)
+            x = f.newton1(lambda t: f.two_point1(t, y_new)[0] - edge, guess)
+            if x is not None:
+                c = f.two_point1(x, y_new)
+                if not (c[7] and c[3] > 0 and edge * (c[1] - roll) < 0):
+                    c = None
+                elif not f.follow_unstable and _unstable(f, x, y_new):
+                    return cv, "snap", "the finger's sliding equilibrium becomes unstable (the finger snaps away)"
+        if c is None:
+            x = f.newton1(lambda t: f.two_point1(t, y_new)[1] - roll, guess)  # roll (no slip)
+            edge = None
+        if c is None and x is not None:
             c = f.two_point1(x, y_new)
             if not (c[7] and abs(c[0]) <= mu and c[3] > 0):
                 c = None
@@ -672,8 +707,7 @@ def _two_point_pull(f: _Finger, cv: _Curve, t2: float, y: float, lo: float, hi: 
             c = f.two_point1(x, y_new)
             # a sliding equilibrium holds only if a slip beyond it is pushed back: the friction it
             # needs and the rolling invariant change the same way with theta2 (otherwise it snaps)
-            up, dn = f.two_point1(x + 1e-6, y_new), f.two_point1(x - 1e-6, y_new)
-            if not f.follow_unstable and (up[0] - dn[0]) * (up[1] - dn[1]) < 0:
+            if not f.follow_unstable and _unstable(f, x, y_new):
                 return cv, "snap", "the finger's sliding equilibrium becomes unstable (the finger snaps away)"
         lam, roll_new, force, F2, p2, t1, phi, ok = c
         if not ok:

@@ -61,7 +61,7 @@ def test_a_stored_pull_regenerates():
 
 @pytest.mark.parametrize("kw, name", [({"y_obj": 1.0}, "y_obj"), ({"speed": 0.0}, "speed"), ({"K": -1.0}, "K"),
                                       ({"direction": "up"}, "direction"),
-                                      ({"params": SimParams(engine="pymunk")}, "params"),
+                                      ({"params": SimParams(object_free_x=True)}, "params"),
                                       ({"params": SimParams(fixed_object=True)}, "params")])
 def test_bad_input_names_the_parameter(kw, name):
     args = {"theta1": 0.5, "theta2": 1.8, "y_obj": 1.5, "K": 5.0} | kw

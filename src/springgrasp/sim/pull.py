@@ -114,6 +114,52 @@ class _PullGripper(_MujocoGripper):
         return float(self.data.qvel[self.v_obj])
 
 
+class _PymunkPull:
+    """The pymunk gripper (:mod:`springgrasp.sim.pymunk_gripper`) with a servo on the object: a
+    damped spring along the symmetry line to a kinematic anchor that moves with the set point."""
+
+    _FAR = 10.0  # the anchor sits this far beyond the set point [L]: the spring's line is the symmetry line
+
+    def __init__(self, g, K, mu, r_obj, p, obj_pos, init, kp: float, kv: float):
+        from .pymunk_gripper import PymunkGripper
+
+        self.grip = PymunkGripper(g, K, mu, r_obj, p, obj_pos, init)
+        pm = self.grip.pm
+        self.kp, self.kv, self.c = kp, kv, p.damping
+        self.anchor = pm.Body(body_type=pm.Body.KINEMATIC)
+        self.anchor.position = (0.0, init.y_obj + self._FAR)
+        self.spring = pm.DampedSpring(self.anchor, self.grip.obj, (0.0, 0.0), (0.0, 0.0), self._FAR, kp, kv)
+        self.grip.space.add(self.anchor, self.spring)
+        self.target, self.v = init.y_obj, 0.0
+
+    def set_load(self, stiffness: float, torque: float) -> None:
+        self.grip.set_load(stiffness, torque)
+
+    def set_pull(self, y: float, v: float = 0.0) -> None:
+        self.target, self.v = y, v
+        self.anchor.position = (0.0, y + self._FAR)
+        self.anchor.velocity = (0.0, v)
+
+    def step(self, n: int) -> None:
+        self.grip.step(n)
+
+    def finite(self) -> bool:
+        return self.grip.finite()
+
+    def contacts(self):
+        return self.grip.contacts()
+
+    def y_obj(self) -> float:
+        return self.grip.y_obj()
+
+    def y_speed(self) -> float:
+        return float(self.grip.obj.velocity.y)
+
+    def servo_force(self) -> float:
+        """The spring's force on the object along +y [N m / L] (stiffness and damping terms)."""
+        return self.kp * (self.target - self.y_obj()) + self.kv * (self.v - self.y_speed())
+
+
 def _initial(g, theta1: float, theta2: float, y_obj: float) -> InitialState:
     phi1 = gamma = math.nan
     if has_linkage(g):
@@ -147,7 +193,8 @@ def simulate_pull(geometry, theta1: float, theta2: float, y_obj: float, K: float
     direction : {"away", "towards"}
         Pull away from the palm or push towards it.
     params : SimParams, optional
-        The simulation's settings (MuJoCo engine, free object); default ``SimParams()``.
+        The simulation's settings (free object; ``engine`` MuJoCo, a position servo on the
+        object's slide, or pymunk, a damped spring to a kinematic anchor); default ``SimParams()``.
     speed : float
         Speed of the servo's set point [L per tau], > 0.  Default 0.01.
     settle : float
@@ -168,8 +215,8 @@ def simulate_pull(geometry, theta1: float, theta2: float, y_obj: float, K: float
     Raises
     ------
     InvalidParameterError
-        On invalid input, naming the parameter; ``params`` with ``engine="pymunk"`` or a fixed
-        object (the pull needs MuJoCo's free object).
+        On invalid input, naming the parameter; ``params`` with a fixed object or one free to
+        leave the symmetry line.
     """
     import time
 
@@ -192,11 +239,13 @@ def simulate_pull(geometry, theta1: float, theta2: float, y_obj: float, K: float
     p = SimParams() if params is None else params
     if not isinstance(p, SimParams):
         raise InvalidParameterError("params", f"must be a SimParams, got {type(p).__name__}")
-    if p.engine != "mujoco" or p.fixed_object:
-        raise InvalidParameterError("params", "the pull needs MuJoCo with a free object (engine='mujoco', fixed_object=False)")
+    if p.fixed_object or p.object_free_x:
+        raise InvalidParameterError("params", "the pull needs the free object on the symmetry line (fixed_object=False, "
+                                              "object_free_x=False)")
     wall0 = time.perf_counter()
     kv = 2.0 * math.sqrt(stiffness * p.object_mass)
-    grip = _PullGripper(g, K, mu, r_obj, p, (0.0, y_obj), _initial(g, theta1, theta2, y_obj), stiffness, kv)
+    kind = _PymunkPull if p.engine == "pymunk" else _PullGripper
+    grip = kind(g, K, mu, r_obj, p, (0.0, y_obj), _initial(g, theta1, theta2, y_obj), stiffness, kv)
     dt, sub = p.timestep, max(1, int(p.substeps))
     tau = p.damping / Ta
     grip.set_load(K, Ta)
@@ -215,7 +264,10 @@ def simulate_pull(geometry, theta1: float, theta2: float, y_obj: float, K: float
     while abs(target - y_obj) < span:
         for _ in range(n_win):
             target += v * dt * sub
-            grip.set_pull(target)
+            if isinstance(grip, _PymunkPull):
+                grip.set_pull(target, v)
+            else:
+                grip.set_pull(target)
             grip.step(sub)
             if not grip.finite():
                 break
@@ -356,7 +408,7 @@ def _thin(x, n: int = 120) -> list:
 
 
 def pull_case(name: str, grasp_type: str, K: float, *, Ta: float = 1.0, mu: float = 0.5, r_obj: float = 1.5,
-              **settings: Any) -> dict[str, Any]:
+              engine: str = "mujoco", **settings: Any) -> dict[str, Any]:
     """One stored pull-out: the analytic curve, the simulated one from its first state and their
     comparison (:func:`compare_pull`), with the release displacements of both.
 
@@ -374,6 +426,8 @@ def pull_case(name: str, grasp_type: str, K: float, *, Ta: float = 1.0, mu: floa
         Friction coefficient.
     r_obj : float
         Object radius [L].
+    engine : {"mujoco", "pymunk"}
+        Physics engine of the simulated pull.
     **settings
         Keywords of :func:`simulate_pull` (default :data:`PULL_SETTINGS`).
 
@@ -397,7 +451,7 @@ def pull_case(name: str, grasp_type: str, K: float, *, Ta: float = 1.0, mu: floa
     opts = {**PULL_SETTINGS, **settings}
     span = float(curve.displacement[-1]) + 1.0
     sim = simulate_pull(g, float(curve.theta1[0]), float(curve.theta2[0]), float(curve.y_obj[0]), K, Ta, mu, r_obj,
-                        span=span, **opts)
+                        span=span, params=SimParams(engine=choice_arg("engine", engine, ("mujoco", "pymunk"))), **opts)
     held = [i for i, gr in enumerate(sim.grasp) if gr in ("5-point", "4-point", "3-point", "2-point")]
     rec["sim"] = {"hold_force": sim.hold_force, "changes": sim.changes, "released": sim.released,
                   "release_displacement": float(sim.displacement[held[-1]]) if held else None,
