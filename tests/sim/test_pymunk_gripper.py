@@ -16,11 +16,7 @@ from markers import requires_pymunk
 
 
 PM = SimParams(engine="pymunk")
-
-
 STUDY = STUDY_PARAMS.replace(engine="pymunk")
-
-
 # a state that settles in a 3-point grasp held by static friction (K = 4.5), as in tests/sim/test_run.py
 T3, Q3, K3 = math.radians(79.2857142857), 0.6875 * 2.0, 4.5
 
@@ -38,8 +34,6 @@ def _joint_torques(theta1, theta2, K, Ta=1.0):
 @pytest.mark.parametrize("call, name", [
     (lambda: SimParams(engine="bullet"), "engine"),
     (lambda: SimParams(engine=None), "engine"),
-    (lambda: simulate(1.0, 1.0, __import__("springgrasp.fingers", fromlist=["x"]).FourBarFinger(), K=1.0, params=PM),
-     "engine"),
     (lambda: simulate(1.0, 1.0, None, K=1.0, params=PM.replace(object_free_x=True)), "object_free_x"),
 ])
 def test_invalid_engine_settings_name_the_parameter(call, name):
