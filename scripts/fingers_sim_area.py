@@ -5,7 +5,7 @@ The same campaign as the paper's finger's main sweep (springgrasp.sim.area_campa
 24 x 24 grid of the 3-point plane, cells whose label differs from a neighbour's refined,
 mu = 0.5, Ta = 1 N m, r_obj = 1.5, the object free), for ``springgrasp.FourBarFinger()``
 (Table 1's linkage with d = 0, the torsion spring at the distal joint, rest angle 180 deg).
-Every simulation is appended to ``data/sim_area_fourbar_records.jsonl``; running the command
+Every simulation is appended to ``data/records/sim_area_fourbar_records.jsonl``; running the command
 again continues where it stopped.  ``--analyse`` writes ``data/sim_area_fourbar.json``:
 S_sim per K with its standard error, the paper's S(K) (Eq. 63) and the Coulomb-aware area
 per K, and their comparison (springgrasp.sim.compare.compare_curves).
@@ -23,7 +23,7 @@ import time
 from pathlib import Path
 
 DATA = Path(__file__).resolve().parents[1] / "src" / "springgrasp" / "data"
-RECORDS = DATA / "sim_area_fourbar_records.jsonl"
+RECORDS = DATA.parents[2] / "data" / "records" / "sim_area_fourbar_records.jsonl"
 OUT = DATA / "sim_area_fourbar.json"
 
 #: K values [N m/rad]: the metric's ranges lie near 0.40-0.48 (see the chapter), the rest spans the

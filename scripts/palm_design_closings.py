@@ -1,14 +1,14 @@
 #!/usr/bin/env python
 """Simulate S_sim at the stiffnesses the palm-aware metric picks, where the stored sweeps did not.
 
-The stored sweeps of S_sim (``data/sim_area_records.jsonl``, ``data/sim_area_fourbar_records.jsonl``)
+The stored sweeps of S_sim (``data/records/sim_area_records.jsonl``, ``data/records/sim_area_fourbar_records.jsonl``)
 were run at fixed K, so the simulated area at the palm-aware design's ``K_opt`` is known only
 between two of them.  This runs the area campaign of the reference (24 x 24 cells of the 3-point
 plane, refined as the reference sweep is: the paper's finger 2 levels, the four-bar 1; mu 0.5,
 Ta 1 N m, r_obj 1.5, the object free) at the K that ``scripts/palm_metric_comparison.py`` reports
 for each finger: ``design(..., metric="palm")``'s 3-point ``K_opt`` and the best of the
 palm-aware area over the 3-point range with the object on the palm.  Records are appended to
-``data/sim_palm_design_records.jsonl`` (resumable); the comparison reads them.
+``data/records/sim_palm_design_records.jsonl`` (resumable); the comparison reads them.
 
 Usage::
 
@@ -23,7 +23,8 @@ from pathlib import Path
 sys.path.insert(0, str(Path(__file__).resolve().parent))
 
 DATA = Path(__file__).resolve().parents[1] / "src" / "springgrasp" / "data"
-RECORDS = {"paper": DATA / "sim_palm_design_records.jsonl", "four-bar": DATA / "sim_palm_design_fourbar_records.jsonl"}
+RECORDS = {"paper": DATA.parents[2] / "data" / "records" / "sim_palm_design_records.jsonl",
+           "four-bar": DATA.parents[2] / "data" / "records" / "sim_palm_design_fourbar_records.jsonl"}
 LEVELS = {"paper": 2, "four-bar": 1}
 
 

@@ -10,7 +10,7 @@ Usage::
     python scripts/sim_area_campaign.py --throughput OUT [--workers N]
 
 Every simulation is appended to the records file (JSON lines, default the
-package's ``data/sim_area_records.jsonl``) as soon as it finishes; running
+repository's ``data/records/sim_area_records.jsonl``) as soon as it finishes; running
 the same command again after an interruption continues where it stopped.  A
 progress bar is drawn on stderr when it is a terminal.  At the end the
 areas, the timings and the machine's load are printed as JSON (and written

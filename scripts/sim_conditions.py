@@ -1,7 +1,7 @@
 """Simulate the design of experiments of the simulated areas (springgrasp.sim.conditions).
 
 Every closing is appended to the records file of its group (the package's
-``data/sim_area_records.jsonl`` and ``data/sim_conditions_*.jsonl``) as soon
+``data/records/sim_area_records.jsonl`` and ``data/records/sim_conditions_*.jsonl``) as soon
 as it finishes; running the same command again after an interruption
 continues where it stopped.  ``--scheduler ADDRESS`` runs the closings on a
 Dask cluster (``distributed``) instead of the local process pool; the records

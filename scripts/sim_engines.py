@@ -13,7 +13,7 @@ Usage::
 ``--campaign`` simulates with pymunk (``STUDY_PARAMS`` with ``engine="pymunk"``) the curve
 ``S_sim(K)`` (mu 0.5, Ta 1, levels 1) and the halving checks (the level-0 checkerboard at
 K = 2.5, 6, 8 with the time step, the damping or the closing rate halved), appending every
-simulation to ``src/springgrasp/data/sim_area_pymunk_records.jsonl``; ``--nodecide`` runs the
+simulation to ``data/records/sim_area_pymunk_records.jsonl``; ``--nodecide`` runs the
 level-0 checkerboard at K = 2.5, 4, 6, 8 again until settled (``SimParams.decide = 0``) into
 ``sim_area_pymunk_nodecide_records.jsonl``.  ``--summary`` compares
 its level-0 cells with the stored MuJoCo records (both labelled by
@@ -32,9 +32,9 @@ import time
 from pathlib import Path
 
 ROOT = Path(__file__).resolve().parents[1]
-RECORDS = ROOT / "src" / "springgrasp" / "data" / "sim_area_pymunk_records.jsonl"
+RECORDS = ROOT / "data" / "records" / "sim_area_pymunk_records.jsonl"
 #: pymunk without the early decision (SimParams.decide = 0) on the level-0 checkerboard.
-NODECIDE = ROOT / "src" / "springgrasp" / "data" / "sim_area_pymunk_nodecide_records.jsonl"
+NODECIDE = ROOT / "data" / "records" / "sim_area_pymunk_nodecide_records.jsonl"
 NODECIDE_K = (2.5, 4.0, 6.0, 8.0)
 SUMMARY = ROOT / "src" / "springgrasp" / "data" / "sim_engines.json"
 #: The pymunk curve S_sim(K) (mu 0.5, Ta 1) and its refinement levels.

@@ -1,4 +1,5 @@
-"""The wheel holds everything the library reads at run time.
+"""The wheel holds the inputs and the documents the public loaders return; the raw campaign
+records (JSON lines) stay in the repository's ``data/records``.
 
 The wheel is built from a copy of the checkout (``pip wheel --no-deps
 --no-build-isolation --no-index``: offline, with the venv's setuptools and
@@ -9,7 +10,8 @@ finder; the venv's site-packages are appended for NumPy and the rest).  There
 every stored result is loaded through the public loaders and must be
 non-empty and equal to what the same loaders give from the source tree; then
 stored files are deleted from the installation and the loaders must name the
-missing path and the command that regenerates it.
+missing path and the command that regenerates it; the records reader, given no file,
+must say where the records are and which command regenerates them.
 """
 from __future__ import annotations
 
@@ -27,7 +29,7 @@ from pathlib import Path
 import pytest
 
 import springgrasp
-from springgrasp._stored import DATA_DIR, STORED
+from springgrasp._stored import DATA_DIR, RECORDS, RECORDS_DIR, STORED
 
 ROOT = Path(__file__).resolve().parents[1]
 
@@ -38,7 +40,6 @@ import springgrasp
 from springgrasp.replication import paper_values, read_data, stored_design_table, stored_table
 from springgrasp.sim.outcome_map import load_campaign
 from springgrasp.sim.compare import load_study
-from springgrasp.sim.area_campaign import read_records
 from springgrasp.sim.regeneration import load_regeneration
 from springgrasp.sim.engines import load_engine_comparison
 
@@ -56,9 +57,6 @@ out["load_campaign"] = digest(load_campaign())
 out["load_study"] = digest(load_study())
 out["load_regeneration"] = digest(load_regeneration())
 out["load_engine_comparison"] = digest(load_engine_comparison())
-header, recs = read_records()
-out["read_records:header"] = digest(header or {})
-out["read_records"] = digest(recs)
 print(json.dumps(out))
 '''
 
@@ -79,7 +77,8 @@ calls = {"sim_area_records.jsonl": read_records, "sim_campaign.json": load_campa
          "reproduction.json": lambda: read_data("reproduction")}
 out = {}
 for name, call in calls.items():
-    os.remove(DATA_DIR / name)
+    if name.endswith(".json"):
+        os.remove(DATA_DIR / name)  # the records are not installed at all
     try:
         call()
         out[name] = None
@@ -138,15 +137,16 @@ def installed(tmp_path_factory) -> Path:
 
 def test_every_stored_file_is_listed_with_its_command():
     """Each file in ``springgrasp/data`` is one the library knows how to load and to regenerate."""
-    on_disk = {p.name for p in DATA_DIR.iterdir() if p.is_file()}
+    on_disk = {p.name for p in DATA_DIR.iterdir() if p.is_file()} | {p.name for p in RECORDS_DIR.iterdir() if p.is_file()}
     assert on_disk == set(STORED), (sorted(on_disk - set(STORED)), sorted(set(STORED) - on_disk))
+    assert {p.name for p in RECORDS_DIR.iterdir() if p.is_file()} == RECORDS
 
 
 @pytest.mark.slow
 def test_wheel_ships_the_stored_files(installed):
     shipped = {p.name for p in (installed / "springgrasp" / "data").iterdir()}
-    assert shipped == set(STORED)
-    for name in STORED:
+    assert shipped == set(STORED) - RECORDS
+    for name in shipped:
         a, b = installed / "springgrasp" / "data" / name, DATA_DIR / name
         assert hashlib.sha256(a.read_bytes()).digest() == hashlib.sha256(b.read_bytes()).digest(), name
 
@@ -170,8 +170,11 @@ def test_installed_loaders_name_a_missing_file_and_its_command(installed, tmp_pa
     errors = _run(MISSING, broken, tmp_path)
     for name, msg in errors.items():
         assert msg is not None, f"loading a missing {name} did not fail"
-        assert str((broken / "springgrasp" / "data" / name).resolve()) in msg, msg
+        # the records directory of an installation is beside its site directory: absent
+        where = broken.parent / "data" / "records" if name in RECORDS else broken / "springgrasp" / "data"
+        assert str((where / name).resolve()) in msg, msg
         assert STORED[name] in msg, msg
+        assert (f"data/records/{name}" in msg) == (name in RECORDS), msg
 
 
 def test_a_missing_records_file_is_an_error_not_an_empty_campaign(tmp_path):

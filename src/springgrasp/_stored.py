@@ -1,8 +1,12 @@
-"""The files stored with the package in ``springgrasp/data`` (private).
+"""The files stored with the package in ``springgrasp/data``, and the raw campaign records
+stored in the repository's ``data/records`` (private).
 
-Every file the library reads at run time is listed in :data:`STORED` with the
-command that writes it; the wheel ships them all (``pyproject.toml``,
-package-data).  A loader that finds one missing raises
+Every file the library reads is listed in :data:`STORED` with the command that
+writes it.  The wheel ships the inputs and the documents the public loaders
+return (``springgrasp/data``; ``pyproject.toml``, package-data); the records of
+the simulated campaigns (JSON lines, :data:`RECORDS`) stay in a checkout of the
+repository (:data:`RECORDS_DIR`), from which the documents were written.  A
+loader that finds one missing raises
 :func:`missing_file`: a :class:`FileNotFoundError` naming the path and that
 command, never an empty result.  Every JSON document is read by
 :func:`read_document`; the loaders of the documents are made by
@@ -16,10 +20,12 @@ from os import PathLike
 from pathlib import Path
 from typing import Any, Callable
 
-__all__ = ["DATA_DIR", "STORED", "stored_path", "is_stored", "missing_file", "read_document", "document_loader"]
+__all__ = ["DATA_DIR", "RECORDS_DIR", "STORED", "RECORDS", "stored_path", "is_stored", "missing_file", "read_document", "document_loader"]
 
 #: Directory of the stored files inside the installed package.
 DATA_DIR = Path(__file__).resolve().parent / "data"
+#: Directory of the campaign records in a checkout of the repository (``data/records``; not in the wheel).
+RECORDS_DIR = Path(__file__).resolve().parents[2] / "data" / "records"
 
 #: File name -> command (run from the repository's top level) that regenerates it.
 STORED = {
@@ -48,6 +54,10 @@ STORED = {
 }
 
 
+#: The raw campaign records (JSON lines): in :data:`RECORDS_DIR`, not in the package.
+RECORDS = frozenset(n for n in STORED if n.endswith(".jsonl"))
+
+
 def stored_path(name: str) -> Path:
     """Path of the stored file ``name`` (a key of :data:`STORED`).
 
@@ -62,7 +72,7 @@ def stored_path(name: str) -> Path:
     """
     if name not in STORED:
         raise KeyError(f"{name!r} is not a file stored with springgrasp (see springgrasp._stored.STORED)")
-    return DATA_DIR / name
+    return (RECORDS_DIR if name in RECORDS else DATA_DIR) / name
 
 
 def is_stored(path: str | Path) -> bool:
@@ -78,7 +88,7 @@ def is_stored(path: str | Path) -> bool:
     bool
     """
     p = Path(path)
-    return p.name in STORED and p.resolve().parent == DATA_DIR
+    return p.name in STORED and p.resolve().parent == stored_path(p.name).parent
 
 
 def missing_file(path: str | Path) -> FileNotFoundError:
@@ -96,6 +106,10 @@ def missing_file(path: str | Path) -> FileNotFoundError:
     """
     p = Path(path)
     how = STORED.get(p.name, "the script that wrote it (see scripts/)")
+    if p.name in RECORDS:
+        return FileNotFoundError(f"campaign records {str(p)!r} are missing: the records are not installed with the "
+                                 f"package, they are in a checkout of the repository, data/records/{p.name} (pass "
+                                 f"that file); regenerate them with: {how}")
     return FileNotFoundError(f"stored file {str(p)!r} of springgrasp is missing (an incomplete installation or "
                              f"checkout); regenerate it with: {how}")
 

@@ -56,7 +56,7 @@ STUDY_PARAMS = SimParams(decide=2.0)
 
 
 def default_records_path() -> Path:
-    """``springgrasp/data/sim_area_records.jsonl`` inside the package."""
+    """``data/records/sim_area_records.jsonl`` of a checkout of the repository (not in the wheel)."""
     return stored_path("sim_area_records.jsonl")
 
 

@@ -64,7 +64,7 @@ class Group:
     name : str
         Key of :data:`GROUPS`.
     records : str
-        File name of the records, stored with the package.
+        File name of the records, stored in the repository's ``data/records``.
     r_obj : float
         Object radius [L].
     shift : float

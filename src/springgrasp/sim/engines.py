@@ -6,7 +6,7 @@
 cell-by-cell agreement of the two engines on the level-0 cells of the grasp-state plane, pymunk's
 ``S_sim(K)`` beside MuJoCo's, pymunk's halving checks, the throughput of both engines and notes on
 the cells where they disagree.  pymunk's simulations are stored in
-``springgrasp/data/sim_area_pymunk_records.jsonl``
+``data/records/sim_area_pymunk_records.jsonl`` (a checkout of the repository)
 (:func:`~springgrasp.sim.area_campaign.read_records`).
 """
 from __future__ import annotations
@@ -34,7 +34,7 @@ def default_engines_path() -> Path:
 
 
 def default_pymunk_records_path() -> Path:
-    """``springgrasp/data/sim_area_pymunk_records.jsonl`` inside the package (pymunk's records)."""
+    """``data/records/sim_area_pymunk_records.jsonl`` of a checkout of the repository (pymunk's records)."""
     return stored_path("sim_area_pymunk_records.jsonl")
 
 

@@ -1,6 +1,6 @@
 """Regeneration of the stored simulation records on the machine at hand.
 
-A stored record (``data/sim_area_records.jsonl``, written by
+A stored record (``data/records/sim_area_records.jsonl``, written by
 :func:`springgrasp.sim.area_campaign.run_area_campaign`) is one simulated closing:
 its outcome, its end state and whether it had settled.  Run again on another
 CPU, the same closing differs at the ulp level from the first step on (BLAS
