@@ -24,7 +24,7 @@ or touching both phalanges) is compared as a measure along the curve, the starts
 * ``rest_offset`` (the reference and the four-bar): per K, the quantiles of the motion's rest
   ``p2`` minus the simulated end ``p2`` [L2] over the closings both end on the palm;
 * ``picks_simulated`` (the reference and the four-bar): ``S_sim`` simulated at the picks by
-  ``scripts/palm_design_closings.py`` (its records in ``data/sim_palm_design*_records.jsonl``).
+  ``scripts/palm_design_closings.py`` (its records in ``data/records/sim_palm_design*_records.jsonl``).
 
 Usage::
 
