@@ -10,7 +10,7 @@ import math
 import numpy as np
 import pytest
 
-from springgrasp import InvalidParameterError, FourBarFinger
+from springgrasp import FingerGeometry, FourBarFinger, InvalidParameterError, TendonFinger
 from springgrasp.equilibrium import transmission_torques
 from springgrasp.geometry import TABLE1
 from springgrasp.sim.area import TIP_FRACTION, plane_grid, record_label
@@ -364,3 +364,14 @@ def test_live_closings_end_as_the_motion_says(g, K, codes):
             assert res.y_obj == pytest.approx(plane.r_obj, abs=1e-2)  # on the palm
         if code == pm.LIFTED:
             assert res.outcome == "2-point" and res.y_obj > plane.r_obj + 0.1  # a pinch above the palm
+
+
+@pytest.mark.parametrize("g", [TABLE1, FOUR_BAR, TendonFinger(0.3, 0.15), FingerGeometry(branch=-1),
+                               FingerGeometry(psi_deg=60.0)], ids=["paper", "four-bar", "tendon", "branch", "psi60"])
+def test_joint_stops_are_the_simulation_s(g):
+    """The model's copy of the simulated gripper's distal stops and linkage test (the model
+    imports nothing from sim) is the simulation's own."""
+    from springgrasp.sim.finger_models import has_linkage
+
+    assert pm._joint_stops(g) == theta2_limits(g)
+    assert pm._has_linkage(g) == has_linkage(g)

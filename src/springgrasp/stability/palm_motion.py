@@ -170,17 +170,41 @@ def _shared(key: tuple) -> dict:
     return d
 
 
+def _has_linkage(g) -> bool:
+    """The finger has the a-b-c linkage (the paper's and the four-bar finger; the rule of
+    :func:`springgrasp.sim.finger_models.has_linkage`, tested equal)."""
+    from ..geometry import FingerGeometry
+
+    return isinstance(g, FingerGeometry) or isinstance(getattr(g, "linkage", None), FingerGeometry)
+
+
+def _joint_stops(g) -> tuple[float, float]:
+    """The distal joint's stops of the simulated gripper [rad]: the rule of
+    :func:`springgrasp.sim.model.theta2_limits` (tested equal): 0, raised to 2 deg inside the
+    longest run of ``theta2`` where the linkage closes at ``theta1 = 0``, and 2 deg inside its
+    other end, at most 178 deg; ``(0, 178 deg)`` without a linkage."""
+    from ..errors import InvalidParameterError
+    from ..kinematics import solve_linkage
+
+    top = math.radians(178.0)
+    if not _has_linkage(g):
+        return 0.0, top
+    th = np.linspace(-math.pi, math.pi, 3601)
+    idx = np.flatnonzero(solve_linkage(0.0, th, g, strict=False).closes)
+    if idx.size == 0:
+        raise InvalidParameterError("geometry", "the a-b-c linkage closes at no theta2")
+    run = max(np.split(idx, np.flatnonzero(np.diff(idx) > 1) + 1), key=len)
+    margin = math.radians(2.0)
+    return max(float(th[run[0]]) + margin, 0.0), min(float(th[run[-1]]) - margin, top)
+
+
 def _stops(g) -> tuple[float, float]:
     """The joint stops of ``theta2`` of the simulated finger [rad] (cached per finger)."""
     key = _finger_key(g)
     if key is None:
-        from ..sim.model import theta2_limits
-
-        return theta2_limits(g)
+        return _joint_stops(g)
     if key not in _STOPS:
-        from ..sim.model import theta2_limits
-
-        _STOPS[key] = theta2_limits(g)
+        _STOPS[key] = _joint_stops(g)
     return _STOPS[key]
 
 
@@ -199,9 +223,8 @@ def _torque_factors(t1: NDArray[np.float64], t2: NDArray[np.float64], g):
 
 def _closes(t1: NDArray[np.float64], t2: NDArray[np.float64], g) -> NDArray[np.bool_]:
     from ..kinematics import solve_linkage
-    from ..sim.finger_models import has_linkage
 
-    if not has_linkage(g):
+    if not _has_linkage(g):
         return np.ones(t1.shape, bool)
     return np.asarray(solve_linkage(t1, t2, g, strict=False).closes, bool)
 
@@ -219,6 +242,15 @@ def start_states(g, r: float, theta2: NDArray[np.float64], p2: NDArray[np.float6
     """The free object's set-up at states ``(theta2, p2)`` (trusted float arrays): Eq. (20)
     on the symmetry line, vectorised as :func:`springgrasp.sim.run.initial_state` (the root
     with the larger ``Y``; the same feasibility rules).
+
+    Parameters
+    ----------
+    g : Finger
+        The finger.
+    r : float
+        Object radius [L].
+    theta2, p2 : ndarray
+        States [rad], [L] (broadcast together).
 
     Returns
     -------
