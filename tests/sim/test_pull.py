@@ -74,3 +74,20 @@ def test_a_grasp_without_equilibrium_is_stored_with_its_reason():
     rec = pull_case("paper", "3-point", 1.0)
     assert "sim" not in rec and rec["analytic"]["reason"] and rec["analytic"]["hold_force"] != rec["analytic"]["hold_force"]
     assert math.isnan(rec["analytic"]["hold_force"])
+
+
+@pytest.mark.parametrize("i", range(len(PULL_CASES)))
+def test_each_stored_pymunk_comparison_follows_from_its_pulls(i):
+    r, m = DOC["pymunk"][i], DOC["cases"][i]
+    assert (r["finger"], r["grasp_type"], r["K"]) == (m["finger"], m["grasp_type"], m["K"])
+    assert r["analytic"] == m["analytic"]  # the same analytic start and curve as the MuJoCo pull
+    st = r["sim"]["settings"]
+    cmp_ = compare_records(r["analytic"], r["sim"], r["r_obj"], st["speed"] * st["window"])
+    assert cmp_ == r["comparison"] and within_targets(cmp_) == r["within_targets"]
+
+
+def test_pymunk_meets_the_targets_except_where_the_document_says_by_how_much():
+    missed = [(r["finger"], r["grasp_type"], r["K"]) for r in DOC["pymunk"] if False in r["within_targets"].values()]
+    # measured: the tendon finger's pinch at K 0.42 holds 5.8 % less in pymunk (MuJoCo: +4.3 %); pymunk's
+    # 4-point grasp of the tendon finger at K 0.8, which MuJoCo misses by 8.0 %, agrees (-1.2 %)
+    assert missed == [("tendon", "2-point", 0.42)]

@@ -19,7 +19,7 @@ def _pct(x):
     return None if x is None else 100.0 * x
 
 
-def pull_table(doc: dict[str, Any]) -> Table:
+def pull_table(doc: dict[str, Any], engine: str = "mujoco") -> Table:
     """The stored pull-outs: analytic and simulated hold force, their difference, the first change
     of grasp in each and the release displacements.
 
@@ -27,19 +27,22 @@ def pull_table(doc: dict[str, Any]) -> Table:
     ----------
     doc : dict
         The document of ``scripts/sim_pull.py`` (:func:`springgrasp.sim.pull.default_pull_path`).
+    engine : {"mujoco", "pymunk"}
+        Whose pulls (the document's ``"cases"`` or ``"pymunk"``).
     """
     rows = []
-    for r in doc["cases"]:
+    for r in doc["cases" if engine == "mujoco" else "pymunk"]:
         c = r["comparison"]
         ch = c["change"]
         rows.append([r["finger"], r["grasp_type"], r["K"], c["hold_analytic"], c["hold_sim"], _pct(c["hold_rel_diff"]),
                      "-" if ch is None else f"{ch['from']} -> {ch['to']}", _pct(c["change_diff_r"]),
                      r["analytic"]["release_displacement"], r["sim"]["release_displacement"]])
     st = doc["settings"]
+    label = "MuJoCo" if engine == "mujoco" else "pymunk"
     return Table(["finger", "grasp", Column("K", "N m/rad", "g"), Column("hold, analytic", "N m/L", ".4f"),
-                  Column("hold, MuJoCo", "N m/L", ".4f"), Column("difference", "%", "+.1f"), "change",
+                  Column(f"hold, {label}", "N m/L", ".4f"), Column("difference", "%", "+.1f"), "change",
                   Column("change shift", "% r_obj", "+.2f"), Column("release, analytic", "L", ".3f"),
-                  Column("release, MuJoCo", "L", ".3f")], rows,
+                  Column(f"release, {label}", "L", ".3f")], rows,
                  notes=f"Ta 1 N m, mu 0.5, r_obj 1.5, pulled away from the palm at {st['speed']:g} L per tau from "
                        "the analytic start; the simulated change is the first after which the new grasp lasts 5 "
                        f"windows of {st['window']:g} tau. Targets: hold within 5 %, change within 2 % of r_obj.")
@@ -48,8 +51,9 @@ def pull_table(doc: dict[str, Any]) -> Table:
 def designed_fingers(Ta: float = 1.0, mu: float = 0.5, r_obj: float = 1.5, r_range=(1.0, 2.0), n_r: int = 11
                      ) -> dict[str, dict[str, Any]]:
     """Each finger of :data:`BOOK_FINGERS` at its designed spring: the 3-point ``K_opt`` of the
-    palm-aware design (``design(..., metric="palm")``), its hold forces, ``S``, ``S_hold`` and its
-    ability to grasp over ``r_range``.
+    palm-aware design (``design(..., metric="palm")``), or, for a finger with no 3-point grasp on
+    the palm, the ``K`` of the largest ``S_hold`` over 40 samples of ``[0.05, 2] Ta``; its hold
+    forces, ``S``, ``S_hold`` and its ability to grasp over ``r_range``.
 
     Parameters
     ----------
@@ -79,13 +83,17 @@ def designed_fingers(Ta: float = 1.0, mu: float = 0.5, r_obj: float = 1.5, r_ran
         g = load_geometry(spec)
         d = design(g, Ta, mu, r_obj, metric="palm").grasp_types["3-point"]
         K = float(d.K_opt) if d.feasible and math.isfinite(d.K_opt) else math.nan
-        if not math.isfinite(K):
-            out[name] = {"K": K, "reason": d.reason}
-            continue
+        by = "palm-aware area"
+        if not math.isfinite(K):  # no 3-point grasp on the palm: the spring of the largest S_hold (its pinches)
+            sweep = hold_area(g, np.linspace(0.05, 2.0, 40) * Ta, Ta, mu, r_obj)
+            if not sweep.S_hold.max() > 0:
+                out[name] = {"K": K, "by": by, "reason": d.reason}
+                continue
+            K, by = sweep.K_opt, "S_hold (no 3-point grasp on the palm)"
         h = hold_area(g, [K], Ta, mu, r_obj)
         m = grasp_map(g, K, Ta, mu, r_range, n_r=n_r)
         gr = m.grasped
-        out[name] = {"K": K, "hold_3": float(h.hold_3[0]), "hold_pinch": float(h.hold_pinch[0]), "S": float(h.S[0]),
+        out[name] = {"K": K, "by": by, "hold_3": float(h.hold_3[0]), "hold_pinch": float(h.hold_pinch[0]), "S": float(h.S[0]),
                      "S_pinch": float(h.S_pinch[0]), "S_hold": float(h.S_hold[0]),
                      "grasped": float(np.nanmean(gr)), "grasped_min": float(np.nanmin(gr)),
                      "graspable": m.graspable, "map": m}
@@ -103,16 +111,16 @@ def designed_table(fingers: dict[str, dict[str, Any]]) -> Table:
     rows = []
     for name, f in fingers.items():
         if not math.isfinite(f["K"]):
-            rows.append([name, None, None, None, None, None, None, None, f.get("reason", "")])
+            rows.append([name, f["by"], None, None, None, None, None, None, None, f.get("reason", "")])
             continue
         gr = f["graspable"]
-        rows.append([name, f["K"], f["hold_3"], f["hold_pinch"], f["S"], f["S_hold"], 100 * f["grasped"],
+        rows.append([name, f["by"], f["K"], f["hold_3"], f["hold_pinch"], f["S"], f["S_hold"], 100 * f["grasped"],
                      100 * f["grasped_min"], "none" if gr is None else f"{gr[0]:.2f} to {gr[1]:.2f}"])
-    return Table(["finger", Column("K_opt (palm)", "N m/rad", ".3f"), Column("hold, 3-point", "N m/L", ".3f"),
+    return Table(["finger", "designed by", Column("K", "N m/rad", ".3f"), Column("hold, 3-point", "N m/L", ".3f"),
                   Column("hold, pinch", "N m/L", ".3f"), Column("S", "rad", ".3f"),
                   Column("S_hold", "rad N m/L", ".3f"), Column("grasped, mean", "%", ".1f"),
                   Column("grasped, least", "%", ".1f"), "graspable radii [L]"], rows,
-                 notes="K_opt of the palm-aware 3-point design (Ta 1 N m, mu 0.5, r_obj 1.5); hold forces pulled away "
+                 notes="K: the palm-aware 3-point design's K_opt, or the largest S_hold (Ta 1 N m, mu 0.5, r_obj 1.5); hold forces pulled away "
                        "from the palm; S and S_hold on the 80 x 40 cells of the 3-point plane at r_obj 1.5; the share "
                        "grasped: starting states of the plane that end in a grasp that holds, over 11 radii 1-2 L.")
 
@@ -139,6 +147,22 @@ def holding_quotes(doc: dict[str, Any], fingers: dict[str, dict[str, Any]]) -> d
     if missed:
         q["missed_pct"] = 100 * missed[0]["comparison"]["hold_rel_diff"]
         q["missed_K"] = missed[0]["K"]
+    pm = [r for r in doc.get("pymunk", []) if "comparison" in r]
+    if pm:
+        pm_missed = [r for r in pm if False in r["within_targets"].values()]
+        q["pm_n"] = len(pm)
+        q["pm_within"] = len(pm) - len(pm_missed)
+        q["pm_max_pct"] = 100 * max(abs(r["comparison"]["hold_rel_diff"]) for r in pm)
+        sh = [abs(r["comparison"]["change_diff_r"]) for r in pm if r["comparison"]["change_diff_r"] is not None]
+        q["pm_max_shift_pct"] = 100 * max(sh) if sh else 0.0
+        if pm_missed:
+            q["pm_missed_K"] = pm_missed[0]["K"]
+            q["pm_missed_pct"] = 100 * pm_missed[0]["comparison"]["hold_rel_diff"]
+        if missed:  # the same case in pymunk
+            same = [r for r in pm if (r["finger"], r["grasp_type"], r["K"]) ==
+                    (missed[0]["finger"], missed[0]["grasp_type"], missed[0]["K"])]
+            if same:
+                q["pm_at_missed_pct"] = 100 * same[0]["comparison"]["hold_rel_diff"]
     for name, f in fingers.items():
         key = name.replace("-", "")
         q[f"{key}_K"] = f["K"]
