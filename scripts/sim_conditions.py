@@ -32,6 +32,8 @@ def main(argv=None) -> int:
     ap.add_argument("--analyse", metavar="OUT", default=None,
                     help="do not simulate: write the curves, error bars and verdicts of the stored records to OUT")
     ap.add_argument("--runs", default=None, help="with --analyse: the --log file of the campaign, stored with it")
+    ap.add_argument("--records-dir", default=None, metavar="DIR",
+                    help="simulate into the records files of the same names in DIR instead of the package's")
     a = ap.parse_args(argv)
     if a.analyse:
         from springgrasp._json import write
@@ -58,7 +60,15 @@ def main(argv=None) -> int:
         out = {}
         for n in names:
             t1 = time.perf_counter()
-            res = run_conditions([n], workers=a.workers, executor=executor, progress=terminal_progress())[n]
+            records = None
+            if a.records_dir:
+                from pathlib import Path
+
+                from springgrasp.sim.conditions import GROUPS
+
+                records = {g.name: Path(a.records_dir) / g.records for g in GROUPS.values()}
+            res = run_conditions([n], workers=a.workers, executor=executor, progress=terminal_progress(),
+                                 records=records)[n]
             res["wall_time_s"] = time.perf_counter() - t1
             res["loadavg_end"] = os.getloadavg()
             out[n] = res

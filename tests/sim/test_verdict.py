@@ -52,6 +52,26 @@ def test_judge_decides_with_the_combined_error():
     assert judge(c, no_spread)["error"][3] == pytest.approx(math.hypot(0.01, 0.05))
 
 
+def test_judge_says_whether_the_simulated_optimum_is_found_in_the_sweep():
+    """Rising to the last K: not found; a peak inside with both ends lower by more than two
+    errors: bracketed; a plateau within the errors: interior but not bracketed."""
+    from springgrasp.sim.verdict import judge
+
+    Ks = [1.0, 2.0, 3.0, 4.0]
+    flat = [0.1] * 4
+    no_spread = {"K": Ks, "S_ref": flat, "protocol": [0.0] * 4, "labels": [0.0] * 4, "spread": [0.0] * 4,
+                 "n_variants": [1] * 4}
+    se = [0.01] * 4
+    j = judge(_curve(Ks, [0.1, 0.2, 0.3, 0.4], flat, flat, se=se), no_spread)
+    assert (j["K_opt_sim_position"], j["K_opt_sim_bracketed"]) == ("largest K", False)
+    j = judge(_curve(Ks, [0.1, 0.4, 0.3, 0.1], flat, flat, se=se), no_spread)
+    assert (j["K_opt_sim_position"], j["K_opt_sim_bracketed"]) == ("interior", True)
+    j = judge(_curve(Ks, [0.1, 0.3, 0.31, 0.3], flat, flat, se=se), no_spread)
+    assert (j["K_opt_sim_position"], j["K_opt_sim_bracketed"]) == ("interior", False)
+    j = judge(_curve(Ks, [0.0] * 4, flat, flat, se=se), no_spread)
+    assert (j["K_opt_sim_position"], j["K_opt_sim_bracketed"]) == (None, False)
+
+
 def test_systematic_spread_is_half_the_range_of_the_variants():
     from springgrasp.sim.verdict import systematic_spread
 

@@ -50,6 +50,8 @@ K_REFERENCE = (0.25, 0.5, 0.75, 1.0, 1.5, 2.0, 2.5, 3.0, 3.5, 4.0, 4.5, 5.0, 6.0
 K_FIXED = (1.0, 2.0, 2.5, 3.0, 4.0, 5.0, 6.0, 7.0, 8.0, 10.0, 12.0, 15.0)
 #: The stiffnesses of the conditions that change one setting of the reference.
 K_CONDITION = (1.0, 2.0, 2.5, 3.0, 4.0, 6.0, 8.0, 10.0)
+#: The stiffnesses added to the small radii (r_obj 1.0 and 1.2), whose S_sim still rises at K 10.
+K_SMALL_RADII = (12.0, 15.0, 20.0)
 #: The stiffnesses of the set-ups on curves.
 K_SETUP = (0.5, 1.0, 1.5, 2.0, 2.5, 3.0, 4.0, 5.0, 6.0, 8.0, 10.0, 12.0, 15.0)
 
@@ -220,7 +222,7 @@ def _conditions() -> dict[str, Condition]:
     c.append(Condition("psi 60 deg", "reading", "psi=60", K_CONDITION,
                        label="psi measured from the other end of link c (phi3 offset -120 deg)"))
     for r in (1.0, 1.2, 1.8):
-        ks = tuple(sorted(set(K_CONDITION + _k_opts(r))))
+        ks = tuple(sorted(set(K_CONDITION + _k_opts(r) + (K_SMALL_RADII if r < 1.5 else ()))))
         c.append(Condition(f"r_obj {r:g}", "r_obj", f"r_obj={r:.1f}", ks, label=f"object radius {r:g} L"))
     return {x.name: x for x in c}
 

@@ -385,6 +385,10 @@ def judge(curve: dict[str, Any], spread: dict[str, list[float]], grasp_type: str
     -------
     dict
         ``K_opt_sim``, ``S_sim_max``, ``error`` (combined error per K [rad]),
+        ``K_opt_sim_position`` (``"interior"``, ``"smallest K"`` or ``"largest K"`` of the
+        sweep; None if ``S_sim`` is 0 everywhere), ``K_opt_sim_bracketed`` (interior, and
+        ``S_sim`` at the first and at the last K below the maximum by more than two combined
+        errors: the optimum is found in the sweep),
         and per metric (``paper``, ``coulomb``): ``K_opt``, ``S_sim_at_K_opt``,
         ``fraction`` (of the best; None if ``S_sim`` is 0 everywhere),
         ``regret`` [rad], ``regret_error`` [rad] and ``verdict`` of the
@@ -408,6 +412,11 @@ def judge(curve: dict[str, Any], spread: dict[str, list[float]], grasp_type: str
     band = [i for i, K in enumerate(Ks) if K_BAND[0] <= K <= K_BAND[1]]
     out: dict[str, Any] = {"K_opt_sim": Ks[i_max] if smax > 0 else None, "S_sim_max": smax, "error": err.tolist(),
                            "metrics": {}}
+    # where the simulated optimum lies in the sweep, and whether S_sim falls off it beyond two errors on both sides
+    below = lambda j: float(ss[j]) < smax - 2.0 * math.hypot(err[j], err[i_max])  # noqa: E731
+    out["K_opt_sim_position"] = (None if not smax > 0 else "largest K" if i_max == len(Ks) - 1
+                                 else "smallest K" if i_max == 0 else "interior")
+    out["K_opt_sim_bracketed"] = bool(smax > 0 and 0 < i_max < len(Ks) - 1 and below(0) and below(len(Ks) - 1))
     rng = curve.get("K_range", {}).get(grasp_type)
     inside = [] if rng is None else [i for i, K in enumerate(Ks) if rng[0] - 1e-9 <= K <= rng[1] + 1e-9]
     out["K_range"] = rng
