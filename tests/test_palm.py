@@ -5,18 +5,17 @@ from __future__ import annotations
 import json
 import math
 from collections import defaultdict
-from pathlib import Path
 
 import numpy as np
 import pytest
 from scipy.optimize import brentq
 
 import springgrasp as sg
+from springgrasp._stored import stored_path
 from springgrasp.errors import InvalidParameterError
 from springgrasp.palm import TIP, palm_grasps, palm_k_interval, palm_window_measure, setup_arg
 
 FINGERS = {"paper": sg.TABLE1, "four-bar": sg.FourBarFinger(), "tendon": sg.TendonFinger(r1=0.3, r2=0.15)}
-DATA = Path(sg.__file__).parent / "data"
 
 
 # --------------------------------------------------------------------------- independent statics
@@ -165,7 +164,7 @@ def test_the_paper_friction_sign_admits_no_palm_grasp():
 
 # --------------------------------------------------------------------------- the stored simulations
 def _palm_start_records():
-    recs = [json.loads(line) for line in (DATA / "sim_conditions_setups.jsonl").read_text().splitlines()[1:]]
+    recs = [json.loads(line) for line in stored_path("sim_conditions_setups.jsonl").read_text().splitlines()[1:]]
     by_k = defaultdict(list)
     for r in recs:
         setup, mu, ta, k, variant, _ = r["key"].split("|")
