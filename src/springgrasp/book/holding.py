@@ -35,17 +35,19 @@ def pull_table(doc: dict[str, Any], engine: str = "mujoco") -> Table:
         c = r["comparison"]
         ch = c["change"]
         rows.append([r["finger"], r["grasp_type"], r["K"], c["hold_analytic"], c["hold_sim"], _pct(c["hold_rel_diff"]),
-                     "-" if ch is None else f"{ch['from']} -> {ch['to']}", _pct(c["change_diff_r"]),
+                     "-" if ch is None else f"{ch['from'][0]} -> {ch['to'][0]}", _pct(c["change_diff_r"]),
                      r["analytic"]["release_displacement"], r["sim"]["release_displacement"]])
     st = doc["settings"]
     label = "MuJoCo" if engine == "mujoco" else "pymunk"
-    return Table(["finger", "grasp", Column("K", "N m/rad", "g"), Column("hold, analytic", "N m/L", ".4f"),
-                  Column(f"hold, {label}", "N m/L", ".4f"), Column("difference", "%", "+.1f"), "change",
-                  Column("change shift", "% r_obj", "+.2f"), Column("release, analytic", "L", ".3f"),
-                  Column(f"release, {label}", "L", ".3f")], rows,
-                 notes=f"Ta 1 N m, mu 0.5, r_obj 1.5, pulled away from the palm at {st['speed']:g} L per tau from "
-                       "the analytic start; the simulated change is the first after which the new grasp lasts 5 "
-                       f"windows of {st['window']:g} tau. Targets: hold within 5 %, change within 2 % of r_obj.")
+    return Table(["finger", "grasp", Column("K", None, "g"), Column("H, analytic", None, ".4f"),
+                  Column(f"H, {label}", None, ".4f"), Column("diff.", None, "+.1f"), "change",
+                  Column("shift", None, "+.2f"), Column("release, a.", None, ".3f"),
+                  Column(f"release, {label[0].lower()}.", None, ".3f")], rows,
+                 notes=f"K [N m/rad]; H: the hold force [N m / L]; diff. [%]; shift: of the change of grasp [% of "
+                       f"r_obj]; release: displacement where the grasp lets go, analytic and {label} [L]. Ta 1 N m, "
+                       f"mu 0.5, r_obj 1.5, pulled away from the palm at {st['speed']:g} L per tau from the analytic "
+                       "start; the simulated change is the first after which the new grasp lasts 5 windows of "
+                       f"{st['window']:g} tau. Targets: H within 5 %, the change within 2 % of r_obj.")
 
 
 def designed_fingers(Ta: float = 1.0, mu: float = 0.5, r_obj: float = 1.5, r_range=(1.0, 2.0), n_r: int = 11
@@ -89,7 +91,7 @@ def designed_fingers(Ta: float = 1.0, mu: float = 0.5, r_obj: float = 1.5, r_ran
             if not sweep.S_hold.max() > 0:
                 out[name] = {"K": K, "by": by, "reason": d.reason}
                 continue
-            K, by = sweep.K_opt, "S_hold (no 3-point grasp on the palm)"
+            K, by = sweep.K_opt, "S_hold (no palm grasp)"
         h = hold_area(g, [K], Ta, mu, r_obj)
         m = grasp_map(g, K, Ta, mu, r_range, n_r=n_r)
         gr = m.grasped
@@ -115,14 +117,15 @@ def designed_table(fingers: dict[str, dict[str, Any]]) -> Table:
             continue
         gr = f["graspable"]
         rows.append([name, f["by"], f["K"], f["hold_3"], f["hold_pinch"], f["S"], f["S_hold"], 100 * f["grasped"],
-                     100 * f["grasped_min"], "none" if gr is None else f"{gr[0]:.2f} to {gr[1]:.2f}"])
-    return Table(["finger", "designed by", Column("K", "N m/rad", ".3f"), Column("hold, 3-point", "N m/L", ".3f"),
-                  Column("hold, pinch", "N m/L", ".3f"), Column("S", "rad", ".3f"),
-                  Column("S_hold", "rad N m/L", ".3f"), Column("grasped, mean", "%", ".1f"),
-                  Column("grasped, least", "%", ".1f"), "graspable radii [L]"], rows,
-                 notes="K: the palm-aware 3-point design's K_opt, or the largest S_hold (Ta 1 N m, mu 0.5, r_obj 1.5); hold forces pulled away "
-                       "from the palm; S and S_hold on the 80 x 40 cells of the 3-point plane at r_obj 1.5; the share "
-                       "grasped: starting states of the plane that end in a grasp that holds, over 11 radii 1-2 L.")
+                     100 * f["grasped_min"], "none" if gr is None else f"{gr[0]:.2f}-{gr[1]:.2f}"])
+    return Table(["finger", "designed by", Column("K", None, ".3f"), Column("H3", None, ".3f"),
+                  Column("H2", None, ".3f"), Column("S", None, ".3f"), Column("S_hold", None, ".3f"),
+                  Column("grasped", None, ".1f"), Column("least", None, ".1f"), "radii"], rows,
+                 notes="K [N m/rad]: the palm-aware 3-point design's K_opt, or the largest S_hold (Ta 1 N m, mu 0.5, "
+                       "r_obj 1.5); H3, H2: hold forces of the 3-point grasp and the pinch [N m / L], pulled away "
+                       "from the palm; S [rad] and S_hold [rad N m / L] on the 80 x 40 cells of the 3-point plane at "
+                       "r_obj 1.5; grasped: the mean share [%] of the starting states of the plane that end in a "
+                       "grasp that holds, over 11 radii 1-2 L, least: its smallest; radii: the graspable ones [L].")
 
 
 def holding_quotes(doc: dict[str, Any], fingers: dict[str, dict[str, Any]]) -> dict[str, Any]:
