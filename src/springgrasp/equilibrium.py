@@ -264,11 +264,6 @@ def _grasp_theta1(grasp_type: str, t2: NDArray[np.float64], g: FingerGeometry, r
 
 
 # --------------------------------------------------------------------------- torques
-def _cross(p: NDArray[np.complex128], q: NDArray[np.complex128]) -> NDArray[np.float64]:
-    """2-D cross product of complex numbers seen as vectors, ``Im(conj(p) q)``."""
-    return (np.conj(p) * q).imag
-
-
 def transmission_torques(
     theta1: ArrayLike, theta2: ArrayLike, geometry: FingerGeometry | None = None
 ) -> tuple[NDArray[np.float64], NDArray[np.float64], NDArray[np.float64], NDArray[np.float64], NDArray[np.float64], NDArray[np.bool_]]:
@@ -313,33 +308,7 @@ def transmission_torques(
 
 def _transmission_torques(t1: NDArray[np.float64], t2: NDArray[np.float64], g: Finger):
     """Kernel of :func:`transmission_torques` (trusts its input): the finger's transmission."""
-    if isinstance(g, FingerGeometry):
-        return _linkage_transmission(t1, t2, g)
     return g._transmission(*np.broadcast_arrays(t1, t2))
-
-
-def _linkage_transmission(t1: NDArray[np.float64], t2: NDArray[np.float64], g: FingerGeometry):
-    """The transmission of the paper's linkage (see :func:`transmission_torques`; trusts its input)."""
-    t1, t2 = np.broadcast_arrays(t1, t2)
-    pose = _solve_linkage(t1, t2, g, strict=False)
-    closes = np.asarray(pose.closes)
-    z = lambda ang: np.exp(1j * np.where(closes, ang, 0.0))  # noqa: E731
-    P = g.a * z(pose.phi1)
-    Qv = g.b * z(pose.phi2)
-    u3, u4 = z(pose.phi3), z(pose.phi4)
-    R1 = g.L1 * u4 - g.c * u3  # coefficient of dtheta1
-    R2 = -g.c * u3  # coefficient of dtheta2
-    det = _cross(P, Qv)  # a b sin(phi2 - phi1)
-    ok = closes & (np.abs(det) > 1e-9 * g.a * g.b)
-    with np.errstate(divide="ignore", invalid="ignore"):
-        inv = np.where(ok, 1.0 / np.where(ok, det, 1.0), np.nan)
-        dphi1_1, dphi1_2 = _cross(R1, Qv) * inv, _cross(R2, Qv) * inv
-        dphi2_1, dphi2_2 = _cross(P, R1) * inv, _cross(P, R2) * inv
-    m11, m21 = dphi1_1, dphi1_2  # dq1/dtheta_j
-    m12, m22 = dphi1_1 - dphi2_1, dphi1_2 - dphi2_2  # dq2/dtheta_j
-    nan = np.where(ok, 1.0, np.nan)
-    dgamma = wrap_angle(np.where(ok, pose.gamma, 0.0) - g.gamma0) * nan
-    return m11, m12, m21, m22, dgamma, ok
 
 
 # --------------------------------------------------------------------------- residual coefficients

@@ -38,7 +38,7 @@ from numpy.typing import NDArray
 
 from ._validation import real_scalar
 from .errors import InvalidParameterError
-from .geometry import Finger, FingerGeometry, _fields_of, _Radians
+from .geometry import TABLE1, Finger, FingerGeometry, _fields_of, _Radians
 
 __all__ = ["FourBarFinger", "TendonFinger", "NumericFinger"]
 
@@ -132,15 +132,15 @@ class FourBarFinger(_Record):
     ``m12 = 0``, ``m22 = -1``.
     """
 
-    L0: float = 0.5
-    L1: float = 1.5
-    L2: float = 2.0
-    a: float = 0.8
-    b: float = 1.1
-    c: float = 0.6
-    psi_deg: float = 120.0
-    branch: int = 1
-    psi_sign: int = 1
+    L0: float = TABLE1.L0
+    L1: float = TABLE1.L1
+    L2: float = TABLE1.L2
+    a: float = TABLE1.a
+    b: float = TABLE1.b
+    c: float = TABLE1.c
+    psi_deg: float = TABLE1.psi_deg
+    branch: int = TABLE1.branch
+    psi_sign: int = TABLE1.psi_sign
     theta2_rest_deg: float = 180.0
 
     kind = "four-bar"
@@ -157,7 +157,7 @@ class FourBarFinger(_Record):
             object.__setattr__(self, name, getattr(self.linkage, name))
 
     def _transmission(self, t1, t2):
-        from .equilibrium import _linkage_transmission
+        from .kinematics import _linkage_transmission
 
         m11, _, m21, _, _, ok = _linkage_transmission(t1, t2, self.linkage)  # Eq. T1
         m12, m22, dgamma = _distal_spring(np.broadcast_to(t2, ok.shape), self.theta2_rest, ok)
@@ -195,9 +195,9 @@ class TendonFinger(_Record):
 
     r1: float
     r2: float
-    L0: float = 0.5
-    L1: float = 1.5
-    L2: float = 2.0
+    L0: float = TABLE1.L0
+    L1: float = TABLE1.L1
+    L2: float = TABLE1.L2
     theta2_rest_deg: float = 0.0
 
     kind = "tendon"
@@ -254,9 +254,9 @@ class NumericFinger(Finger):
 
     input_angle: Callable[[NDArray[np.float64], NDArray[np.float64]], Any]
     deflection: Callable[[NDArray[np.float64], NDArray[np.float64]], Any]
-    L0: float = 0.5
-    L1: float = 1.5
-    L2: float = 2.0
+    L0: float = TABLE1.L0
+    L1: float = TABLE1.L1
+    L2: float = TABLE1.L2
     step: float = 1e-6
 
     kind = "numeric"

@@ -74,6 +74,12 @@ class Finger:
 
     #: Name of the kind in a geometry file (``"type"`` key).
     kind: str = ""
+    #: The paper's a-b-c linkage of the finger (a :class:`FingerGeometry`), or None: the paper's
+    #: finger is its own, a four-bar finger's has ``d = 0``, a tendon finger has none.
+    linkage: "FingerGeometry | None" = None
+    #: The spring sits between links a and b (the paper's, Eq. 6, its deflection ``gamma - gamma0``);
+    #: else at the distal joint (Eq. T3, its deflection ``theta2 - theta2_rest``).
+    spring_between_links: bool = False
     L0: float
     L1: float
     L2: float
@@ -86,8 +92,8 @@ class Finger:
     def _transmission(self, t1: Any, t2: Any) -> tuple:
         """``m11, m12, m21, m22, dgamma, ok`` at the poses ``(t1, t2)`` [rad] (float arrays,
         broadcast together; trusted input): the joint torques per unit input [1], the
-        spring deflection ``Delta`` [rad] and where the transmission is regular (NaN elsewhere).
-        The paper's finger's is :func:`springgrasp.equilibrium.transmission_torques`."""
+        spring deflection ``Delta`` [rad] and where the transmission is regular (NaN elsewhere);
+        public as :func:`springgrasp.equilibrium.transmission_torques`."""
         raise NotImplementedError
 
     @property
@@ -198,10 +204,23 @@ class FingerGeometry(Finger):
 
     kind = "paper"
     loadable = True
+    spring_between_links = True
+
+    @property
+    def linkage(self) -> "FingerGeometry":
+        """The finger's own linkage (Fig. 1)."""
+        return self
 
     @property
     def _theta1_free(self) -> bool:
         return self.d == 0
+
+    def _transmission(self, t1: Any, t2: Any) -> tuple:
+        """The linkage's transmission (Eqs. 3-4 differentiated, Eq. 6 for the spring):
+        :func:`springgrasp.kinematics._linkage_transmission`."""
+        from .kinematics import _linkage_transmission
+
+        return _linkage_transmission(t1, t2, self)
 
     # ------------------------------------------------------------------ angles
     psi = _Radians()

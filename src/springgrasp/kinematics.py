@@ -139,12 +139,9 @@ def solve_linkage(
 
 def _linkage_of(finger) -> FingerGeometry:
     """The linkage of a finger: the paper's itself, a four-bar finger's ``linkage`` (``d = 0``)."""
-    if isinstance(finger, FingerGeometry):
-        return finger
-    linkage = getattr(finger, "linkage", None)
-    if not isinstance(linkage, FingerGeometry):
+    if finger.linkage is None:
         raise InvalidParameterError("geometry", f"a {finger.kind} finger has no a-b-c linkage")
-    return linkage
+    return finger.linkage
 
 
 def _solve_linkage(t1: NDArray[np.float64], t2: NDArray[np.float64], g: FingerGeometry, *, strict: bool = True) -> LinkagePose:
@@ -342,3 +339,36 @@ def j2_matrix(pose: LinkagePose, geometry: FingerGeometry | None = None) -> NDAr
     """
     X1, Y1, X2, Y2 = j2_entries(pose, geometry)
     return np.stack([np.stack([X1, Y1], -1), np.stack([X2, Y2], -1)], -2)
+
+
+# --------------------------------------------------------------------------- transmission
+def _cross(p: NDArray[np.complex128], q: NDArray[np.complex128]) -> NDArray[np.float64]:
+    """2-D cross product of complex numbers seen as vectors, ``Im(conj(p) q)``."""
+    return (np.conj(p) * q).imag
+
+
+def _linkage_transmission(t1: NDArray[np.float64], t2: NDArray[np.float64], g: FingerGeometry):
+    """The transmission of the paper's linkage (trusts its input): ``m11, m12, m21, m22, dgamma, ok``
+    at the poses ``(t1, t2)`` [rad], by differentiating the loop closure (Eqs. 3-4, T1): ``q1 = phi1``
+    is the input coordinate and the spring's deflection is ``gamma - gamma0`` (Eq. 6); see
+    :func:`springgrasp.equilibrium.transmission_torques`.  :meth:`FingerGeometry._transmission`."""
+    t1, t2 = np.broadcast_arrays(t1, t2)
+    pose = _solve_linkage(t1, t2, g, strict=False)
+    closes = np.asarray(pose.closes)
+    z = lambda ang: np.exp(1j * np.where(closes, ang, 0.0))  # noqa: E731
+    P = g.a * z(pose.phi1)
+    Qv = g.b * z(pose.phi2)
+    u3, u4 = z(pose.phi3), z(pose.phi4)
+    R1 = g.L1 * u4 - g.c * u3  # coefficient of dtheta1
+    R2 = -g.c * u3  # coefficient of dtheta2
+    det = _cross(P, Qv)  # a b sin(phi2 - phi1)
+    ok = closes & (np.abs(det) > 1e-9 * g.a * g.b)
+    with np.errstate(divide="ignore", invalid="ignore"):
+        inv = np.where(ok, 1.0 / np.where(ok, det, 1.0), np.nan)
+        dphi1_1, dphi1_2 = _cross(R1, Qv) * inv, _cross(R2, Qv) * inv
+        dphi2_1, dphi2_2 = _cross(P, R1) * inv, _cross(P, R2) * inv
+    m11, m21 = dphi1_1, dphi1_2  # dq1/dtheta_j
+    m12, m22 = dphi1_1 - dphi2_1, dphi1_2 - dphi2_2  # dq2/dtheta_j
+    nan = np.where(ok, 1.0, np.nan)
+    dgamma = wrap_angle(np.where(ok, pose.gamma, 0.0) - g.gamma0) * nan
+    return m11, m12, m21, m22, dgamma, ok

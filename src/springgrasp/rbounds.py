@@ -56,6 +56,7 @@ A ``geometry`` argument of None means :data:`springgrasp.TABLE1`.
 """
 from __future__ import annotations
 
+import dataclasses
 import functools
 import math
 from dataclasses import dataclass
@@ -71,6 +72,7 @@ from .geometry import FingerGeometry
 from .statics import _c_f1, _c_f2, _friction_lever, _friction_lever_cs
 from .grasptypes import (
     GRASP_TYPES,
+    Pose,
     TOL,
     _MEMO,
     _check_pose,
@@ -112,26 +114,17 @@ class BoundPose:
         that is not active (every small ``R > 0`` is admissible), ``inf`` for
         an upper bound that is not active (``R5max`` when ``F1 > 0`` for every
         ``R``); both cases carry a ``"note: ..."`` in ``reason``.
-    theta1, theta2 : ndarray
-        Joint angles of the pose [rad].
-    p1 : ndarray
-        Proximal contact distance [L]; NaN where the pose has no
-        proximal contact (``R3max``, ``R2max``, ``R3min`` for ``r_obj >
-        r_obj,5``; ``R3min`` for ``r_obj <= r_obj,5`` is the 5-point pose,
-        where the proximal contact carries ``F1 = 0``).
-    p2 : ndarray
-        Distal contact distance [L].
-    y_obj : ndarray
-        Height of the object's centre above the palm [L].
-    feasible : ndarray of bool
-        The grasp type can hold this object and the bound's pose exists, is
-        admissible (joint ranges, contacts on the phalanges, no overlap of the
-        two fingers, no phalanx cutting into the object) and has non-negative
-        contact forces at ``R``.
-    reason : ndarray of object (str)
-        Why not, where ``feasible`` is False; ``""`` or a ``"note: ..."``
-        where it is True.  Where ``feasible`` is False the numbers are
-        diagnostic only (possibly NaN).
+    pose : Pose
+        The pose at which the bound occurs (:class:`springgrasp.grasptypes.Pose`),
+        its ``feasible`` and ``reason`` those of the bound: the grasp type can hold
+        this object and the bound's pose exists, is admissible (joint ranges,
+        contacts on the phalanges, no overlap of the two fingers, no phalanx
+        cutting into the object) and has non-negative contact forces at ``R``.
+        Where ``feasible`` is False the numbers are diagnostic only (possibly NaN);
+        ``p1`` is NaN where the pose has no proximal contact (``R3max``, ``R2max``,
+        ``R3min`` for ``r_obj > r_obj,5``; ``R3min`` for ``r_obj <= r_obj,5`` is
+        the 5-point pose, where the proximal contact carries ``F1 = 0``).
+        Its fields are also attributes of the bound (``bound.theta1``).
     grasp_type : str
         ``"5-point"`` ... ``"2-point"``.
     bound : str
@@ -143,17 +136,20 @@ class BoundPose:
     """
 
     R: NDArray[np.float64]
-    theta1: NDArray[np.float64]
-    theta2: NDArray[np.float64]
-    p1: NDArray[np.float64]
-    p2: NDArray[np.float64]
-    y_obj: NDArray[np.float64]
-    feasible: NDArray[np.bool_]
-    reason: NDArray[np.object_]
+    pose: Pose
     grasp_type: str = ""
     bound: str = ""
     variant: str = "derived"
     equations: str = ""
+
+    #: The pose's fields [rad, L, bool, str], as attributes of the bound.
+    theta1 = property(lambda self: self.pose.theta1, doc="Proximal joint angle of the pose [rad].")
+    theta2 = property(lambda self: self.pose.theta2, doc="Distal joint angle of the pose [rad].")
+    p1 = property(lambda self: self.pose.p1, doc="Proximal contact distance [L]; NaN without a proximal contact.")
+    p2 = property(lambda self: self.pose.p2, doc="Distal contact distance [L].")
+    y_obj = property(lambda self: self.pose.y_obj, doc="Height of the object's centre above the palm [L].")
+    feasible = property(lambda self: self.pose.feasible, doc="The bound exists here (see ``pose``).")
+    reason = property(lambda self: self.pose.reason, doc="Why not, where not feasible; else ``\"\"`` or a note.")
 
 
 # --------------------------------------------------------------------------- shared pieces
@@ -254,13 +250,8 @@ def _force_checks(checks: _Checks, g: FingerGeometry, mu, pose, R, *, f1_zero: b
 def _bound(pose, R, checks: _Checks, gt: str, which: str, variant: str, eqs: str) -> BoundPose:
     return _with_checks(BoundPose(
         R=np.asarray(R, dtype=float),
-        theta1=np.asarray(pose["theta1"], dtype=float),
-        theta2=np.asarray(pose["theta2"], dtype=float),
-        p1=np.asarray(pose["p1"], dtype=float),
-        p2=np.asarray(pose["p2"], dtype=float),
-        y_obj=np.asarray(pose["y_obj"], dtype=float),
-        feasible=checks.feasible,
-        reason=checks.reason,
+        pose=Pose(*(np.asarray(pose[k], dtype=float) for k in ("theta1", "theta2", "p1", "p2", "y_obj")),
+                  feasible=checks.feasible, reason=checks.reason),
         grasp_type=gt,
         bound=which,
         variant=variant,
@@ -570,7 +561,7 @@ def _r3_min(g: FingerGeometry, variant: str, mu, r) -> BoundPose:
     a = _r5_max(g, variant, mu, r)
     ca = _Checks.of(a)
     ca.fail(~np.isfinite(a.R), "R5max is infinite here: no 3- to 5-point transition")
-    a = _with_checks(BoundPose(a.R, a.theta1, a.theta2, a.p1, a.p2, a.y_obj, ca.feasible, ca.reason), ca)
+    a = _with_checks(BoundPose(a.R, dataclasses.replace(a.pose, feasible=ca.feasible, reason=ca.reason)), ca)
 
     pose, c2, s2 = _palm_loss_three_point(g, mu, r, variant)
     cb = _Checks(r.shape)

@@ -489,7 +489,7 @@ def finger_statics(
     g = load_geometry(geometry)
     Ta, K, p1, p2 = _reals(Ta=Ta, K=K, p1=p1, p2=p2)
     mu = real_array("mu", mu, nonnegative=True)
-    if not isinstance(g, FingerGeometry):
+    if not g.spring_between_links:
         return _transmission_statics(real_array("theta1", theta1), real_array("theta2", theta2), p1, p2, g, K, Ta, mu)
     pose = _solve_linkage(real_array("theta1", theta1), real_array("theta2", theta2), g)
     X1, Y1, X2, Y2 = _j2_entries(pose, g)

@@ -33,7 +33,7 @@ __all__ = ["KRange", "k_ranges", "k_at_bound"]
 
 def _is_linkage(g: Finger) -> bool:
     """The paper's finger: Eq. (11) with J2 of Eq. (3b), exactly as the paper computes it."""
-    return isinstance(g, FingerGeometry)
+    return g.spring_between_links
 
 
 _MSG_NO_CLOSE = "the a-b-c linkage cannot close at the pose of this bound"

@@ -125,14 +125,14 @@ def finger_points(theta1: float, theta2: float, g: Finger, *, linkage: bool = Tr
     o1 = np.array([g.L0, 0.0])
     o2 = o1 + g.L1 * _e(theta1)
     pts = {"O1": o1, "O2": o2, "tip": o2 + g.L2 * _e(theta1 + theta2)}
-    if linkage and (isinstance(g, FingerGeometry) or hasattr(g, "linkage")):
+    if linkage and g.linkage is not None:
         lk = _linkage_of(g)
         pose = _solve_linkage(np.asarray(theta1, float), np.asarray(theta2, float), lk, strict=False)
         if bool(pose.closes):
             m = o1 + lk.d * _e(lk.alpha)
             a = m + lk.a * _e(float(pose.phi1))
             pts.update(M=m, A=a, B=a + lk.b * _e(float(pose.phi2)))
-            if transmission and isinstance(g, FingerGeometry):  # the spring between links a and b (Eq. 6)
+            if transmission and g.spring_between_links:  # the spring between links a and b (Eq. 6)
                 pts["spring"] = _coil(a, 0.25 * min(lk.a, lk.b), float(pose.phi1))
     if transmission and hasattr(g, "r1"):  # tendon over the pulleys (Eq. T2)
         n = _e(theta1 + np.pi / 2)  # the tendon on the inner (palm-facing) side of both pulleys
@@ -140,7 +140,7 @@ def finger_points(theta1: float, theta2: float, g: Finger, *, linkage: bool = Tr
                     "T2": o2 + g.r2 * n})
         # wrapped on the distal pulley up to where it is fixed to the distal phalanx
         pts["wrap"] = np.array([o2 + g.r2 * _e(theta1 + np.pi / 2 + s) for s in np.linspace(0.0, theta2, 20)])
-    if transmission and not isinstance(g, FingerGeometry):  # torsion spring at the distal joint (Eq. T3)
+    if transmission and not g.spring_between_links:  # torsion spring at the distal joint (Eq. T3)
         pts["spring"] = _coil(o2, 0.12 * g.L1, theta1)
     return pts
 

@@ -74,7 +74,7 @@ def _trajectories() -> tuple[str, ...]:
 def _terms(theta2: NDArray, K: float, Ta: float, g: FingerGeometry):
     bad = ~np.isfinite(theta2)
     th = np.where(bad, 0.0, theta2)
-    if not isinstance(g, FingerGeometry):  # any other finger: its transmission (Eqs. T0-T3), det -> 1
+    if not g.spring_between_links:  # any other finger: its transmission (Eqs. T0-T3), det -> 1
         m11, m12, m21, m22, dg, ok = g._transmission(np.zeros_like(th), th)
         T1, T2 = m11 * Ta + m12 * K * dg, m21 * Ta + m22 * K * dg
         nan = np.where(bad | ~ok, np.nan, 1.0)
@@ -116,7 +116,7 @@ def equilibrium_3pt(theta2: ArrayLike, K: float, Ta: float = 1.0, mu: float = 0.
     g = load_geometry(geometry)
     th = real_array("theta2", theta2)
     K, Ta, mu = _K(K), _Ta(Ta), real_scalar("mu", mu)
-    if isinstance(g, FingerGeometry):  # the paper's finger: Eq. 17 as printed
+    if g.spring_between_links:  # the paper's finger: Eq. 17 as printed
         return _eq17_3point(np.zeros_like(th), th, K, Ta, mu, g)
     num1, num2, _ = _terms(th, K, Ta, g)  # any other finger: F1 = 0 of Eq. 8 with its transmission
     with np.errstate(divide="ignore", invalid="ignore"):

@@ -31,9 +31,7 @@ def has_linkage(geometry: Any) -> bool:
     -------
     bool
     """
-    from ..geometry import FingerGeometry
-
-    return isinstance(geometry, FingerGeometry) or isinstance(getattr(geometry, "linkage", None), FingerGeometry)
+    return geometry.linkage is not None
 
 
 @with_parameters
@@ -49,9 +47,7 @@ def spring_joint(geometry: Any) -> str:
     -------
     str
     """
-    from ..geometry import FingerGeometry
-
-    return "gamma" if isinstance(geometry, FingerGeometry) else "theta2"
+    return "gamma" if geometry.spring_between_links else "theta2"
 
 
 def _f(x: float) -> str:
@@ -113,10 +109,8 @@ def _finger_parts(side: str, geometry: Any, K: float, params: Any, th2_range: tu
     dict of str to str
         ``bodies``, ``equality``, ``tendon``, ``actuator`` (MJCF fragments; empty where the finger has none).
     """
-    from ..geometry import FingerGeometry
-
     s = side
-    if isinstance(geometry, FingerGeometry):
+    if geometry.spring_between_links:
         return {"bodies": linkage_xml(s, geometry, K, params, th2_range),
                 "equality": f'<connect name="{s}_loop" site1="{s}_Bb" site2="{s}_Bc"/>',
                 "tendon": "", "actuator": f'<motor name="{s}_motor" joint="{s}_phi1" gear="1"/>'}

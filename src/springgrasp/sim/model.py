@@ -219,7 +219,7 @@ def spring_reference(geometry: FingerGeometry | None = None) -> float:
     float
     """
     g = load_geometry(geometry)
-    if not isinstance(g, FingerGeometry):
+    if not g.spring_between_links:
         return g.theta2_rest
     return g.gamma_sign * (g.gamma0 - g.gamma_offset)
 

@@ -54,8 +54,6 @@ from typing import Any
 import numpy as np
 
 from ..errors import InvalidParameterError
-from ..geometry import FingerGeometry
-from .finger_models import has_linkage
 from .model import SimParams, spring_reference, theta2_limits
 
 __all__ = ["SOLVER"]
@@ -112,7 +110,7 @@ class PymunkGripper:
         fin_filter = pymunk.ShapeFilter(categories=_FINGER, mask=_OBJECT)
         obj_filter = pymunk.ShapeFilter(categories=_OBJECT, mask=_FINGER)
         self.sides = ("R",) if p.fixed_object else ("R", "L")
-        lk = g if isinstance(g, FingerGeometry) else getattr(g, "linkage", None) if has_linkage(g) else None
+        lk = g.linkage
         ref = q_gamma = math.nan
         if lk is not None:
             ref = spring_reference(lk)
@@ -229,7 +227,7 @@ class PymunkGripper:
                        pm.DampedRotarySpring(static, prox, 0.0, 0.0, c),  # theta1
                        pm.DampedRotarySpring(prox, dist, 0.0, 0.0, c),  # theta2
                        pm.DampedRotarySpring(static, la, 0.0, 0.0, c))  # phi1
-        if isinstance(g, FingerGeometry):
+        if g.spring_between_links:
             self.springs.append(spring)
         else:  # the four-bar finger: the spring on the distal joint (Eq. T3), the a-b hinge only damped
             distal = pm.DampedRotarySpring(dist, prox, sg * g.theta2_rest, 0.0, 0.0)
