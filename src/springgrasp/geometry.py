@@ -122,8 +122,10 @@ _SIGNS = ("branch", "psi_sign", "gamma_sign")
 class FingerGeometry(Finger):
     """Immutable, validated geometry of the paper's finger (Fig. 1, Table 1).
 
-    The spring sits between links a and b (Eq. 6); its transmission is
-    :func:`springgrasp.equilibrium.transmission_torques`.
+    The spring sits between links a and b (Eq. 6); its transmission (``_transmission``, public
+    as :func:`springgrasp.equilibrium.transmission_torques`) is the linkage's kinematics
+    differentiated: :mod:`springgrasp.kinematics` defines it and sets it on this class, since
+    the kinematics is built on the geometry and not the other way round.
 
     Parameters
     ----------
@@ -214,13 +216,6 @@ class FingerGeometry(Finger):
     @property
     def _theta1_free(self) -> bool:
         return self.d == 0
-
-    def _transmission(self, t1: Any, t2: Any) -> tuple:
-        """The linkage's transmission (Eqs. 3-4 differentiated, Eq. 6 for the spring):
-        :func:`springgrasp.kinematics._linkage_transmission`."""
-        from .kinematics import _linkage_transmission
-
-        return _linkage_transmission(t1, t2, self)
 
     # ------------------------------------------------------------------ angles
     psi = _Radians()

@@ -372,3 +372,13 @@ def _linkage_transmission(t1: NDArray[np.float64], t2: NDArray[np.float64], g: F
     nan = np.where(ok, 1.0, np.nan)
     dgamma = wrap_angle(np.where(ok, pose.gamma, 0.0) - g.gamma0) * nan
     return m11, m12, m21, m22, dgamma, ok
+
+
+def _finger_geometry_transmission(self: FingerGeometry, t1: NDArray[np.float64], t2: NDArray[np.float64]):
+    """:meth:`Finger._transmission` of the paper's finger: :func:`_linkage_transmission`."""
+    return _linkage_transmission(t1, t2, self)
+
+
+# The paper's finger's transmission is its linkage's kinematics: set here, beside the kinematics it
+# differentiates (springgrasp.geometry sits below this module and does not import it).
+FingerGeometry._transmission = _finger_geometry_transmission
