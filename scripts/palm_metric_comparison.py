@@ -173,7 +173,9 @@ def rest_offsets(records, g, mu=0.5, Ta=1.0):
     from springgrasp.sim.area_campaign import read_records
     from springgrasp.stability import palm_motion as pm
 
-    head, recs = read_records(DATA / records)
+    from springgrasp._stored import stored_path
+
+    head, recs = read_records(stored_path(records))
     r = head["r_obj"]
     grid = plane_grid(g, mu, r, n_theta=head["plane"]["n_theta"], n_p=head["plane"]["n_p"])
     plane = _plane(g, mu, r)

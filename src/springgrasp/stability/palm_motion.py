@@ -53,7 +53,11 @@ The motion
   point of the palm curve with the same ``p2 - r_obj phi``.  ``T2 <= 0``: the
   spring opens the distal phalanx away from the object (:data:`RELEASED`).
   ``W`` and ``T2`` are tested at the start and at the landing point (a sign
-  change in between, a pinch on the way down, is not looked for).
+  change in between, a pinch on the way down, is not looked for).  Where
+  ``cot phi < -mu`` (``phi > 90 deg + atan mu``) the contact cannot stick and
+  the object is pushed towards the palm while it slides; that descent is taken
+  along the rolling path too (an approximation; for Table 1, ``r_obj = 1.5``,
+  ``mu = 0.5`` no state of the plane that can be set up starts there).
 * **On the palm** (``Y = r_obj``) the finger slides on the object held
   still, along the palm curve (the cylinder trajectory (C2) through the
   object at ``(0, r_obj)``): the state is at rest (a 3-point grasp on the
