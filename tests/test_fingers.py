@@ -264,10 +264,14 @@ def _close(a, b, path=""):
 
 
 def test_paper_finger_cli_numbers_unchanged(capsys):
+    # keys added after the golden (the set-up and its outlook, the design's objective) are checked by their
+    # own tests; every number of the golden must stay
+    later = ("setup", "outlook", "objective")
     assert main(["ranges", "--ta", "1", "--mu", "0.5", "--r-obj", "1.5", "--json"]) == 0
-    _close(json.loads(capsys.readouterr().out), GOLDEN["ranges"])
-    assert main(["design", "--ta", "1", "--mu", "0.5", "--r-obj", "1.5", "--json"]) == 0
     got = json.loads(capsys.readouterr().out)
+    _close({k: v for k, v in got.items() if k not in later}, GOLDEN["ranges"])
+    assert main(["design", "--ta", "1", "--mu", "0.5", "--r-obj", "1.5", "--json"]) == 0
+    got = {k: v for k, v in json.loads(capsys.readouterr().out).items() if k not in later}
     got.pop("modes")
     for e in got["grasp_types"].values():
         if "S_of_K" in e:
