@@ -28,12 +28,26 @@ RECORDS = {"paper": DATA.parents[2] / "data" / "records" / "sim_palm_design_reco
 LEVELS = {"paper": 2, "four-bar": 1}
 
 
+#: The friction range of the robust pick (the design's sensitivity, mu -+ 0.1) and its samples.
+ROBUST_MU, ROBUST_SAMPLES = (0.4, 0.6), 5
+
+
+def robust_pick(g) -> float:
+    """The palm-aware robust design's 3-point ``K_worst`` over ``mu`` in :data:`ROBUST_MU` (r_obj 1.5)."""
+    from springgrasp.design import robust_design
+
+    return float(robust_design(g, mu_range=ROBUST_MU, n_mu=ROBUST_SAMPLES, n_r=1,
+                               metric="palm").grasp_types["3-point"].K_worst)
+
+
 def picks():
-    """``{finger: (geometry, [K, ...])}``: the palm-aware picks of each finger at the reference conditions."""
+    """``{finger: (geometry, [K, ...])}``: the palm-aware picks of each finger at the reference conditions
+    (the design's ``K_opt``, the best over the palm range, and the robust pick over ``mu`` 0.4-0.6)."""
     import springgrasp as sg
     from palm_metric_comparison import palm_picks
 
-    return {"paper": (None, palm_picks(None)), "four-bar": (sg.FourBarFinger(), palm_picks(sg.FourBarFinger()))}
+    return {"paper": (None, palm_picks(None) + [robust_pick(None)]),
+            "four-bar": (sg.FourBarFinger(), palm_picks(sg.FourBarFinger()) + [robust_pick(sg.FourBarFinger())])}
 
 
 def main():

@@ -462,9 +462,18 @@ SPECS += [
     Spec("springgrasp.plotting.palm.plot_palm_window", {"geometry": None, "K": [1.0, 3.0]},
          {"Ta": "positive", "mu": "nonneg", "r_obj": "positive"}),
 ]
-RESULT_TYPES |= {"PalmWindow": "palm_grasps", "PickOutlook": "design_outlook", "Outlook": "design_outlook"}
+RESULT_TYPES |= {"PalmWindow": "palm_grasps", "PickOutlook": "design_outlook", "Outlook": "design_outlook",
+                 "PalmCurve": "palm_curve (of a validated plane)"}
 NOT_NUMERIC |= {"setup_arg": "a set-up name (str)", "design_outlook": "a Design (a result of design)",
-                "palm_explorer": "geometry only"}
+                "palm_explorer": "geometry only",
+                # springgrasp.stability.palm_motion: kernels of the palm-aware area on a validated plane
+                "palm_curve": "kernel of the palm-aware motion on a validated plane",
+                "start_states": "kernel of the palm-aware motion (trusted arrays of a validated plane)",
+                "palm_outcomes": "kernel of the palm-aware motion on a validated plane (trusted input)",
+                "area_grid_palm": "kernel of the palm-aware area on a validated plane (trusted input)",
+                # springgrasp.sim: stored records and their comparison
+                "end_state_comparison": "stored records of the two engines",
+                "is_knife_edge": "a stored record", "record_start": "a stored record's key and its file's header"}
 
 
 def _bad_values(rule: str) -> list[Any]:

@@ -10,7 +10,8 @@ from ..palm import TIP, palm_grasps, palm_k_interval, palm_window_measure
 from ._common import _K
 from .table import Column, Table
 
-__all__ = ["palm_fingers", "palm_finger_table", "palm_starts_table", "palm_quotes", "simulated_grasping_range"]
+__all__ = ["palm_fingers", "palm_finger_table", "palm_starts_table", "palm_pick_table", "palm_quotes",
+           "simulated_grasping_range"]
 
 
 def palm_fingers() -> dict[str, Any]:
@@ -163,3 +164,26 @@ def palm_quotes(cond: Mapping[str, Any], records: Mapping[str, Mapping[str, Any]
         "palm_starts_outlier_window": float(meas[big][0]) if big.any() else float("nan"),
         "palm_starts_outlier_sim": float(S[big][0]) if big.any() else float("nan"),
     }
+
+
+def palm_pick_table(rows) -> Table:
+    """The palm-aware metric's 3-point picks and what the simulated gripper does there.
+
+    Parameters
+    ----------
+    rows : sequence of (finger, pick, K, S_sim, se, S_sim_best, K_best, knife_edge)
+        Per pick: the finger's name, which pick (str), ``K`` [N m/rad], the simulated area of the free
+        object's 3-point plane there and its standard error [rad], the best simulated area of the
+        finger's stored sweep and its ``K``, and whether the design flags the pick as a knife edge.
+    """
+    out = [[f, pick, K, S, se, S / best if best > 0 else None, best, Kb, edge]
+           for f, pick, K, S, se, best, Kb, edge in rows]
+    return Table([Column("finger"), Column("pick"), Column("K", _K, ".3f"), Column("S_sim", "rad", ".4f"),
+                  Column("s.e.", "rad", ".4f"), Column("of best", "", ".2f"), Column("best S_sim", "rad", ".4f"),
+                  Column("at K", _K, ".2f"), Column("knife edge")], out,
+                 notes="The palm-aware metric (metric='palm'): 'nominal' is design(..., metric='palm')'s 3-point "
+                       "K_opt at mu = 0.5; 'robust' is robust_design(..., metric='palm', mu_range=(0.4, 0.6), "
+                       "5 samples)'s K_worst. S_sim: MuJoCo closings of the free object on the 3-point plane at "
+                       "that K (stored, the refinement of the finger's reference sweep), against the best of the "
+                       "stored sweep (Ta = 1 N m, r_obj = 1.5). 'knife edge': the design's outlook finds the "
+                       "area below half its maximum within 1.5 sweep steps of the pick.")

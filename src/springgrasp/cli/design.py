@@ -122,13 +122,13 @@ def _progress_for(args: argparse.Namespace):
 _RULE = {"coulomb": "Coulomb-aware", "palm": "palm-aware"}
 
 
-def _grid_words() -> str:
-    """The grid of the Coulomb-aware area, in words."""
+def _grid_words(metric: str = "coulomb") -> str:
+    """The grid of a grid metric's area, in words (the palm-aware motion walks no theta2 lattice)."""
     from ..design import COULOMB_GRID
 
     n_theta, n_p, levels, n_steps = COULOMB_GRID
-    return (f"{n_theta} x {n_p} cells split {levels} times at the region's boundary, "
-            f"{n_steps} lattice steps")
+    cells = f"{n_theta} x {n_p} cells split {levels} times at the region's boundary"
+    return cells if metric == "palm" else f"{cells}, {n_steps} lattice steps"
 
 
 def _grasp_type_entry(md) -> dict[str, Any]:
@@ -206,8 +206,9 @@ def design_result(geometry, Ta: float, mu: float, r_obj: float, mu_range=None, r
         "objective": objective,
         "method": ("S by the boundary integral (method a) of springgrasp.stability" if metric == "paper" else
                    f"S by the {_RULE[metric]} rule (springgrasp.stability.stability_area, method='grid', metric='{metric}', "
-                   f"{_grid_words()}); K_opt refined around the best of the sweep")
-                  + "; K ranges from springgrasp.stiffness.k_ranges",
+                   f"{_grid_words(metric)}); K_opt refined around the best of the sweep")
+                  + ("; K ranges from springgrasp.stiffness.k_ranges" if metric != "palm" else
+                     "; K ranges from springgrasp.stiffness.k_ranges (the 3-point range with setup='palm')"),
         "units": {"K": "N m / rad", "S": "rad (area in the plane theta2 [rad] x p2 / L2)"},
     }
     if not robust:
@@ -301,7 +302,7 @@ def run(args: argparse.Namespace) -> int:
         note = e.get("reason", e.get("note", ""))
         print(f"{gt:8s} {_fmt(e['K_min']):>9s} {_fmt(e['K_max']):>9s} {_fmt(e['K_opt']):>9s} {_fmt(e['S_max']):>8s}  {note}")
     print("K in N m / rad; S in rad (area in the plane theta2 x p2/L2, "
-          + ("boundary integral of Eq. 63)" if res["metric"] == "paper" else f"{_RULE[res['metric']]} rule, {_grid_words()})"))
+          + ("boundary integral of Eq. 63)" if res["metric"] == "paper" else f"{_RULE[res['metric']]} rule, {_grid_words(res['metric'])})"))
     _print_outlook(res["outlook"])
     if "robust" in res:
         rb = res["robust"]
