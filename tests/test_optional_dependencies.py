@@ -51,5 +51,6 @@ def test_without_pymunk_only_the_pymunk_tests_skip(tmp_path):
     skips = re.findall(r"^SKIPPED \[\d+\] ([^:]+:\d+): (.*)$", out, re.M)
     marked = sum(Path(ROOT, f).read_text().count("@requires_pymunk\n") for f in files)
     assert all("requires pymunk" in reason for _, reason in skips), out[-3000:]
-    assert len({loc for loc, _ in skips}) == marked and passed >= 5, out[-3000:]
+    # what needs no pymunk still runs: the bad engine settings and the stored comparison of the engines
+    assert len({loc for loc, _ in skips}) == marked and passed >= 4, out[-3000:]
     assert out.count("requires pymunk") >= 1

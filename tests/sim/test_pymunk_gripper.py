@@ -128,6 +128,7 @@ def test_stored_pymunk_records_are_regenerated():
         assert resimulate(rec, header)["o"] == rec["o"], rec["key"]
 
 
+@requires_pymunk
 @pytest.mark.parametrize("finger, K", [(__import__("springgrasp").FourBarFinger(theta2_rest_deg=60.0), 1.0),
                                        (__import__("springgrasp").TendonFinger(r1=0.3, r2=0.15), 0.5)],
                          ids=["four-bar", "tendon"])
@@ -161,6 +162,7 @@ def test_pymunk_fingers_rest_where_the_transmission_balances_the_spring(finger, 
     assert grip.theta1() == pytest.approx(t1, abs=1e-9)
 
 
+@requires_pymunk
 @pytest.mark.parametrize("finger", [__import__("springgrasp").FourBarFinger(),
                                     __import__("springgrasp").TendonFinger(r1=0.3, r2=0.15)], ids=["four-bar", "tendon"])
 def test_pymunk_closing_runs_for_the_other_fingers(finger):
