@@ -13,7 +13,8 @@ Usage::
     python scripts/regenerate_records.py --check-ranges         # tests/data/sim_check_ranges.json
     python scripts/regenerate_records.py --all-files --sample 100 --store   # every records file
 
-``--all-files`` re-simulates a random sample of ``--sample`` records of every stored records file
+``--all-files --knife-edges --store`` re-simulates every stored knife-edge record of the files and adds
+them to each file's entry.  ``--all-files`` re-simulates a random sample of ``--sample`` records of every stored records file
 (``--files NAME ...`` only those, replacing their entries in the stored document) from the stored
 starts and, with ``--store``, writes ``data/sim_regeneration_files.json``: per file the counts of
 springgrasp.sim.regeneration.RegenerationReport, the knife edges (a distal contact within
@@ -70,7 +71,11 @@ def main(argv=None) -> int:
                     help=f"run from the stored starts and from starts {PERTURBATION:g} away; write data/sim_regeneration.json")
     ap.add_argument("--all-files", action="store_true", help="a sample of every stored records file")
     ap.add_argument("--files", nargs="+", default=None, metavar="NAME", help="with --all-files: only these files")
+    ap.add_argument("--knife-edges", action="store_true",
+                    help="with --all-files: re-simulate every stored knife-edge record of the files instead of a sample")
     args = ap.parse_args(argv)
+    if args.all_files and args.knife_edges:
+        return knife_edges(args)
     if args.all_files:
         return all_files(args)
     if args.check_ranges:
@@ -128,12 +133,17 @@ def all_files(args) -> int:
     if not args.store:
         return 0
     doc = json.loads(path.read_text()) if args.files and path.exists() else {"files": {}}
+    for d in doc["files"].values():  # the sample size of each file's run
+        d.setdefault("sample", doc.get("sample"))
+    for d in res["files"].values():
+        d["sample"] = args.sample
     doc.update({"_about": "Written by scripts/regenerate_records.py --all-files --store: a random sample of every "
                           "stored records file re-simulated from its stored starts (springgrasp.sim.regeneration."
                           "regenerate_files); a knife edge is a record whose distal contact, stored or new, lies "
                           "within knife_edge_p2 of the distal joint.",
-                "machine": machine(), "sample": args.sample, "seed": args.seed, "knife_edge_p2": KNIFE_EDGE_P2})
+                "machine": machine(), "seed": args.seed, "knife_edge_p2": KNIFE_EDGE_P2})
     doc["files"].update(res["files"])
+    doc.pop("sample", None)
     tot = {}
     for d in doc["files"].values():
         for k, v in d.items():
@@ -142,6 +152,29 @@ def all_files(args) -> int:
     doc["total"] = tot
     path.write_text(json.dumps(doc, indent=1) + "\n")
     print(f"wrote {path}", file=sys.stderr)
+    return 0
+
+
+def knife_edges(args) -> int:
+    """Every stored knife-edge record of the files re-simulated, into each file's entry of the document."""
+    from springgrasp._stored import stored_path
+    from springgrasp.sim.regeneration import is_knife_edge, records_files
+
+    path = DATA / "sim_regeneration_files.json"
+    doc = json.loads(path.read_text())
+    for name in args.files or records_files():
+        _, recs = read_records(stored_path(name))
+        keys = sorted(k for k, r in recs.items() if is_knife_edge(r))
+        if not keys:
+            continue
+        rep = regenerate_sample(len(keys), path=stored_path(name), keys=keys)
+        print(f"--- {name}: the {len(keys)} stored knife edges\n{rep.summary()}", flush=True)
+        for d in rep.differing:
+            print(f"    {d['key']}: {d['stored']} -> {d['new']} (p2/L2 {d['p2_over_L2']} -> {d['new_p2_over_L2']})")
+        doc["files"][name]["knife_edge_records"] = rep.to_dict()
+    if args.store:
+        path.write_text(json.dumps(doc, indent=1) + "\n")
+        print(f"wrote {path}", file=sys.stderr)
     return 0
 
 
