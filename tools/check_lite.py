@@ -7,7 +7,7 @@ Chromium (the Debian package, through Playwright) with every other host name unr
    stability explorer, blitted), runs every cell and waits for the explorer's figure: the
    time from opening the page to that figure is the cold start (Pyodide, the packages and
    springgrasp loaded and installed in the browser);
-2. moves the explorer's first slider (K) a step at a time with the keyboard and times each
+2. moves the explorer's first enabled slider (K) a step at a time with the keyboard and times each
    redraw, from the key press to the new image in the page;
 3. asks the notebook's kernel (Pyodide, matplotlib 3.8.4) whether the explorer's frame, as
    the reader sees it after the moves, equals a full redraw (the static part drawn anew);
@@ -122,8 +122,10 @@ def run(page, base: str, notebook: str, shots: Path, result: dict) -> bool:
     cell.scroll_into_view_if_needed(timeout=10_000)
     cell.screenshot(path=str(shots / "lite-before.png"), timeout=20_000)
 
-    handle = cell.locator(".noUi-handle").first
-    readout = cell.locator(".widget-readout").first
+    # the explorer's first slider that is enabled (a control can be off for some settings)
+    slider = cell.locator(".widget-slider").filter(has=page.locator(".noUi-target:not([disabled])")).first
+    handle = slider.locator(".noUi-handle")
+    readout = slider.locator(".widget-readout")
     times = []
     value0 = readout.inner_text(timeout=5_000)
     for _ in range(N_MOVES):
