@@ -1,0 +1,303 @@
+"""Sphinx extension of the springgrasp book: the paper's numbering, numbered captions, lists.
+
+* **Chapter numbers of the paper.** The chapters on the paper's sections are
+  numbered as the paper's sections (2-5: the paper's Section 1 is its
+  introduction, the book's root page); the chapters beyond the paper are
+  lettered (A, B, ...). Section and figure numbers follow (Fig. 4.3 is the third
+  figure of the chapter on the paper's Section 4). ``sgbook_chapter_offset``
+  (default 1) is added to the numbers of the first numbered part;
+  ``sgbook_lettered_from`` (default 5 before the offset) and higher are lettered.
+  The PDF gets the same numbers (``\\setcounter{chapter}`` and ``\\Alph``, see
+  ``latex_elements`` in ``_config.yml``).
+* **Every output figure and table numbered and captioned.** A code cell's image
+  output must carry a caption (cell metadata ``mystnb: figure: caption``); a
+  table of :class:`springgrasp.tables.Table` takes the caption of its cell
+  metadata or, if there is none, its own caption, and becomes a numbered
+  *table* (``Table 4.1``), captioned above. An output figure or table without
+  a caption is a build warning (the book is built with ``-W``). The image's
+  alternative text is its caption.
+* ``{list-of-figures}`` (a directive): the numbered figures and tables of the
+  book, in reading order, linked; ``\\listoffigures`` and ``\\listoftables`` in
+  the PDF.
+* ``sgpaper``: a pybtex style that numbers the bibliography as the paper's
+  reference list (the entry's ``paperref`` field), keeps the titles' case and
+  prints an entry without a year without "n.d.".
+"""
+from __future__ import annotations
+
+import html
+import re
+import string
+
+from docutils import nodes
+from docutils.parsers.rst import Directive
+from sphinx.transforms import SphinxTransform
+from sphinx.util import logging
+
+logger = logging.getLogger(__name__)
+
+SG_TABLE_CLASS = "sg-table"
+_CAPTION_HTML = re.compile(r"<caption>(.*?)</caption>\s*", re.S)
+
+
+class sg_table(nodes.General, nodes.Element):
+    """A numbered, captioned table output (its content: the output's mime bundle)."""
+
+
+class list_of_figures(nodes.General, nodes.Element):
+    """Placeholder, filled in at doctree-resolved."""
+
+
+def _has_sg_table(node: nodes.Element) -> bool:
+    return any(isinstance(n, nodes.raw) and '<table class="sg-table">' in n.astext()
+               for n in node.findall(nodes.raw))
+
+
+def _has_image(node: nodes.Element) -> bool:
+    return any(True for _ in node.findall(nodes.image))
+
+
+def _strip_table_caption(bundle: nodes.Element) -> str | None:
+    """Remove a Table's own caption from every rendering in ``bundle``; return its text."""
+    found = None
+    for raw in list(bundle.findall(nodes.raw)):
+        text = raw.astext()
+        m = _CAPTION_HTML.search(text)
+        if m and '<table class="sg-table">' in text:
+            found = html.unescape(m.group(1))
+            new = _CAPTION_HTML.sub("", text, count=1)
+            raw.parent.replace(raw, nodes.raw(new, new, format=raw.get("format", "html")))
+    if found:
+        # the Markdown rendering: a first paragraph that is the bold caption
+        for container in bundle.findall(nodes.container):
+            if container.get("mime_type") != "text/markdown":
+                continue
+            for para in list(container.findall(nodes.paragraph)):
+                if (len(para.children) == 1 and isinstance(para[0], nodes.strong)
+                        and para.astext().strip() == found.strip()):
+                    para.parent.remove(para)
+    return found
+
+
+class NumberOutputs(SphinxTransform):
+    """Wrap each table output in a numbered :class:`sg_table`; check that figures have captions."""
+
+    default_priority = 700
+
+    def apply(self) -> None:
+        docname = self.env.docname
+        count = 0
+        for cell_out in list(self.document.findall(
+                lambda n: isinstance(n, nodes.container) and n.get("nb_element") == "cell_code_output")):
+            for child in list(cell_out.children):
+                count += 1
+                is_fig = isinstance(child, nodes.figure)
+                bundle = child
+                if _has_sg_table(bundle):
+                    own = _strip_table_caption(bundle)
+                    if is_fig:
+                        caption = next(iter(child.findall(nodes.caption)), None)
+                        node = sg_table("", classes=["sg-table-figure"], ids=list(child["ids"]),
+                                        names=list(child["names"]))
+                        for c in list(child.children):
+                            if not isinstance(c, nodes.caption):
+                                node += c
+                        if caption is None and own:
+                            caption = nodes.caption(own, own)
+                    else:
+                        node = sg_table("", bundle.deepcopy(), classes=["sg-table-figure"])
+                        caption = nodes.caption(own, own) if own else None
+                    if caption is None:
+                        logger.warning("a table output without a caption (cell metadata mystnb.figure.caption)",
+                                       location=child, type="sgbook", subtype="caption")
+                        continue
+                    node.insert(0, caption)
+                    if not node["ids"]:
+                        node["ids"].append(f"tab-{docname.split('/')[-1]}-{count}")
+                    for fid in node["ids"]:
+                        self.document.ids[fid] = node
+                    node.source, node.line = child.source, child.line
+                    cell_out.replace(child, node)
+                elif _has_image(bundle):
+                    if not is_fig or not any(True for _ in child.findall(nodes.caption)):
+                        if not _is_widget(bundle):
+                            logger.warning("a figure output without a caption (cell metadata mystnb.figure.caption)",
+                                           location=child, type="sgbook", subtype="caption")
+                        continue
+                    caption = next(iter(child.findall(nodes.caption)))
+                    if not child["ids"]:
+                        child["ids"].append(f"fig-{docname.split('/')[-1]}-{count}")
+                        self.document.ids[child["ids"][0]] = child
+                    alt = re.sub(r"\s+", " ", caption.astext()).strip()
+                    for img in child.findall(nodes.image):
+                        img["alt"] = alt
+
+
+def _is_widget(bundle: nodes.Element) -> bool:
+    return any(c.get("mime_type") == "application/vnd.jupyter.widget-view+json"
+               for c in bundle.findall(nodes.container))
+
+
+# ---------------------------------------------------------------------- numbering
+def _letter(n: int) -> str:
+    return string.ascii_uppercase[n - 1]
+
+
+def shift_numbers(app, env) -> list[str]:
+    offset = app.config.sgbook_chapter_offset
+    lettered = app.config.sgbook_lettered_from
+
+    def new(first):
+        return _letter(first - lettered + 1) if first >= lettered else first + offset
+
+    changed = []
+    for docname, secnums in env.toc_secnumbers.items():
+        if not secnums:
+            continue
+        firsts = {v[0] for v in secnums.values() if v}
+        if not firsts or not all(isinstance(f, int) for f in firsts):
+            continue
+        for anchor, num in list(secnums.items()):
+            if num:
+                secnums[anchor] = (new(num[0]), *num[1:])
+        for figtype, figs in env.toc_fignumbers.get(docname, {}).items():
+            for fid, num in list(figs.items()):
+                if num and isinstance(num[0], int) and num[0] in firsts:
+                    figs[fid] = (new(num[0]), *num[1:])
+        changed.append(docname)
+    return changed
+
+
+# ---------------------------------------------------------------------- sg_table writers
+def visit_sg_table_html(self, node):
+    self.visit_figure(node)
+
+
+def depart_sg_table_html(self, node):
+    self.depart_figure(node)
+
+
+def visit_sg_table_latex(self, node):
+    caption = next(iter(node.findall(nodes.caption)), None)
+    self.body.append("\n\\par\\begin{sphinxuseclass}{sgtable}\\centering\n")
+    if caption is not None:
+        self.body.append("\\captionof{table}{")
+        for c in caption.children:
+            c.walkabout(self)
+        self.body.append("}")
+        for fid in node["ids"]:
+            self.body.append(self.hypertarget(fid, anchor=False))
+        self.body.append("\n")
+    for c in node.children:
+        if c is not caption:
+            c.walkabout(self)
+    self.body.append("\n\\end{sphinxuseclass}\\par\n")
+    raise nodes.SkipNode
+
+
+def _sg_table_title(node):
+    cap = next(iter(node.findall(nodes.caption)), None)
+    return cap.astext() if cap is not None else None
+
+
+# ---------------------------------------------------------------------- list of figures
+class ListOfFigures(Directive):
+    has_content = False
+
+    def run(self):
+        return [list_of_figures("")]
+
+
+def fill_list_of_figures(app, doctree, fromdocname):
+    env = app.env
+    for placeholder in list(doctree.findall(list_of_figures)):
+        if app.builder.format == "latex":
+            placeholder.replace_self(nodes.raw("", "\\listoffigures\n\\listoftables\n", format="latex"))
+            continue
+        out = []
+        for figtype, heading in (("figure", "Figures"), ("table", "Tables")):
+            items = nodes.bullet_list(classes=["sg-list-of-figures"])
+            for docname in _reading_order(env):
+                doctree_d = env.get_doctree(docname)
+                nums = env.toc_fignumbers.get(docname, {}).get(figtype, {})
+                for node in doctree_d.findall(lambda n: isinstance(n, nodes.Element) and n.get("ids")
+                                              and n["ids"][0] in nums):
+                    if env.domains["std"].get_enumerable_node_type(node) != figtype:
+                        continue
+                    num = ".".join(map(str, nums[node["ids"][0]]))
+                    cap = next(iter(node.findall(nodes.caption)), None)
+                    text = cap.astext() if cap is not None else ""
+                    text = re.sub(r"\s+", " ", text)
+                    first = re.split(r"(?<=[.:])\s", text, maxsplit=1)[0]
+                    label = ("Fig. " if figtype == "figure" else "Table ") + num
+                    ref = nodes.reference("", "", internal=True,
+                                          refuri=app.builder.get_relative_uri(fromdocname, docname)
+                                          + "#" + node["ids"][0])
+                    ref += nodes.strong(label, label)
+                    para = nodes.paragraph()
+                    para += ref
+                    para += nodes.Text(" " + first)
+                    items += nodes.list_item("", para)
+            section = nodes.rubric(heading, heading)
+            out += [section, items]
+        placeholder.replace_self(out)
+
+
+def _reading_order(env) -> list[str]:
+    order: list[str] = []
+
+    def walk(doc):
+        if doc in order:
+            return
+        order.append(doc)
+        for child in env.toctree_includes.get(doc, []):
+            walk(child)
+
+    walk(env.config.root_doc)
+    return order
+
+
+# ---------------------------------------------------------------------- bibliography
+def _register_style() -> None:
+    from pybtex.plugin import register_plugin
+    from pybtex.style.formatting.plain import Style as Plain
+    from pybtex.style.template import field, sentence
+
+    class PaperOrder(Plain):
+        """The paper's reference numbers (field ``paperref``); titles as written."""
+
+        def sort(self, entries):
+            def key(e):
+                ref = e.fields.get("paperref", "")
+                return (0, int(ref)) if ref.isdigit() else (-1, 0)
+            return sorted(entries, key=key)
+
+        def format_labels(self, sorted_entries):
+            for e in sorted_entries:
+                yield e.fields.get("paperref") or e.fields.get("label") or e.key
+
+        def format_title(self, e, which_field, as_sentence=True):
+            title = field(which_field)
+            return sentence[title] if as_sentence else title
+
+    try:
+        register_plugin("pybtex.style.formatting", "sgpaper", PaperOrder)
+    except Exception:  # already registered (a second build in one process)
+        pass
+
+
+def setup(app):
+    _register_style()
+    app.add_config_value("sgbook_chapter_offset", 1, "env")
+    app.add_config_value("sgbook_lettered_from", 5, "env")
+    app.add_enumerable_node(sg_table, "table", _sg_table_title,
+                            html=(visit_sg_table_html, depart_sg_table_html),
+                            latex=(visit_sg_table_latex, None),
+                            text=(lambda s, n: None, lambda s, n: None))
+    app.add_node(list_of_figures, html=(lambda s, n: None, lambda s, n: None),
+                 latex=(lambda s, n: None, lambda s, n: None))
+    app.add_directive("list-of-figures", ListOfFigures)
+    app.add_transform(NumberOutputs)
+    app.connect("env-get-updated", shift_numbers, priority=900)
+    app.connect("doctree-resolved", fill_list_of_figures)
+    return {"version": "1.0", "parallel_read_safe": True, "parallel_write_safe": True}
