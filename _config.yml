@@ -120,4 +120,35 @@ sphinx:
     bibtex_reference_style: label
     bibtex_default_style: sgpaper
     nb_execution_show_tb: true
+    # API reference (book/api.md): numpydoc sections read by napoleon; types are shown
+    # as written in the docstrings (array_like, {+1, -1}, callable), not resolved as
+    # references; signatures without the annotations (the docstrings give the types).
+    autodoc_typehints: none
+    autodoc_member_order: bysource
+    napoleon_google_docstring: false
+    napoleon_use_param: false
+    napoleon_use_rtype: false
+    napoleon_use_ivar: true
+    autodoc_default_options:
+      undoc-members: true
+    # Docstrings name types, constants and attributes that are not all documented
+    # objects; the prose's links ({py:obj}) are checked.
+    nitpick_ignore_regex:
+      - ["py:(class|data|attr|meth)", ".*"]
+      - ["py:func", "[a-z_]+"]
+      - ["py:(mod|func)", "(mujoco|pymunk|myst_nb)(\\..*)?"]
+      - ["py:.*", "(.*\\.)?_\\w+"]
     suppress_warnings: []
+    # PDF: the chapters of the first part numbered as the paper's sections (2-5), those
+    # of the second lettered (A-D), the back matter unnumbered (as in the HTML book).
+    # openany: no blank page before a chapter; the title page is from CITATION.cff
+    # (book/_ext/sgbook.py).
+    latex_elements:
+      extraclassoptions: openany,oneside
+      preamble: |
+        \usepackage{etoolbox}
+        \newcounter{sgpart}
+        \pretocmd{\part}{\stepcounter{sgpart}%
+          \ifnum\value{sgpart}=1 \setcounter{chapter}{1}\fi
+          \ifnum\value{sgpart}=2 \setcounter{chapter}{0}\renewcommand{\thechapter}{\Alph{chapter}}\fi
+          \ifnum\value{sgpart}=3 \setcounter{secnumdepth}{-1}\fi}{}{}

@@ -11,7 +11,13 @@
    many images (pdfimages) as the notebooks have image outputs;
 5. no notebook or MyST construct leaked into the text as raw markup: widget
    reprs ("VBox(children=..."), "<IPython.core.display.HTML object>", MIME
-   types, {ref}/{doc} roles, "(label)=" targets, \\begin{...} or \\tag{...}.
+   types, {ref}/{doc} roles, "(label)=" targets, \\begin{...} or \\tag{...};
+6. the title page (page 1) carries the authors, the version and a date from
+   CITATION.cff and says how to cite;
+7. every figure and every table of results is captioned: the list of figures
+   and the list of tables of the LaTeX run (.lof, .lot) have at least as many
+   entries as the staged notebooks have figure and table outputs;
+8. no overfull box is wider than --max-overfull-pt (the log's "Overfull \\hbox").
 
 Usage: python tools/check_pdf.py [PDF] [--log LOG] [--stage DIR] [--min-pages N]
 (defaults: _build/pdf/springgrasp.pdf, its .log beside it, _build/pdf-src, 60).
@@ -29,6 +35,8 @@ from pathlib import Path
 import yaml
 
 ROOT = Path(__file__).resolve().parent.parent
+#: Widest overfull box allowed [pt].
+MAX_OVERFULL_PT = 10.0
 
 #: Lines of a LaTeX log that fail the check.
 LOG_PROBLEMS = [
@@ -105,12 +113,46 @@ def expected_images(stage: Path) -> int:
     return count
 
 
+def expected_tables(stage: Path) -> int:
+    count = 0
+    for path in sorted((stage / "book").glob("*.ipynb")):
+        nb = json.loads(path.read_text(encoding="utf-8"))
+        for cell in nb["cells"]:
+            for out in cell.get("outputs", []):
+                if '<table class="sg-table">' in "".join(out.get("data", {}).get("text/html", "")):
+                    count += 1
+    return count
+
+
+def overfull(log_text: str) -> list[float]:
+    """Widths [pt] by which each overfull box of the log is too wide."""
+    return [float(w) for w in re.findall(r"^Overfull \\[hv]box \(([\d.]+)pt too", log_text, re.M)]
+
+
+def title_page_problems(page1: str, cff: dict) -> list[str]:
+    problems = []
+    norm = _norm(page1)
+    for a in cff.get("authors", []):
+        name = a.get("name") or f"{a.get('given-names', '')} {a.get('family-names', '')}".strip()
+        if _norm(name) not in norm:
+            problems.append(f"title page: author {name!r} missing")
+    if str(cff.get("version", "")) not in page1:
+        problems.append(f"title page: version {cff.get('version')!r} missing")
+    if not re.search(r"\b\d{4}-\d{2}-\d{2}\b", page1):
+        problems.append("title page: no date (YYYY-MM-DD)")
+    if "how to cite" not in norm:
+        problems.append("title page: no 'How to cite'")
+    return problems
+
+
 def main() -> int:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("pdf", nargs="?", default=str(ROOT / "_build" / "pdf" / "springgrasp.pdf"))
     ap.add_argument("--log", help="LaTeX log of the last pass (default: the PDF's .log)")
     ap.add_argument("--stage", default=str(ROOT / "_build" / "pdf-src"), help="staged book (tools/stage_pdf.py)")
     ap.add_argument("--min-pages", type=int, default=60)
+    ap.add_argument("--max-overfull-pt", type=float, default=MAX_OVERFULL_PT,
+                    help="widest overfull box allowed [pt] (default %(default)s)")
     args = ap.parse_args()
     pdf = Path(args.pdf)
     log = Path(args.log) if args.log else pdf.with_suffix(".log")
@@ -150,6 +192,26 @@ def main() -> int:
     print(f"check_pdf: {have} images embedded, {want} figure outputs in the staged notebooks")
     if have < want:
         failures.append(f"{have} images in the PDF, fewer than the {want} figure outputs of the notebooks")
+
+    cff = yaml.safe_load((ROOT / "CITATION.cff").read_text(encoding="utf-8"))
+    problems = title_page_problems(_run("pdftotext", "-enc", "UTF-8", "-f", "1", "-l", "1", str(pdf), "-"), cff)
+    print(f"check_pdf: title page: {'ok' if not problems else '; '.join(problems)}")
+    failures += problems
+
+    latex = Path(args.stage) / "_build" / "latex"
+    for kind, ext, want_n in (("figure", "lof", want), ("table", "lot", expected_tables(Path(args.stage)))):
+        listing = latex / f"springgrasp.{ext}"
+        n = listing.read_text(encoding="utf-8", errors="replace").count(f"\\contentsline {{{kind}}}") if listing.is_file() else 0
+        print(f"check_pdf: {n} {kind} captions (.{ext}), {want_n} {kind} outputs in the staged notebooks")
+        if n < want_n:
+            failures.append(f"{n} {kind} captions, fewer than the {want_n} {kind} outputs")
+
+    widths = overfull(log_text)
+    wide = [w for w in widths if w > args.max_overfull_pt]
+    print(f"check_pdf: {len(widths)} overfull boxes, {len(wide)} wider than {args.max_overfull_pt:g} pt"
+          + (f" (widest {max(widths):.1f} pt)" if widths else ""))
+    if wide:
+        failures.append(f"{len(wide)} overfull boxes wider than {args.max_overfull_pt:g} pt (widest {max(wide):.1f} pt)")
 
     for pattern, what in TEXT_PROBLEMS:
         for m in pattern.finditer(text):

@@ -160,6 +160,15 @@ def shift_numbers(app, env) -> list[str]:
         for anchor, num in list(secnums.items()):
             if num:
                 secnums[anchor] = (new(num[0]), *num[1:])
+        # the same numbers on the entries of the tables of contents (the sidebar)
+        for ref in env.tocs[docname].findall(nodes.reference):
+            num = ref.get("secnumber")
+            if num and isinstance(num[0], int) and num[0] in firsts:
+                ref["secnumber"] = (new(num[0]), *num[1:])
+        title = env.titles.get(docname)
+        num = title.get("secnumber") if title is not None else None
+        if num and isinstance(num[0], int) and num[0] in firsts:
+            title["secnumber"] = (new(num[0]), *num[1:])
         for figtype, figs in env.toc_fignumbers.get(docname, {}).items():
             for fid, num in list(figs.items()):
                 if num and isinstance(num[0], int) and num[0] in firsts:
@@ -201,6 +210,14 @@ def _sg_table_title(node):
 
 
 # ---------------------------------------------------------------------- list of figures
+LATEX_LISTS = r"""
+\makeatletter
+\section*{Figures}\@starttoc{lof}
+\section*{Tables}\@starttoc{lot}
+\makeatother
+"""
+
+
 class ListOfFigures(Directive):
     has_content = False
 
@@ -212,7 +229,7 @@ def fill_list_of_figures(app, doctree, fromdocname):
     env = app.env
     for placeholder in list(doctree.findall(list_of_figures)):
         if app.builder.format == "latex":
-            placeholder.replace_self(nodes.raw("", "\\listoffigures\n\\listoftables\n", format="latex"))
+            placeholder.replace_self(nodes.raw("", LATEX_LISTS, format="latex"))
             continue
         out = []
         for figtype, heading in (("figure", "Figures"), ("table", "Tables")):
@@ -228,7 +245,7 @@ def fill_list_of_figures(app, doctree, fromdocname):
                     cap = next(iter(node.findall(nodes.caption)), None)
                     text = cap.astext() if cap is not None else ""
                     text = re.sub(r"\s+", " ", text)
-                    first = re.split(r"(?<=[.:])\s", text, maxsplit=1)[0]
+                    first = text if len(text) <= 160 else text[:160].rsplit(" ", 1)[0] + " ..."
                     label = ("Fig. " if figtype == "figure" else "Table ") + num
                     ref = nodes.reference("", "", internal=True,
                                           refuri=app.builder.get_relative_uri(fromdocname, docname)
@@ -257,6 +274,136 @@ def _reading_order(env) -> list[str]:
     return order
 
 
+# ---------------------------------------------------------------------- re-exported names
+def _import(dotted: str):
+    import importlib
+    parts = dotted.split(".")
+    for i in range(len(parts), 0, -1):
+        try:
+            obj = importlib.import_module(".".join(parts[:i]))
+        except Exception:
+            continue
+        try:
+            for attr in parts[i:]:
+                obj = getattr(obj, attr)
+        except AttributeError:
+            return None
+        return obj
+    return None
+
+
+def resolve_reexport(app, env, node, contnode):
+    """A Python reference to a re-exported name (``springgrasp.k_ranges``) resolves to
+    where the object is defined and documented (``springgrasp.stiffness.k_ranges``)."""
+    if node.get("refdomain") != "py":
+        return None
+    target = node["reftarget"]
+    candidates = [target]
+    if node.get("py:module") and not target.startswith("springgrasp"):
+        candidates.insert(0, f"{node['py:module']}.{target}")
+    for name in candidates:
+        if not name.startswith("springgrasp"):
+            continue
+        obj = _import(name)
+        mod, qual = getattr(obj, "__module__", None), getattr(obj, "__qualname__", None)
+        if obj is None or not mod or not qual or f"{mod}.{qual}" == target:
+            continue
+        new = node.deepcopy()
+        new["reftarget"] = f"{mod}.{qual}"
+        found = env.get_domain("py").resolve_xref(env, node["refdoc"], app.builder, node["reftype"],
+                                                  new["reftarget"], new, contnode)
+        if found is not None:
+            return found
+    return None
+
+
+# ---------------------------------------------------------------------- PDF title page
+_TEX_ESCAPE = {"\\": r"\textbackslash{}", "&": r"\&", "%": r"\%", "$": r"\$", "#": r"\#", "_": r"\_",
+               "{": r"\{", "}": r"\}", "~": r"\textasciitilde{}", "^": r"\textasciicircum{}"}
+
+
+def _tex(text: str) -> str:
+    return "".join(_TEX_ESCAPE.get(ch, ch) for ch in str(text))
+
+
+def _find_up(start, name):
+    from pathlib import Path
+    for d in [Path(start).resolve(), *Path(start).resolve().parents]:
+        if (d / name).is_file():
+            return d / name
+    return None
+
+
+def _names(people) -> str:
+    out = []
+    for a in people or []:
+        out.append(a.get("name") or " ".join(x for x in (a.get("given-names"), a.get("family-names")) if x))
+    return ", ".join(out)
+
+
+def _release_date(cff_path) -> str:
+    import datetime
+    import subprocess
+    try:
+        out = subprocess.run(["git", "-C", str(cff_path.parent), "log", "-1", "--format=%cs"],
+                             capture_output=True, text=True, timeout=20).stdout.strip()
+    except Exception:
+        out = ""
+    return out or datetime.date.today().isoformat()
+
+
+def title_page(cff_path) -> str:
+    """The PDF's title page: title, authors, version, date, how to cite, from CITATION.cff."""
+    import yaml
+    cff = yaml.safe_load(cff_path.read_text(encoding="utf-8"))
+    date = str(cff.get("date-released") or _release_date(cff_path))
+    authors = _names(cff.get("authors"))
+    version = cff.get("version", "")
+    paper = (cff.get("references") or [{}])[0]
+    cite = f"{authors} ({date[:4]}). {cff.get('title', '')}. Version {version}."
+    if cff.get("doi"):
+        cite += f" doi:{cff['doi']}."
+    if cff.get("repository-code") or cff.get("url"):
+        cite += f" {cff.get('repository-code') or cff.get('url')}"
+    lic = cff.get("license", "")
+    lic = ", ".join(lic) if isinstance(lic, list) else lic
+    paper_cite = f"{_names(paper.get('authors'))}. {paper.get('title', '')}."
+    return rf"""
+\begin{{titlepage}}
+\begin{{center}}
+\vspace*{{2cm}}
+{{\Huge\bfseries A metric to design spring stiffness of underactuated fingers: a replication\par}}
+\vspace{{1.2cm}}
+{{\Large {_tex(authors)}\par}}
+\vspace{{0.8cm}}
+{{\large springgrasp version {_tex(version)} \quad\textbullet\quad {_tex(date)}\par}}
+\vspace{{1.2cm}}
+{{\large A reproducible replication of\par}}
+\vspace{{0.3cm}}
+{{\large {_tex(paper_cite)}\par}}
+\end{{center}}
+\vfill
+\noindent\textbf{{How to cite.}} {_tex(" ".join(str(cff.get("message", "")).split()))}\par
+\vspace{{0.3cm}}
+\noindent\hspace*{{1em}}\begin{{minipage}}{{0.92\linewidth}}\raggedright {_tex(cite)}\end{{minipage}}\par
+\vspace{{0.3cm}}
+\noindent\hspace*{{1em}}\begin{{minipage}}{{0.92\linewidth}}\raggedright {_tex(paper_cite)}\end{{minipage}}\par
+\vspace{{0.5cm}}
+\noindent{{\small License: {_tex(lic)}. The explorers and animations are live in the HTML
+book and in the notebooks only; they are left out of this print.\par}}
+\end{{titlepage}}
+"""
+
+
+def set_title_page(app, config):
+    cff = _find_up(app.confdir, "CITATION.cff")
+    if cff is None:
+        return
+    elements = dict(config.latex_elements or {})
+    elements["maketitle"] = title_page(cff)
+    config.latex_elements = elements
+
+
 # ---------------------------------------------------------------------- bibliography
 def _register_style() -> None:
     from pybtex.plugin import register_plugin
@@ -266,13 +413,19 @@ def _register_style() -> None:
     class PaperOrder(Plain):
         """The paper's reference numbers (field ``paperref``); titles as written."""
 
-        def sort(self, entries):
+        def __init__(self, *args, **kwargs):
+            super().__init__(*args, **kwargs)
+            # BaseStyle binds the sorting and label styles' methods to the instance
+            self.sort = self._paper_sort
+            self.format_labels = self._paper_labels
+
+        def _paper_sort(self, entries):
             def key(e):
                 ref = e.fields.get("paperref", "")
                 return (0, int(ref)) if ref.isdigit() else (-1, 0)
             return sorted(entries, key=key)
 
-        def format_labels(self, sorted_entries):
+        def _paper_labels(self, sorted_entries):
             for e in sorted_entries:
                 yield e.fields.get("paperref") or e.fields.get("label") or e.key
 
@@ -300,4 +453,6 @@ def setup(app):
     app.add_transform(NumberOutputs)
     app.connect("env-get-updated", shift_numbers, priority=900)
     app.connect("doctree-resolved", fill_list_of_figures)
+    app.connect("missing-reference", resolve_reexport)
+    app.connect("config-inited", set_title_page)
     return {"version": "1.0", "parallel_read_safe": True, "parallel_write_safe": True}

@@ -731,7 +731,7 @@ def trajectory_through(theta2_i: ArrayLike, p2_i: ArrayLike, theta2: ArrayLike, 
 
 def trajectory_theta2_at(p2: ArrayLike, C: ArrayLike, geometry: FingerGeometry | None = None) -> NDArray[np.float64]:
     """``theta2`` at which the trajectory ``C`` passes through ``p2 > 0`` [rad]:
-    ``cos theta2 = (C - p2^2) / (2 L1 p2)``; NaN where it does not (|cos| > 1).
+    ``cos theta2 = (C - p2^2) / (2 L1 p2)``; NaN where it does not (``|cos theta2| > 1``).
 
     Parameters
     ----------

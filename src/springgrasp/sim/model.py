@@ -30,7 +30,7 @@ positive joint coordinate closes both fingers):
 The phalanges are thin boxes whose *inner* face (the object side, the left
 of the phalanx direction) lies exactly on the line through the joints, so the
 contact points of the simulation have the meaning of ``p1`` and ``p2`` of the
-paper.  The palm is a box whose top face is the line y = 0, |x| <= L0.  Only
+paper.  The palm is a box whose top face is the line y = 0, ``|x| <= L0``.  Only
 object-phalanx and object-palm contacts are simulated (the links and the two
 fingers never collide).  The object is a cylinder (axis z) of radius
 ``r_obj`` on the symmetry line, free to slide along y and to roll about z
