@@ -7,7 +7,8 @@
 #   3. tools/stage_pdf.py: a copy of the book in _build/pdf-src/ with executed
 #      notebooks: those of the last HTML build (_build/jupyter_execute/) when
 #      they are up to date, else the notebooks are executed (always with
-#      --execute); widget outputs and HTML-only players are dropped,
+#      --execute); widget outputs and HTML-only players are replaced by a line
+#      saying they are live in the HTML (and an animation by its first frame),
 #   4. jupyter-book build --builder pdflatex -W -n --keep-going: Sphinx's LaTeX
 #      builder (any warning or broken reference fails), then latexmk with xelatex.
 # Usage: bash tools/build_pdf.sh [--execute]

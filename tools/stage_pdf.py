@@ -20,6 +20,9 @@ Outputs that have no printed form are dropped from the staged notebooks:
 * HTML outputs whose only other form is a default object repr such as
   "<IPython.core.display.HTML object>" (the JavaScript animation players).
 
+Each is replaced by a line saying that it is live in the HTML book, after the first
+frame of an animation (captioned, so that the print has every figure numbered).
+
 Every other output (figures, printed numbers, tables, text/latex) is kept.
 
 Usage: python tools/stage_pdf.py [--execute] [--out DIR]
@@ -101,14 +104,47 @@ def _printable(output: dict) -> bool:
     return True
 
 
+#: The first frame of a matplotlib ``to_jshtml`` player.
+FIRST_FRAME = re.compile(r'frames\[0\] = "data:image/(png|jpeg);base64,([^"]+)"')
+LIVE_EXPLORER = "*An explorer: it is live in the HTML book and in the notebook (JupyterLab), not in print.*"
+LIVE_ANIMATION = "One frame of the animation: it plays in the HTML book and in the notebook."
+
+
+def _markdown(text: str) -> dict:
+    return {"output_type": "display_data", "metadata": {}, "data": {"text/markdown": text, "text/plain": text}}
+
+
+def printed_form(output: dict) -> list[dict]:
+    """What stands for an unprintable output in print: an animation's first frame (its caption,
+    :data:`LIVE_ANIMATION`, says that it plays in the HTML book); for an explorer (a widget),
+    a line saying that it is live there."""
+    data = output.get("data", {})
+    html = data.get("text/html", "")
+    m = FIRST_FRAME.search("".join(html) if isinstance(html, list) else html)
+    if m:
+        frame = {"output_type": "display_data", "metadata": {},
+                 "data": {f"image/{m.group(1)}": m.group(2), "text/plain": "<first frame>"}}
+        return [frame]
+    return [_markdown(LIVE_EXPLORER)]
+
+
 def drop_unprintable(nb: dict) -> int:
-    """Remove the outputs of ``nb`` that have no printed form; returns how many."""
+    """Replace the outputs of ``nb`` that have no printed form by :func:`printed_form`; returns how many."""
     dropped = 0
     for cell in nb["cells"]:
         if cell["cell_type"] != "code":
             continue
-        keep = [o for o in cell.get("outputs", []) if _printable(o)]
-        dropped += len(cell.get("outputs", [])) - len(keep)
+        keep = []
+        for o in cell.get("outputs", []):
+            if _printable(o):
+                keep.append(o)
+                continue
+            dropped += 1
+            form = printed_form(o)
+            keep += form
+            if any(k.startswith("image/") for f in form for k in f["data"]):
+                fig = cell.setdefault("metadata", {}).setdefault("mystnb", {}).setdefault("figure", {})
+                fig.setdefault("caption", LIVE_ANIMATION)
         cell["outputs"] = keep
     return dropped
 
@@ -150,7 +186,7 @@ def main() -> int:
         dropped = drop_unprintable(nb)
         (out / rel).write_text(json.dumps(nb, indent=1, ensure_ascii=False) + "\n", encoding="utf-8")
         took = f", executed in {time.monotonic() - t0:.1f} s" if reasons else ""
-        print(f"stage_pdf: {rel}: {dropped} output(s) without a printed form dropped{took}")
+        print(f"stage_pdf: {rel}: {dropped} output(s) without a printed form replaced{took}")
 
     config.setdefault("execute", {})["execute_notebooks"] = "off"
     sphinx_config = config.setdefault("sphinx", {}).setdefault("config", {})

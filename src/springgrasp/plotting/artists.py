@@ -387,9 +387,12 @@ class GraspArtists:
 
 
 #: Text labels for matplotlib's jshtml player buttons, which otherwise need Font Awesome from a CDN.
+#: The player's buttons in glyphs of the Basic Latin and Geometric Shapes blocks, which
+#: common fonts have (U+23E9-23EE, the media symbols, are missing from many).
 _JSHTML_ICONS = {
-    "fa fa-play fa-flip-horizontal": "&#9664;", "fa fa-fast-backward": "&#9198;", "fa fa-step-backward": "&#9194;",
-    "fa fa-fast-forward": "&#9197;", "fa fa-step-forward": "&#9193;", "fa fa-pause": "&#10074;&#10074;",
+    "fa fa-play fa-flip-horizontal": "&#9664;", "fa fa-fast-backward": "|&#9664;&#9664;",
+    "fa fa-step-backward": "|&#9664;", "fa fa-fast-forward": "&#9654;&#9654;|",
+    "fa fa-step-forward": "&#9654;|", "fa fa-pause": "&#9646;&#9646;",
     "fa fa-minus": "&minus;", "fa fa-plus": "+", "fa fa-play": "&#9654;",
 }
 
