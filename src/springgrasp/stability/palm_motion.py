@@ -492,7 +492,7 @@ def palm_outcomes(plane: PlaneSetup, theta2: NDArray[np.float64], p2: NDArray[np
     Returns
     -------
     ndarray of int8
-        The states' shape, or (nk, *shape) for an array ``k``.
+        The states' shape, or ``(nk, *shape)`` for an array ``k``.
     """
     t = np.asarray(theta2, float)
     p = np.asarray(p2, float)
