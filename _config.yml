@@ -56,7 +56,8 @@ html:
   use_issues_button: false
   use_multitoc_numbering: true
   home_page_in_navbar: true
-  extra_footer: ""
+  # tools/build_pdf.sh copies the PDF beside the pages (_build/html/springgrasp.pdf)
+  extra_footer: '<p>This book as a PDF: <a href="../springgrasp.pdf">springgrasp.pdf</a> (with a title page, for print and citation).</p>'
   analytics:
     google_analytics_id: ""
     plausible_analytics_domain: ""

@@ -52,4 +52,6 @@ mkdir -p "$ROOT/_build/pdf"
   2>&1 | tee "$ROOT/_build/build-pdf.log"
 LATEX="$STAGE/_build/latex"
 cp "$LATEX/springgrasp.pdf" "$LATEX/springgrasp.log" "$ROOT/_build/pdf/"
+# beside the HTML pages too: their footer links to it (../springgrasp.pdf from book/*.html)
+if [[ -d "$ROOT/_build/html" ]]; then cp "$LATEX/springgrasp.pdf" "$ROOT/_build/html/springgrasp.pdf"; fi
 echo "build_pdf: built _build/pdf/springgrasp.pdf ($(pdfinfo "$ROOT/_build/pdf/springgrasp.pdf" | awk '/^Pages:/ {print $2}') pages) in $((SECONDS - start)) s"

@@ -188,7 +188,8 @@ def depart_sg_table_html(self, node):
 
 def visit_sg_table_latex(self, node):
     caption = next(iter(node.findall(nodes.caption)), None)
-    self.body.append("\n\\par\\begin{sphinxuseclass}{sgtable}\\centering\n")
+    # a smaller type: the tables of results are wide, and their cells hold words that do not break
+    self.body.append("\n\\par\\begingroup\\begin{sphinxuseclass}{sgtable}\\centering\n")
     if caption is not None:
         self.body.append("\\captionof{table}{")
         for c in caption.children:
@@ -197,10 +198,11 @@ def visit_sg_table_latex(self, node):
         for fid in node["ids"]:
             self.body.append(self.hypertarget(fid, anchor=False))
         self.body.append("\n")
+    self.body.append("\\footnotesize\n")
     for c in node.children:
         if c is not caption:
             c.walkabout(self)
-    self.body.append("\n\\end{sphinxuseclass}\\par\n")
+    self.body.append("\n\\end{sphinxuseclass}\\par\\endgroup\n")
     raise nodes.SkipNode
 
 

@@ -214,7 +214,8 @@ class Table:
         def esc(s: str) -> str:
             return s.replace("|", "\\|")
 
-        heads = [esc(_name_tex(c.name) + (f" [{c.unit}]" if c.unit else "")) for c in self._cols]
+        # a unit never breaks across lines (no-break spaces inside it; the PDF's table headers)
+        heads = [esc(_name_tex(c.name) + (f" [{c.unit.replace(' ', chr(0xA0))}]" if c.unit else "")) for c in self._cols]
         out = [f"**{esc(self.caption)}**", ""] if self.caption else []
         out.append("| " + " | ".join(heads) + " |")
         out.append("|" + "|".join("---:" if c.align == "right" else ":---" for c in self._cols) + "|")
