@@ -146,10 +146,15 @@ sphinx:
     # (book/_ext/sgbook.py).
     latex_elements:
       extraclassoptions: openany,oneside
+      # no index in print (the API reference's entries make one; xindy is not in the
+      # Debian TeX packages installed); the HTML book has it (genindex.html)
+      makeindex: ""
+      printindex: ""
       preamble: |
         \usepackage{etoolbox}
         \newcounter{sgpart}
         \pretocmd{\part}{\stepcounter{sgpart}%
           \ifnum\value{sgpart}=1 \setcounter{chapter}{1}\fi
-          \ifnum\value{sgpart}=2 \setcounter{chapter}{0}\renewcommand{\thechapter}{\Alph{chapter}}\fi
+          \ifnum\value{sgpart}=2 \setcounter{chapter}{0}\renewcommand{\thechapter}{\Alph{chapter}}%
+            \renewcommand{\theHchapter}{beyond.\Alph{chapter}}\fi
           \ifnum\value{sgpart}=3 \setcounter{secnumdepth}{-1}\fi}{}{}
