@@ -21,7 +21,8 @@ def test_three_renderings_hold_the_same_cells():
     assert "\u221255.0%" in html  # typographic minus in numbers
     md = t._repr_markdown_()
     rows = [line for line in md.splitlines() if line.startswith("|")]
-    assert rows[0] == "| grasp | $K_{min}$ [N m/rad] | rel |"
+    # a unit does not break across lines: no-break spaces inside it
+    assert rows[0] == "| grasp | $K_{min}$ [N\u00a0m/rad] | rel |"
     assert rows[1] == "|:---|---:|---:|"
     assert rows[2] == "| 3-point | 2.411 | -55.0% |"
 
