@@ -15,7 +15,9 @@ under the set-ups (``--setup``, several allowed)
 * ``free``: the object free on the symmetry line, starting where Eq. (20) puts it (the plane);
 * ``fixed``: the object held in space (the paper's assumption, Eq. 18; the plane);
 * ``palm``: the object resting on the palm with the distal phalanx touching it, at 64 values of
-  theta2 along that curve (springgrasp.sim.start_curves; its measure is in rad of theta2).
+  theta2 along that curve (springgrasp.sim.start_curves; its measure is in rad of theta2);
+* ``pymunk``: the object free, in the second engine (springgrasp.sim.pymunk_gripper), level 0, at
+  the four-bar's K of PYMUNK_K, beside MuJoCo's level-0 areas and cell-by-cell agreement.
 
 Every simulation is appended to the finger's records files (``data/records/sim_area_<finger>_records.jsonl``
 for the plane, ``data/records/sim_area_<finger>_setups.jsonl`` for the palm curve); running the command again
@@ -45,7 +47,9 @@ FINGERS = {
     "four-bar": {"K": (0.2, 0.3, 0.4, 0.45, 0.5, 0.6, 0.8, 1.0, 1.5, 2.0, 3.0), "stem": "fourbar"},
     "tendon": {"K": (0.02, 0.05, 0.1, 0.2, 0.3, 0.4, 0.5, 0.6, 0.8, 1.0, 2.0), "stem": "tendon"},
 }
-SETUPS = ("free", "fixed", "palm")
+SETUPS = ("free", "fixed", "palm", "pymunk")
+#: The K of the second engine's closings (``--setup pymunk``: the object free, pymunk, level 0 only).
+PYMUNK_K = {"four-bar": (0.4, 0.6, 0.8, 1.5)}
 #: Variant of the area campaign per set-up on the plane.
 VARIANT = {"free": "base", "fixed": "fixed_object"}
 MU, TA, R_OBJ, N_CURVE = 0.5, 1.0, 1.5, 64
@@ -73,6 +77,21 @@ def paths(name):
     return rec[0], rec[1], stored_path(f"sim_area_{stem}.json")
 
 
+def pymunk_path(name):
+    from pathlib import Path
+
+    from springgrasp._stored import stored_path
+
+    n = f"sim_area_{FINGERS[name]['stem']}_pymunk_records.jsonl"
+    return stored_path(n) if RECORDS_DIR is None else Path(RECORDS_DIR) / n
+
+
+def pymunk_params():
+    from springgrasp.sim.area_campaign import STUDY_PARAMS
+
+    return STUDY_PARAMS.replace(engine="pymunk")
+
+
 def cases(name, setup, levels):
     from springgrasp.sim.area_campaign import Case
 
@@ -82,7 +101,7 @@ def cases(name, setup, levels):
 def run(name, setups, workers, levels, K=None):
     """Simulate the set-ups; with ``K`` (a subset of the finger's K, in the order given) one K after
     another, so that each K's area is complete before the next starts."""
-    from springgrasp.sim.area_campaign import run_area_campaign
+    from springgrasp.sim.area_campaign import Case, run_area_campaign
     from springgrasp.sim.documents import terminal_progress
     from springgrasp.sim.start_curves import run_start_curves
 
@@ -97,7 +116,11 @@ def run(name, setups, workers, levels, K=None):
         for ks in groups:
             cs = [c for c in cases(name, s, levels) if ks is None or c.K in ks]
             t0 = time.time()
-            if s == "palm":
+            if s == "pymunk":
+                cs = [Case(MU, TA, float(k), "base", 0) for k in PYMUNK_K.get(name, ()) if ks is None or k in ks]
+                out = run_area_campaign(cs, pymunk_path(name), geometry=f, r_obj=R_OBJ, params=pymunk_params(),
+                                        workers=workers, progress=terminal_progress())
+            elif s == "palm":
                 out = run_start_curves(["palm"], cs, curves, geometry=f, r_obj=R_OBJ, n=N_CURVE,
                                        workers=workers, progress=terminal_progress())
             else:
@@ -133,6 +156,8 @@ def analyse_setup(name, setup, levels):
 
     f = finger(name)
     plane, curves, _ = paths(name)
+    if setup == "pymunk":
+        return _analyse_pymunk(name, f, plane)
     cs = cases(name, setup, levels)
     Ks = [c.K for c in cs]
     part = {"K": Ks, "sim": {}, "analytic": {}, "compare": {}, "outcomes": []}
@@ -192,6 +217,36 @@ def analyse_setup(name, setup, levels):
     return part
 
 
+def _analyse_pymunk(name, f, plane):
+    """The second engine at level 0 beside MuJoCo's level-0 areas of the same K, and the agreement of
+    the two engines cell by cell (outcome and label of every level-0 cell both simulated)."""
+    from springgrasp.sim.area import record_label
+    from springgrasp.sim.area_campaign import Case, campaign_areas, read_records
+    from springgrasp.sim.model import theta2_limits
+
+    path = pymunk_path(name)
+    cs = [Case(MU, TA, float(k), "base", 0) for k in PYMUNK_K[name]]
+    ap = campaign_areas(path, cs, geometry=f, r_obj=R_OBJ, params=pymunk_params())
+    am = campaign_areas(plane, cs, geometry=f, r_obj=R_OBJ)
+    _, pm = read_records(path)
+    _, mj = read_records(plane)
+    lim = theta2_limits(f)
+    part = {"unit": "rad (the plane theta2 x p2 / L2), level 0", "K": [c.K for c in cs], "levels": [0] * len(cs),
+            "sim": {}, "mujoco_level0": {}, "agreement": []}
+    for gt in GRASPS:
+        part["sim"][gt] = [ap[c.tag()].area[gt] for c in cs]
+        part["sim"][gt + "_se"] = [ap[c.tag()].std_error[gt] for c in cs]
+        part["sim"][gt + "+tip"] = [ap[c.tag()].area[gt + "+tip"] for c in cs]
+        part["mujoco_level0"][gt] = [am[c.tag()].area[gt] for c in cs]
+        part["mujoco_level0"][gt + "_se"] = [am[c.tag()].std_error[gt] for c in cs]
+    for c in cs:
+        keys = sorted(k for k in pm if k.startswith(c.sim_tag() + "|0|") and k in mj)
+        part["agreement"].append({"n": len(keys), "same_outcome": sum(pm[k]["o"] == mj[k]["o"] for k in keys),
+                                  "same_label": sum(record_label(pm[k], lim, f.L2) == record_label(mj[k], lim, f.L2)
+                                                    for k in keys)})
+    return part
+
+
 def analyse(name, levels):
     from springgrasp._json import write
     from springgrasp.sim.area_campaign import read_records
@@ -208,6 +263,8 @@ def analyse(name, levels):
            "finger": f.to_dict(), "mu": MU, "Ta": TA, "r_obj": R_OBJ, "levels": levels,
            "K": [float(k) for k in FINGERS[name]["K"]], "setups": {}}
     for s in SETUPS:
+        if s == "pymunk" and name not in PYMUNK_K:
+            continue
         try:
             doc["setups"][s] = analyse_setup(name, s, levels)
         except Exception as exc:  # noqa: BLE001 -- a set-up not simulated yet is named, not fatal

@@ -60,9 +60,18 @@ def test_stored_finger_setups_follow_from_the_records(finger):
     stem = FINGER_DOCS[finger]
     doc = read_document(stored_path(f"{stem}.json"), ("finger", "setups"), "a finger's simulated areas")
     g = load_geometry(doc["finger"])
-    assert set(doc["setups"]) == {"free", "fixed", "palm"}
+    assert {"free", "fixed", "palm"} <= set(doc["setups"]) <= {"free", "fixed", "palm", "pymunk"}
     for setup, part in doc["setups"].items():
         if "missing" in part:
+            continue
+        if setup == "pymunk":  # the second engine, level 0
+            from springgrasp.sim.area_campaign import STUDY_PARAMS
+
+            cases = [Case(doc["mu"], doc["Ta"], K, "base", 0) for K in part["K"]]
+            ar = campaign_areas(stored_path(f"{stem}_pymunk_records.jsonl"), cases, geometry=g, r_obj=doc["r_obj"],
+                                params=STUDY_PARAMS.replace(engine="pymunk"))
+            assert [ar[c.tag()].area["3-point"] for c in cases] == pytest.approx(part["sim"]["3-point"], abs=1e-12)
+            assert all(a["same_outcome"] <= a["n"] and a["same_label"] <= a["n"] for a in part["agreement"])
             continue
         variant = "fixed_object" if setup == "fixed" else "base"
         levels = part.get("levels", [doc["levels"]] * len(part["K"]))  # the palm curve has no levels

@@ -38,6 +38,7 @@ STORED = {
     "sim_area_records.jsonl": "python scripts/sim_area_campaign.py",
     "sim_area_fourbar_records.jsonl": "python scripts/fingers_sim_area.py --finger four-bar --setup free fixed",
     "sim_area_fourbar_setups.jsonl": "python scripts/fingers_sim_area.py --finger four-bar --setup palm",
+    "sim_area_fourbar_pymunk_records.jsonl": "python scripts/fingers_sim_area.py --finger four-bar --setup pymunk",
     "sim_area_fourbar.json": "python scripts/fingers_sim_area.py --finger four-bar --analyse",
     "sim_area_tendon_records.jsonl": "python scripts/fingers_sim_area.py --finger tendon --setup free fixed",
     "sim_area_tendon_setups.jsonl": "python scripts/fingers_sim_area.py --finger tendon --setup palm",
