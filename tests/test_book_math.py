@@ -70,3 +70,11 @@ def test_no_control_character_in_built_math() -> None:
     tex_sources = [(p.name, p.read_text(encoding="utf-8")) for p in tex]
     assert _bad(re.compile(r"\\\(.+?\\\)|\\\[.+?\\\]|\\begin\{equation\*?\}.+?\\end\{equation\*?\}", re.S),
                 tex_sources) == []
+
+
+def test_tagged_equations_are_environments() -> None:
+    # a \tag inside $$...$$ becomes \tag inside Sphinx's split in the PDF, which LaTeX refuses
+    # ("\tag not allowed here"): a tagged equation is an amsmath environment (equation*)
+    bad = [where for where, text in _md_sources()
+           if re.search(r"\$\$(?:(?!\$\$).)*\\tag\{(?:(?!\$\$).)*\$\$", text, re.S)]
+    assert bad == []
