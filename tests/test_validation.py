@@ -560,7 +560,8 @@ def test_specs_cover_every_public_function():
         mod = importlib.import_module(modname)
         for name in getattr(mod, "__all__", []):
             obj = getattr(mod, name)
-            if modname in PRESENTATION and f"{modname}.{name}" not in {s.qualname for s in SPECS}:
+            presents = modname in PRESENTATION or modname.startswith("springgrasp.book.")  # the book's wing
+            if presents and f"{modname}.{name}" not in {s.qualname for s in SPECS}:
                 continue
             if not callable(obj) or name in listed or name in NOT_NUMERIC:
                 continue
