@@ -10,8 +10,8 @@ from ..palm import TIP, palm_grasps, palm_k_interval, palm_window_measure
 from ._common import _K
 from .table import Column, Table
 
-__all__ = ["palm_fingers", "palm_finger_table", "palm_starts_table", "palm_pick_table", "palm_quotes",
-           "simulated_grasping_range"]
+__all__ = ["palm_fingers", "palm_finger_table", "palm_starts_table", "palm_pick_table", "palm_pick_rows",
+           "palm_quotes", "palm_recommendation_quotes", "simulated_grasping_range"]
 
 
 def palm_fingers() -> dict[str, Any]:
@@ -187,3 +187,74 @@ def palm_pick_table(rows) -> Table:
                        "that K (stored, the refinement of the finger's reference sweep), against the best of the "
                        "stored sweep (Ta = 1 N m, r_obj = 1.5). 'knife edge': the design's outlook finds the "
                        "area below half its maximum within 1.5 sweep steps of the pick.")
+
+
+def palm_pick_rows(name: str, g: Any, records: str, levels: int, sweep_K, sweep_S, *, Ta: float = 1.0,
+                   mu: float = 0.5, r_obj: float = 1.5, robust_mu: tuple[float, float] = (0.4, 0.6)) -> list:
+    """The rows of :func:`palm_pick_table` for one finger: its nominal and robust palm-aware picks.
+
+    Parameters
+    ----------
+    name : str
+        The finger's name in the table.
+    g : Finger or None
+        The finger.
+    records : str
+        Name of the stored records of the closings at the picks (:func:`springgrasp._stored.stored_path`).
+    levels : int
+        Refinement levels of those closings (the finger's reference sweep's).
+    sweep_K, sweep_S : sequence of float
+        The finger's stored sweep of the free object's 3-point plane: ``K`` [N m/rad] and ``S_sim`` [rad].
+    Ta, mu, r_obj : float
+        Motor torque [N m], friction coefficient [1], object radius [L].
+    robust_mu : (float, float)
+        The friction range of the robust pick.
+    """
+    from .._stored import stored_path
+    from ..design import design, robust_design
+    from ..outlook import design_outlook
+    from ..sim.area_campaign import Case, campaign_areas
+
+    nominal = design(g, Ta, mu, r_obj, metric="palm")
+    robust = robust_design(g, Ta, mu, r_obj, mu_range=robust_mu, n_mu=5, n_r=1, metric="palm")
+    edge = design_outlook(nominal, sensitivity=False).picks["3-point"].cliff
+    i = int(np.argmax(sweep_S))
+    rows = []
+    for pick, K in (("nominal", nominal.grasp_types["3-point"].K_opt), ("robust", robust.grasp_types["3-point"].K_worst)):
+        case = Case(mu, Ta, float(K), "base", levels)
+        a = campaign_areas(stored_path(records), [case], geometry=g, r_obj=r_obj)[case.tag()]
+        rows.append((name, pick, float(K), a.area["3-point"], a.std_error["3-point"], float(sweep_S[i]),
+                     float(sweep_K[i]), pick == "nominal" and bool(np.isfinite(edge))))
+    return rows
+
+
+def palm_recommendation_quotes(free: Mapping[str, Any], fourbar: Mapping[str, Any]) -> dict[str, Any]:
+    """The numbers of the introduction's recommendation: the palm-aware picks of the paper's finger and
+    the four-bar and the fraction of the best simulated area each keeps, and the four-bar with the
+    object held in space.
+
+    Parameters
+    ----------
+    free : mapping
+        The main sweep of :func:`springgrasp.sim.compare.load_study` (the paper's finger, object free).
+    fourbar : mapping
+        :func:`springgrasp.sim.compare.load_finger_study` (the four-bar: its ``setups``).
+    """
+    import springgrasp as sg
+    from ..design import design
+
+    p = {r[1]: r for r in palm_pick_rows("paper", None, "sim_palm_design_records.jsonl", 2, free["K"],
+                                         free["sim"]["3-point"])}
+    f = {r[1]: r for r in palm_pick_rows("four-bar", sg.FourBarFinger(), "sim_palm_design_fourbar_records.jsonl", 1,
+                                         fourbar["K"], fourbar["sim"]["3-point"])}
+    fixed = fourbar["setups"]["fixed"]
+    K_fb_paper = design(sg.FourBarFinger()).grasp_types["3-point"].K_opt
+    Kf, Sf = np.asarray(fixed["K"]), np.asarray(fixed["sim"]["3-point"])
+    j = int(np.argmin(np.abs(Kf - K_fb_paper)))
+    return {
+        "rec_K_palm_robust": p["robust"][2], "rec_frac_palm_robust": p["robust"][3] / p["robust"][5],
+        "rec_K_palm_nominal": p["nominal"][2], "rec_frac_palm_nominal": p["nominal"][3] / p["nominal"][5],
+        "rec_K_fb_palm": f["nominal"][2], "rec_frac_fb_palm": f["nominal"][3] / f["nominal"][5],
+        "rec_K_fb_paper": K_fb_paper, "rec_K_fb_fixed_sampled": float(Kf[j]),
+        "rec_frac_fb_fixed": float(Sf[j] / Sf.max()), "rec_K_fb_fixed_best": float(Kf[int(np.argmax(Sf))]),
+    }
