@@ -462,7 +462,10 @@ SPECS += [
     Spec("springgrasp.plotting.palm.plot_palm_window", {"geometry": None, "K": [1.0, 3.0]},
          {"Ta": "positive", "mu": "nonneg", "r_obj": "positive"}),
 ]
-RESULT_TYPES |= {"PalmWindow": "palm_grasps", "PickOutlook": "design_outlook", "Outlook": "design_outlook",
+SPECS += [Spec("springgrasp.robust.converged_robust_design", {"mu_range": [0.4, 0.6]},
+               {"Ta": "positive", "mu": "nonneg", "r_obj": "positive"})]
+EXPENSIVE += ("converged_robust_design",)
+RESULT_TYPES |= {"ConvergedRobustDesign": "converged_robust_design", "PalmWindow": "palm_grasps", "PickOutlook": "design_outlook", "Outlook": "design_outlook",
                  "PalmCurve": "palm_curve (of a validated plane)"}
 NOT_NUMERIC |= {"setup_arg": "a set-up name (str)", "design_outlook": "a Design (a result of design)",
                 "palm_explorer": "geometry only",
