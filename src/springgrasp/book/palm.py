@@ -200,7 +200,7 @@ def palm_pick_rows(name: str, g: Any, records: str, levels: int, sweep_K, sweep_
     g : Finger or None
         The finger.
     records : str
-        Name of the stored records of the closings at the picks (:func:`springgrasp._stored.stored_path`).
+        Name of the stored records of the closings at the picks (a file of ``data/records/``).
     levels : int
         Refinement levels of those closings (the finger's reference sweep's).
     sweep_K, sweep_S : sequence of float
